@@ -1,0 +1,17 @@
+# serl::apps: what the CLI needs around the libraries (files, configs, command bodies); tests
+# link it to exercise the commands without a subprocess.
+add_library(serl_apps
+  lib/atomic_file.cc lib/cli_options.cc lib/data_paths.cc lib/robot_file.cc
+  lib/simulator_factory.cc lib/yaml_reader.cc
+  drive_command.cc check_env_command.cc)
+add_library(serl::apps ALIAS serl_apps)
+target_include_directories(serl_apps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_definitions(serl_apps PRIVATE SERL_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+target_link_libraries(serl_apps
+  PUBLIC serl::kinematics serl::dynamics yaml-cpp Boost::program_options
+  PRIVATE serl_build_options)
+
+add_executable(serl main.cc)
+target_link_libraries(serl PRIVATE serl::apps serl_build_options)
+# The binary lands at build/serl, where the README says it is.
+set_target_properties(serl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,15 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace serl {
+
+// One `serl` subcommand: its arguments after the command name; returns the process exit code.
+// Usage errors print the command's --help and return 2; bad input files return 1.
+using CommandArgs = std::vector<std::string>;
+
+int RunDrive(const CommandArgs& args);
+int RunCheckEnv(const CommandArgs& args);
+
+}  // namespace serl

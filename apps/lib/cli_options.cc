@@ -1,0 +1,37 @@
+#include "serl/apps/cli_options.h"
+
+#include <iostream>
+#include <sstream>
+
+#include "serl/apps/config_error.h"
+
+namespace serl {
+
+namespace po = boost::program_options;
+
+bool ParseCommandLine(const CommandArgs& args, const po::options_description& options,
+                      const std::string& usage, po::variables_map* values) {
+  po::options_description all;
+  all.add_options()("help,h", "show this help");
+  all.add(options);
+  po::store(po::command_line_parser(args).options(all).run(), *values);
+  if (values->count("help") != 0) {
+    std::cout << usage << "\n\n" << all << "\n";
+    return false;
+  }
+  po::notify(*values);
+  return true;
+}
+
+Twist2 ParseTwist(const std::string& text, const std::string& option) {
+  std::istringstream in(text);
+  Twist2 twist;
+  char comma1 = 0, comma2 = 0;
+  in >> twist.vx_mps >> comma1 >> twist.vy_mps >> comma2 >> twist.omega_radps;
+  if (!in || comma1 != ',' || comma2 != ',' || in.peek() != std::char_traits<char>::eof()) {
+    throw ConfigError(option + ": expected VX,VY,W (m/s, m/s, rad/s), got '" + text + "'");
+  }
+  return twist;
+}
+
+}  // namespace serl

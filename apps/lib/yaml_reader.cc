@@ -1,0 +1,110 @@
+#include "serl/apps/yaml_reader.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "serl/apps/config_error.h"
+
+namespace serl {
+namespace {
+
+int LineOf(const YAML::Node& node) { return node.Mark().line >= 0 ? node.Mark().line + 1 : 0; }
+
+}  // namespace
+
+YamlReader::YamlReader(YAML::Node node, std::shared_ptr<const std::string> file, std::string prefix,
+                       std::shared_ptr<std::map<std::string, int>> lines)
+    : node_(std::move(node)),
+      file_(std::move(file)),
+      prefix_(std::move(prefix)),
+      lines_(std::move(lines)) {}
+
+YamlReader YamlReader::FromString(const std::string& text, const std::string& name) {
+  auto file = std::make_shared<const std::string>(name);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(name + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+  }
+  if (!root.IsMap()) throw ConfigError(name + ": expected a YAML mapping of keys to values");
+  return YamlReader(root, file, "", std::make_shared<std::map<std::string, int>>());
+}
+
+YamlReader YamlReader::FromFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot open the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return FromString(text.str(), path);
+}
+
+std::string YamlReader::Path(std::string_view key) const { return prefix_ + std::string(key); }
+
+void YamlReader::Fail(std::string_view dotted_key, std::string_view message) const {
+  std::string where = *file_;
+  const auto line = lines_->find(std::string(dotted_key));
+  if (line != lines_->end()) where += ":" + std::to_string(line->second);
+  throw ConfigError(where + ": " + std::string(dotted_key) + ": " + std::string(message));
+}
+
+bool YamlReader::Has(std::string_view key) const { return node_[std::string(key)].IsDefined(); }
+
+YAML::Node YamlReader::Take(std::string_view key, Presence presence) {
+  const YAML::Node value = node_[std::string(key)];
+  if (!value.IsDefined()) {
+    if (presence == Presence::kRequired) {
+      throw ConfigError(*file_ + ":" + std::to_string(LineOf(node_)) + ": " + Path(key) +
+                        ": required key is missing");
+    }
+    return value;
+  }
+  consumed_.insert(std::string(key));
+  (*lines_)[Path(key)] = LineOf(value);
+  return value;
+}
+
+template <typename T>
+void YamlReader::ReadScalar(std::string_view key, T* value, Presence presence,
+                            std::string_view expected) {
+  const YAML::Node node = Take(key, presence);
+  if (!node.IsDefined()) return;
+  try {
+    if (!node.IsScalar()) throw YAML::Exception(node.Mark(), "not a scalar");
+    *value = node.as<T>();
+  } catch (const YAML::Exception&) {
+    Fail(Path(key), "expected " + std::string(expected) + ", got '" +
+                        (node.IsScalar() ? node.Scalar() : std::string("a non-scalar")) + "'");
+  }
+}
+
+void YamlReader::Read(std::string_view key, double* value, Presence presence) {
+  ReadScalar(key, value, presence, "a number");
+}
+void YamlReader::Read(std::string_view key, int* value, Presence presence) {
+  ReadScalar(key, value, presence, "an integer");
+}
+void YamlReader::Read(std::string_view key, bool* value, Presence presence) {
+  ReadScalar(key, value, presence, "true or false");
+}
+void YamlReader::Read(std::string_view key, std::string* value, Presence presence) {
+  ReadScalar(key, value, presence, "a string");
+}
+
+YamlReader YamlReader::Map(std::string_view key) {
+  const YAML::Node node = Take(key, Presence::kRequired);
+  if (!node.IsMap()) Fail(Path(key), "expected a mapping of keys to values");
+  return YamlReader(node, file_, Path(key) + ".", lines_);
+}
+
+void YamlReader::Finish() const {
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.as<std::string>();
+    if (!consumed_.contains(key)) {
+      throw ConfigError(*file_ + ":" + std::to_string(LineOf(entry.first)) + ": " + Path(key) +
+                        ": unknown key");
+    }
+  }
+}
+
+}  // namespace serl

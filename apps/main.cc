@@ -1,0 +1,50 @@
+// serl: learn and compare pose-regulation controllers for a 4WS4WD robot.
+#include <cstdio>
+#include <string>
+#include <string_view>
+
+#include "serl/apps/command.h"
+
+namespace {
+
+struct Subcommand {
+  std::string_view name;
+  int (*run)(const serl::CommandArgs&);
+  std::string_view summary;
+};
+
+constexpr Subcommand kSubcommands[] = {
+    {"drive", serl::RunDrive, "drive the robot with a constant body twist through the IK"},
+    {"check-env", serl::RunCheckEnv, "check the pose-regulation environment (like check_env)"},
+};
+
+void PrintHelp() {
+  std::printf(
+      "usage: serl <command> [options]   (serl <command> --help for its options)\n\n"
+      "Learns and compares pose-regulation controllers for a four-wheel-steering,\n"
+      "four-wheel-driving robot (TD3 with Episodic Noise and a Difficulty Manager).\n\n"
+      "commands:\n");
+  for (const Subcommand& c : kSubcommands)
+    std::printf("  %-12s %.*s\n", std::string(c.name).c_str(), static_cast<int>(c.summary.size()),
+                c.summary.data());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    PrintHelp();
+    return 2;
+  }
+  const std::string_view name = argv[1];
+  if (name == "--help" || name == "-h" || name == "help") {
+    PrintHelp();
+    return 0;
+  }
+  for (const Subcommand& c : kSubcommands) {
+    if (c.name == name) return c.run(serl::CommandArgs(argv + 2, argv + argc));
+  }
+  std::fprintf(stderr, "serl: unknown command '%s'\n\n", argv[1]);
+  PrintHelp();
+  return 2;
+}

@@ -1,0 +1,3 @@
+# Timing programs; never part of the test run. Run: build/bench/env_step_bench [steps]
+add_executable(env_step_bench env_step_bench.cc)
+target_link_libraries(env_step_bench PRIVATE serl::dynamics serl_build_options)

@@ -1,0 +1,47 @@
+#pragma once
+
+#include <string>
+
+#include "serl/kinematics/ideal_reference.h"
+
+namespace serl {
+
+// Which velocity each wheel is compared with in the observation and in eq. (1)'s e^{V_xy}:
+// the ideal CoM velocity (paper) or the wheel's own inverse-kinematics velocity for the ideal
+// twist (which does not penalize the rotation part of the ideal motion).
+enum class WheelReference { kCom, kIk };
+
+// The paper's 14 values, or those plus sin/cos of the four steering angles (22), since the
+// paper's observation does not show where the wheels point.
+enum class ObservationLayout { kPaper, kPaperSteer };
+
+// Weights of the four terms of eq. (1); the paper's are all 1.
+struct RewardWeights {
+  double linear{1.0};          // d_lin
+  double angular{1.0};         // d_ang
+  double wheel_velocity{1.0};  // e^{V_xy}
+  double yaw_rate{1.0};        // e^{ω^i}
+};
+
+struct EnvConfig {
+  double control_dt_s{0.05};        // 20 Hz
+  int max_steps{400};               // 20 s at 20 Hz, then truncated
+  double success_distance_m{0.05};  // ε_lin
+  double success_angle_rad{0.05};   // ε_ang
+  RewardWeights reward;
+  WheelReference wheel_reference{WheelReference::kCom};
+  ObservationLayout observation{ObservationLayout::kPaper};
+  IdealReferenceConfig ideal;
+  // Observations are clipped to ±this (normalized errors can exceed 1 when the robot runs away).
+  double observation_clip{5.0};
+
+  bool Validate(std::string* error) const;
+};
+
+std::string_view ToString(WheelReference reference);
+std::string_view ToString(ObservationLayout layout);
+// False if `name` is not one of the ToString values.
+bool Parse(std::string_view name, WheelReference* reference);
+bool Parse(std::string_view name, ObservationLayout* layout);
+
+}  // namespace serl

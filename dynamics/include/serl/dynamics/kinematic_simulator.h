@@ -1,0 +1,42 @@
+#pragma once
+
+#include "serl/dynamics/plant_options.h"
+#include "serl/dynamics/sensor_noise.h"
+#include "serl/dynamics/simulator.h"
+#include "serl/kinematics/swerve_kinematics.h"
+
+namespace serl {
+
+// The kinematic model integrated exactly: each physics step the steering moves toward its target
+// at the rate limit, the spin rate follows its command at once (within the speed limit), and
+// the body moves with the least-squares twist (K3) of the true wheels, integrated by (K5).
+// Mismatch applies (radius scale, steering offset); a dead drive motor (torque scale 0) rolls
+// freely, so that wheel constrains only the sideways motion. Weak motors and friction have no
+// kinematic meaning and are ignored.
+class KinematicSimulator final : public Simulator {
+ public:
+  KinematicSimulator(const RobotParams& robot_file, const PlantOptions& options = {},
+                     double physics_dt_s = 0.005);
+
+  void Reset(const Pose2& start, std::uint64_t seed) override;
+  void Command(const WheelCommands& commands) override;
+  void Advance(double dt_s) override;
+  const SimState& State() const override { return measured_; }
+  Pose2 TruePose() const override { return truth_.pose; }
+  bool Healthy() const override;
+  std::string UnhealthyReason() const override;
+
+ private:
+  void PhysicsStep();
+
+  RobotParams robot_file_;
+  RobotParams true_robot_;
+  PlantOptions options_;
+  double physics_dt_s_;
+  WheelCommands commands_{};
+  SimState truth_;
+  SimState measured_;
+  SensorNoise noise_;
+};
+
+}  // namespace serl

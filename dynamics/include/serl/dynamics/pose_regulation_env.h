@@ -1,0 +1,85 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "serl/dynamics/env_config.h"
+#include "serl/dynamics/simulator.h"
+#include "serl/kinematics/swerve_kinematics.h"
+
+namespace serl {
+
+// Paper §II-D: per wheel (speed, sin β, cos β), each in [-1, 1]; index 3i + k for wheel i.
+inline constexpr int kActionSize = 12;
+using Action = std::array<double, kActionSize>;
+
+enum class Truncation { kNone, kTimeLimit, kUnhealthy };
+
+struct StepResult {
+  double reward{0.0};
+  bool terminated{false};  // reached the goal set S_g: the return ends here
+  bool truncated{false};   // cut short (time limit, unhealthy simulator): the return goes on
+  Truncation truncation{Truncation::kNone};
+  std::string truncation_reason;  // the simulator's words when unhealthy
+  double distance_m{0.0};         // d_lin after the step
+  double angle_rad{0.0};          // d_ang after the step
+};
+
+// The pose-regulation task of paper §II on any Simulator: the robot starts at (0, 0, 0) and must
+// reach a goal pose. Reset and Step reuse preallocated storage and do not allocate.
+class PoseRegulationEnv {
+ public:
+  PoseRegulationEnv(std::unique_ptr<Simulator> simulator, const RobotParams& robot_file,
+                    const EnvConfig& config);
+
+  int ObservationSize() const;
+  static constexpr int ActionSize() { return kActionSize; }
+
+  // Starts an episode toward X_WG; `seed` drives the simulator's sensor noise.
+  const Eigen::VectorXd& Reset(const Pose2& X_WG, std::uint64_t seed);
+  const StepResult& Step(const Action& action);
+  const Eigen::VectorXd& Observation() const { return observation_; }
+
+  // The wheel commands an action means: steer = atan2(sin, cos) less the file's offset (a zero
+  // (sin, cos) keeps the current steer), spin = speed · v_max / r_i, actions clipped to [-1, 1].
+  WheelCommands DecodeAction(const Action& action) const;
+
+  const Simulator& simulator() const { return *simulator_; }
+  const SwerveKinematics& kinematics() const { return kinematics_; }
+  const EnvConfig& config() const { return config_; }
+  const Pose2& goal() const { return goal_; }
+  int steps() const { return steps_; }
+  double initial_distance_m() const { return initial_distance_m_; }
+  double initial_angle_rad() const { return initial_angle_rad_; }
+  // The ideal twist (V^CoM, ω^i) at the current state, as in the observation.
+  const Twist2& ideal_twist() const { return ideal_; }
+
+ private:
+  void UpdateIdealAndObservation();
+  // Eq. (1) for the step just taken: ideal of the state the action was chosen in, measured
+  // wheel and yaw velocities of the state it produced.
+  double Reward(const Twist2& ideal_before, double distance_m, double angle_rad) const;
+  // Wheel i's reference velocity for the ideal twist (WheelReference).
+  Eigen::Vector2d WheelReferenceVelocity(const Twist2& ideal, std::size_t wheel) const;
+
+  std::unique_ptr<Simulator> simulator_;
+  SwerveKinematics kinematics_;
+  EnvConfig config_;
+  double max_yaw_rate_radps_;
+  Pose2 goal_;
+  int steps_{0};
+  double initial_distance_m_{0.0};
+  double initial_angle_rad_{0.0};
+  Twist2 ideal_;
+  Eigen::VectorXd observation_;
+  StepResult result_;
+};
+
+// Linear and angular distance of pose X_WR to goal X_WG (paper §II-C).
+double LinearDistance(const Pose2& X_WR, const Pose2& X_WG);
+double AngularDistance(const Pose2& X_WR, const Pose2& X_WG);
+
+}  // namespace serl

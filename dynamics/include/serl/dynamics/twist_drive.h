@@ -1,0 +1,23 @@
+#pragma once
+
+#include <vector>
+
+#include "serl/dynamics/simulator.h"
+#include "serl/kinematics/swerve_kinematics.h"
+
+namespace serl {
+
+struct DriveSample {
+  double t_s{0.0};
+  SimState state;
+  WheelCommands commands;
+};
+
+// Drives `simulator` from rest at the origin with body twist V for `seconds`, re-solving the
+// inverse kinematics (K2, with flip) from the measured steer every control period; the wheels
+// steer before they drive (see twist_drive.cc). Returns one
+// sample per control period, the first at t = 0.
+std::vector<DriveSample> DriveTwist(Simulator& simulator, const SwerveKinematics& kinematics,
+                                    const Twist2& V, double seconds, double control_dt_s);
+
+}  // namespace serl

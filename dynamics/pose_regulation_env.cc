@@ -1,0 +1,161 @@
+#include "serl/dynamics/pose_regulation_env.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "serl/kinematics/angle.h"
+#include "serl/kinematics/ideal_reference.h"
+
+namespace serl {
+namespace {
+
+constexpr int kPaperObservationSize = 14;
+constexpr int kSteerObservationSize = 2 * static_cast<int>(kNumWheels);
+
+}  // namespace
+
+double LinearDistance(const Pose2& X_WR, const Pose2& X_WG) {
+  return std::hypot(X_WG.x_m - X_WR.x_m, X_WG.y_m - X_WR.y_m);
+}
+
+double AngularDistance(const Pose2& X_WR, const Pose2& X_WG) {
+  return std::abs(WrapAngle(X_WG.theta_rad - X_WR.theta_rad));
+}
+
+PoseRegulationEnv::PoseRegulationEnv(std::unique_ptr<Simulator> simulator,
+                                     const RobotParams& robot_file, const EnvConfig& config)
+    : simulator_(std::move(simulator)),
+      kinematics_(robot_file),
+      config_(config),
+      max_yaw_rate_radps_(MaxYawRate(robot_file)),
+      observation_(Eigen::VectorXd::Zero(ObservationSize())) {}
+
+int PoseRegulationEnv::ObservationSize() const {
+  return config_.observation == ObservationLayout::kPaper
+             ? kPaperObservationSize
+             : kPaperObservationSize + kSteerObservationSize;
+}
+
+const Eigen::VectorXd& PoseRegulationEnv::Reset(const Pose2& X_WG, std::uint64_t seed) {
+  goal_ = X_WG;
+  steps_ = 0;
+  simulator_->Reset(Pose2{}, seed);
+  const Pose2& X_WR = simulator_->State().pose;
+  initial_distance_m_ = LinearDistance(X_WR, goal_);
+  initial_angle_rad_ = AngularDistance(X_WR, goal_);
+  result_ = StepResult{};
+  result_.distance_m = initial_distance_m_;
+  result_.angle_rad = initial_angle_rad_;
+  UpdateIdealAndObservation();
+  return observation_;
+}
+
+WheelCommands PoseRegulationEnv::DecodeAction(const Action& action) const {
+  const RobotParams& robot = kinematics_.robot();
+  const WheelStates& wheels = simulator_->State().wheels;
+  WheelCommands commands;
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    const double speed = std::clamp(action[3 * i], -1.0, 1.0) * robot.limits.wheel_speed_mps;
+    const double sin_beta = std::clamp(action[3 * i + 1], -1.0, 1.0);
+    const double cos_beta = std::clamp(action[3 * i + 2], -1.0, 1.0);
+    const bool has_direction = std::hypot(sin_beta, cos_beta) > 1e-6;
+    commands[i].steer_rad =
+        has_direction ? WrapAngle(std::atan2(sin_beta, cos_beta) - robot.wheels[i].steer_offset_rad)
+                      : wheels[i].steer_rad;
+    commands[i].spin_rate_radps = speed / robot.wheels[i].radius_m;
+  }
+  return commands;
+}
+
+const StepResult& PoseRegulationEnv::Step(const Action& action) {
+  const Twist2 ideal_before = ideal_;
+  simulator_->Command(DecodeAction(action));
+  simulator_->Advance(config_.control_dt_s);
+  ++steps_;
+
+  const Pose2& X_WR = simulator_->State().pose;
+  result_.distance_m = LinearDistance(X_WR, goal_);
+  result_.angle_rad = AngularDistance(X_WR, goal_);
+  result_.reward = Reward(ideal_before, result_.distance_m, result_.angle_rad);
+  result_.terminated = result_.distance_m < config_.success_distance_m &&
+                       result_.angle_rad < config_.success_angle_rad;
+  result_.truncation = Truncation::kNone;
+  result_.truncation_reason.clear();
+  if (!simulator_->Healthy()) {
+    result_.truncation = Truncation::kUnhealthy;
+    result_.truncation_reason = simulator_->UnhealthyReason();
+    result_.terminated = false;
+    result_.reward = 0.0;  // the state is meaningless; do not feed NaN to the learner
+  } else if (!result_.terminated && steps_ >= config_.max_steps) {
+    result_.truncation = Truncation::kTimeLimit;
+  }
+  result_.truncated = result_.truncation != Truncation::kNone;
+  if (result_.truncation == Truncation::kUnhealthy) {
+    observation_.setZero();
+  } else {
+    UpdateIdealAndObservation();
+  }
+  return result_;
+}
+
+Eigen::Vector2d PoseRegulationEnv::WheelReferenceVelocity(const Twist2& ideal,
+                                                          std::size_t wheel) const {
+  return config_.wheel_reference == WheelReference::kCom
+             ? Eigen::Vector2d(ideal.vx_mps, ideal.vy_mps)
+             : kinematics_.ContactVelocity(ideal, wheel);
+}
+
+double PoseRegulationEnv::Reward(const Twist2& ideal_before, double distance_m,
+                                 double angle_rad) const {
+  // Eq. (1): r = −d_lin − d_ang − Σ_i ‖u_i − V_i^ref‖² − |ω − ω^i|, each term weighted.
+  const SimState& state = simulator_->State();
+  double wheel_error = 0.0;
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    wheel_error +=
+        (kinematics_.ContactVelocity(state.wheels[i], i) - WheelReferenceVelocity(ideal_before, i))
+            .squaredNorm();
+  }
+  const double yaw_error = std::abs(state.twist.omega_radps - ideal_before.omega_radps);
+  const RewardWeights& w = config_.reward;
+  return -w.linear * distance_m - w.angular * angle_rad - w.wheel_velocity * wheel_error -
+         w.yaw_rate * yaw_error;
+}
+
+void PoseRegulationEnv::UpdateIdealAndObservation() {
+  // The single place that fixes the observation's index order (paper §II-D):
+  //   0 e_l   linear error / max(initial, ε_lin)
+  //   1 e_a   signed heading error / max(initial, ε_ang)
+  //   2,3     ideal V_x^CoM, V_y^CoM (body frame) / v_max
+  //   4+2i,5+2i  wheel i's contact velocity minus its reference (WheelReference), x and y, / v_max
+  //   12      ideal yaw rate ω^i / ω_max
+  //   13      measured yaw rate ω / ω_max
+  //   14+2i,15+2i (paper_steer only) sin β_i, cos β_i of the encoder angle
+  // Normalizing by max(initial, tolerance) keeps goals that start on the robot finite.
+  const SimState& state = simulator_->State();
+  ideal_ = IdealTwist(state.pose, goal_, kinematics_, config_.ideal);
+  const double v_max = kinematics_.robot().limits.wheel_speed_mps;
+  const Pose2 X_RG = Between(state.pose, goal_);
+  Eigen::VectorXd& o = observation_;
+  o[0] =
+      LinearDistance(state.pose, goal_) / std::max(initial_distance_m_, config_.success_distance_m);
+  o[1] = X_RG.theta_rad / std::max(initial_angle_rad_, config_.success_angle_rad);
+  o[2] = ideal_.vx_mps / v_max;
+  o[3] = ideal_.vy_mps / v_max;
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    const Eigen::Vector2d error =
+        kinematics_.ContactVelocity(state.wheels[i], i) - WheelReferenceVelocity(ideal_, i);
+    o[4 + 2 * i] = error.x() / v_max;
+    o[5 + 2 * i] = error.y() / v_max;
+  }
+  o[12] = ideal_.omega_radps / max_yaw_rate_radps_;
+  o[13] = state.twist.omega_radps / max_yaw_rate_radps_;
+  if (config_.observation == ObservationLayout::kPaperSteer) {
+    for (std::size_t i = 0; i < kNumWheels; ++i) {
+      o[kPaperObservationSize + 2 * i] = std::sin(state.wheels[i].steer_rad);
+      o[kPaperObservationSize + 2 * i + 1] = std::cos(state.wheels[i].steer_rad);
+    }
+  }
+  o = o.cwiseMax(-config_.observation_clip).cwiseMin(config_.observation_clip);
+}
+
+}  // namespace serl

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstddef>
+#include <string_view>
+
+namespace serl {
+
+// Wheels are indexed 0..3 in this order everywhere (arrays, observation, CSV columns).
+enum class Wheel { kFrontLeft = 0, kFrontRight = 1, kRearLeft = 2, kRearRight = 3 };
+inline constexpr std::size_t kNumWheels = 4;
+
+// Short names used as YAML keys and CSV column prefixes.
+inline constexpr std::array<std::string_view, kNumWheels> kWheelNames = {"fl", "fr", "rl", "rr"};
+
+// What the motors are told. The steering angle is the encoder's (paper β_i); the robot file's
+// steering offset says how the true wheel direction differs from it.
+struct WheelCommand {
+  double steer_rad{0.0};        // β_i, encoder angle, CCW from the body x axis
+  double spin_rate_radps{0.0};  // φ̇_i, positive rolls the wheel toward its steering direction
+};
+
+// What the wheel encoders report; same fields and signs as WheelCommand.
+struct WheelState {
+  double steer_rad{0.0};
+  double spin_rate_radps{0.0};
+};
+
+using WheelCommands = std::array<WheelCommand, kNumWheels>;
+using WheelStates = std::array<WheelState, kNumWheels>;
+
+// Geometry of one wheel module, the parameters that calibration fits.
+struct WheelGeometry {
+  Eigen::Vector2d position_m{0.0, 0.0};  // p_RWi: steering axis in the body frame (b_i, α_i)
+  double radius_m{0.1};                  // r_i
+  double steer_offset_rad{0.0};          // true wheel direction minus the encoder's β_i
+};
+
+}  // namespace serl

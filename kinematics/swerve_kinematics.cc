@@ -1,0 +1,86 @@
+#include "serl/kinematics/swerve_kinematics.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "serl/kinematics/angle.h"
+
+namespace serl {
+namespace {
+
+// Below this contact speed a wheel's direction is undefined; it keeps its steer.
+constexpr double kStandstillSpeed_mps = 1e-9;
+
+}  // namespace
+
+SwerveKinematics::SwerveKinematics(const RobotParams& robot) : robot_(robot) {
+  // Eq. (K1): rows 2i, 2i+1 map t = (vx, vy, ω) to wheel i's contact velocity.
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    const Eigen::Vector2d& p = robot_.wheels[i].position_m;
+    A_.row(2 * i) << 1.0, 0.0, -p.y();
+    A_.row(2 * i + 1) << 0.0, 1.0, p.x();
+  }
+  A_qr_.compute(A_);
+}
+
+Eigen::Vector2d SwerveKinematics::ContactVelocity(const Twist2& V, std::size_t wheel) const {
+  const Eigen::Vector2d& p = robot_.wheels[wheel].position_m;
+  return {V.vx_mps - V.omega_radps * p.y(), V.vy_mps + V.omega_radps * p.x()};
+}
+
+Eigen::Vector2d SwerveKinematics::ContactVelocity(const WheelState& state,
+                                                  std::size_t wheel) const {
+  const WheelGeometry& g = robot_.wheels[wheel];
+  const double direction = state.steer_rad + g.steer_offset_rad;
+  const double speed = g.radius_m * state.spin_rate_radps;
+  return {speed * std::cos(direction), speed * std::sin(direction)};
+}
+
+double SwerveKinematics::MaxWheelSpeed(const Twist2& V) const {
+  double max_speed = 0.0;
+  for (std::size_t i = 0; i < kNumWheels; ++i)
+    max_speed = std::max(max_speed, ContactVelocity(V, i).norm());
+  return max_speed;
+}
+
+Twist2 SwerveKinematics::Desaturate(const Twist2& V) const {
+  const double max_speed = MaxWheelSpeed(V);
+  const double limit = robot_.limits.wheel_speed_mps;
+  if (max_speed <= limit) return V;
+  const double scale = limit / max_speed;
+  return {V.vx_mps * scale, V.vy_mps * scale, V.omega_radps * scale};
+}
+
+WheelCommand ToWheelCommand(const Eigen::Vector2d& v, const WheelGeometry& geometry,
+                            double current_steer_rad, bool allow_flip) {
+  const double speed = v.norm();
+  if (speed < kStandstillSpeed_mps) return {current_steer_rad, 0.0};
+  // Eq. (K2): encoder angle = true direction − offset; spin rate = speed / r_i.
+  double steer = WrapAngle(std::atan2(v.y(), v.x()) - geometry.steer_offset_rad);
+  double spin = speed / geometry.radius_m;
+  if (allow_flip && std::abs(WrapAngle(steer - current_steer_rad)) > kPi / 2.0) {
+    steer = WrapAngle(steer + kPi);
+    spin = -spin;
+  }
+  return {steer, spin};
+}
+
+WheelCommands SwerveKinematics::ToWheelCommands(
+    const Twist2& V, const std::array<double, kNumWheels>& current_steer_rad,
+    bool allow_flip) const {
+  WheelCommands commands;
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    commands[i] =
+        ToWheelCommand(ContactVelocity(V, i), robot_.wheels[i], current_steer_rad[i], allow_flip);
+  }
+  return commands;
+}
+
+ForwardKinematicsResult SwerveKinematics::ToBodyTwist(const WheelStates& states) const {
+  Eigen::Matrix<double, 2 * kNumWheels, 1> v;
+  for (std::size_t i = 0; i < kNumWheels; ++i) v.segment<2>(2 * i) = ContactVelocity(states[i], i);
+  const Eigen::Vector3d t = A_qr_.solve(v);
+  return {{t.x(), t.y(), t.z()}, (A_ * t - v).norm()};
+}
+
+}  // namespace serl

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Installs the Debian packages serl needs (only those missing), then configures and builds.
+# Sourced by scripts/main-job.sh and scripts/test.sh; run as root or with sudo available.
+set -euo pipefail
+
+SERL_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+SERL_BUILD="${SERL_BUILD:-$SERL_ROOT/build}"
+
+serl_packages=(
+  build-essential cmake pkg-config
+  libeigen3-dev libceres-dev libnlopt-cxx-dev libode-dev
+  libboost-dev libboost-program-options-dev libboost-math-dev
+  catch2 libyaml-cpp-dev libbenchmark-dev gnuplot-nox
+)
+
+serl_install_missing() {
+  local missing=()
+  for p in "${serl_packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "serl: installing ${missing[*]}"
+  local sudo=()
+  [ "$(id -u)" -ne 0 ] && sudo=(sudo)
+  "${sudo[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+serl_build() {
+  cmake -S "$SERL_ROOT" -B "$SERL_BUILD" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build "$SERL_BUILD" -j "$(nproc)"
+}
+
+serl_install_missing
+serl_build

@@ -1,0 +1,24 @@
+# One Catch2 executable per library folder; every TEST_CASE is its own CTest test, labelled with
+# the folder, and those tagged [slow] also with "slow" (ctest -L kinematics, ctest -LE slow).
+function(serl_test_suite name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name}_tests ${ARG_SOURCES})
+  target_include_directories(${name}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name}_tests PRIVATE ${ARG_DEPS} Catch2::Catch2WithMain serl_build_options)
+  target_compile_definitions(${name}_tests PRIVATE
+    SERL_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  catch_discover_tests(${name}_tests TEST_SPEC "~[slow]" PROPERTIES LABELS "${name}")
+  catch_discover_tests(${name}_tests TEST_SPEC "[slow]" PROPERTIES LABELS "${name};slow")
+endfunction()
+
+serl_test_suite(kinematics
+  SOURCES kinematics/pose2_test.cc kinematics/swerve_kinematics_test.cc
+          kinematics/ideal_reference_test.cc
+  DEPS serl::kinematics)
+serl_test_suite(dynamics
+  SOURCES dynamics/ode_simulator_test.cc dynamics/ode_agreement_test.cc
+          dynamics/kinematic_simulator_test.cc dynamics/pose_regulation_env_test.cc
+  DEPS serl::dynamics)
+serl_test_suite(apps
+  SOURCES apps/robot_file_test.cc apps/yaml_reader_test.cc apps/cli_test.cc
+  DEPS serl::apps)

@@ -1,0 +1,63 @@
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+
+#include "serl/apps/atomic_file.h"
+#include "serl/apps/command.h"
+
+namespace serl {
+namespace {
+
+std::string TempPath(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("serl_test_" + name)).string();
+}
+
+TEST_CASE("serl drive writes its trajectory as CSV", "[apps][cli]") {
+  const std::string csv = TempPath("drive.csv");
+  REQUIRE(RunDrive({"--sim", "kinematic", "--twist", "0.5,0,0", "--seconds", "1", "--csv", csv}) ==
+          0);
+  std::ifstream in(csv);
+  std::string header, first, line, last;
+  std::getline(in, header);
+  std::getline(in, first);
+  int rows = 1;
+  while (std::getline(in, line)) {
+    last = line;
+    ++rows;
+  }
+  CHECK(header.rfind("t,x,y,theta,", 0) == 0);
+  CHECK(rows == 21);  // t = 0 and 20 control periods
+  CHECK(first.rfind("0,0,0,0,", 0) == 0);
+  CHECK(last.rfind("1,0.5,0,0,", 0) == 0);  // 0.5 m/s for 1 s, straight
+  std::filesystem::remove(csv);
+}
+
+TEST_CASE("serl drive rejects bad arguments with a usage error", "[apps][cli]") {
+  CHECK(RunDrive({"--twist", "0.5,0"}) == 1);    // not three numbers
+  CHECK(RunDrive({"--sim", "kinematic"}) == 2);  // --twist is required
+  CHECK(RunDrive({"--twist", "0,0,1", "--sim", "mujoco"}) == 1);
+  CHECK(RunDrive({"--twist", "0,0,1", "--robot", "/nonexistent.yaml"}) == 1);
+  CHECK(RunDrive({"--twist", "0,0,1", "--bogus"}) == 2);
+  CHECK(RunDrive({"--help"}) == 0);
+}
+
+TEST_CASE("serl check-env passes on the kinematic simulator", "[apps][cli]") {
+  CHECK(RunCheckEnv({"--sim", "kinematic", "--episodes", "1"}) == 0);
+  CHECK(RunCheckEnv({"--sim", "kinematic", "--wheel-reference", "both"}) == 1);
+}
+
+TEST_CASE("Atomic writes replace the whole file or nothing", "[apps][io]") {
+  const std::string path = TempPath("atomic.txt");
+  WriteFileAtomically(path, "first");
+  WriteFileAtomically(path, "second, longer");
+  CHECK(ReadFile(path) == "second, longer");
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::filesystem::temp_directory_path()))
+    CHECK(entry.path().filename().string().find("serl_test_atomic.txt.tmp") == std::string::npos);
+  CHECK_THROWS_WITH(WriteFileAtomically("/nonexistent/dir/x", "a"),
+                    Catch::Contains("/nonexistent/dir/x"));
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace serl

@@ -1,0 +1,211 @@
+#include "serl/dynamics/pose_regulation_env.h"
+
+#include <catch2/catch.hpp>
+
+#include "serl/dynamics/env_checker.h"
+#include "serl/dynamics/kinematic_simulator.h"
+#include "serl/dynamics/ode_simulator.h"
+#include "serl/kinematics/ideal_reference.h"
+
+namespace serl {
+namespace {
+
+PoseRegulationEnv KinematicEnv(const EnvConfig& config = {}, const RobotParams& robot = {}) {
+  return PoseRegulationEnv(std::make_unique<KinematicSimulator>(robot), robot, config);
+}
+
+// Every wheel at steer β with normalized speed s.
+Action Uniform(double speed, double beta) {
+  Action a;
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    a[3 * i] = speed;
+    a[3 * i + 1] = std::sin(beta);
+    a[3 * i + 2] = std::cos(beta);
+  }
+  return a;
+}
+
+TEST_CASE("Observation has 14 values, or 22 with the steering angles", "[dynamics][env]") {
+  EnvConfig config;
+  CHECK(KinematicEnv(config).Reset(Pose2{1, 1, 1}, 0).size() == 14);
+  config.observation = ObservationLayout::kPaperSteer;
+  PoseRegulationEnv env = KinematicEnv(config);
+  const Eigen::VectorXd& o = env.Reset(Pose2{1, 1, 1}, 0);
+  REQUIRE(o.size() == 22);
+  for (std::size_t i = 0; i < kNumWheels; ++i) {  // wheels straight: sin 0, cos 1
+    CHECK(o[14 + 2 * i] == 0.0);
+    CHECK(o[15 + 2 * i] == 1.0);
+  }
+  CHECK(PoseRegulationEnv::ActionSize() == 12);
+}
+
+TEST_CASE("Actions decode to steer atan2(sin, cos) and speed times the limit", "[dynamics][env]") {
+  RobotParams robot;
+  robot.wheels[1].steer_offset_rad = 0.1;  // the file's calibration is applied
+  robot.wheels[2].radius_m = 0.12;
+  PoseRegulationEnv env = KinematicEnv({}, robot);
+  env.Reset(Pose2{1, 0, 0}, 0);
+  Action a = Uniform(0.5, 0.3);
+  a[9] = 2.0;  // beyond the bound: clipped to 1
+  a[10] = 0.0;
+  a[11] = 0.0;  // no direction: keep the current steer
+  const WheelCommands c = env.DecodeAction(a);
+  CHECK(c[0].steer_rad == Approx(0.3));
+  CHECK(c[0].spin_rate_radps == Approx(5.0));
+  CHECK(c[1].steer_rad == Approx(0.2));
+  CHECK(c[2].spin_rate_radps == Approx(0.5 / 0.12));
+  CHECK(c[3].steer_rad == env.simulator().State().wheels[3].steer_rad);
+  CHECK(c[3].spin_rate_radps == Approx(10.0));
+}
+
+// Eq. (1) by hand: −d_lin − d_ang − Σ_i ‖u_i − V_ref_i‖² − |ω − ω^i|, weights w.
+TEST_CASE("Reward equals eq. (1) computed by hand", "[dynamics][env]") {
+  const Pose2 goal{2.0, 1.0, 0.5};
+  const auto reference = GENERATE(WheelReference::kCom, WheelReference::kIk);
+  EnvConfig config;
+  config.wheel_reference = reference;
+  config.reward = {0.5, 2.0, 3.0, 0.25};
+  PoseRegulationEnv env = KinematicEnv(config);
+  env.Reset(goal, 0);
+  const Twist2 ideal = env.ideal_twist();
+  const StepResult step = env.Step(Uniform(0.5, 0.0));
+
+  // One 50 ms step straight at 0.5 m/s from the origin: every wheel moves at (0.5, 0), no yaw.
+  const double d_lin = std::hypot(2.0 - 0.025, 1.0);
+  const double d_ang = 0.5;
+  const RobotParams robot;
+  double wheel_error = 0.0;
+  for (const WheelGeometry& w : robot.wheels) {
+    Eigen::Vector2d ref(ideal.vx_mps, ideal.vy_mps);
+    if (reference == WheelReference::kIk)
+      ref += ideal.omega_radps * Eigen::Vector2d(-w.position_m.y(), w.position_m.x());
+    wheel_error += (Eigen::Vector2d(0.5, 0.0) - ref).squaredNorm();
+  }
+  const double expected =
+      -0.5 * d_lin - 2.0 * d_ang - 3.0 * wheel_error - 0.25 * std::abs(0.0 - ideal.omega_radps);
+  CHECK(step.reward == Approx(expected).epsilon(1e-12));
+  CHECK(step.distance_m == Approx(d_lin).epsilon(1e-12));
+  CHECK_FALSE(step.terminated);
+  CHECK_FALSE(step.truncated);
+}
+
+TEST_CASE("Observation at reset holds the normalized errors and the ideal twist",
+          "[dynamics][env]") {
+  PoseRegulationEnv env = KinematicEnv();
+  const Pose2 goal{0.0, -2.0, -1.0};
+  const Eigen::VectorXd o = env.Reset(goal, 0);
+  const Twist2 ideal = IdealTwist(Pose2{}, goal, env.kinematics(), IdealReferenceConfig{});
+  const double w_max = MaxYawRate(RobotParams{});
+  CHECK(o[0] == Approx(1.0));
+  CHECK(o[1] == Approx(-1.0));
+  CHECK(o[2] == Approx(ideal.vx_mps));
+  CHECK(o[3] == Approx(ideal.vy_mps));
+  for (std::size_t i = 0; i < kNumWheels; ++i) {  // wheels at rest: error = −V^CoM
+    CHECK(o[4 + 2 * i] == Approx(-ideal.vx_mps));
+    CHECK(o[5 + 2 * i] == Approx(-ideal.vy_mps));
+  }
+  CHECK(o[12] == Approx(ideal.omega_radps / w_max));
+  CHECK(o[13] == 0.0);
+}
+
+TEST_CASE("Reaching the goal set terminates the episode", "[dynamics][env]") {
+  PoseRegulationEnv env = KinematicEnv();
+  env.Reset(Pose2{0.205, 0.0, 0.0}, 0);
+  StepResult last;
+  int steps = 0;
+  do {
+    last = env.Step(Uniform(0.2, 0.0));  // 0.2 m/s straight at the goal
+    ++steps;
+  } while (!last.terminated && !last.truncated);
+  CHECK(last.terminated);
+  CHECK_FALSE(last.truncated);
+  CHECK(last.distance_m < 0.05);
+  CHECK(steps == 16);  // inside 0.05 m of 0.205 m once past 0.155 m, at 0.01 m per step
+}
+
+TEST_CASE("Episodes are truncated at the step limit", "[dynamics][env]") {
+  EnvConfig config;
+  config.max_steps = 7;
+  PoseRegulationEnv env = KinematicEnv(config);
+  env.Reset(Pose2{3, 0, 0}, 0);
+  for (int k = 1; k < 7; ++k) REQUIRE_FALSE(env.Step(Uniform(0.0, 0.0)).truncated);
+  const StepResult& last = env.Step(Uniform(0.0, 0.0));
+  CHECK(last.truncated);
+  CHECK_FALSE(last.terminated);
+  CHECK(last.truncation == Truncation::kTimeLimit);
+}
+
+TEST_CASE("An unhealthy simulator truncates with its reason and does not throw",
+          "[dynamics][env][ode]") {
+  OdeConfig strict;
+  strict.max_speed_mps = 0.3;
+  PoseRegulationEnv env(std::make_unique<OdeSimulator>(RobotParams{}, PlantOptions{}, strict),
+                        RobotParams{}, EnvConfig{});
+  env.Reset(Pose2{3, 0, 0}, 0);
+  StepResult last;
+  for (int k = 0; k < 40 && !last.truncated; ++k)
+    REQUIRE_NOTHROW(last = env.Step(Uniform(1.0, 0.0)));
+  CHECK(last.truncated);
+  CHECK_FALSE(last.terminated);
+  CHECK(last.truncation == Truncation::kUnhealthy);
+  CHECK(last.truncation_reason.find("exploded") != std::string::npos);
+  CHECK(std::isfinite(last.reward));
+  CHECK(env.Observation().allFinite());
+}
+
+TEST_CASE("The same seed gives the same trajectory twice, another seed another one",
+          "[dynamics][env][ode]") {
+  PlantOptions noisy;
+  noisy.pose_noise_m = 0.005;
+  noisy.spin_noise_radps = 0.05;
+  PoseRegulationEnv env(std::make_unique<OdeSimulator>(RobotParams{}, noisy), RobotParams{},
+                        EnvConfig{});
+  auto rollout = [&env](std::uint64_t seed) {
+    std::vector<double> trace;
+    env.Reset(Pose2{1.0, 1.0, 1.0}, seed);
+    for (int k = 0; k < 60; ++k) {
+      const StepResult& s = env.Step(Uniform(0.6, 0.01 * k));
+      trace.push_back(s.reward);
+      for (double x : env.Observation()) trace.push_back(x);
+    }
+    return trace;
+  };
+  const auto a = rollout(5);
+  const auto b = rollout(5);
+  const auto c = rollout(6);
+  CHECK(a == b);
+  CHECK(a != c);
+}
+
+TEST_CASE("The environment checker passes on both simulators", "[dynamics][env][ode]") {
+  for (const bool ode : {false, true}) {
+    const RobotParams robot;
+    std::unique_ptr<Simulator> sim;
+    if (ode) {
+      sim = std::make_unique<OdeSimulator>(robot);
+    } else {
+      sim = std::make_unique<KinematicSimulator>(robot);
+    }
+    PoseRegulationEnv env(std::move(sim), robot, EnvConfig{});
+    for (const EnvCheck& check : CheckEnvironment(env, EnvCheckerOptions{})) {
+      INFO((ode ? "ode: " : "kinematic: ") << check.name << ": " << check.detail);
+      CHECK(check.passed);
+    }
+  }
+}
+
+TEST_CASE("EnvConfig validation names the bad key", "[dynamics][env]") {
+  EnvConfig config;
+  std::string error;
+  CHECK(config.Validate(&error));
+  config.reward.yaw_rate = -1.0;
+  CHECK_FALSE(config.Validate(&error));
+  CHECK(error.find("reward.yaw_rate") == 0);
+  config = EnvConfig{};
+  config.ideal.slow_down_distance_m = 0.0;
+  CHECK_FALSE(config.Validate(&error));
+  CHECK(error.find("ideal.slow_down_distance_m") == 0);
+}
+
+}  // namespace
+}  // namespace serl
