@@ -21,6 +21,7 @@ include(SerlTargets)
 
 add_subdirectory(kinematics)
 add_subdirectory(dynamics)
+add_subdirectory(agents)
 add_subdirectory(apps)
 if(SERL_BUILD_BENCH)
   add_subdirectory(bench)

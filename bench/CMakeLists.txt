@@ -1,3 +1,7 @@
 # Timing programs; never part of the test run. Run: build/bench/env_step_bench [steps]
 add_executable(env_step_bench env_step_bench.cc)
 target_link_libraries(env_step_bench PRIVATE serl::dynamics serl_build_options)
+
+# Run: build/bench/td3_update_bench [seconds per configuration]
+add_executable(td3_update_bench td3_update_bench.cc)
+target_link_libraries(td3_update_bench PRIVATE serl::agents serl_build_options)

@@ -1,13 +1,19 @@
 # Compile options for serl's own targets only (dependencies keep theirs).
 add_library(serl_build_options INTERFACE)
 target_compile_options(serl_build_options INTERFACE -Wall -Wextra)
+# Eigen puts its matrix-product blocking buffers on the stack below this size and on the heap
+# above; at the paper's layer sizes they reach a few hundred KiB, so raise the limit to keep the
+# MLP hot loop allocation-free (tests/agents/mlp_test.cc counts). Same value in every target.
+target_compile_definitions(serl_build_options INTERFACE EIGEN_STACK_ALLOCATION_LIMIT=2097152)
 if(SERL_NATIVE)
   target_compile_options(serl_build_options INTERFACE -march=native)
-  # GCC 12.2's own avx512fintrin.h trips its (maybe-)uninitialized analysis when Eigen is
-  # inlined with AVX-512 (GCC bug 105593, fixed in 12.3); the warnings are about GCC's header,
-  # not our code. Keep them on everywhere else.
+  # GCC 12.2 misreads its own avx512fintrin.h when Eigen is inlined with AVX-512: the
+  # _mm512_undefined_* idiom trips (maybe-)uninitialized (GCC bug 105593, fixed in 12.3), and
+  # Eigen's masked partial-packet loads of small fixed vectors trip array-bounds. The warnings
+  # are about GCC's header, not our code; they stay on in every other build.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 12.3)
-    target_compile_options(serl_build_options INTERFACE -Wno-uninitialized -Wno-maybe-uninitialized)
+    target_compile_options(serl_build_options INTERFACE
+      -Wno-uninitialized -Wno-maybe-uninitialized -Wno-array-bounds)
   endif()
 endif()
 

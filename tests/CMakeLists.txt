@@ -19,6 +19,11 @@ serl_test_suite(dynamics
   SOURCES dynamics/ode_simulator_test.cc dynamics/ode_agreement_test.cc
           dynamics/kinematic_simulator_test.cc dynamics/pose_regulation_env_test.cc
   DEPS serl::dynamics)
+serl_test_suite(agents
+  SOURCES agents/mlp_test.cc agents/adam_test.cc agents/replay_buffer_test.cc
+          agents/action_noise_test.cc agents/td3_test.cc agents/checkpoint_test.cc
+          support/allocation_counter.cc
+  DEPS serl::agents)
 serl_test_suite(apps
   SOURCES apps/robot_file_test.cc apps/yaml_reader_test.cc apps/cli_test.cc
   DEPS serl::apps)

@@ -1,0 +1,56 @@
+#include "serl/agents/action_noise.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "serl/kinematics/validate.h"
+
+namespace serl {
+
+bool NoiseConfig::Validate(std::string* error) const {
+  return CheckNonNegative(error, "sigma", sigma) && CheckInRange(error, "decay", decay, 0.0, 1.0) &&
+         CheckInRange(error, "min_scale", min_scale, 0.0, 1.0);
+}
+
+void ActionNoise::StartEpisode(Rng& rng) {
+  if (episodes_ > 0) scale_ = std::max(config_.min_scale, scale_ * config_.decay);
+  ++episodes_;
+  DrawEpisode(rng);
+}
+
+void GaussianNoise::Sample(Rng& rng, Eigen::Ref<Eigen::VectorXd> out) const {
+  for (Eigen::Index j = 0; j < out.size(); ++j)
+    out[j] = scale_ * config_.sigma * StandardNormal(rng);
+}
+
+void EpisodicNoise::DrawEpisode(Rng& rng) {
+  // "clipped in the range (−1, 1)": the open bounds only matter on a set of measure zero.
+  for (Eigen::Index j = 0; j < rho_.size(); ++j)
+    rho_[j] = std::clamp(StandardNormal(rng), -1.0, 1.0);
+}
+
+void EpisodicNoise::Sample(Rng& rng, Eigen::Ref<Eigen::VectorXd> out) const {
+  for (Eigen::Index j = 0; j < out.size(); ++j)
+    out[j] = scale_ * (rho_[j] + config_.sigma * StandardNormal(rng));
+}
+
+std::unique_ptr<ActionNoise> MakeActionNoise(int dim, const NoiseConfig& config) {
+  if (config.kind == NoiseKind::kGaussian) return std::make_unique<GaussianNoise>(dim, config);
+  return std::make_unique<EpisodicNoise>(dim, config);
+}
+
+std::string_view ToString(NoiseKind kind) {
+  return kind == NoiseKind::kGaussian ? "gaussian" : "episodic";
+}
+
+bool Parse(std::string_view name, NoiseKind* kind) {
+  for (NoiseKind k : {NoiseKind::kGaussian, NoiseKind::kEpisodic}) {
+    if (name == ToString(k)) {
+      *kind = k;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace serl

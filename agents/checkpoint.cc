@@ -1,0 +1,280 @@
+#include "serl/agents/checkpoint.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace serl {
+namespace {
+
+template <typename S>
+void PutMlp(ByteWriter& w, const Mlp<S>& net) {
+  w.Put<std::uint32_t>(static_cast<std::uint32_t>(net.sizes().size()));
+  for (int n : net.sizes()) w.Put<std::int32_t>(n);
+  w.Put<std::uint8_t>(net.output_activation() == OutputActivation::kTanh ? 1 : 0);
+  w.PutMatrix(net.parameters());
+}
+
+std::string ShapeText(const std::vector<int>& sizes) {
+  std::string text;
+  for (std::size_t k = 0; k < sizes.size(); ++k) {
+    if (k > 0) text += '-';
+    text += std::to_string(sizes[k]);
+  }
+  return text;
+}
+
+// Reads a network's parameters after checking its shape against `expected` (sizes, output).
+template <typename S>
+Eigen::Matrix<S, Eigen::Dynamic, 1> GetMlpParameters(ByteReader& r, const Mlp<S>& expected,
+                                                     const std::string& what) {
+  const auto layers = r.Get<std::uint32_t>(what + " layer count");
+  if (layers > 64) r.Fail(what + ": implausible layer count " + std::to_string(layers));
+  std::vector<int> sizes(layers);
+  for (int& n : sizes) n = r.Get<std::int32_t>(what + " layer size");
+  const bool tanh = r.Get<std::uint8_t>(what + " output") == 1;
+  if (sizes != expected.sizes() ||
+      tanh != (expected.output_activation() == OutputActivation::kTanh)) {
+    r.Fail(what + " has layers " + ShapeText(sizes) + (tanh ? " (tanh)" : " (linear)") +
+           " in the file, " + ShapeText(expected.sizes()) +
+           (expected.output_activation() == OutputActivation::kTanh ? " (tanh)" : " (linear)") +
+           " in this configuration");
+  }
+  Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic> p = r.GetMatrix<S>(what + " parameters");
+  if (p.cols() != 1 || p.rows() != expected.parameter_count())
+    r.Fail(what + ": parameter vector of the wrong length");
+  if (!p.allFinite()) r.Fail(what + ": non-finite parameters");
+  return p;
+}
+
+template <typename S>
+void CheckScalar(ByteReader& r) {
+  const auto bytes = r.Get<std::uint8_t>("scalar size");
+  if (bytes != sizeof(S))
+    r.Fail("stored in " + std::to_string(8 * bytes) + "-bit floats, expected " +
+           std::to_string(8 * sizeof(S)));
+}
+
+Rng ParseRng(ByteReader& r, const std::string& what) {
+  std::istringstream in(r.GetString(what));
+  Rng rng;
+  if (!(in >> rng)) r.Fail(what + ": unreadable generator state");
+  return rng;
+}
+
+std::string RngText(const Rng& rng) {
+  std::ostringstream out;
+  out << rng;
+  return out.str();
+}
+
+}  // namespace
+
+const std::string& SectionOf(const Sections& sections, const std::string& name,
+                             const std::string& tag) {
+  const auto it = sections.find(tag);
+  if (it == sections.end()) throw CheckpointError(name + ": has no '" + tag + "' section");
+  return it->second;
+}
+
+template <typename S>
+void SaveTd3(Td3<S>& agent, Sections* sections) {
+  ByteWriter w;
+  w.Put<std::uint8_t>(sizeof(S));
+  w.Put<std::int32_t>(agent.obs_dim());
+  w.Put<std::int32_t>(agent.act_dim());
+  w.Put<std::int64_t>(agent.updates());
+  w.PutString(RngText(agent.rng()));
+  PutMlp(w, agent.actor());
+  PutMlp(w, agent.actor_target());
+  for (int k = 0; k < 2; ++k) {
+    PutMlp(w, agent.critic(k));
+    PutMlp(w, agent.critic_target(k));
+  }
+  for (Adam<S>* adam :
+       {&agent.actor_optimizer(), &agent.critic_optimizer(0), &agent.critic_optimizer(1)}) {
+    w.Put<std::int64_t>(adam->steps());
+    w.PutMatrix(adam->first_moment());
+    w.PutMatrix(adam->second_moment());
+  }
+  (*sections)["td3"] = w.bytes();
+}
+
+template <typename S>
+void RestoreTd3(const Sections& sections, const std::string& name, Td3<S>* agent) {
+  ByteReader r(SectionOf(sections, name, "td3"), name + ": section 'td3'");
+  CheckScalar<S>(r);
+  const auto obs = r.Get<std::int32_t>("observation size");
+  const auto act = r.Get<std::int32_t>("action size");
+  if (obs != agent->obs_dim() || act != agent->act_dim()) {
+    r.Fail("observation/action sizes " + std::to_string(obs) + "/" + std::to_string(act) +
+           " in the file, " + std::to_string(agent->obs_dim()) + "/" +
+           std::to_string(agent->act_dim()) + " in this configuration");
+  }
+  const auto updates = r.Get<std::int64_t>("update count");
+  const Rng rng = ParseRng(r, "target-noise generator");
+  using Vector = Eigen::Matrix<S, Eigen::Dynamic, 1>;
+  std::vector<Vector> params;
+  params.push_back(GetMlpParameters(r, agent->actor(), "actor"));
+  params.push_back(GetMlpParameters(r, agent->actor_target(), "actor target"));
+  for (int k = 0; k < 2; ++k) {
+    params.push_back(GetMlpParameters(r, agent->critic(k), "critic " + std::to_string(k + 1)));
+    params.push_back(
+        GetMlpParameters(r, agent->critic_target(k), "critic target " + std::to_string(k + 1)));
+  }
+  Adam<S>* adams[] = {&agent->actor_optimizer(), &agent->critic_optimizer(0),
+                      &agent->critic_optimizer(1)};
+  std::vector<std::int64_t> steps;
+  std::vector<Vector> moments;
+  for (Adam<S>* adam : adams) {
+    steps.push_back(r.Get<std::int64_t>("optimizer steps"));
+    for (int m = 0; m < 2; ++m) {
+      Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic> v = r.GetMatrix<S>("optimizer moments");
+      if (v.cols() != 1 || v.rows() != adam->first_moment().size())
+        r.Fail("optimizer moments of the wrong length");
+      moments.push_back(v);
+    }
+  }
+  if (!r.AtEnd()) r.Fail("trailing bytes");
+  // Everything read and checked: now change the agent.
+  agent->mutable_updates() = updates;
+  agent->rng() = rng;
+  agent->actor().parameters() = params[0];
+  agent->actor_target().parameters() = params[1];
+  for (int k = 0; k < 2; ++k) {
+    agent->critic(k).parameters() = params[2 + 2 * k];
+    agent->critic_target(k).parameters() = params[3 + 2 * k];
+  }
+  for (int a = 0; a < 3; ++a) {
+    adams[a]->mutable_steps() = steps[a];
+    adams[a]->first_moment() = moments[2 * a];
+    adams[a]->second_moment() = moments[2 * a + 1];
+  }
+}
+
+template <typename S>
+void SaveReplay(const ReplayBuffer<S>& replay, Sections* sections) {
+  const typename ReplayBuffer<S>::State s = replay.Save();
+  ByteWriter w;
+  w.Put<std::uint8_t>(sizeof(S));
+  w.Put<std::int64_t>(s.next);
+  w.Put<std::int64_t>(s.size);
+  w.Put<double>(s.max_priority);
+  w.Put<std::int64_t>(s.samples);
+  w.PutString(s.rng);
+  w.PutMatrix(s.observations);
+  w.PutMatrix(s.actions);
+  w.PutMatrix(s.rewards);
+  w.PutMatrix(s.next_observations);
+  const auto flags = [](const std::vector<std::uint8_t>& v) {
+    return Eigen::Map<const Eigen::Matrix<std::uint8_t, Eigen::Dynamic, 1>>(v.data(), v.size());
+  };
+  w.PutMatrix(flags(s.terminated));
+  w.PutMatrix(flags(s.truncated));
+  w.PutMatrix(Eigen::Map<const Eigen::VectorXd>(s.tree_leaves.data(), s.tree_leaves.size()));
+  (*sections)["replay"] = w.bytes();
+}
+
+template <typename S>
+void RestoreReplay(const Sections& sections, const std::string& name, ReplayBuffer<S>* replay) {
+  ByteReader r(SectionOf(sections, name, "replay"), name + ": section 'replay'");
+  CheckScalar<S>(r);
+  typename ReplayBuffer<S>::State s;
+  s.next = r.Get<std::int64_t>("next index");
+  s.size = r.Get<std::int64_t>("size");
+  s.max_priority = r.Get<double>("max priority");
+  s.samples = r.Get<std::int64_t>("sample count");
+  s.rng = r.GetString("sampling generator");
+  s.observations = r.GetMatrix<S>("observations");
+  s.actions = r.GetMatrix<S>("actions");
+  s.rewards = r.GetMatrix<S>("rewards");
+  s.next_observations = r.GetMatrix<S>("next observations");
+  const auto terminated = r.GetMatrix<std::uint8_t>("terminated flags");
+  const auto truncated = r.GetMatrix<std::uint8_t>("truncated flags");
+  const auto leaves = r.GetMatrix<double>("priorities");
+  if (!r.AtEnd()) r.Fail("trailing bytes");
+  s.terminated.assign(terminated.data(), terminated.data() + terminated.size());
+  s.truncated.assign(truncated.data(), truncated.data() + truncated.size());
+  s.tree_leaves.assign(leaves.data(), leaves.data() + leaves.size());
+  std::string error;
+  if (!replay->Restore(s, &error)) r.Fail(error);
+}
+
+void SaveNoise(const ActionNoise& noise, Sections* sections) {
+  ByteWriter w;
+  w.PutString(ToString(noise.config().kind));
+  w.Put<std::int64_t>(noise.episodes());
+  w.Put<double>(noise.scale());
+  w.PutMatrix(noise.EpisodeState());
+  (*sections)["noise"] = w.bytes();
+}
+
+void RestoreNoise(const Sections& sections, const std::string& name, ActionNoise* noise) {
+  ByteReader r(SectionOf(sections, name, "noise"), name + ": section 'noise'");
+  const std::string kind = r.GetString("noise kind");
+  if (kind != ToString(noise->config().kind))
+    r.Fail("noise '" + kind + "' in the file, '" + std::string(ToString(noise->config().kind)) +
+           "' in this configuration");
+  const auto episodes = r.Get<std::int64_t>("episode count");
+  const double scale = r.Get<double>("scale");
+  const Eigen::MatrixXd state = r.GetMatrix<double>("episode state");
+  if (!r.AtEnd()) r.Fail("trailing bytes");
+  if (episodes < 0 || !(scale >= 0.0 && scale <= 1.0))
+    r.Fail("episode count or scale out of range");
+  if (state.size() != noise->EpisodeState().size()) r.Fail("episode state of the wrong size");
+  noise->Restore(episodes, scale);
+  noise->RestoreEpisodeState(state.reshaped());
+}
+
+void SaveRng(const std::string& tag, const Rng& rng, Sections* sections) {
+  ByteWriter w;
+  w.PutString(RngText(rng));
+  (*sections)[tag] = w.bytes();
+}
+
+void RestoreRng(const Sections& sections, const std::string& name, const std::string& tag,
+                Rng* rng) {
+  ByteReader r(SectionOf(sections, name, tag), name + ": section '" + tag + "'");
+  *rng = ParseRng(r, "generator");
+}
+
+template <typename S>
+std::string PolicyFileBytes(const Mlp<S>& actor, const std::string& provenance) {
+  Mlp<float> as_float(actor.sizes(), actor.output_activation());
+  as_float.parameters() = actor.parameters().template cast<float>();
+  ByteWriter w;
+  PutMlp(w, as_float);
+  Sections sections{{"actor", w.bytes()}, {"provenance", provenance}};
+  return PackSections("PLCY", sections);
+}
+
+Policy ParsePolicyFile(std::string_view bytes, const std::string& name) {
+  const Sections sections = UnpackSections(bytes, "PLCY", name);
+  ByteReader r(SectionOf(sections, name, "actor"), name + ": section 'actor'");
+  const auto layers = r.Get<std::uint32_t>("layer count");
+  if (layers < 2 || layers > 64) r.Fail("implausible layer count " + std::to_string(layers));
+  std::vector<int> sizes(layers);
+  for (int& n : sizes) {
+    n = r.Get<std::int32_t>("layer size");
+    if (n <= 0 || n > (1 << 16)) r.Fail("implausible layer size " + std::to_string(n));
+  }
+  const bool tanh = r.Get<std::uint8_t>("output") == 1;
+  Policy policy{Mlp<float>(sizes, tanh ? OutputActivation::kTanh : OutputActivation::kLinear),
+                SectionOf(sections, name, "provenance")};
+  // Re-read from the start so that the shared shape check applies.
+  ByteReader again(SectionOf(sections, name, "actor"), name + ": section 'actor'");
+  policy.actor.parameters() = GetMlpParameters(again, policy.actor, "actor");
+  return policy;
+}
+
+template void SaveTd3(Td3<float>&, Sections*);
+template void SaveTd3(Td3<double>&, Sections*);
+template void RestoreTd3(const Sections&, const std::string&, Td3<float>*);
+template void RestoreTd3(const Sections&, const std::string&, Td3<double>*);
+template void SaveReplay(const ReplayBuffer<float>&, Sections*);
+template void SaveReplay(const ReplayBuffer<double>&, Sections*);
+template void RestoreReplay(const Sections&, const std::string&, ReplayBuffer<float>*);
+template void RestoreReplay(const Sections&, const std::string&, ReplayBuffer<double>*);
+template std::string PolicyFileBytes(const Mlp<float>&, const std::string&);
+template std::string PolicyFileBytes(const Mlp<double>&, const std::string&);
+
+}  // namespace serl

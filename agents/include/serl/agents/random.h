@@ -1,0 +1,31 @@
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <random>
+#include <string>
+
+namespace serl {
+
+// The one generator type of every learning component. Its state is a checkpointable string.
+using Rng = std::mt19937_64;
+
+// Uniform in [0, 1) from 53 random bits; stateless (unlike std::uniform_real_distribution,
+// whose result is implementation-defined), so a run is the same wherever its engine state is.
+inline double Uniform01(Rng& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+// Standard normal by Box–Muller, drawing two uniforms per call and keeping no cached second
+// value, so that the engine state alone determines every later draw (exact resume).
+inline double StandardNormal(Rng& rng) {
+  const double u1 = 1.0 - Uniform01(rng);  // (0, 1]: log is finite
+  const double u2 = Uniform01(rng);
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+}
+
+// Uniform integer in [0, n) (n > 0), by Lemire's multiply-shift (bias < 2^-64 · n).
+inline std::uint64_t UniformIndex(Rng& rng, std::uint64_t n) {
+  return static_cast<std::uint64_t>((static_cast<unsigned __int128>(rng()) * n) >> 64);
+}
+
+}  // namespace serl

@@ -1,0 +1,121 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "serl/agents/adam.h"
+#include "serl/agents/mlp.h"
+#include "serl/agents/random.h"
+#include "serl/agents/replay_buffer.h"
+
+namespace serl {
+
+// TD3 (Fujimoto et al. 2018). Defaults: paper Table I where it speaks, the TD3 paper elsewhere.
+struct Td3Config {
+  std::vector<int> actor_hidden{512, 256};  // paper §IV: two hidden layers, 512 and 256
+  std::vector<int> critic_hidden{512, 256};
+  AdamConfig actor_optimizer{};   // lr 1e-4 (Table I)
+  AdamConfig critic_optimizer{};  // lr 1e-4 (Table I)
+  double gamma{0.95};             // Table I
+  double tau{0.1};                // Table I: Polyak rate of the targets
+  int batch_size{32};             // Table I
+  // Critic updates per actor (and target) update. Table I's "actor update rate 125" may mean
+  // this (policy_delay = 125) or the period of training in environment steps; the training
+  // loop has the other key. TD3's own default is 2.
+  int policy_delay{2};
+  double target_noise{0.2};       // σ of target policy smoothing (TD3 paper)
+  double target_noise_clip{0.5};  // its clip (TD3 paper)
+
+  bool Validate(std::string* error) const;
+};
+
+struct Td3UpdateStats {
+  double critic_loss{0.0};
+  double actor_loss{0.0};  // of the last actor update
+  bool actor_updated{false};
+};
+
+// Twin critics, clipped double-Q target, target policy smoothing, delayed actor and target
+// updates, importance weights in the critic loss, TD errors handed back for priorities.
+// Actions are in [-1, 1] (tanh actor). Update() allocates nothing after its first call.
+template <typename S>
+class Td3 {
+ public:
+  using Matrix = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
+  using Vector = Eigen::Matrix<S, Eigen::Dynamic, 1>;
+
+  Td3(int obs_dim, int act_dim, const Td3Config& config, std::uint64_t seed);
+
+  // The actor's deterministic action for a batch of observations (obs_dim × B).
+  template <typename Derived>
+  typename Mlp<S>::Columns Act(const Eigen::MatrixBase<Derived>& observations) {
+    return actor_.Forward(observations);
+  }
+
+  // One TD3 step on `batch`, in the order of the TD3 paper's Algorithm 1.
+  Td3UpdateStats Update(const TransitionBatch<S>& batch);
+  // |δ| of the last Update's batch, mean over the twin critics: the new priorities.
+  const Vector& td_errors() const { return td_errors_; }
+
+  // The pieces of Update, public so that tests can check them against finite differences.
+  // y = r + γ (1 − terminated) min_k Q'_k(s', clip(π'(s') + clip(ε, −c, c), −1, 1)).
+  const Vector& ComputeTargets(const TransitionBatch<S>& batch);
+  // L = (1/B) Σ_i w_i [(Q1_i − y_i)² + (Q2_i − y_i)²]; sets both critics' gradients.
+  double CriticLoss(const TransitionBatch<S>& batch, const Vector& targets);
+  // L = −(1/B) Σ_i Q1(s_i, π(s_i)); sets the actor's gradients (the critics' stay as they are).
+  template <typename Derived>
+  double ActorLoss(const Eigen::MatrixBase<Derived>& observations);
+
+  const Td3Config& config() const { return config_; }
+  int obs_dim() const { return obs_dim_; }
+  int act_dim() const { return act_dim_; }
+  std::int64_t updates() const { return updates_; }
+
+  // Everything a checkpoint holds, in a fixed order: networks (online, target), optimizers.
+  Mlp<S>& actor() { return actor_; }
+  Mlp<S>& actor_target() { return actor_target_; }
+  Mlp<S>& critic(int k) { return k == 0 ? critic1_ : critic2_; }
+  Mlp<S>& critic_target(int k) { return k == 0 ? critic1_target_ : critic2_target_; }
+  Adam<S>& actor_optimizer() { return actor_adam_; }
+  Adam<S>& critic_optimizer(int k) { return k == 0 ? critic1_adam_ : critic2_adam_; }
+  Rng& rng() { return rng_; }
+  std::int64_t& mutable_updates() { return updates_; }
+
+ private:
+  Td3Config config_;
+  int obs_dim_;
+  int act_dim_;
+  Rng rng_;  // target policy smoothing noise
+  Mlp<S> actor_, actor_target_, critic1_, critic2_, critic1_target_, critic2_target_;
+  Adam<S> actor_adam_, critic1_adam_, critic2_adam_;
+  std::int64_t updates_{0};
+  // Workspaces.
+  Matrix critic_input_;  // [s; a], (obs + act) × B
+  Matrix next_action_;
+  Vector targets_;
+  Vector td_errors_;
+  Matrix grad_q_;  // 1 × B
+};
+
+extern template class Td3<float>;
+extern template class Td3<double>;
+
+template <typename S>
+template <typename Derived>
+double Td3<S>::ActorLoss(const Eigen::MatrixBase<Derived>& observations) {
+  const Eigen::Index batch = observations.cols();
+  critic_input_.resize(obs_dim_ + act_dim_, batch);  // no-op when the size is unchanged
+  critic_input_.topRows(obs_dim_) = observations;
+  critic_input_.bottomRows(act_dim_) = actor_.Forward(observations);
+  const auto q = critic1_.Forward(critic_input_);
+  const double loss = -static_cast<double>(q.sum()) / static_cast<double>(batch);
+  grad_q_.setConstant(1, batch, S(-1.0 / static_cast<double>(batch)));
+  // The critic is only differentiated with respect to its input (dQ/da), never updated here.
+  const auto grad_input = critic1_.Backward(grad_q_, Mlp<S>::Want::kInput);
+  actor_.Backward(grad_input.bottomRows(act_dim_), Mlp<S>::Want::kParameters);
+  return loss;
+}
+
+}  // namespace serl

@@ -1,0 +1,148 @@
+#include "serl/agents/checkpoint.h"
+
+#include <catch2/catch.hpp>
+
+namespace serl {
+namespace {
+
+Td3Config Small(int hidden = 16) {
+  Td3Config c;
+  c.actor_hidden = {hidden, 8};
+  c.critic_hidden = {hidden, 8};
+  return c;
+}
+
+// A small learner: agent, replay, noise and the exploration generator.
+struct Learner {
+  Td3<float> td3;
+  ReplayBuffer<float> replay;
+  EpisodicNoise noise;
+  Rng explore;
+  TransitionBatch<float> batch;
+
+  explicit Learner(std::uint64_t seed, int hidden = 16)
+      : td3(4, 3, Small(hidden), seed),
+        replay(4, 3, ReplayConfig{}, seed + 1),
+        noise(3, NoiseConfig{}),
+        explore(seed + 2) {}
+
+  // n environment-free "steps": a noisy action on a random state, stored and trained on.
+  void Train(int n) {
+    Eigen::VectorXd eps(3);
+    for (int k = 0; k < n; ++k) {
+      if (k % 10 == 0) noise.StartEpisode(explore);
+      Eigen::Vector4f s;
+      for (float& x : s) x = static_cast<float>(2 * Uniform01(explore) - 1);
+      noise.Sample(explore, eps);
+      const Eigen::Vector3f a = (td3.Act(s) + eps.cast<float>()).cwiseMax(-1).cwiseMin(1);
+      replay.Add(s, a, -s.norm(), (0.9f * s).eval(), k % 13 == 0, false);
+      replay.Sample(8, &batch);
+      td3.Update(batch);
+      replay.UpdatePriorities(batch.indices, td3.td_errors());
+    }
+  }
+
+  std::string Save() {
+    Sections sections;
+    SaveTd3(td3, &sections);
+    SaveReplay(replay, &sections);
+    SaveNoise(noise, &sections);
+    SaveRng("explore", explore, &sections);
+    return PackSections("CKPT", sections);
+  }
+
+  void Load(const std::string& bytes) {
+    const Sections sections = UnpackSections(bytes, "CKPT", "test.ckpt");
+    RestoreTd3(sections, "test.ckpt", &td3);
+    RestoreReplay(sections, "test.ckpt", &replay);
+    RestoreNoise(sections, "test.ckpt", &noise);
+    RestoreRng(sections, "test.ckpt", "explore", &explore);
+  }
+};
+
+std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const CheckpointError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST_CASE("A checkpoint restores bit-identical outputs and continues training identically",
+          "[agents][checkpoint]") {
+  Learner original(1);
+  original.Train(60);
+  const std::string bytes = original.Save();
+
+  Learner resumed(99);  // other seeds: everything must come from the file
+  resumed.Load(bytes);
+  const Eigen::Vector4f s(0.1f, -0.2f, 0.3f, 0.4f);
+  CHECK(Eigen::VectorXf(resumed.td3.Act(s)) == Eigen::VectorXf(original.td3.Act(s)));
+
+  original.Train(40);
+  resumed.Train(40);
+  CHECK(resumed.td3.actor().parameters() == original.td3.actor().parameters());
+  CHECK(resumed.td3.critic(1).parameters() == original.td3.critic(1).parameters());
+  CHECK(resumed.td3.critic_target(0).parameters() == original.td3.critic_target(0).parameters());
+  CHECK(resumed.noise.scale() == original.noise.scale());
+  CHECK(resumed.replay.size() == original.replay.size());
+  CHECK(resumed.Save() == original.Save());
+}
+
+TEST_CASE("Truncated and corrupt checkpoints are rejected, never crash", "[agents][checkpoint]") {
+  Learner learner(2);
+  learner.Train(20);
+  const std::string bytes = learner.Save();
+  Learner target(3);
+  for (std::size_t cut : {std::size_t{0}, std::size_t{3}, std::size_t{15}, std::size_t{100},
+                          bytes.size() / 2, bytes.size() - 1}) {
+    const std::string e = ErrorOf([&] { target.Load(bytes.substr(0, cut)); });
+    INFO("cut at " << cut << ": " << e);
+    CHECK_THAT(e, Catch::Contains("test.ckpt") &&
+                      (Catch::Contains("truncated") || Catch::Contains("not a serl file")));
+  }
+  for (std::size_t at : {std::size_t{10}, bytes.size() / 3, bytes.size() - 2}) {
+    std::string corrupt = bytes;
+    corrupt[at] = static_cast<char>(corrupt[at] ^ 0x5a);
+    const std::string e = ErrorOf([&] { target.Load(corrupt); });
+    INFO("byte " << at << ": " << e);
+    CHECK_THAT(e, Catch::Contains("test.ckpt") && Catch::Contains("corrupt"));
+  }
+  // The failed loads left the target untouched.
+  Learner fresh(3);
+  CHECK(target.td3.actor().parameters() == fresh.td3.actor().parameters());
+}
+
+TEST_CASE("A checkpoint of other shapes is rejected naming the network", "[agents][checkpoint]") {
+  Learner learner(4, 16);
+  const std::string bytes = learner.Save();
+  Learner wider(5, 32);
+  const std::string e = ErrorOf([&] { wider.Load(bytes); });
+  CHECK_THAT(e, Catch::Contains("test.ckpt") && Catch::Contains("actor has layers 4-16-8-3") &&
+                    Catch::Contains("4-32-8-3"));
+  CHECK_THAT(ErrorOf([&] { UnpackSections(bytes, "PLCY", "x.policy"); }),
+             Catch::Contains("x.policy") && Catch::Contains("'CKPT' file"));
+  Sections missing = UnpackSections(bytes, "CKPT", "m.ckpt");
+  missing.erase("replay");
+  CHECK_THAT(ErrorOf([&] { RestoreReplay(missing, "m.ckpt", &wider.replay); }),
+             Catch::Contains("m.ckpt: has no 'replay' section"));
+}
+
+TEST_CASE("A policy file holds the actor and its provenance", "[agents][checkpoint]") {
+  Learner learner(6);
+  learner.Train(10);
+  const std::string bytes = PolicyFileBytes(learner.td3.actor(), "preset: test\nseed: 6\n");
+  const Policy policy = ParsePolicyFile(bytes, "p.policy");
+  CHECK(policy.provenance == "preset: test\nseed: 6\n");
+  const Eigen::Vector4f s(0.5f, 0.1f, -0.3f, 0.0f);
+  Mlp<float> actor = policy.actor;
+  CHECK(Eigen::VectorXf(actor.Forward(s)) == Eigen::VectorXf(learner.td3.Act(s)));
+  CHECK_THAT(ErrorOf([&] { ParsePolicyFile(bytes.substr(0, 40), "p.policy"); }),
+             Catch::Contains("p.policy"));
+  CHECK_THAT(ErrorOf([&] { ParsePolicyFile("garbage that is not a policy", "g.policy"); }),
+             Catch::Contains("g.policy: not a serl file"));
+}
+
+}  // namespace
+}  // namespace serl

@@ -1,0 +1,99 @@
+#include "serl/agents/mlp.h"
+
+#include <catch2/catch.hpp>
+
+#include "support/allocation_counter.h"
+#include "support/gradient_check.h"
+
+namespace serl {
+namespace {
+
+using testing::NumericalGradient;
+using testing::RelativeError;
+
+Eigen::MatrixXd RandomMatrix(int rows, int cols, Rng& rng) {
+  Eigen::MatrixXd m(rows, cols);
+  for (Eigen::Index k = 0; k < m.size(); ++k) m.data()[k] = 2.0 * Uniform01(rng) - 1.0;
+  return m;
+}
+
+TEST_CASE("MLP backward agrees with central finite differences", "[agents][mlp]") {
+  const OutputActivation output = GENERATE(OutputActivation::kLinear, OutputActivation::kTanh);
+  Rng rng(1);
+  Mlp<double> net({5, 16, 9, 3}, output);
+  net.InitPyTorchDefault(rng);
+  Eigen::MatrixXd x = RandomMatrix(5, 7, rng);
+  const Eigen::MatrixXd c = RandomMatrix(3, 7, rng);  // L = Σ c ⊙ y, so dL/dy = c
+  auto loss = [&] { return (net.Forward(x).array() * c.array()).sum(); };
+
+  net.Forward(x);
+  const Eigen::MatrixXd grad_x = net.Backward(c);
+  const Eigen::VectorXd grad_params = net.gradients();
+  CHECK(RelativeError(grad_params, NumericalGradient(net.parameters(), loss)) < 1e-5);
+  Eigen::VectorXd x_flat = x.reshaped();
+  auto loss_of_x = [&] {
+    x = x_flat.reshaped(5, 7);
+    return loss();
+  };
+  CHECK(RelativeError(grad_x.reshaped(), NumericalGradient(x_flat, loss_of_x)) < 1e-5);
+}
+
+TEST_CASE("MLP forward computes ReLU layers and the output activation", "[agents][mlp]") {
+  Mlp<double> net({2, 2, 1}, OutputActivation::kTanh);
+  net.Weight(0) << 1.0, -1.0, 0.5, 2.0;
+  net.Bias(0) << 0.0, -1.0;
+  net.Weight(1) << 1.5, -0.5;
+  net.Bias(1) << 0.25;
+  Eigen::MatrixXd x(2, 2);
+  x << 1.0, 0.0, 2.0, 1.0;  // columns (1, 2) and (0, 1)
+  const Eigen::MatrixXd y = net.Forward(x);
+  // (1, 2): hidden relu(1 − 2, 0.5 + 4 − 1) = (0, 3.5) → tanh(−1.75 + 0.25).
+  CHECK(y(0, 0) == Approx(std::tanh(-1.5)));
+  // (0, 1): hidden relu(−1, 2 − 1) = (0, 1) → tanh(−0.5 + 0.25).
+  CHECK(y(0, 1) == Approx(std::tanh(-0.25)));
+}
+
+TEST_CASE("MLP samples of a batch are independent of each other", "[agents][mlp]") {
+  Rng rng(2);
+  Mlp<float> net({4, 32, 2}, OutputActivation::kLinear);
+  net.InitPyTorchDefault(rng);
+  Eigen::MatrixXf x = RandomMatrix(4, 6, rng).cast<float>();
+  const Eigen::MatrixXf batch = net.Forward(x);
+  for (int k = 0; k < 6; ++k) {
+    const Eigen::MatrixXf one = net.Forward(x.col(k));
+    CHECK((one - batch.col(k)).cwiseAbs().maxCoeff() < 1e-6f);
+  }
+}
+
+TEST_CASE("MLP initialization follows PyTorch's uniform bound 1/sqrt(fan_in)", "[agents][mlp]") {
+  Rng rng(3);
+  Mlp<double> net({100, 400, 1}, OutputActivation::kLinear);
+  net.InitPyTorchDefault(rng);
+  const Eigen::MatrixXd W0 = net.Weight(0);
+  CHECK(W0.cwiseAbs().maxCoeff() <= 0.1);
+  CHECK(W0.cwiseAbs().maxCoeff() > 0.099);
+  // Uniform on ±b has variance b²/3.
+  CHECK(W0.squaredNorm() / W0.size() == Approx(0.01 / 3).epsilon(0.02));
+  CHECK(net.Weight(1).cwiseAbs().maxCoeff() <= 0.05);
+}
+
+TEST_CASE("MLP forward and backward do not allocate once the batch size was seen",
+          "[agents][mlp]") {
+  Rng rng(4);
+  Mlp<float> net({14, 512, 256, 12}, OutputActivation::kTanh);
+  net.InitPyTorchDefault(rng);
+  const Eigen::MatrixXf x = RandomMatrix(14, 32, rng).cast<float>();
+  const Eigen::MatrixXf g = RandomMatrix(12, 32, rng).cast<float>();
+  net.Forward(x);
+  net.Backward(g);
+  testing::AllocationCounter counter;
+  for (int k = 0; k < 3; ++k) {
+    net.Forward(x);
+    net.Backward(g);
+    net.Forward(x.leftCols(1));  // smaller batches reuse the workspaces
+  }
+  CHECK(counter.count() == 0);
+}
+
+}  // namespace
+}  // namespace serl

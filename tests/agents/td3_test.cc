@@ -1,0 +1,248 @@
+#include "serl/agents/td3.h"
+
+#include <catch2/catch.hpp>
+#include <chrono>
+
+#include "serl/agents/action_noise.h"
+#include "support/allocation_counter.h"
+#include "support/gradient_check.h"
+
+namespace serl {
+namespace {
+
+using testing::NumericalGradient;
+using testing::RelativeError;
+
+Td3Config Small() {
+  Td3Config c;
+  c.actor_hidden = {16, 8};
+  c.critic_hidden = {16, 8};
+  return c;
+}
+
+TransitionBatch<double> RandomBatch(int obs, int act, int batch, Rng& rng) {
+  TransitionBatch<double> b;
+  b.Resize(obs, act, batch);
+  auto fill = [&rng](auto& m, double lo, double hi) {
+    for (Eigen::Index k = 0; k < m.size(); ++k) m.data()[k] = lo + (hi - lo) * Uniform01(rng);
+  };
+  fill(b.observation, -1, 1);
+  fill(b.action, -1, 1);
+  fill(b.reward, -2, 0);
+  fill(b.next_observation, -1, 1);
+  fill(b.weight, 0.2, 1);
+  for (int k = 0; k < batch; ++k) b.terminated[k] = k % 3 == 0 ? 1.0 : 0.0;
+  return b;
+}
+
+TEST_CASE("TD3 critic loss gradient agrees with finite differences", "[agents][td3]") {
+  Rng rng(1);
+  Td3<double> td3(4, 3, Small(), 2);
+  const TransitionBatch<double> batch = RandomBatch(4, 3, 9, rng);
+  const Eigen::VectorXd y = td3.ComputeTargets(batch);  // held fixed, as a stop-gradient
+  td3.CriticLoss(batch, y);
+  for (int k = 0; k < 2; ++k) {
+    const Eigen::VectorXd analytic = td3.critic(k).gradients();
+    const Eigen::VectorXd numeric =
+        NumericalGradient(td3.critic(k).parameters(), [&] { return td3.CriticLoss(batch, y); });
+    CHECK(RelativeError(analytic, numeric) < 1e-5);
+  }
+}
+
+TEST_CASE("TD3 actor loss gradient agrees with finite differences", "[agents][td3]") {
+  Rng rng(3);
+  Td3<double> td3(4, 3, Small(), 4);
+  const TransitionBatch<double> batch = RandomBatch(4, 3, 9, rng);
+  td3.ActorLoss(batch.observation);
+  const Eigen::VectorXd analytic = td3.actor().gradients();
+  const Eigen::VectorXd numeric =
+      NumericalGradient(td3.actor().parameters(), [&] { return td3.ActorLoss(batch.observation); });
+  CHECK(RelativeError(analytic, numeric) < 1e-5);
+}
+
+TEST_CASE("TD3 target: termination stops the bootstrap, truncation does not", "[agents][td3]") {
+  Td3Config config = Small();
+  config.target_noise = 0.0;  // a' = π'(s') exactly
+  Td3<double> td3(4, 3, config, 5);
+  Rng rng(6);
+  TransitionBatch<double> batch = RandomBatch(4, 3, 2, rng);
+  batch.next_observation.col(1) = batch.next_observation.col(0);
+  batch.terminated << 1.0, 0.0;  // column 0 terminated; column 1 e.g. a time-limit truncation
+  const Eigen::VectorXd y = td3.ComputeTargets(batch);
+  CHECK(y[0] == batch.reward[0]);
+  // The clipped double-Q value at (s', π'(s')), computed here by hand.
+  Eigen::MatrixXd input(7, 1);
+  input << batch.next_observation.col(1), td3.actor_target().Forward(batch.next_observation.col(1));
+  const double q1 = td3.critic_target(0).Forward(input)(0, 0);
+  const double q2 = td3.critic_target(1).Forward(input)(0, 0);
+  CHECK(y[1] == Approx(batch.reward[1] + 0.95 * std::min(q1, q2)).epsilon(1e-12));
+}
+
+TEST_CASE("TD3 target smoothing noise is clipped and the action stays in bounds", "[agents][td3]") {
+  Td3Config config = Small();
+  config.target_noise = 10.0;  // huge: every draw hits the clip
+  config.target_noise_clip = 0.5;
+  config.gamma = 1.0;
+  Td3<double> td3(4, 3, config, 7);
+  Rng rng(8);
+  TransitionBatch<double> batch = RandomBatch(4, 3, 1, rng);
+  batch.terminated.setZero();
+  // With the noise at ±0.5 and the action clipped to [-1, 1], y can only take the values of
+  // the 2³ corner combinations; check that it is one of them.
+  const Eigen::VectorXd base = td3.actor_target().Forward(batch.next_observation.col(0));
+  const double y = td3.ComputeTargets(batch)[0];
+  bool matched = false;
+  for (int corner = 0; corner < 8; ++corner) {
+    Eigen::MatrixXd input(7, 1);
+    input.topRows(4) = batch.next_observation.col(0);
+    for (int j = 0; j < 3; ++j)
+      input(4 + j, 0) = std::clamp(base[j] + ((corner >> j) & 1 ? 0.5 : -0.5), -1.0, 1.0);
+    const double q = std::min(td3.critic_target(0).Forward(input)(0, 0),
+                              td3.critic_target(1).Forward(input)(0, 0));
+    matched = matched || std::abs(batch.reward[0] + q - y) < 1e-12;
+  }
+  CHECK(matched);
+}
+
+TEST_CASE("TD3 updates the actor and the targets every policy_delay critic updates",
+          "[agents][td3]") {
+  Td3Config config = Small();
+  config.policy_delay = 3;
+  Td3<double> td3(4, 3, config, 9);
+  Rng rng(10);
+  const TransitionBatch<double> batch = RandomBatch(4, 3, 8, rng);
+  const Eigen::VectorXd actor0 = td3.actor().parameters();
+  const Eigen::VectorXd target0 = td3.critic_target(0).parameters();
+  CHECK_FALSE(td3.Update(batch).actor_updated);
+  CHECK_FALSE(td3.Update(batch).actor_updated);
+  CHECK(td3.actor().parameters() == actor0);
+  CHECK(td3.critic_target(0).parameters() == target0);
+  const Eigen::VectorXd critic = td3.critic(0).parameters();
+  CHECK(td3.Update(batch).actor_updated);
+  CHECK(td3.actor().parameters() != actor0);
+  // Polyak with τ = 0.1 after the third critic step.
+  const Eigen::VectorXd expected = 0.1 * td3.critic(0).parameters() + 0.9 * target0;
+  CHECK((td3.critic_target(0).parameters() - expected).cwiseAbs().maxCoeff() < 1e-15);
+  CHECK(td3.critic(0).parameters() != critic);
+  CHECK(td3.td_errors().size() == 8);
+}
+
+TEST_CASE("TD3 update does not allocate after its first call (paper sizes)", "[agents][td3]") {
+  Td3<float> td3(14, 12, Td3Config{}, 11);
+  ReplayBuffer<float> replay(14, 12, ReplayConfig{}, 12);
+  const Eigen::VectorXf obs = Eigen::VectorXf::Constant(14, 0.1f), act = Eigen::VectorXf::Zero(12);
+  for (int k = 0; k < 64; ++k) replay.Add(obs, act, -1.0f, obs, k % 7 == 0, false);
+  TransitionBatch<float> batch;
+  replay.Sample(32, &batch);
+  td3.Update(batch);
+  td3.Update(batch);
+  testing::AllocationCounter counter;
+  for (int k = 0; k < 4; ++k) {
+    replay.Sample(32, &batch);
+    td3.Update(batch);
+    replay.UpdatePriorities(batch.indices, td3.td_errors());
+    td3.Act(obs);
+  }
+  CHECK(counter.count() == 0);
+}
+
+// A 2-D double integrator written for this test: position p and velocity v, action = bounded
+// acceleration, reward −‖p‖. Reaching the origin and staying there needs braking ahead of time,
+// which only a critic that bootstraps correctly values; a greedy policy overshoots.
+struct DoubleIntegrator {
+  static constexpr double kDt = 0.1;
+  static constexpr int kHorizon = 40;
+  Eigen::Vector2d p, v;
+  int t = 0;
+  Eigen::Vector4d Observe() const { return {p.x(), p.y(), v.x(), v.y()}; }
+  void Reset(Rng& rng) {
+    p = {2 * Uniform01(rng) - 1, 2 * Uniform01(rng) - 1};
+    v.setZero();
+    t = 0;
+  }
+  double Step(const Eigen::Vector2d& a) {
+    v += kDt * 2.0 * a.cwiseMax(-1).cwiseMin(1);
+    p += kDt * v;
+    ++t;
+    return -p.norm();
+  }
+};
+
+// Mean distance to the origin over the last 10 steps of 20 fixed test episodes.
+template <typename Policy>
+double Evaluate(Policy policy) {
+  Rng rng(1234);
+  DoubleIntegrator env;
+  double total = 0.0;
+  for (int e = 0; e < 20; ++e) {
+    env.Reset(rng);
+    for (int t = 0; t < DoubleIntegrator::kHorizon; ++t) {
+      env.Step(policy(env.Observe(), rng));
+      if (t >= DoubleIntegrator::kHorizon - 10) total += env.p.norm();
+    }
+  }
+  return total / 200.0;
+}
+
+TEST_CASE("TD3 learns to park a double integrator, which random actions cannot",
+          "[agents][td3][learning]") {
+  const auto start = std::chrono::steady_clock::now();
+  Td3Config config;
+  config.actor_hidden = {64, 64};
+  config.critic_hidden = {64, 64};
+  config.actor_optimizer.learning_rate = 1e-3;
+  config.critic_optimizer.learning_rate = 1e-3;
+  config.gamma = 0.95;
+  config.tau = 0.005;
+  config.batch_size = 64;
+  Td3<double> td3(4, 2, config, 21);
+  ReplayConfig replay_config;
+  replay_config.prioritized = false;
+  ReplayBuffer<double> replay(4, 2, replay_config, 22);
+  NoiseConfig noise_config;
+  noise_config.kind = NoiseKind::kGaussian;
+  noise_config.sigma = 0.3;
+  noise_config.decay = 1.0;
+  GaussianNoise noise(2, noise_config);
+  Rng rng(23);
+  DoubleIntegrator env;
+  TransitionBatch<double> batch;
+  Eigen::VectorXd eps(2);
+  const int episodes = 150, warmup_steps = 1000;
+  int steps = 0;
+  for (int e = 0; e < episodes; ++e) {
+    env.Reset(rng);
+    noise.StartEpisode(rng);
+    for (int t = 0; t < DoubleIntegrator::kHorizon; ++t) {
+      const Eigen::Vector4d s = env.Observe();
+      Eigen::Vector2d a;
+      if (steps < warmup_steps) {
+        a = {2 * Uniform01(rng) - 1, 2 * Uniform01(rng) - 1};
+      } else {
+        noise.Sample(rng, eps);
+        a = (td3.Act(s) + eps).cwiseMax(-1).cwiseMin(1);
+      }
+      const double r = env.Step(a);
+      // The horizon is a time limit: truncated, not terminated, so it still bootstraps.
+      replay.Add(s, a, r, env.Observe(), false, env.t == DoubleIntegrator::kHorizon);
+      if (++steps >= warmup_steps / 4) {
+        replay.Sample(config.batch_size, &batch);
+        td3.Update(batch);
+      }
+    }
+  }
+  const double learned =
+      Evaluate([&](const Eigen::Vector4d& s, Rng&) -> Eigen::Vector2d { return td3.Act(s); });
+  const double random = Evaluate([](const Eigen::Vector4d&, Rng& r) -> Eigen::Vector2d {
+    return {2 * Uniform01(r) - 1, 2 * Uniform01(r) - 1};
+  });
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  INFO("final distance: learned " << learned << ", random " << random << ", " << seconds << " s");
+  CHECK(random > 0.5);
+  CHECK(learned < 0.1);
+  CHECK(seconds < 60.0);
+}
+
+}  // namespace
+}  // namespace serl
