@@ -18,6 +18,7 @@ serl_test_suite(kinematics
 serl_test_suite(dynamics
   SOURCES dynamics/ode_simulator_test.cc dynamics/ode_agreement_test.cc
           dynamics/kinematic_simulator_test.cc dynamics/pose_regulation_env_test.cc
+          support/allocation_counter.cc
   DEPS serl::dynamics)
 serl_test_suite(agents
   SOURCES agents/mlp_test.cc agents/adam_test.cc agents/replay_buffer_test.cc

@@ -6,6 +6,7 @@
 #include "serl/dynamics/kinematic_simulator.h"
 #include "serl/dynamics/ode_simulator.h"
 #include "serl/kinematics/ideal_reference.h"
+#include "support/allocation_counter.h"
 
 namespace serl {
 namespace {
@@ -205,6 +206,40 @@ TEST_CASE("EnvConfig validation names the bad key", "[dynamics][env]") {
   config.ideal.slow_down_distance_m = 0.0;
   CHECK_FALSE(config.Validate(&error));
   CHECK(error.find("ideal.slow_down_distance_m") == 0);
+}
+
+}  // namespace
+}  // namespace serl
+
+namespace serl {
+namespace {
+
+TEST_CASE("An environment step allocates nothing on either simulator", "[dynamics][env][ode]") {
+  for (const bool ode : {false, true}) {
+    const RobotParams robot;
+    std::unique_ptr<Simulator> sim;
+    if (ode) {
+      sim = std::make_unique<OdeSimulator>(robot);
+    } else {
+      sim = std::make_unique<KinematicSimulator>(robot);
+    }
+    PoseRegulationEnv env(std::move(sim), robot, EnvConfig{});
+    env.Reset(Pose2{2.0, -1.0, 1.0}, 3);
+    Action a;
+    for (int k = 0; k < 12; ++k) a[k] = std::sin(1.3 * k);
+    for (int k = 0; k < 20; ++k) env.Step(a);  // warm up the physics engine's arenas
+    std::int64_t allocations = 0;
+    {
+      testing::AllocationCounter counter;
+      for (int k = 0; k < 100; ++k) {
+        a[k % 12] = -a[k % 12];
+        env.Step(a);
+      }
+      allocations = counter.count();
+    }
+    INFO((ode ? "ode" : "kinematic"));
+    CHECK(allocations == 0);
+  }
 }
 
 }  // namespace
