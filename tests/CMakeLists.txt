@@ -25,6 +25,10 @@ serl_test_suite(agents
           agents/action_noise_test.cc agents/td3_test.cc agents/checkpoint_test.cc
           support/allocation_counter.cc
   DEPS serl::agents)
+serl_test_suite(curriculum
+  SOURCES curriculum/episode_classifier_test.cc curriculum/difficulty_evaluator_test.cc
+          curriculum/goal_generator_test.cc
+  DEPS serl::curriculum)
 serl_test_suite(apps
   SOURCES apps/robot_file_test.cc apps/yaml_reader_test.cc apps/cli_test.cc
   DEPS serl::apps)

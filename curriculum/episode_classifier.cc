@@ -1,0 +1,43 @@
+#include "serl/curriculum/episode_classifier.h"
+
+#include <algorithm>
+
+#include "serl/kinematics/validate.h"
+
+namespace serl {
+
+std::string_view ToString(EpisodeLabel label) {
+  switch (label) {
+    case EpisodeLabel::kSuccess:
+      return "S";
+    case EpisodeLabel::kFailure:
+      return "F";
+    case EpisodeLabel::kSeriousFailure:
+      return "SF";
+  }
+  return "?";
+}
+
+bool ClassifierConfig::Validate(std::string* error) const {
+  return CheckPositive(error, "success_distance_m", success_distance_m) &&
+         CheckPositive(error, "success_angle_rad", success_angle_rad) &&
+         CheckInRange(error, "serious_failure_margin", serious_failure_margin, 0.0, 0.5);
+}
+
+double NormalizedFinalDistance(const EpisodeDistances& d, const ClassifierConfig& config) {
+  return std::max(d.final_linear_m / std::max(d.initial_linear_m, config.success_distance_m),
+                  d.final_angular_rad / std::max(d.initial_angular_rad, config.success_angle_rad));
+}
+
+EpisodeLabel Classify(const EpisodeDistances& d, const ClassifierConfig& config) {
+  // S is the goal set of §II-C (both distances under their tolerances), as the environment
+  // terminates on it.
+  if (d.final_linear_m < config.success_distance_m &&
+      d.final_angular_rad < config.success_angle_rad)
+    return EpisodeLabel::kSuccess;
+  if (NormalizedFinalDistance(d, config) >= 1.0 - config.serious_failure_margin)
+    return EpisodeLabel::kSeriousFailure;
+  return EpisodeLabel::kFailure;
+}
+
+}  // namespace serl

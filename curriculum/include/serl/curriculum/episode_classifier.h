@@ -1,0 +1,41 @@
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace serl {
+
+// Paper eq. (2): how an episode ended.
+enum class EpisodeLabel {
+  kSuccess,         // S: inside the goal set S_g
+  kFailure,         // F: distances reduced, but not into the goal set
+  kSeriousFailure,  // SF: no closer (normalized) than where it started, up to ε
+};
+
+std::string_view ToString(EpisodeLabel label);  // "S", "F", "SF"
+
+struct ClassifierConfig {
+  double success_distance_m{0.05};  // ε_lin, as the environment's
+  double success_angle_rad{0.05};   // ε_ang
+  // ε of eq. (2): SF when the larger normalized final distance is ≥ 1 − ε.
+  double serious_failure_margin{0.05};
+
+  bool Validate(std::string* error) const;
+};
+
+// Distances at the start and at the end of an episode.
+struct EpisodeDistances {
+  double initial_linear_m{0.0};
+  double initial_angular_rad{0.0};
+  double final_linear_m{0.0};
+  double final_angular_rad{0.0};
+};
+
+// The larger of the final distances normalized by max(initial distance, tolerance), the
+// ‖f(d)‖∞ of eq. (2). Normalizing by the tolerance at least keeps goals that start (almost) on
+// the robot finite.
+double NormalizedFinalDistance(const EpisodeDistances& d, const ClassifierConfig& config);
+
+EpisodeLabel Classify(const EpisodeDistances& d, const ClassifierConfig& config);
+
+}  // namespace serl
