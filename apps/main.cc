@@ -14,6 +14,11 @@ struct Subcommand {
 };
 
 constexpr Subcommand kSubcommands[] = {
+    {"train", serl::RunTrain,
+     "train an agent (preset ours, bl, bl_dm, bl_epn, paper) into a run dir"},
+    {"eval", serl::RunEval, "run a policy file on a goal set (the test protocol)"},
+    {"goals", serl::RunGoals, "make a test goal set"},
+    {"plot", serl::RunPlot, "render a run's figures (PNG, gnuplot), several runs compared"},
     {"drive", serl::RunDrive, "drive the robot with a constant body twist through the IK"},
     {"check-env", serl::RunCheckEnv, "check the pose-regulation environment (like check_env)"},
 };

@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
-# Quick start, command 1: install what is missing, build, and run the main job on its default.
-# For now the main job is a drive demo on the ODE robot; it becomes "train the default agent on
-# the ODE robot, then evaluate it" with the training loop.
+# Quick start, command 1: install what is missing, build, then the main job on its defaults:
+# train the default agent ("ours": TD3 + Difficulty Manager + Episodic Noise) on the ODE robot,
+# evaluate it on data/goals/test200.csv, print the success rate and write the figures.
+# Run again, it resumes (or, when finished, re-tests) runs/ours instead of starting over.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
+run="$SERL_ROOT/runs/ours"
 mkdir -p "$SERL_ROOT/runs"
-"$SERL_BUILD/serl" drive --sim ode --twist 0.6,0.3,0.4 --seconds 5 --csv "$SERL_ROOT/runs/drive.csv"
+"$SERL_BUILD/serl" train --preset ours --sim ode --out "$run" --resume
+"$SERL_BUILD/serl" eval --policy "$run/best.model" --out "$run/eval"
+"$SERL_BUILD/serl" plot "$run"

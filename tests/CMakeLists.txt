@@ -31,4 +31,8 @@ serl_test_suite(curriculum
   DEPS serl::curriculum)
 serl_test_suite(apps
   SOURCES apps/robot_file_test.cc apps/yaml_reader_test.cc apps/cli_test.cc
+          apps/train_config_test.cc apps/training_test.cc
   DEPS serl::apps)
+# The resume test kills a real `serl train` process.
+target_compile_definitions(apps_tests PRIVATE SERL_BINARY="$<TARGET_FILE:serl>")
+add_dependencies(apps_tests serl)

@@ -91,6 +91,22 @@ void YamlReader::Read(std::string_view key, std::string* value, Presence presenc
   ReadScalar(key, value, presence, "a string");
 }
 
+void YamlReader::Read(std::string_view key, std::vector<int>* value, Presence presence) {
+  const YAML::Node node = Take(key, presence);
+  if (!node.IsDefined()) return;
+  if (!node.IsSequence()) Fail(Path(key), "expected a list of integers like [512, 256]");
+  std::vector<int> parsed;
+  for (const YAML::Node& item : node) {
+    try {
+      parsed.push_back(item.as<int>());
+    } catch (const YAML::Exception&) {
+      Fail(Path(key), "expected a list of integers, got '" +
+                          (item.IsScalar() ? item.Scalar() : std::string("a non-scalar")) + "'");
+    }
+  }
+  *value = parsed;
+}
+
 YamlReader YamlReader::Map(std::string_view key) {
   const YAML::Node node = Take(key, Presence::kRequired);
   if (!node.IsMap()) Fail(Path(key), "expected a mapping of keys to values");

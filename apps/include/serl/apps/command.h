@@ -11,5 +11,9 @@ using CommandArgs = std::vector<std::string>;
 
 int RunDrive(const CommandArgs& args);
 int RunCheckEnv(const CommandArgs& args);
+int RunTrain(const CommandArgs& args);
+int RunEval(const CommandArgs& args);
+int RunGoals(const CommandArgs& args);
+int RunPlot(const CommandArgs& args);
 
 }  // namespace serl

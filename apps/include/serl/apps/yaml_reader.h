@@ -7,6 +7,7 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace serl {
 
@@ -25,6 +26,7 @@ class YamlReader {
   void Read(std::string_view key, int* value, Presence presence);
   void Read(std::string_view key, bool* value, Presence presence);
   void Read(std::string_view key, std::string* value, Presence presence);
+  void Read(std::string_view key, std::vector<int>* value, Presence presence);
   bool Has(std::string_view key) const;
   // The mapping under `key` (throws if missing or not a mapping).
   YamlReader Map(std::string_view key);

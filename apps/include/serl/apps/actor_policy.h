@@ -1,0 +1,29 @@
+#pragma once
+
+#include "serl/agents/mlp.h"
+#include "serl/apps/episode_runner.h"
+
+namespace serl {
+
+// A trained actor as a PolicyFn: observation (double) → float network → action in [-1, 1].
+// Copies the network, so it runs beside (and independently of) a training agent.
+class ActorPolicy {
+ public:
+  explicit ActorPolicy(const Mlp<float>& actor) : actor_(actor), input_(actor.inputs()) {}
+
+  void operator()(const Eigen::VectorXd& observation, Action* action) {
+    input_ = observation.cast<float>();
+    const auto out = actor_.Forward(input_);
+    for (int j = 0; j < kActionSize; ++j) (*action)[j] = static_cast<double>(out(j, 0));
+  }
+
+  PolicyFn AsFunction() {
+    return [this](const Eigen::VectorXd& o, Action* a) { (*this)(o, a); };
+  }
+
+ private:
+  Mlp<float> actor_;
+  Eigen::VectorXf input_;
+};
+
+}  // namespace serl

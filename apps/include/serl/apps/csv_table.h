@@ -1,0 +1,26 @@
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace serl {
+
+// A CSV file with a header row, read whole: cells as text, looked up by column name. Errors
+// (missing file or column, a row of the wrong width) name the file and the line.
+class CsvTable {
+ public:
+  static CsvTable Read(const std::string& path);
+
+  std::size_t rows() const { return cells_.size(); }
+  const std::string& Text(std::size_t row, const std::string& column) const;
+  double Number(std::size_t row, const std::string& column) const;
+  bool HasColumn(const std::string& column) const { return columns_.contains(column); }
+
+ private:
+  std::string path_;
+  std::map<std::string, std::size_t> columns_;
+  std::vector<std::vector<std::string>> cells_;
+};
+
+}  // namespace serl

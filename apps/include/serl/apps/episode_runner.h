@@ -1,0 +1,39 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "serl/curriculum/episode_classifier.h"
+#include "serl/dynamics/pose_regulation_env.h"
+
+namespace serl {
+
+// A controller as the environment sees it: observation in, action out (written in place).
+using PolicyFn = std::function<void(const Eigen::VectorXd& observation, Action* action)>;
+
+struct EpisodeResult {
+  Pose2 goal;
+  EpisodeDistances distances;
+  EpisodeLabel label{EpisodeLabel::kFailure};
+  double episode_return{0.0};
+  int steps{0};
+  Truncation truncation{Truncation::kNone};
+};
+
+// One episode of `policy` toward `goal`; when `trajectory` is given, the true pose after reset
+// and after every step is appended to it.
+EpisodeResult RunEpisode(PoseRegulationEnv& env, const Pose2& goal, std::uint64_t seed,
+                         const PolicyFn& policy, const ClassifierConfig& classifier,
+                         std::vector<Pose2>* trajectory = nullptr);
+
+// Finishes an EpisodeResult from the environment's state at the end of an episode.
+EpisodeResult EndOfEpisode(const PoseRegulationEnv& env, double episode_return,
+                           Truncation truncation, const ClassifierConfig& classifier);
+
+// Seeds for the independent random streams of a run, from its seed (SplitMix64 of seed and
+// stream number), so that adding a stream never shifts another.
+std::uint64_t StreamSeed(std::uint64_t run_seed, std::uint64_t stream);
+
+}  // namespace serl

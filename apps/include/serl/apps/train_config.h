@@ -1,0 +1,77 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "serl/agents/action_noise.h"
+#include "serl/agents/replay_buffer.h"
+#include "serl/agents/td3.h"
+#include "serl/apps/config_visitor.h"
+#include "serl/apps/simulator_factory.h"
+#include "serl/curriculum/difficulty_evaluator.h"
+#include "serl/curriculum/episode_classifier.h"
+#include "serl/curriculum/goal_generator.h"
+#include "serl/dynamics/env_config.h"
+
+namespace serl {
+
+// How the loop joins environment, agent, noise and curriculum.
+struct TrainingLoopConfig {
+  // Uniform random actions for the first steps (TD3's start_timesteps); 0: the actor plus its
+  // exploration noise from the start, as the paper's episodic noise intends.
+  std::int64_t random_steps{0};
+  // No gradient update before the buffer holds this many transitions.
+  std::int64_t learning_starts{1000};
+  // Every train_every_steps environment steps, gradient_steps TD3 updates. (1, 1) is TD3's
+  // usual schedule; the other reading of Table I's "actor update rate 125" is (125, 125).
+  int train_every_steps{1};
+  int gradient_steps{1};
+  int checkpoint_every_episodes{25};  // K: a checkpoint to resume from
+  int save_every_episodes{500};       // models of the agents without DM, as the paper does
+  std::string test_goals{"goals/test200.csv"};  // under data/, or a path
+  int progress_every_episodes{10};              // progress lines when stdout is not a terminal
+
+  bool Validate(std::string* error) const;
+};
+
+// Everything a training run is made of; a preset (data/configs/<name>.yaml) and a config file
+// override the defaults here key by key. The resolved config is written into the run.
+struct TrainConfig {
+  std::string preset{"ours"};
+  std::string description;
+  std::string sim{"ode"};
+  std::uint64_t seed{1};
+  int episodes{1000};
+  std::string robot{"robots/default.yaml"};  // under data/, or a path
+  EnvConfig env;
+  OdeConfig ode;
+  Td3Config td3;
+  ReplayConfig replay;
+  NoiseConfig noise;
+  GoalGeneratorConfig goals;
+  EvaluatorConfig evaluator;
+  double serious_failure_margin{0.05};  // ε of eq. (2)
+  TrainingLoopConfig training;
+
+  bool Validate(std::string* error) const;
+  // The classifier uses the environment's tolerances (one goal set for both).
+  ClassifierConfig Classifier() const;
+};
+
+// The one list of TrainConfig's YAML keys.
+void VisitTrainConfig(ConfigVisitor& v, TrainConfig* config);
+
+// Applies a YAML config file (or text) onto `config`, key by key; throws ConfigError naming the
+// file, line and key of a malformed, unknown or invalid value.
+void ApplyTrainConfigFile(const std::string& path, TrainConfig* config);
+void ApplyTrainConfigText(const std::string& text, const std::string& name, TrainConfig* config);
+// Applies the mapping under `key` of a YAML document (e.g. a policy's provenance).
+void ApplyTrainConfigSection(const std::string& text, const std::string& name,
+                             const std::string& key, TrainConfig* config);
+
+// The preset data/configs/<name>.yaml on top of the defaults.
+TrainConfig LoadPreset(const std::string& name);
+
+std::string TrainConfigText(const TrainConfig& config);
+
+}  // namespace serl

@@ -1,0 +1,29 @@
+#pragma once
+
+#include <iosfwd>
+#include <string>
+
+#include "serl/apps/train_config.h"
+#include "serl/kinematics/robot_params.h"
+
+namespace serl {
+
+struct TrainOptions {
+  std::string run_dir;
+  bool resume{false};
+  std::string command_line;  // recorded in run.yaml
+};
+
+// A training run in `run_dir` (README "Training runs" lists its files): trains config.episodes
+// episodes, saving models, evaluations and checkpoints, then runs the test protocol on every
+// saved model and keeps the best as best.model. With resume, continues from the last
+// checkpoint with the run's own config.yaml and robot.yaml, exactly as if never interrupted.
+// Progress goes to `progress`. Returns the best model's test success rate.
+double Train(const TrainConfig& config, const RobotParams& robot, const TrainOptions& options,
+             std::ostream& progress);
+
+// The run's config and robot as recorded in its directory (for --resume).
+TrainConfig LoadRunConfig(const std::string& run_dir);
+RobotParams LoadRunRobot(const std::string& run_dir);
+
+}  // namespace serl

@@ -1,0 +1,57 @@
+#pragma once
+
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "serl/apps/config_visitor.h"
+#include "serl/apps/yaml_reader.h"
+
+namespace serl {
+
+// Reads the keys a Visit function names from YAML; every key is optional (absent keys keep
+// the struct's value, so a file overrides key by key); unknown keys are errors.
+class YamlConfigReader final : public ConfigVisitor {
+ public:
+  explicit YamlConfigReader(YamlReader reader);
+
+  void Field(std::string_view key, double* value) override;
+  void Field(std::string_view key, int* value) override;
+  void Field(std::string_view key, std::int64_t* value) override;
+  void Field(std::string_view key, bool* value) override;
+  void Field(std::string_view key, std::string* value) override;
+  void Field(std::string_view key, std::vector<int>* value) override;
+  void Section(std::string_view key, const std::function<void()>& body) override;
+  [[noreturn]] void Fail(std::string_view key, const std::string& message) override;
+
+  // Rejects unknown keys of the top-level mapping (sections check theirs as they close).
+  void Finish();
+  // Fails at a Validate() error "<dotted key>: <message>", pointing at that key's line.
+  [[noreturn]] void FailValidation(const std::string& error);
+
+ private:
+  YamlReader& current() { return stack_.back(); }
+  std::vector<YamlReader> stack_;
+};
+
+// Prints the keys a Visit function names as YAML, nested by sections.
+class YamlConfigWriter final : public ConfigVisitor {
+ public:
+  void Field(std::string_view key, double* value) override;
+  void Field(std::string_view key, int* value) override;
+  void Field(std::string_view key, std::int64_t* value) override;
+  void Field(std::string_view key, bool* value) override;
+  void Field(std::string_view key, std::string* value) override;
+  void Field(std::string_view key, std::vector<int>* value) override;
+  void Section(std::string_view key, const std::function<void()>& body) override;
+  [[noreturn]] void Fail(std::string_view key, const std::string& message) override;
+
+  std::string text() const { return out_.str(); }
+
+ private:
+  std::ostream& Key(std::string_view key);
+  std::ostringstream out_;
+  int depth_{0};
+};
+
+}  // namespace serl

@@ -1,0 +1,43 @@
+#include "serl/apps/episode_runner.h"
+
+namespace serl {
+
+std::uint64_t StreamSeed(std::uint64_t run_seed, std::uint64_t stream) {
+  std::uint64_t z = run_seed + 0x9e3779b97f4a7c15ULL * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+EpisodeResult EndOfEpisode(const PoseRegulationEnv& env, double episode_return,
+                           Truncation truncation, const ClassifierConfig& classifier) {
+  EpisodeResult result;
+  result.goal = env.goal();
+  const Pose2 X_WR = env.simulator().TruePose();
+  result.distances = {env.initial_distance_m(), env.initial_angle_rad(),
+                      LinearDistance(X_WR, env.goal()), AngularDistance(X_WR, env.goal())};
+  result.label = Classify(result.distances, classifier);
+  result.episode_return = episode_return;
+  result.steps = env.steps();
+  result.truncation = truncation;
+  return result;
+}
+
+EpisodeResult RunEpisode(PoseRegulationEnv& env, const Pose2& goal, std::uint64_t seed,
+                         const PolicyFn& policy, const ClassifierConfig& classifier,
+                         std::vector<Pose2>* trajectory) {
+  env.Reset(goal, seed);
+  if (trajectory != nullptr) trajectory->push_back(env.simulator().TruePose());
+  Action action{};
+  double episode_return = 0.0;
+  for (;;) {
+    policy(env.Observation(), &action);
+    const StepResult& step = env.Step(action);
+    episode_return += step.reward;
+    if (trajectory != nullptr) trajectory->push_back(env.simulator().TruePose());
+    if (step.terminated || step.truncated)
+      return EndOfEpisode(env, episode_return, step.truncation, classifier);
+  }
+}
+
+}  // namespace serl

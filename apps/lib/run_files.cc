@@ -1,0 +1,66 @@
+#include "serl/apps/run_files.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+
+namespace serl {
+
+CsvLog::CsvLog(std::string path, const std::string& header, bool resume, std::uint64_t resume_size)
+    : path_(std::move(path)) {
+  namespace fs = std::filesystem;
+  if (resume && fs::exists(path_)) {
+    if (fs::file_size(path_) < resume_size)
+      throw std::runtime_error(path_ + ": shorter than at the last checkpoint");
+    fs::resize_file(path_, resume_size);
+    out_.open(path_, std::ios::app);
+    size_ = resume_size;
+  } else {
+    out_.open(path_, std::ios::trunc);
+    out_ << header << "\n";
+    size_ = header.size() + 1;
+  }
+  if (!out_) throw std::runtime_error(path_ + ": cannot open for writing");
+  out_.flush();
+}
+
+void CsvLog::Append(const std::string& row) {
+  out_ << row << "\n";
+  out_.flush();
+  if (!out_) throw std::runtime_error(path_ + ": write failed");
+  size_ += row.size() + 1;
+}
+
+std::string SourceRevision() {
+  auto run = [](const std::string& command) {
+    std::string output;
+    std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
+    if (!pipe) return output;
+    char buffer[256];
+    while (fgets(buffer, sizeof buffer, pipe.get()) != nullptr) output += buffer;
+    return output;
+  };
+  const std::string dir = SERL_SOURCE_DIR;
+  std::string revision = run("git -C '" + dir + "' rev-parse HEAD 2>/dev/null");
+  if (revision.empty()) return "unknown";
+  revision.erase(revision.find_last_not_of("\n") + 1);
+  if (!run("git -C '" + dir + "' status --porcelain --untracked-files=no 2>/dev/null").empty())
+    revision += "-dirty";
+  return revision;
+}
+
+std::string FormatDuration(double seconds) {
+  char text[32];
+  const long s = static_cast<long>(seconds + 0.5);
+  if (s >= 3600) {
+    std::snprintf(text, sizeof text, "%ldh%02ldm", s / 3600, (s % 3600) / 60);
+  } else if (s >= 60) {
+    std::snprintf(text, sizeof text, "%ldm%02lds", s / 60, s % 60);
+  } else {
+    std::snprintf(text, sizeof text, "%lds", s);
+  }
+  return text;
+}
+
+}  // namespace serl

@@ -1,0 +1,459 @@
+#include "serl/apps/trainer.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+#include <thread>
+
+#include "serl/agents/checkpoint.h"
+#include "serl/apps/actor_policy.h"
+#include "serl/apps/atomic_file.h"
+#include "serl/apps/config_error.h"
+#include "serl/apps/data_paths.h"
+#include "serl/apps/goal_file.h"
+#include "serl/apps/robot_file.h"
+#include "serl/apps/run_files.h"
+#include "serl/apps/test_protocol.h"
+
+namespace serl {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+// Independent random streams of a run (StreamSeed).
+enum Stream : std::uint64_t {
+  kAgentStream,
+  kReplayStream,
+  kExploreStream,
+  kGoalStream,
+  kEvalStream
+};
+
+constexpr char kEpisodesHeader[] =
+    "episode,env_steps,level,goal_x,goal_y,goal_theta,initial_lin,initial_ang,final_lin,"
+    "final_ang,label,return,steps,truncation,noise_scale";
+constexpr char kEvaluationsHeader[] = "episode,level,outcome,successes,goals_run,goals";
+constexpr char kModelsHeader[] = "episode,level,reason,file";
+
+std::string ResolveData(const std::string& path) {
+  return fs::path(path).is_absolute() || fs::exists(path) ? path : DataPath(path);
+}
+
+std::string Indented(const std::string& text) {
+  std::istringstream in(text);
+  std::ostringstream out;
+  for (std::string line; std::getline(in, line);) out << "  " << line << "\n";
+  return out.str();
+}
+
+class TrainingRun {
+ public:
+  TrainingRun(const TrainConfig& config, const RobotParams& robot, const TrainOptions& options,
+              std::ostream& progress)
+      : config_(config),
+        robot_(robot),
+        options_(options),
+        progress_(progress),
+        dir_(options.run_dir),
+        sim_(ParseSimKind(config.sim)),
+        env_(MakeEnvironment(config, robot, sim_)),
+        obs_dim_(env_.ObservationSize()),
+        td3_(obs_dim_, kActionSize, config.td3, StreamSeed(config.seed, kAgentStream)),
+        replay_(obs_dim_, kActionSize, config.replay, StreamSeed(config.seed, kReplayStream)),
+        noise_(MakeActionNoise(kActionSize, config.noise)),
+        explore_(StreamSeed(config.seed, kExploreStream)),
+        goal_rng_(StreamSeed(config.seed, kGoalStream)),
+        eval_rng_(StreamSeed(config.seed, kEvalStream)),
+        generator_(config.goals),
+        evaluator_(config.evaluator),
+        classifier_(config.Classifier()),
+        input_(obs_dim_),
+        eps_(kActionSize) {}
+
+  double Run() {
+    fs::create_directories(dir_ / "models");
+    const bool resumed = options_.resume && fs::exists(CheckpointPath());
+    if (options_.resume && !resumed)
+      progress_ << "no checkpoint in " << dir_.string() << ": starting the run from scratch\n";
+    std::uint64_t sizes[3] = {0, 0, 0};
+    if (resumed) {
+      LoadCheckpoint(sizes);
+    } else {
+      WriteRunFiles();
+    }
+    episodes_log_.emplace((dir_ / "episodes.csv").string(), kEpisodesHeader, resumed, sizes[0]);
+    evaluations_log_.emplace((dir_ / "evaluations.csv").string(), kEvaluationsHeader, resumed,
+                             sizes[1]);
+    models_log_.emplace((dir_ / "models.csv").string(), kModelsHeader, resumed, sizes[2]);
+    if (resumed) {
+      progress_ << "resuming " << dir_.string() << " after episode " << episode_ << " ("
+                << env_steps_ << " steps)\n";
+    }
+    TrainEpisodes();
+    return TestModels();
+  }
+
+ private:
+  fs::path CheckpointPath() const { return dir_ / "checkpoint.ckpt"; }
+
+  void WriteRunFiles() {
+    WriteFileAtomically((dir_ / "config.yaml").string(), TrainConfigText(config_));
+    WriteFileAtomically((dir_ / "robot.yaml").string(), RobotFileText(robot_));
+    std::ostringstream run;
+    run << "seed: " << config_.seed << "\n"
+        << "git_revision: " << SourceRevision() << "\n"
+        << "preset: " << config_.preset << "\n"
+        << "command: \"" << options_.command_line << "\"\n";
+    WriteFileAtomically((dir_ / "run.yaml").string(), run.str());
+  }
+
+  // ---- the training loop ----
+
+  void TrainEpisodes() {
+    const auto start = Clock::now();
+    const std::int64_t steps_at_start = env_steps_;
+    const int episodes_at_start = episode_;
+    while (episode_ < config_.episodes) {
+      const EpisodeResult result = TrainingEpisode();
+      ++episode_;
+      LogEpisode(result);
+      evaluator_.RecordTraining(result.label);
+      recent_.push_back(result.label == EpisodeLabel::kSuccess);
+      if (recent_.size() > 50) recent_.pop_front();
+      if (evaluator_.CriteriaMet()) Evaluate();
+      if (!config_.goals.difficulty_manager && episode_ % config_.training.save_every_episodes == 0)
+        SaveModel("every" + std::to_string(config_.training.save_every_episodes));
+      if (episode_ % config_.training.checkpoint_every_episodes == 0 ||
+          episode_ == config_.episodes)
+        SaveCheckpoint();
+      const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+      ShowProgress(elapsed, env_steps_ - steps_at_start, episode_ - episodes_at_start);
+    }
+    if (interactive_) progress_ << "\n";
+  }
+
+  EpisodeResult TrainingEpisode() {
+    const int level = evaluator_.level();
+    const Pose2 goal = generator_.TrainingGoal(level, goal_rng_);
+    env_.Reset(goal, goal_rng_());
+    noise_->StartEpisode(explore_);
+    double episode_return = 0.0;
+    Action action;
+    for (;;) {
+      const Eigen::VectorXd& obs = env_.Observation();
+      ChooseAction(obs, &action);
+      observation_ = obs;  // the step overwrites the environment's observation
+      const StepResult& step = env_.Step(action);
+      episode_return += step.reward;
+      ++env_steps_;
+      replay_.Add(
+          observation_, Eigen::Map<const Eigen::Matrix<double, kActionSize, 1>>(action.data()),
+          static_cast<float>(step.reward), env_.Observation(), step.terminated, step.truncated);
+      TrainStep();
+      if (step.terminated || step.truncated)
+        return EndOfEpisode(env_, episode_return, step.truncation, classifier_);
+    }
+  }
+
+  void ChooseAction(const Eigen::VectorXd& obs, Action* action) {
+    if (env_steps_ < config_.training.random_steps) {
+      for (double& a : *action) a = 2.0 * Uniform01(explore_) - 1.0;
+      return;
+    }
+    input_ = obs.cast<float>();
+    const auto out = td3_.Act(input_);
+    noise_->Sample(explore_, eps_);
+    for (int j = 0; j < kActionSize; ++j)
+      (*action)[j] = std::clamp(static_cast<double>(out(j, 0)) + eps_[j], -1.0, 1.0);
+  }
+
+  void TrainStep() {
+    if (replay_.size() < config_.training.learning_starts ||
+        env_steps_ % config_.training.train_every_steps != 0)
+      return;
+    for (int k = 0; k < config_.training.gradient_steps; ++k) {
+      replay_.Sample(config_.td3.batch_size, &batch_);
+      td3_.Update(batch_);
+      replay_.UpdatePriorities(batch_.indices, td3_.td_errors());
+    }
+  }
+
+  // The evaluation phase of §III-A: N goals over the range reached so far, the actor without
+  // noise, aborted by the first SF.
+  void Evaluate() {
+    const int level = evaluator_.level();
+    ActorPolicy policy(td3_.actor());
+    const PolicyFn act = policy.AsFunction();
+    evaluator_.BeginEvaluation();
+    for (;;) {
+      const Pose2 goal = generator_.EvaluationGoal(level, eval_rng_);
+      const EpisodeResult r = RunEpisode(env_, goal, eval_rng_(), act, classifier_);
+      if (!evaluator_.RecordEvaluation(r.label)) break;
+    }
+    const int successes = evaluator_.evaluation_successes();
+    const int run = evaluator_.evaluation_episodes();
+    const EvaluationOutcome outcome = evaluator_.FinishEvaluation();
+    std::ostringstream row;
+    row << episode_ << "," << level << "," << ToString(outcome) << "," << successes << "," << run
+        << "," << config_.evaluator.evaluation_goals;
+    evaluations_log_->Append(row.str());
+    if (outcome == EvaluationOutcome::kPassed)
+      SaveModel(config_.goals.difficulty_manager ? "level" + std::to_string(level) : "pass");
+  }
+
+  void SaveModel(const std::string& reason) {
+    std::ostringstream name;
+    name << "ep" << std::setw(6) << std::setfill('0') << episode_ << "_" << reason << ".policy";
+    std::ostringstream provenance;
+    provenance << "serl_policy:\n"
+               << "  preset: \"" << config_.preset << "\"\n"
+               << "  episode: " << episode_ << "\n"
+               << "  env_steps: " << env_steps_ << "\n"
+               << "  level: " << evaluator_.level() << "\n"
+               << "  reason: " << reason << "\n"
+               << "  seed: " << config_.seed << "\n"
+               << "  git_revision: " << SourceRevision() << "\n"
+               << "config:\n"
+               << Indented(TrainConfigText(config_));
+    WriteFileAtomically((dir_ / "models" / name.str()).string(),
+                        PolicyFileBytes(td3_.actor(), provenance.str()));
+    models_log_->Append(std::to_string(episode_) + "," + std::to_string(evaluator_.level()) + "," +
+                        reason + ",models/" + name.str());
+  }
+
+  void LogEpisode(const EpisodeResult& r) {
+    static constexpr const char* kTruncation[] = {"none", "time_limit", "unhealthy"};
+    std::ostringstream row;
+    row << std::setprecision(7) << episode_ << "," << env_steps_ << "," << evaluator_.level() << ","
+        << r.goal.x_m << "," << r.goal.y_m << "," << r.goal.theta_rad << ","
+        << r.distances.initial_linear_m << "," << r.distances.initial_angular_rad << ","
+        << r.distances.final_linear_m << "," << r.distances.final_angular_rad << ","
+        << ToString(r.label) << "," << r.episode_return << "," << r.steps << ","
+        << kTruncation[static_cast<int>(r.truncation)] << "," << noise_->scale();
+    episodes_log_->Append(row.str());
+  }
+
+  void ShowProgress(double elapsed, std::int64_t steps, int episodes) {
+    const bool line_due =
+        episode_ % config_.training.progress_every_episodes == 0 || episode_ == config_.episodes;
+    if (!interactive_ && !line_due) return;
+    const double rate = elapsed > 0 ? steps / elapsed : 0.0;
+    const double eta = episodes > 0 ? elapsed / episodes * (config_.episodes - episode_) : 0.0;
+    const double success =
+        recent_.empty() ? 0.0
+                        : 100.0 * std::count(recent_.begin(), recent_.end(), true) / recent_.size();
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "[%s] episode %d/%d  steps %lld  level %d  window %-*s  success(last %zu) %3.0f%%"
+                  "  %5.0f steps/s  ETA %s",
+                  config_.preset.c_str(), episode_, config_.episodes,
+                  static_cast<long long>(env_steps_), evaluator_.level(), config_.evaluator.window,
+                  evaluator_.WindowText().c_str(), recent_.size(), success, rate,
+                  FormatDuration(eta).c_str());
+    progress_ << (interactive_ ? "\r" : "") << line << (interactive_ ? "" : "\n") << std::flush;
+  }
+
+  // ---- checkpoints ----
+
+  void SaveCheckpoint() {
+    Sections sections;
+    SaveTd3(td3_, &sections);
+    SaveReplay(replay_, &sections);
+    SaveNoise(*noise_, &sections);
+    SaveRng("explore", explore_, &sections);
+    SaveRng("goals", goal_rng_, &sections);
+    SaveRng("evaluation", eval_rng_, &sections);
+    ByteWriter w;
+    w.Put<std::int32_t>(episode_);
+    w.Put<std::int64_t>(env_steps_);
+    w.Put<std::int32_t>(evaluator_.level());
+    w.Put<std::uint32_t>(static_cast<std::uint32_t>(evaluator_.window().size()));
+    for (EpisodeLabel l : evaluator_.window()) w.Put<std::uint8_t>(static_cast<std::uint8_t>(l));
+    w.Put<std::uint64_t>(episodes_log_->size());
+    w.Put<std::uint64_t>(evaluations_log_->size());
+    w.Put<std::uint64_t>(models_log_->size());
+    sections["trainer"] = w.bytes();
+    WriteFileAtomically(CheckpointPath().string(), PackSections("CKPT", sections));
+  }
+
+  void LoadCheckpoint(std::uint64_t sizes[3]) {
+    const std::string name = CheckpointPath().string();
+    const Sections sections = UnpackSections(ReadFile(name), "CKPT", name);
+    ByteReader r(SectionOf(sections, name, "trainer"), name + ": section 'trainer'");
+    const int episode = r.Get<std::int32_t>("episode");
+    const std::int64_t env_steps = r.Get<std::int64_t>("env steps");
+    const int level = r.Get<std::int32_t>("level");
+    const auto window_size = r.Get<std::uint32_t>("window size");
+    if (window_size > static_cast<std::uint32_t>(config_.evaluator.window))
+      r.Fail("window of " + std::to_string(window_size) +
+             " labels, the config has W = " + std::to_string(config_.evaluator.window));
+    std::vector<EpisodeLabel> window;
+    for (std::uint32_t k = 0; k < window_size; ++k) {
+      const auto label = r.Get<std::uint8_t>("window label");
+      if (label > 2) r.Fail("unknown episode label " + std::to_string(label));
+      window.push_back(static_cast<EpisodeLabel>(label));
+    }
+    for (int k = 0; k < 3; ++k) sizes[k] = r.Get<std::uint64_t>("log size");
+    if (episode < 0 || env_steps < 0 || level < 0) r.Fail("negative counters");
+    RestoreTd3(sections, name, &td3_);
+    RestoreReplay(sections, name, &replay_);
+    RestoreNoise(sections, name, noise_.get());
+    RestoreRng(sections, name, "explore", &explore_);
+    RestoreRng(sections, name, "goals", &goal_rng_);
+    RestoreRng(sections, name, "evaluation", &eval_rng_);
+    episode_ = episode;
+    env_steps_ = env_steps;
+    evaluator_.Restore(level, window);
+  }
+
+  // ---- the test protocol on every saved model ----
+
+  struct ModelRow {
+    std::string episode, level, reason, file;
+  };
+
+  std::vector<ModelRow> SavedModels() const {
+    std::istringstream in(ReadFile((dir_ / "models.csv").string()));
+    std::vector<ModelRow> rows;
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) {
+      std::istringstream fields(line);
+      ModelRow row;
+      std::getline(fields, row.episode, ',');
+      std::getline(fields, row.level, ',');
+      std::getline(fields, row.reason, ',');
+      std::getline(fields, row.file, ',');
+      rows.push_back(row);
+    }
+    return rows;
+  }
+
+  double TestModels() {
+    std::vector<ModelRow> models = SavedModels();
+    // A run that never saved a model (no passed evaluation) is still tested: its final actor.
+    if (models.empty()) {
+      SaveModel("final");
+      models = SavedModels();
+    }
+    const std::vector<Pose2> goals = LoadGoalFile(ResolveData(config_.training.test_goals));
+    fs::create_directories(dir_ / "test");
+    progress_ << "test protocol: " << models.size() << " model(s) x " << goals.size()
+              << " goals on the " << config_.sim << " simulator\n";
+    std::vector<TestReport> reports(models.size());
+    std::atomic<std::size_t> next{0};
+    auto worker = [&] {
+      PoseRegulationEnv env = MakeEnvironment(config_, robot_, sim_);
+      for (std::size_t m; (m = next++) < models.size();) {
+        const std::string path = (dir_ / models[m].file).string();
+        ActorPolicy policy(ParsePolicyFile(ReadFile(path), path).actor);
+        reports[m] = RunTestProtocol(env, goals, policy.AsFunction(), classifier_, false);
+      }
+    };
+    std::vector<std::thread> workers;
+    const unsigned threads =
+        std::max(1u, std::min<unsigned>(std::thread::hardware_concurrency(), models.size()));
+    for (unsigned t = 0; t < threads; ++t) workers.emplace_back(worker);
+    for (std::thread& t : workers) t.join();
+
+    std::ostringstream table;
+    table << "model,episode,level,reason,success_rate,success_at_0.1,success_at_0.2,"
+             "median_final_lin,median_final_ang,p95_final_lin,p95_final_ang\n";
+    std::size_t best = 0;
+    for (std::size_t m = 0; m < models.size(); ++m) {
+      const TestReport& r = reports[m];
+      table << models[m].file << "," << models[m].episode << "," << models[m].level << ","
+            << models[m].reason << "," << r.success_rate << "," << r.success_at_0_1 << ","
+            << r.success_at_0_2 << "," << r.median_final_lin << "," << r.median_final_ang << ","
+            << r.p95_final_lin << "," << r.p95_final_ang << "\n";
+      if (r.success_rate > reports[best].success_rate) best = m;
+      const std::string stem = fs::path(models[m].file).stem().string();
+      WriteFileAtomically((dir_ / "test" / (stem + ".csv")).string(),
+                          TestEpisodesCsv(r, classifier_));
+    }
+    WriteFileAtomically((dir_ / "tests.csv").string(), table.str());
+    // The best model: its file, and its test again with trajectories for the figures.
+    const std::string best_path = (dir_ / models[best].file).string();
+    WriteFileAtomically((dir_ / "best.model").string(), ReadFile(best_path));
+    PoseRegulationEnv env = MakeEnvironment(config_, robot_, sim_);
+    ActorPolicy policy(ParsePolicyFile(ReadFile(best_path), best_path).actor);
+    const TestReport best_report =
+        RunTestProtocol(env, goals, policy.AsFunction(), classifier_, true);
+    WriteFileAtomically((dir_ / "test" / "best.csv").string(),
+                        TestEpisodesCsv(best_report, classifier_));
+    WriteFileAtomically((dir_ / "test" / "best_trajectories.csv").string(),
+                        TrajectoriesCsv(best_report));
+    WriteFileAtomically((dir_ / "test" / "best_ccdf.csv").string(),
+                        CcdfCsv(best_report, classifier_));
+    WriteFileAtomically(
+        (dir_ / "summary.json").string(),
+        SummaryJson(best_report, "  \"best_model\": \"" + models[best].file +
+                                     "\",\n  \"episodes\": " + std::to_string(episode_) +
+                                     ",\n  \"env_steps\": " + std::to_string(env_steps_)));
+    for (std::size_t m = 0; m < models.size(); ++m) {
+      char line[200];
+      std::snprintf(line, sizeof line, "  %-34s %5.1f%%  (0.1: %5.1f%%, 0.2: %5.1f%%)%s\n",
+                    models[m].file.c_str(), 100 * reports[m].success_rate,
+                    100 * reports[m].success_at_0_1, 100 * reports[m].success_at_0_2,
+                    m == best ? "  <- best.model" : "");
+      progress_ << line;
+    }
+    return reports[best].success_rate;
+  }
+
+  TrainConfig config_;
+  RobotParams robot_;
+  TrainOptions options_;
+  std::ostream& progress_;
+  fs::path dir_;
+  SimKind sim_;
+  PoseRegulationEnv env_;
+  int obs_dim_;
+  Td3<float> td3_;
+  ReplayBuffer<float> replay_;
+  std::unique_ptr<ActionNoise> noise_;
+  Rng explore_, goal_rng_, eval_rng_;
+  GoalGenerator generator_;
+  DifficultyEvaluator evaluator_;
+  ClassifierConfig classifier_;
+  std::optional<CsvLog> episodes_log_, evaluations_log_, models_log_;
+  TransitionBatch<float> batch_;
+  Eigen::VectorXf input_;
+  Eigen::VectorXd eps_;
+  Eigen::VectorXd observation_;
+  int episode_{0};
+  std::int64_t env_steps_{0};
+  std::deque<bool> recent_;
+  bool interactive_{isatty(STDOUT_FILENO) != 0};
+};
+
+}  // namespace
+
+double Train(const TrainConfig& config, const RobotParams& robot, const TrainOptions& options,
+             std::ostream& progress) {
+  std::string error;
+  if (!config.Validate(&error)) throw ConfigError("config: " + error);
+  TrainingRun run(config, robot, options, progress);
+  return run.Run();
+}
+
+TrainConfig LoadRunConfig(const std::string& run_dir) {
+  TrainConfig config;
+  ApplyTrainConfigFile((fs::path(run_dir) / "config.yaml").string(), &config);
+  return config;
+}
+
+RobotParams LoadRunRobot(const std::string& run_dir) {
+  return LoadRobotFile((fs::path(run_dir) / "robot.yaml").string());
+}
+
+}  // namespace serl

@@ -1,0 +1,248 @@
+// serl plot: the paper's figures for one or several run directories, rendered by gnuplot.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <deque>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "serl/apps/atomic_file.h"
+#include "serl/apps/cli_options.h"
+#include "serl/apps/csv_table.h"
+
+namespace serl {
+namespace {
+
+namespace fs = std::filesystem;
+namespace po = boost::program_options;
+
+constexpr char kUsage[] =
+    "usage: serl plot DIR... [--out DIR] [--window N]\n"
+    "Renders, from training run directories (several compare agents), as PNG:\n"
+    "  learning_curve.png   success rate and return vs episode (moving average)\n"
+    "  fig4a_evaluations.png  every evaluation per agent: passed, failed, aborted by an SF\n"
+    "  fig4b_test_success.png test200 success of every saved model\n"
+    "  fig5_ccdf.png        CCDFs of the best models' final distances, tolerance lines\n"
+    "  trajectories.png     the first run's best model on 16 test goals\n"
+    "Needs gnuplot (Debian package gnuplot-nox).";
+
+std::string Name(const fs::path& run) { return run.filename().string(); }
+
+std::string Quoted(const std::string& s) { return "'" + s + "'"; }
+
+// Moving averages of success and return per episode, from episodes.csv.
+std::string LearningCurveData(const fs::path& run, int window) {
+  const CsvTable t = CsvTable::Read((run / "episodes.csv").string());
+  std::ostringstream out;
+  std::deque<double> success, returns;
+  double sum_s = 0, sum_r = 0;
+  for (std::size_t k = 0; k < t.rows(); ++k) {
+    success.push_back(t.Text(k, "label") == "S" ? 100.0 : 0.0);
+    returns.push_back(t.Number(k, "return"));
+    sum_s += success.back();
+    sum_r += returns.back();
+    if (static_cast<int>(success.size()) > window) {
+      sum_s -= success.front();
+      sum_r -= returns.front();
+      success.pop_front();
+      returns.pop_front();
+    }
+    out << t.Text(k, "episode") << " " << sum_s / success.size() << " " << sum_r / returns.size()
+        << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace
+
+int RunPlot(const CommandArgs& args) {
+  return RunGuarded("plot", [&] {
+    std::vector<std::string> dirs;
+    std::string out;
+    int window = 50;
+    po::options_description options("options");
+    options.add_options()("runs", po::value(&dirs)->multitoken(), "run directories (positional)")(
+        "out", po::value(&out), "figure directory (default DIR/figures for one run, figures/)")(
+        "window", po::value(&window)->default_value(50), "moving-average window (episodes)");
+    po::positional_options_description positional;
+    positional.add("runs", -1);
+    po::variables_map values;
+    po::options_description all;
+    all.add_options()("help,h", "show this help");
+    all.add(options);
+    po::store(po::command_line_parser(args).options(all).positional(positional).run(), values);
+    if (values.count("help")) {
+      std::printf("%s\n\n", kUsage);
+      std::cout << options << "\n";
+      return 0;
+    }
+    po::notify(values);
+    if (dirs.empty()) throw ConfigError("no run directory given (see serl plot --help)");
+    if (window < 1) throw ConfigError("--window: expected a positive number");
+    if (out.empty()) out = dirs.size() == 1 ? (fs::path(dirs[0]) / "figures").string() : "figures";
+    fs::create_directories(out);
+    const fs::path data = fs::path(out) / "data";
+    fs::create_directories(data);
+
+    std::ostringstream gp;
+    gp << "set terminal pngcairo size 1200,800 font ',11'\nset grid\nset key outside right\n";
+    // Learning curve: success and return, one line per run.
+    {
+      std::ostringstream success, returns;
+      for (std::size_t r = 0; r < dirs.size(); ++r) {
+        const std::string file = (data / (Name(dirs[r]) + "_curve.dat")).string();
+        WriteFileAtomically(file, LearningCurveData(dirs[r], window));
+        success << (r ? ", " : "plot ") << Quoted(file) << " using 1:2 with lines lw 2 title "
+                << Quoted(Name(dirs[r]));
+        returns << (r ? ", " : "plot ") << Quoted(file) << " using 1:3 with lines lw 2 title "
+                << Quoted(Name(dirs[r]));
+      }
+      gp << "set output " << Quoted(out + "/learning_curve.png") << "\n"
+         << "set multiplot layout 2,1 title 'Training (moving average over " << window
+         << " episodes)'\n"
+         << "set ylabel 'success (%)'\nset yrange [0:100]\n"
+         << success.str() << "\n"
+         << "set ylabel 'return'\nset yrange [*:*]\nset xlabel 'episode'\n"
+         << returns.str() << "\nunset multiplot\nunset xlabel\n";
+    }
+    // Fig. 4a: evaluations per agent.
+    {
+      std::ostringstream points;
+      std::ostringstream ytics;
+      for (std::size_t r = 0; r < dirs.size(); ++r) {
+        const CsvTable t = CsvTable::Read((fs::path(dirs[r]) / "evaluations.csv").string());
+        for (std::size_t k = 0; k < t.rows(); ++k) {
+          const std::string& o = t.Text(k, "outcome");
+          points << t.Text(k, "episode") << " " << r << " "
+                 << (o == "S"   ? 0
+                     : o == "F" ? 1
+                                : 2)
+                 << "\n";
+        }
+        ytics << (r ? ", " : "") << Quoted(Name(dirs[r])) << " " << r;
+      }
+      const std::string file = (data / "evaluations.dat").string();
+      WriteFileAtomically(file, points.str() + "\n");
+      gp << "set output " << Quoted(out + "/fig4a_evaluations.png") << "\n"
+         << "set title 'Evaluations (Fig. 4a)'\nset xlabel 'episode'\nset ylabel ''\n"
+         << "set ytics (" << ytics.str() << ")\nset yrange [-0.5:" << dirs.size() - 0.5 << "]\n"
+         << "set palette defined (0 '#2ca02c', 1 '#ff7f0e', 2 '#d62728')\nset cbrange [0:2]\n"
+         << "unset colorbox\n"
+         << "plot " << Quoted(file) << " using 1:2:3 with points pt 7 ps 1.5 palette notitle, "
+         << "NaN with points pt 7 lc rgb '#2ca02c' title 'passed', "
+         << "NaN with points pt 7 lc rgb '#ff7f0e' title 'failed', "
+         << "NaN with points pt 7 lc rgb '#d62728' title 'aborted (SF)'\n"
+         << "unset ytics\nset ytics\nset yrange [*:*]\nunset title\n";
+    }
+    // Fig. 4b: test success of every saved model.
+    {
+      std::ostringstream plot;
+      for (std::size_t r = 0; r < dirs.size(); ++r) {
+        const fs::path tests = fs::path(dirs[r]) / "tests.csv";
+        if (!fs::exists(tests)) continue;
+        const CsvTable t = CsvTable::Read(tests.string());
+        std::ostringstream rows;
+        for (std::size_t k = 0; k < t.rows(); ++k)
+          rows << t.Text(k, "episode") << " " << 100 * t.Number(k, "success_rate") << "\n";
+        const std::string file = (data / (Name(dirs[r]) + "_tests.dat")).string();
+        WriteFileAtomically(file, rows.str());
+        plot << (plot.tellp() > 0 ? ", " : "plot ") << Quoted(file)
+             << " using 1:2 with linespoints pt 7 lw 2 title " << Quoted(Name(dirs[r]));
+      }
+      if (plot.tellp() > 0) {
+        gp << "set output " << Quoted(out + "/fig4b_test_success.png") << "\n"
+           << "set title 'Test success of the saved models (Fig. 4b)'\nset xlabel 'episode'\n"
+           << "set ylabel 'test200 success (%)'\nset yrange [0:100]\n"
+           << plot.str() << "\nset yrange [*:*]\nunset title\n";
+      }
+    }
+    // Fig. 5: CCDFs of the best models' final distances over the tolerances.
+    {
+      std::ostringstream lin, ang;
+      for (std::size_t r = 0; r < dirs.size(); ++r) {
+        const fs::path ccdf = fs::path(dirs[r]) / "test" / "best_ccdf.csv";
+        if (!fs::exists(ccdf)) continue;
+        const CsvTable t = CsvTable::Read(ccdf.string());
+        std::ostringstream rows;
+        for (std::size_t k = 0; k < t.rows(); ++k)
+          rows << std::max(1e-3, t.Number(k, "lin_over_tol")) << " " << t.Number(k, "ccdf_lin")
+               << " " << std::max(1e-3, t.Number(k, "ang_over_tol")) << " "
+               << t.Number(k, "ccdf_ang") << "\n";
+        const std::string file = (data / (Name(dirs[r]) + "_ccdf.dat")).string();
+        WriteFileAtomically(file, rows.str());
+        lin << ", " << Quoted(file) << " using 1:2 with steps lw 2 title " << Quoted(Name(dirs[r]));
+        ang << ", " << Quoted(file) << " using 3:4 with steps lw 2 title " << Quoted(Name(dirs[r]));
+      }
+      if (lin.tellp() > 0) {
+        gp << "set output " << Quoted(out + "/fig5_ccdf.png") << "\n"
+           << "set multiplot layout 1,2 title 'CCDF of the final distances of the best models "
+              "(Fig. 5)'\nset logscale x\nset xrange [1e-3:*]\nset yrange [0:1]\n"
+           << "set arrow 1 from 1, graph 0 to 1, graph 1 nohead dt 2 lw 2 lc rgb 'black'\n"
+           << "set xlabel 'final linear distance / tolerance'\nset ylabel 'P(X > x)'\n"
+           << "plot NaN notitle" << lin.str() << "\n"
+           << "set xlabel 'final angular distance / tolerance'\n"
+           << "plot NaN notitle" << ang.str() << "\n"
+           << "unset multiplot\nunset logscale x\nunset arrow 1\nset xrange [*:*]\nset yrange "
+              "[*:*]\n";
+      }
+    }
+    // Trajectories of the first run's best model: 16 goals, heading arrows every second.
+    {
+      const fs::path traj = fs::path(dirs[0]) / "test" / "best_trajectories.csv";
+      const fs::path goals = fs::path(dirs[0]) / "test" / "best.csv";
+      if (fs::exists(traj) && fs::exists(goals)) {
+        const CsvTable t = CsvTable::Read(traj.string());
+        const CsvTable g = CsvTable::Read(goals.string());
+        gp << "set output " << Quoted(out + "/trajectories.png") << "\n"
+           << "set terminal pngcairo size 1600,1600 font ',9'\n"
+           << "set multiplot layout 4,4 title "
+           << Quoted(Name(dirs[0]) +
+                     ": best model, test goals 0-15 (path, heading every 1 s, goal in red)")
+           << "\n"
+           << "set size ratio -1\nunset key\nunset xlabel\nunset ylabel\n";
+        for (int goal = 0; goal < 16 && goal < static_cast<int>(g.rows()); ++goal) {
+          std::ostringstream path, arrows;
+          for (std::size_t k = 0; k < t.rows(); ++k) {
+            if (std::stoi(t.Text(k, "goal")) != goal) continue;
+            const double x = t.Number(k, "x"), y = t.Number(k, "y"), th = t.Number(k, "theta");
+            path << x << " " << y << "\n";
+            if (std::stoi(t.Text(k, "step")) % 20 == 0)
+              arrows << x << " " << y << " " << 0.25 * std::cos(th) << " " << 0.25 * std::sin(th)
+                     << "\n";
+          }
+          const double gx = g.Number(goal, "goal_x"), gy = g.Number(goal, "goal_y"),
+                       gth = g.Number(goal, "goal_theta");
+          const std::string stem = (data / ("traj_" + std::to_string(goal))).string();
+          WriteFileAtomically(stem + "_path.dat", path.str());
+          WriteFileAtomically(stem + "_arrows.dat", arrows.str());
+          gp << "set title 'goal " << goal << ": " << g.Text(goal, "label") << "'\n"
+             << "set arrow 2 from " << gx << "," << gy << " rto " << 0.4 * std::cos(gth) << ","
+             << 0.4 * std::sin(gth) << " lw 3 lc rgb '#d62728'\n"
+             << "plot " << Quoted(stem + "_path.dat")
+             << " using 1:2 with lines lw 2 lc rgb '#1f77b4', " << Quoted(stem + "_arrows.dat")
+             << " using 1:2:3:4 with vectors lc rgb '#444444', "
+             << "'-' using 1:2 with points pt 7 ps 1.5 lc rgb '#d62728'\n"
+             << gx << " " << gy << "\ne\n";
+        }
+        gp << "unset multiplot\nunset arrow 2\n";
+      }
+    }
+    const std::string script = (fs::path(out) / "figures.gp").string();
+    WriteFileAtomically(script, gp.str());
+    if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
+      throw ConfigError("gnuplot not found: install the Debian package gnuplot-nox (" + script +
+                        " is written)");
+    if (std::system(("gnuplot " + Quoted(script) + " 2>" + Quoted(out + "/gnuplot.log")).c_str()) !=
+        0)
+      throw ConfigError("gnuplot failed on " + script + " (see " + out + "/gnuplot.log)");
+    std::printf(
+        "figures in %s/: learning_curve.png fig4a_evaluations.png fig4b_test_success.png "
+        "fig5_ccdf.png trajectories.png\n",
+        out.c_str());
+    return 0;
+  });
+}
+
+}  // namespace serl

@@ -1,0 +1,83 @@
+// serl train: train an agent (a preset, overridden by a config file and flags) into a run dir.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "serl/apps/cli_options.h"
+#include "serl/apps/data_paths.h"
+#include "serl/apps/robot_file.h"
+#include "serl/apps/trainer.h"
+
+namespace serl {
+namespace {
+
+namespace po = boost::program_options;
+
+constexpr char kUsage[] =
+    "usage: serl train --preset ours|bl|bl_dm|bl_epn|paper [--config FILE] [--robot FILE]\n"
+    "                  [--sim ode|kinematic] [--seed N] [--episodes N] --out DIR [--resume]\n"
+    "Trains TD3 (+ Difficulty Manager, + Episodic Noise as the preset says) on the\n"
+    "pose-regulation task, writes the run into DIR (config, robot, episodes.csv,\n"
+    "evaluations.csv, models/, checkpoint.ckpt), then runs the test protocol on every saved\n"
+    "model and keeps the best as DIR/best.model. --resume continues DIR from its last\n"
+    "checkpoint with DIR's own config (only --episodes may extend it).";
+
+std::string Joined(const CommandArgs& args) {
+  std::string line = "serl train";
+  for (const std::string& a : args) line += " " + a;
+  return line;
+}
+
+}  // namespace
+
+int RunTrain(const CommandArgs& args) {
+  return RunGuarded("train", [&] {
+    std::string preset, config_file, robot_path, sim, out;
+    std::uint64_t seed = 0;
+    int episodes = 0;
+    po::options_description options("options");
+    options.add_options()("preset", po::value(&preset)->default_value("ours"),
+                          "data/configs/<preset>.yaml: ours, bl, bl_dm, bl_epn, paper")(
+        "config", po::value(&config_file), "YAML file overriding the preset key by key")(
+        "robot", po::value(&robot_path), "robot file (default: the config's, robots/default.yaml)")(
+        "sim", po::value(&sim), "simulator: ode or kinematic (default: the config's)")(
+        "seed", po::value(&seed), "run seed (default: the config's)")(
+        "episodes", po::value(&episodes), "training episodes (default: the config's)")(
+        "out", po::value(&out)->required(), "run directory")(
+        "resume", po::bool_switch(), "continue DIR from its last checkpoint");
+    po::variables_map values;
+    if (!ParseCommandLine(args, options, kUsage, &values)) return 0;
+    const bool resume = values["resume"].as<bool>();
+
+    TrainConfig config;
+    RobotParams robot;
+    if (!resume && std::filesystem::exists(out + "/config.yaml"))
+      throw ConfigError(out +
+                        ": already holds a run; continue it with --resume or choose another --out");
+    if (resume && std::filesystem::exists(out + "/config.yaml")) {
+      for (const char* fixed : {"preset", "config", "robot", "sim", "seed"}) {
+        if (!values[fixed].defaulted() && values.count(fixed))
+          throw ConfigError(std::string("--") + fixed + ": a resumed run keeps its own (" + out +
+                            "/config.yaml)");
+      }
+      config = LoadRunConfig(out);
+      robot = LoadRunRobot(out);
+    } else {
+      config = LoadPreset(preset);
+      if (!config_file.empty()) ApplyTrainConfigFile(config_file, &config);
+      if (values.count("sim")) config.sim = sim;
+      if (values.count("seed")) config.seed = seed;
+      if (values.count("robot")) config.robot = robot_path;
+      const std::string robot_file =
+          std::filesystem::exists(config.robot) ? config.robot : DataPath(config.robot);
+      robot = LoadRobotFile(robot_file);
+    }
+    if (values.count("episodes")) config.episodes = episodes;
+    const double best = Train(config, robot, {out, resume, Joined(args)}, std::cout);
+    std::printf("best test success on %s: %.1f%% (%s/best.model)\n",
+                config.training.test_goals.c_str(), 100 * best, out.c_str());
+    return 0;
+  });
+}
+
+}  // namespace serl

@@ -1,0 +1,147 @@
+// End-to-end: a short training writes every file of a run; a run killed mid-way and resumed
+// writes exactly what an uninterrupted run does; serl eval and serl plot work on the result.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+
+#include "serl/apps/atomic_file.h"
+#include "serl/apps/command.h"
+#include "serl/apps/csv_table.h"
+
+namespace serl {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A fresh directory under the temp dir.
+fs::path Scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("serl_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// A small, quick run on the kinematic simulator; the paper's network sizes keep episodes slow
+// enough that a kill lands mid-run.
+fs::path SmallConfig(const fs::path& dir) {
+  WriteFileAtomically((dir / "goals.csv").string(),
+                      "x,y,theta\n0.5,0.2,0.3\n-0.4,0.6,-1.0\n1,1,2\n");
+  const std::string config =
+      "sim: kinematic\n"
+      "seed: 7\n"
+      "episodes: 12\n"
+      "env:\n  max_steps: 150\n"
+      "curriculum:\n  evaluation_goals: 4\n  window: 2\n  eta: 0.6\n"
+      "training:\n  learning_starts: 100\n  checkpoint_every_episodes: 3\n"
+      "  test_goals: " +
+      (dir / "goals.csv").string() +
+      "\n"
+      "  save_every_episodes: 5\n";
+  WriteFileAtomically((dir / "small.yaml").string(), config);
+  return dir / "small.yaml";
+}
+
+int Run(const std::vector<std::string>& args) {
+  if (args[0] == "train") return RunTrain({args.begin() + 1, args.end()});
+  if (args[0] == "eval") return RunEval({args.begin() + 1, args.end()});
+  return RunPlot({args.begin() + 1, args.end()});
+}
+
+TEST_CASE("A short training writes every file of its run directory", "[apps][training]") {
+  const fs::path dir = Scratch("train");
+  const fs::path config = SmallConfig(dir);
+  const fs::path run = dir / "run";
+  REQUIRE(Run({"train", "--preset", "bl", "--config", config.string(), "--out", run.string()}) ==
+          0);
+  for (const char* file :
+       {"config.yaml", "robot.yaml", "run.yaml", "episodes.csv", "evaluations.csv", "models.csv",
+        "checkpoint.ckpt", "tests.csv", "best.model", "summary.json", "test/best.csv",
+        "test/best_trajectories.csv", "test/best_ccdf.csv"}) {
+    INFO(file);
+    CHECK(fs::exists(run / file));
+  }
+  const CsvTable episodes = CsvTable::Read((run / "episodes.csv").string());
+  CHECK(episodes.rows() == 12);
+  CHECK(episodes.Text(11, "episode") == "12");
+  for (const char* column :
+       {"goal_x", "initial_lin", "label", "return", "final_lin", "steps", "level", "noise_scale"})
+    CHECK(episodes.HasColumn(column));
+  // bl saves a model every save_every_episodes (5): after episodes 5 and 10.
+  const CsvTable models = CsvTable::Read((run / "models.csv").string());
+  REQUIRE(models.rows() >= 2);
+  CHECK(models.Text(0, "reason") == "every5");
+  CHECK(fs::exists(run / models.Text(0, "file")));
+  const std::string run_yaml = ReadFile((run / "run.yaml").string());
+  CHECK_THAT(run_yaml, Catch::Contains("seed: 7") && Catch::Contains("git_revision: "));
+  CHECK_THAT(ReadFile((run / "config.yaml").string()), Catch::Contains("preset: \"bl\""));
+
+  SECTION("serl eval runs a policy file and writes its summary") {
+    const fs::path out = dir / "eval";
+    REQUIRE(Run({"eval", "--policy", (run / "best.model").string(), "--goals",
+                 (dir / "goals.csv").string(), "--out", out.string()}) == 0);
+    const std::string summary = ReadFile((out / "summary.json").string());
+    for (const char* key : {"\"success_rate\"", "\"goals\": 3", "\"median_final_lin\"",
+                            "\"median_final_ang\"", "\"p95_final_lin\"", "\"p95_final_ang\""})
+      CHECK_THAT(summary, Catch::Contains(key));
+    CHECK(CsvTable::Read((out / "goals.csv").string()).rows() == 3);
+    CHECK(Run({"eval", "--policy", (run / "episodes.csv").string()}) == 1);  // not a policy
+  }
+  SECTION("serl plot renders every figure") {
+    const fs::path figures = dir / "figures";
+    REQUIRE(Run({"plot", run.string(), run.string(), "--out", figures.string()}) == 0);
+    for (const char* png : {"learning_curve.png", "fig4a_evaluations.png", "fig4b_test_success.png",
+                            "fig5_ccdf.png", "trajectories.png"}) {
+      INFO(png);
+      REQUIRE(fs::exists(figures / png));
+      CHECK(fs::file_size(figures / png) > 1000);
+    }
+  }
+}
+
+TEST_CASE("A run killed at any moment resumes to the same results", "[apps][training][slow]") {
+  const fs::path dir = Scratch("resume");
+  const fs::path config = SmallConfig(dir);
+  const fs::path whole = dir / "whole", killed = dir / "killed";
+  REQUIRE(Run({"train", "--config", config.string(), "--out", whole.string()}) == 0);
+
+  // The same run as a process, killed with SIGKILL once it is past its first checkpoint.
+  std::fflush(stdout);  // the child must not inherit (and print again) buffered output
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    std::freopen("/dev/null", "w", stdout);
+    execl(SERL_BINARY, SERL_BINARY, "train", "--config", config.c_str(), "--out", killed.c_str(),
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  bool past_checkpoint = false;
+  while (!past_checkpoint && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (fs::exists(killed / "checkpoint.ckpt") && fs::exists(killed / "episodes.csv"))
+      past_checkpoint = CsvTable::Read((killed / "episodes.csv").string()).rows() >= 5;
+  }
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  REQUIRE(past_checkpoint);
+  REQUIRE(WIFSIGNALED(status));  // killed, not finished
+  REQUIRE_FALSE(fs::exists(killed / "tests.csv"));
+
+  REQUIRE(Run({"train", "--out", killed.string(), "--resume"}) == 0);
+  for (const char* file : {"episodes.csv", "evaluations.csv", "models.csv", "tests.csv",
+                           "summary.json", "best.model", "checkpoint.ckpt"}) {
+    INFO(file);
+    CHECK(ReadFile((killed / file).string()) == ReadFile((whole / file).string()));
+  }
+  CHECK(Run({"train", "--out", killed.string(), "--resume", "--seed", "3"}) == 1);
+}
+
+}  // namespace
+}  // namespace serl
