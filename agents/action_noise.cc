@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "serl/kinematics/enum_names.h"
 #include "serl/kinematics/validate.h"
 
 namespace serl {
@@ -39,18 +40,14 @@ std::unique_ptr<ActionNoise> MakeActionNoise(int dim, const NoiseConfig& config)
   return std::make_unique<EpisodicNoise>(dim, config);
 }
 
-std::string_view ToString(NoiseKind kind) {
-  return kind == NoiseKind::kGaussian ? "gaussian" : "episodic";
-}
+namespace {
 
-bool Parse(std::string_view name, NoiseKind* kind) {
-  for (NoiseKind k : {NoiseKind::kGaussian, NoiseKind::kEpisodic}) {
-    if (name == ToString(k)) {
-      *kind = k;
-      return true;
-    }
-  }
-  return false;
-}
+constexpr EnumNames<NoiseKind, 2> kNoiseNames{
+    {{NoiseKind::kGaussian, "gaussian"}, {NoiseKind::kEpisodic, "episodic"}}};
+
+}  // namespace
+
+std::string_view ToString(NoiseKind kind) { return NameOf(kNoiseNames, kind); }
+bool Parse(std::string_view name, NoiseKind* kind) { return ValueOf(kNoiseNames, name, kind); }
 
 }  // namespace serl

@@ -10,6 +10,7 @@
 #include "serl/dynamics/kinematic_simulator.h"
 #include "serl/dynamics/ode_simulator.h"
 #include "serl/dynamics/pose_regulation_env.h"
+#include "serl/dynamics/simulator_factory.h"
 
 namespace serl {
 namespace {
@@ -90,12 +91,8 @@ int main(int argc, char** argv) {
              std::chrono::duration<double>(Clock::now() - start).count());
     }
     for (const bool ode : {true, false}) {
-      std::unique_ptr<Simulator> sim;
-      if (ode) {
-        sim = std::make_unique<OdeSimulator>(robot);
-      } else {
-        sim = std::make_unique<KinematicSimulator>(robot);
-      }
+      std::unique_ptr<Simulator> sim =
+          MakeSimulator(ode ? SimKind::kOde : SimKind::kKinematic, robot);
       PoseRegulationEnv env(std::move(sim), robot, EnvConfig{});
       Report("env_step", ode ? "ode" : "kinematic", load, steps,
              MeasureEnv(env, steps, consistent));

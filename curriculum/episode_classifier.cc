@@ -25,8 +25,11 @@ bool ClassifierConfig::Validate(std::string* error) const {
 }
 
 double NormalizedFinalDistance(const EpisodeDistances& d, const ClassifierConfig& config) {
-  return std::max(d.final_linear_m / std::max(d.initial_linear_m, config.success_distance_m),
-                  d.final_angular_rad / std::max(d.initial_angular_rad, config.success_angle_rad));
+  const auto normalized = [](double final, double initial, double tolerance) {
+    return final < tolerance ? 0.0 : final / std::max(initial, tolerance);
+  };
+  return std::max(normalized(d.final_linear_m, d.initial_linear_m, config.success_distance_m),
+                  normalized(d.final_angular_rad, d.initial_angular_rad, config.success_angle_rad));
 }
 
 EpisodeLabel Classify(const EpisodeDistances& d, const ClassifierConfig& config) {

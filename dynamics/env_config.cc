@@ -1,5 +1,6 @@
 #include "serl/dynamics/env_config.h"
 
+#include "serl/kinematics/enum_names.h"
 #include "serl/kinematics/validate.h"
 
 namespace serl {
@@ -21,32 +22,24 @@ bool EnvConfig::Validate(std::string* error) const {
          CheckInRange(error, "observation_clip", observation_clip, 1.0, 1e3);
 }
 
+namespace {
+
+constexpr EnumNames<WheelReference, 2> kWheelReferenceNames{
+    {{WheelReference::kCom, "com"}, {WheelReference::kIk, "ik"}}};
+constexpr EnumNames<ObservationLayout, 2> kObservationNames{
+    {{ObservationLayout::kPaper, "paper"}, {ObservationLayout::kPaperSteer, "paper_steer"}}};
+
+}  // namespace
+
 std::string_view ToString(WheelReference reference) {
-  return reference == WheelReference::kCom ? "com" : "ik";
+  return NameOf(kWheelReferenceNames, reference);
 }
-
-std::string_view ToString(ObservationLayout layout) {
-  return layout == ObservationLayout::kPaper ? "paper" : "paper_steer";
-}
-
+std::string_view ToString(ObservationLayout layout) { return NameOf(kObservationNames, layout); }
 bool Parse(std::string_view name, WheelReference* reference) {
-  for (WheelReference r : {WheelReference::kCom, WheelReference::kIk}) {
-    if (name == ToString(r)) {
-      *reference = r;
-      return true;
-    }
-  }
-  return false;
+  return ValueOf(kWheelReferenceNames, name, reference);
 }
-
 bool Parse(std::string_view name, ObservationLayout* layout) {
-  for (ObservationLayout l : {ObservationLayout::kPaper, ObservationLayout::kPaperSteer}) {
-    if (name == ToString(l)) {
-      *layout = l;
-      return true;
-    }
-  }
-  return false;
+  return ValueOf(kObservationNames, name, layout);
 }
 
 }  // namespace serl

@@ -7,15 +7,6 @@
 #include "serl/kinematics/angle.h"
 
 namespace serl {
-namespace {
-
-// Number of whole physics steps in dt (rounded, so 0.05 / 0.005 gives 10, not 9).
-int StepsIn(double dt_s, double physics_dt_s) {
-  return std::max(1, static_cast<int>(std::lround(dt_s / physics_dt_s)));
-}
-
-}  // namespace
-
 KinematicSimulator::KinematicSimulator(const RobotParams& robot_file, const PlantOptions& options,
                                        double physics_dt_s)
     : robot_file_(robot_file),
@@ -40,7 +31,7 @@ void KinematicSimulator::Reset(const Pose2& start, std::uint64_t seed) {
 void KinematicSimulator::Command(const WheelCommands& commands) { commands_ = commands; }
 
 void KinematicSimulator::Advance(double dt_s) {
-  for (int k = StepsIn(dt_s, physics_dt_s_); k > 0; --k) PhysicsStep();
+  for (int k = PhysicsStepsIn(dt_s, physics_dt_s_); k > 0; --k) PhysicsStep();
   measured_ = noise_.Measure(truth_);
 }
 

@@ -60,10 +60,6 @@ Eigen::Matrix3d Rotation(dBodyID body) {
   return out;
 }
 
-int StepsIn(double dt_s, double physics_dt_s) {
-  return std::max(1, static_cast<int>(std::lround(dt_s / physics_dt_s)));
-}
-
 }  // namespace
 
 bool OdeConfig::Validate(std::string* error) const {
@@ -223,7 +219,7 @@ void OdeSimulator::Reset(const Pose2& start, std::uint64_t seed) {
 void OdeSimulator::Command(const WheelCommands& commands) { commands_ = commands; }
 
 void OdeSimulator::Advance(double dt_s) {
-  for (int k = StepsIn(dt_s, config_.physics_dt_s); k > 0 && Healthy(); --k) PhysicsStep();
+  for (int k = PhysicsStepsIn(dt_s, config_.physics_dt_s); k > 0 && Healthy(); --k) PhysicsStep();
   ReadTruth();
   CheckHealth();
   measured_ = noise_.Measure(truth_);

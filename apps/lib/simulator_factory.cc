@@ -1,7 +1,6 @@
 #include "serl/apps/simulator_factory.h"
 
 #include "serl/apps/config_error.h"
-#include "serl/dynamics/kinematic_simulator.h"
 
 namespace serl {
 
@@ -9,12 +8,6 @@ SimKind ParseSimKind(const std::string& name) {
   if (name == "ode") return SimKind::kOde;
   if (name == "kinematic") return SimKind::kKinematic;
   throw ConfigError("--sim: expected 'ode' or 'kinematic', got '" + name + "'");
-}
-
-std::unique_ptr<Simulator> MakeSimulator(SimKind kind, const RobotParams& robot_file,
-                                         const PlantOptions& plant, const OdeConfig& ode) {
-  if (kind == SimKind::kOde) return std::make_unique<OdeSimulator>(robot_file, plant, ode);
-  return std::make_unique<KinematicSimulator>(robot_file, plant, ode.physics_dt_s);
 }
 
 }  // namespace serl

@@ -21,8 +21,12 @@ TEST_CASE("Classifier boundaries follow eq. (2)", "[curriculum]") {
   CHECK(Classify(D(2.0, 1.0, 0.1, 0.96), c) == EpisodeLabel::kSeriousFailure);  // angle decides
   CHECK(Classify(D(2.0, 1.0, 3.0, 0.0), c) == EpisodeLabel::kSeriousFailure);   // went away
   // A goal that starts on the robot is normalized by the tolerance, not by ~0.
-  CHECK(NormalizedFinalDistance(D(0.0, 0.5, 0.04, 0.1), c) == Approx(0.8));
+  CHECK(NormalizedFinalDistance(D(0.0, 0.5, 0.06, 0.1), c) == Approx(1.2));
   CHECK(Classify(D(0.0, 0.5, 0.1, 0.1), c) == EpisodeLabel::kSeriousFailure);  // 0.1/0.05 = 2
+  // A distance that ends inside its tolerance is done: it cannot make a serious failure.
+  CHECK(NormalizedFinalDistance(D(1.0, 0.01, 0.5, 0.048), c) == Approx(0.5));
+  CHECK(Classify(D(1.0, 0.01, 0.5, 0.048), c) == EpisodeLabel::kFailure);
+  CHECK(Classify(D(0.01, 1.0, 0.049, 0.98), c) == EpisodeLabel::kSeriousFailure);
   CHECK(ToString(EpisodeLabel::kSeriousFailure) == "SF");
 }
 

@@ -3,19 +3,16 @@
 #include <catch2/catch.hpp>
 
 #include "serl/kinematics/angle.h"
+#include "support/wheel_commands.h"
 
 namespace serl {
 namespace {
 
-WheelCommands All(double steer_rad, double spin_radps) {
-  WheelCommands c;
-  for (WheelCommand& w : c) w = {steer_rad, spin_radps};
-  return c;
-}
+using testing::AllWheels;
 
 TEST_CASE("Kinematic simulator drives straight exactly and limits the wheel speed", "[dynamics]") {
   KinematicSimulator sim{RobotParams{}};
-  sim.Command(All(0.0, 50.0));  // asks 5 m/s, the motor gives 1 m/s
+  sim.Command(AllWheels(0.0, 50.0));  // asks 5 m/s, the motor gives 1 m/s
   for (int k = 0; k < 20; ++k) sim.Advance(0.05);
   CHECK(sim.State().pose.x_m == Approx(1.0).epsilon(1e-12));
   CHECK(sim.State().twist.vx_mps == Approx(1.0).epsilon(1e-12));
@@ -23,7 +20,7 @@ TEST_CASE("Kinematic simulator drives straight exactly and limits the wheel spee
 
 TEST_CASE("Kinematic simulator steers at the rate limit", "[dynamics]") {
   KinematicSimulator sim{RobotParams{}};
-  sim.Command(All(-1.0, 0.0));
+  sim.Command(AllWheels(-1.0, 0.0));
   sim.Advance(0.05);
   for (const WheelState& w : sim.State().wheels) CHECK(w.steer_rad == Approx(-0.2).epsilon(1e-12));
   sim.Advance(0.25);
@@ -38,9 +35,9 @@ TEST_CASE("Kinematic simulator: mismatch moves the robot, the encoders do not se
   KinematicSimulator sim{RobotParams{}, mismatch};
   // The wheels start physically straight, so the encoders read −0.2: first steer to 0.
   CHECK(sim.State().wheels[0].steer_rad == Approx(-0.2));
-  sim.Command(All(0.0, 0.0));
+  sim.Command(AllWheels(0.0, 0.0));
   sim.Advance(0.1);
-  sim.Command(All(0.0, 5.0));
+  sim.Command(AllWheels(0.0, 5.0));
   for (int k = 0; k < 20; ++k) sim.Advance(0.05);
   const Pose2 p = sim.State().pose;
   CHECK(std::hypot(p.x_m, p.y_m) == Approx(0.45).epsilon(1e-12));
@@ -52,7 +49,7 @@ TEST_CASE("Kinematic simulator: a dead motor's wheel rolls with the others", "[d
   PlantOptions dead;
   dead.drive_torque_scale = {0.0, 1.0, 1.0, 1.0};
   KinematicSimulator sim{RobotParams{}, dead};
-  sim.Command(All(0.0, 5.0));
+  sim.Command(AllWheels(0.0, 5.0));
   for (int k = 0; k < 20; ++k) sim.Advance(0.05);
   CHECK(sim.State().pose.x_m == Approx(0.5).epsilon(1e-12));
   CHECK(sim.State().wheels[0].spin_rate_radps == Approx(5.0).epsilon(1e-12));

@@ -3,15 +3,12 @@
 #include <catch2/catch.hpp>
 
 #include "serl/kinematics/angle.h"
+#include "support/wheel_commands.h"
 
 namespace serl {
 namespace {
 
-WheelCommands All(double steer_rad, double spin_radps) {
-  WheelCommands c;
-  for (WheelCommand& w : c) w = {steer_rad, spin_radps};
-  return c;
-}
+using testing::AllWheels;
 
 void Run(Simulator& sim, const WheelCommands& commands, double seconds) {
   sim.Command(commands);
@@ -20,7 +17,7 @@ void Run(Simulator& sim, const WheelCommands& commands, double seconds) {
 
 TEST_CASE("ODE signs: positive spin rolls forward, positive steer turns CCW", "[dynamics][ode]") {
   OdeSimulator sim{RobotParams{}};
-  Run(sim, All(0.0, 5.0), 1.0);
+  Run(sim, AllWheels(0.0, 5.0), 1.0);
   const SimState s = sim.State();
   CHECK(s.pose.x_m > 0.45);
   CHECK(std::abs(s.pose.y_m) < 1e-3);
@@ -28,9 +25,9 @@ TEST_CASE("ODE signs: positive spin rolls forward, positive steer turns CCW", "[
   for (const WheelState& w : s.wheels) CHECK(w.spin_rate_radps == Approx(5.0).epsilon(0.01));
 
   sim.Reset(Pose2{}, 0);
-  Run(sim, All(0.5, 0.0), 1.0);  // steer only
+  Run(sim, AllWheels(0.5, 0.0), 1.0);  // steer only
   for (const WheelState& w : sim.State().wheels) CHECK(w.steer_rad == Approx(0.5).margin(0.01));
-  Run(sim, All(0.5, 5.0), 1.0);  // then drive: the robot moves along +0.5 rad
+  Run(sim, AllWheels(0.5, 5.0), 1.0);  // then drive: the robot moves along +0.5 rad
   const Pose2 p = sim.State().pose;
   CHECK(std::atan2(p.y_m, p.x_m) == Approx(0.5).margin(0.02));
   CHECK(std::abs(p.theta_rad) < 0.01);
@@ -39,7 +36,7 @@ TEST_CASE("ODE signs: positive spin rolls forward, positive steer turns CCW", "[
 TEST_CASE("ODE steering reaches its target at the rate limit without overshoot",
           "[dynamics][ode]") {
   OdeSimulator sim{RobotParams{}};
-  sim.Command(All(1.0, 0.0));
+  sim.Command(AllWheels(1.0, 0.0));
   double max_steer = 0.0;
   double steer_at_100ms = 0.0;
   for (int k = 1; k <= 20; ++k) {
@@ -54,7 +51,7 @@ TEST_CASE("ODE steering reaches its target at the rate limit without overshoot",
 
 TEST_CASE("ODE reset is deterministic and two simulators coexist", "[dynamics][ode]") {
   OdeSimulator a{RobotParams{}}, b{RobotParams{}};
-  const WheelCommands c = All(0.3, 4.0);
+  const WheelCommands c = AllWheels(0.3, 4.0);
   a.Reset(Pose2{1.0, -2.0, 0.5}, 3);
   Run(a, c, 1.0);
   const Pose2 first = a.State().pose;
@@ -73,8 +70,8 @@ TEST_CASE("ODE mismatch: a larger wheel radius drives further", "[dynamics][ode]
   PlantOptions big;
   big.radius_scale = {1.05, 1.05, 1.05, 1.05};
   OdeSimulator nominal{RobotParams{}}, scaled{RobotParams{}, big};
-  Run(nominal, All(0.0, 5.0), 2.0);
-  Run(scaled, All(0.0, 5.0), 2.0);
+  Run(nominal, AllWheels(0.0, 5.0), 2.0);
+  Run(scaled, AllWheels(0.0, 5.0), 2.0);
   CHECK(scaled.State().pose.x_m / nominal.State().pose.x_m == Approx(1.05).epsilon(0.01));
 }
 
@@ -83,7 +80,7 @@ TEST_CASE("ODE mismatch: a steering offset turns the wheel and hides it from the
   PlantOptions offset;
   offset.steer_offset_rad = {0.1, 0.1, 0.1, 0.1};
   OdeSimulator sim{RobotParams{}, offset};
-  Run(sim, All(0.0, 5.0), 2.0);
+  Run(sim, AllWheels(0.0, 5.0), 2.0);
   const Pose2 p = sim.State().pose;
   CHECK(std::atan2(p.y_m, p.x_m) == Approx(0.1).margin(0.01));  // true direction
   for (const WheelState& w : sim.State().wheels) CHECK(w.steer_rad == Approx(0.0).margin(1e-3));
@@ -93,7 +90,7 @@ TEST_CASE("ODE fault: a dead drive motor rolls freely and slows the robot", "[dy
   PlantOptions dead;
   dead.drive_torque_scale = {1.0, 0.0, 1.0, 1.0};
   OdeSimulator sim{RobotParams{}, dead};
-  Run(sim, All(0.0, 5.0), 2.0);
+  Run(sim, AllWheels(0.0, 5.0), 2.0);
   // The free wheel still turns with the ground (about 5 rad/s) without its motor's torque.
   CHECK(sim.State().wheels[1].spin_rate_radps == Approx(5.0).epsilon(0.05));
   CHECK(sim.State().pose.x_m > 0.8);
@@ -104,7 +101,7 @@ TEST_CASE("ODE sensor noise changes the readings, not the robot", "[dynamics][od
   noisy.pose_noise_m = 0.01;
   noisy.steer_noise_rad = 0.01;
   OdeSimulator sim{RobotParams{}, noisy};
-  Run(sim, All(0.0, 5.0), 1.0);
+  Run(sim, AllWheels(0.0, 5.0), 1.0);
   const Pose2 truth = sim.TruePose();
   const Pose2 seen = sim.State().pose;
   CHECK(seen.x_m != truth.x_m);
@@ -117,7 +114,7 @@ TEST_CASE("An exploded ODE state is unhealthy with its reason", "[dynamics][ode]
   strict.max_speed_mps = 0.2;  // driving at 0.5 m/s counts as an explosion
   OdeSimulator sim{RobotParams{}, PlantOptions{}, strict};
   CHECK(sim.Healthy());
-  Run(sim, All(0.0, 5.0), 1.0);
+  Run(sim, AllWheels(0.0, 5.0), 1.0);
   CHECK_FALSE(sim.Healthy());
   CHECK(sim.UnhealthyReason().find("exploded") != std::string::npos);
   sim.Reset(Pose2{}, 0);

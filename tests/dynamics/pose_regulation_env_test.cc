@@ -5,6 +5,7 @@
 #include "serl/dynamics/env_checker.h"
 #include "serl/dynamics/kinematic_simulator.h"
 #include "serl/dynamics/ode_simulator.h"
+#include "serl/dynamics/simulator_factory.h"
 #include "serl/kinematics/ideal_reference.h"
 #include "support/allocation_counter.h"
 
@@ -181,12 +182,8 @@ TEST_CASE("The same seed gives the same trajectory twice, another seed another o
 TEST_CASE("The environment checker passes on both simulators", "[dynamics][env][ode]") {
   for (const bool ode : {false, true}) {
     const RobotParams robot;
-    std::unique_ptr<Simulator> sim;
-    if (ode) {
-      sim = std::make_unique<OdeSimulator>(robot);
-    } else {
-      sim = std::make_unique<KinematicSimulator>(robot);
-    }
+    std::unique_ptr<Simulator> sim =
+        MakeSimulator(ode ? SimKind::kOde : SimKind::kKinematic, robot);
     PoseRegulationEnv env(std::move(sim), robot, EnvConfig{});
     for (const EnvCheck& check : CheckEnvironment(env, EnvCheckerOptions{})) {
       INFO((ode ? "ode: " : "kinematic: ") << check.name << ": " << check.detail);
@@ -217,12 +214,8 @@ namespace {
 TEST_CASE("An environment step allocates nothing on either simulator", "[dynamics][env][ode]") {
   for (const bool ode : {false, true}) {
     const RobotParams robot;
-    std::unique_ptr<Simulator> sim;
-    if (ode) {
-      sim = std::make_unique<OdeSimulator>(robot);
-    } else {
-      sim = std::make_unique<KinematicSimulator>(robot);
-    }
+    std::unique_ptr<Simulator> sim =
+        MakeSimulator(ode ? SimKind::kOde : SimKind::kKinematic, robot);
     PoseRegulationEnv env(std::move(sim), robot, EnvConfig{});
     env.Reset(Pose2{2.0, -1.0, 1.0}, 3);
     Action a;

@@ -31,9 +31,12 @@ struct EpisodeDistances {
   double final_angular_rad{0.0};
 };
 
-// The larger of the final distances normalized by max(initial distance, tolerance), the
-// ‖f(d)‖∞ of eq. (2). Normalizing by the tolerance at least keeps goals that start (almost) on
-// the robot finite.
+// The ‖f(d)‖∞ of eq. (2): the larger of the final distances normalized by max(initial
+// distance, tolerance), where a distance that ended inside its tolerance counts 0. Normalizing
+// by at least the tolerance keeps goals that start (almost) on the robot finite; ignoring
+// satisfied distances keeps a heading that started at 0.01 rad and ended at 0.048 rad (inside
+// its 0.05 rad tolerance) from making a serious failure of an episode that only has the
+// position left to do.
 double NormalizedFinalDistance(const EpisodeDistances& d, const ClassifierConfig& config);
 
 EpisodeLabel Classify(const EpisodeDistances& d, const ClassifierConfig& config);

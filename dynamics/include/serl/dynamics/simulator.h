@@ -1,5 +1,7 @@
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <string>
 
@@ -34,5 +36,10 @@ class Simulator {
   virtual bool Healthy() const = 0;
   virtual std::string UnhealthyReason() const = 0;
 };
+
+// Whole physics steps in dt (rounded, so 0.05 / 0.005 gives 10, not 9), at least one.
+inline int PhysicsStepsIn(double dt_s, double physics_dt_s) {
+  return std::max(1, static_cast<int>(std::lround(dt_s / physics_dt_s)));
+}
 
 }  // namespace serl
