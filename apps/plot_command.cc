@@ -87,7 +87,7 @@ int RunPlot(const CommandArgs& args) {
     fs::create_directories(data);
 
     std::ostringstream gp;
-    gp << "set terminal pngcairo size 1200,800 font ',11'\nset grid\nset key outside right\n";
+    gp << "set terminal pngcairo size 1200,800 font ',11' noenhanced\nset grid\nset key outside right\n";
     // Learning curve: success and return, one line per run.
     {
       std::ostringstream success, returns;
@@ -196,7 +196,7 @@ int RunPlot(const CommandArgs& args) {
         const CsvTable t = CsvTable::Read(traj.string());
         const CsvTable g = CsvTable::Read(goals.string());
         gp << "set output " << Quoted(out + "/trajectories.png") << "\n"
-           << "set terminal pngcairo size 1600,1600 font ',9'\n"
+           << "set terminal pngcairo size 1600,1600 font ',9' noenhanced\n"
            << "set multiplot layout 4,4 title "
            << Quoted(Name(dirs[0]) +
                      ": best model, test goals 0-15 (path, heading every 1 s, goal in red)")
