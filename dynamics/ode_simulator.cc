@@ -75,10 +75,18 @@ bool OdeConfig::Validate(std::string* error) const {
          CheckInRange(error, "max_tilt_rad", max_tilt_rad, 0.0, kPi);
 }
 
+// ODE's default stepping threading implementation is one global object: two worlds stepped
+// at once from two threads crash in it (seen: "assertion failed in WaitWakeup()" when the test
+// protocol ran two models in parallel). Each simulator therefore owns a self-threaded one.
+struct OdeSimulator::Context {
+  OdeLibraryUse library;
+  dThreadingImplementationID threading = dThreadingAllocateSelfThreadedImplementation();
+  ~Context() { dThreadingFreeImplementation(threading); }
+};
+
 // Every ODE handle of one robot world. Signs of hinge2 (ODE-NOTES.md) are confined to
 // SetSteerRate/SetSpinRate/PhysicalSteer/SpinRate below.
 struct OdeSimulator::World {
-  OdeLibraryUse library;
   dWorldID world = nullptr;
   dJointGroupID contacts = nullptr;
   dGeomID ground = nullptr;
@@ -89,7 +97,7 @@ struct OdeSimulator::World {
   std::array<dJointID, kNumWheels> hinges{};
 
   World(const RobotParams& robot, const PlantOptions& options, const OdeConfig& config,
-        const Pose2& start);
+        const Pose2& start, dThreadingImplementationID threading);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
@@ -121,8 +129,11 @@ struct OdeSimulator::World {
 };
 
 OdeSimulator::World::World(const RobotParams& robot, const PlantOptions& options,
-                           const OdeConfig& config, const Pose2& start) {
+                           const OdeConfig& config, const Pose2& start,
+                           dThreadingImplementationID threading) {
   world = dWorldCreate();
+  dWorldSetStepThreadingImplementation(world, dThreadingImplementationGetFunctions(threading),
+                                       threading);
   dWorldSetGravity(world, 0.0, 0.0, -config.gravity_mps2);
   dWorldSetAutoDisableFlag(world, 0);
   contacts = dJointGroupCreate(0);
@@ -200,6 +211,7 @@ OdeSimulator::OdeSimulator(const RobotParams& robot_file, const PlantOptions& op
       true_robot_(TrueRobot(robot_file, options)),
       options_(options),
       config_(config),
+      context_(std::make_unique<Context>()),
       noise_(options) {
   Reset(Pose2{}, 0);
 }
@@ -208,7 +220,7 @@ OdeSimulator::~OdeSimulator() = default;
 
 void OdeSimulator::Reset(const Pose2& start, std::uint64_t seed) {
   world_.reset();
-  world_ = std::make_unique<World>(true_robot_, options_, config_, start);
+  world_ = std::make_unique<World>(true_robot_, options_, config_, start, context_->threading);
   unhealthy_reason_.clear();
   ReadTruth();
   for (std::size_t i = 0; i < kNumWheels; ++i) commands_[i] = {truth_.wheels[i].steer_rad, 0.0};

@@ -19,7 +19,7 @@ serl_test_suite(dynamics
   SOURCES dynamics/ode_simulator_test.cc dynamics/ode_agreement_test.cc
           dynamics/kinematic_simulator_test.cc dynamics/pose_regulation_env_test.cc
           support/allocation_counter.cc
-  DEPS serl::dynamics)
+  DEPS serl::dynamics Threads::Threads)
 serl_test_suite(agents
   SOURCES agents/mlp_test.cc agents/adam_test.cc agents/replay_buffer_test.cc
           agents/action_noise_test.cc agents/td3_test.cc agents/checkpoint_test.cc

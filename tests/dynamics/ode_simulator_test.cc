@@ -1,5 +1,7 @@
 #include "serl/dynamics/ode_simulator.h"
 
+#include <thread>
+
 #include <catch2/catch.hpp>
 
 #include "serl/kinematics/angle.h"
@@ -132,6 +134,32 @@ TEST_CASE("OdeConfig validation names the bad key", "[dynamics]") {
   plant.drive_torque_scale[3] = 1.5;
   CHECK_FALSE(plant.Validate(&error));
   CHECK(error.find("drive_torque_scale.rr") == 0);
+}
+
+}  // namespace
+}  // namespace serl
+
+namespace serl {
+namespace {
+
+TEST_CASE("ODE simulators step in parallel threads", "[dynamics][ode]") {
+  // Each simulator has its own threading implementation: ODE's global default crashes here.
+  auto drive = [](Pose2* out) {
+    OdeSimulator sim{RobotParams{}};
+    for (int episode = 0; episode < 5; ++episode) {
+      sim.Reset(Pose2{}, episode);
+      sim.Command(testing::AllWheels(0.2, 4.0));
+      for (int k = 0; k < 40; ++k) sim.Advance(0.05);
+    }
+    *out = sim.State().pose;
+  };
+  Pose2 a, b, alone;
+  std::thread ta(drive, &a), tb(drive, &b);
+  ta.join();
+  tb.join();
+  drive(&alone);
+  CHECK(a.x_m == alone.x_m);
+  CHECK(b.y_m == alone.y_m);
 }
 
 }  // namespace

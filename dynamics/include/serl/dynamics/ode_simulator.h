@@ -51,7 +51,11 @@ class OdeSimulator final : public Simulator {
   std::string UnhealthyReason() const override { return unhealthy_reason_; }
 
  private:
-  struct World;  // the ODE handles; defined in ode_simulator.cc, the only file that sees ODE
+  // Defined in ode_simulator.cc, the only file that sees ODE. Context lives as long as the
+  // simulator (ODE initialization, this simulator's own threading implementation); World is
+  // rebuilt at every reset.
+  struct Context;
+  struct World;
 
   void PhysicsStep();
   void ReadTruth();
@@ -61,6 +65,7 @@ class OdeSimulator final : public Simulator {
   RobotParams true_robot_;
   PlantOptions options_;
   OdeConfig config_;
+  std::unique_ptr<Context> context_;
   std::unique_ptr<World> world_;
   WheelCommands commands_{};
   SimState truth_;
