@@ -87,7 +87,8 @@ int RunPlot(const CommandArgs& args) {
     fs::create_directories(data);
 
     std::ostringstream gp;
-    gp << "set terminal pngcairo size 1200,800 font ',11' noenhanced\nset grid\nset key outside right\n";
+    gp << "set terminal pngcairo size 1200,800 font ',11' noenhanced\nset grid\nset key outside "
+          "right\n";
     // Learning curve: success and return, one line per run.
     {
       std::ostringstream success, returns;

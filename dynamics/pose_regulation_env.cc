@@ -14,6 +14,18 @@ constexpr int kSteerObservationSize = 2 * static_cast<int>(kNumWheels);
 
 }  // namespace
 
+std::string_view ToString(Truncation truncation) {
+  switch (truncation) {
+    case Truncation::kNone:
+      return "none";
+    case Truncation::kTimeLimit:
+      return "time_limit";
+    case Truncation::kUnhealthy:
+      return "unhealthy";
+  }
+  return "?";
+}
+
 double LinearDistance(const Pose2& X_WR, const Pose2& X_WG) {
   return std::hypot(X_WG.x_m - X_WR.x_m, X_WG.y_m - X_WR.y_m);
 }

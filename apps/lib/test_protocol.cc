@@ -17,18 +17,6 @@ double Quantile(std::vector<double> x, double q) {
   return x[lo] + (position - lo) * (x[hi] - x[lo]);
 }
 
-std::string_view TruncationName(Truncation t) {
-  switch (t) {
-    case Truncation::kNone:
-      return "none";
-    case Truncation::kTimeLimit:
-      return "time_limit";
-    case Truncation::kUnhealthy:
-      return "unhealthy";
-  }
-  return "?";
-}
-
 double NormalizedLinear(const EpisodeDistances& d, const ClassifierConfig& c) {
   return d.final_linear_m / std::max(d.initial_linear_m, c.success_distance_m);
 }
@@ -91,7 +79,7 @@ std::string TestEpisodesCsv(const TestReport& report, const ClassifierConfig& cl
         << NormalizedLinear(r.distances, classifier) << ","
         << NormalizedAngular(r.distances, classifier) << "," << ToString(r.label) << ","
         << (r.label == EpisodeLabel::kSuccess ? 1 : 0) << "," << r.steps << "," << r.episode_return
-        << "," << TruncationName(r.truncation) << "\n";
+        << "," << ToString(r.truncation) << "\n";
   }
   return out.str();
 }

@@ -231,14 +231,13 @@ class TrainingRun {
   }
 
   void LogEpisode(const EpisodeResult& r) {
-    static constexpr const char* kTruncation[] = {"none", "time_limit", "unhealthy"};
     std::ostringstream row;
     row << std::setprecision(7) << episode_ << "," << env_steps_ << "," << evaluator_.level() << ","
         << r.goal.x_m << "," << r.goal.y_m << "," << r.goal.theta_rad << ","
         << r.distances.initial_linear_m << "," << r.distances.initial_angular_rad << ","
         << r.distances.final_linear_m << "," << r.distances.final_angular_rad << ","
         << ToString(r.label) << "," << r.episode_return << "," << r.steps << ","
-        << kTruncation[static_cast<int>(r.truncation)] << "," << noise_->scale();
+        << ToString(r.truncation) << "," << noise_->scale();
     episodes_log_->Append(row.str());
   }
 

@@ -10,33 +10,35 @@ namespace serl {
 
 using Presence = YamlReader::Presence;
 
-YamlConfigReader::YamlConfigReader(YamlReader reader) { stack_.push_back(std::move(reader)); }
+YamlConfigReader::YamlConfigReader(YamlReader reader, Presence presence) : presence_(presence) {
+  stack_.push_back(std::move(reader));
+}
 
 void YamlConfigReader::Field(std::string_view key, double* value) {
-  current().Read(key, value, Presence::kOptional);
+  current().Read(key, value, presence_);
 }
 void YamlConfigReader::Field(std::string_view key, int* value) {
-  current().Read(key, value, Presence::kOptional);
+  current().Read(key, value, presence_);
 }
 void YamlConfigReader::Field(std::string_view key, std::int64_t* value) {
   double number = static_cast<double>(*value);
-  current().Read(key, &number, Presence::kOptional);
+  current().Read(key, &number, presence_);
   if (number != std::floor(number) || std::abs(number) > 9e15)
     current().Fail(current().Path(key), "expected an integer");
   *value = static_cast<std::int64_t>(number);
 }
 void YamlConfigReader::Field(std::string_view key, bool* value) {
-  current().Read(key, value, Presence::kOptional);
+  current().Read(key, value, presence_);
 }
 void YamlConfigReader::Field(std::string_view key, std::string* value) {
-  current().Read(key, value, Presence::kOptional);
+  current().Read(key, value, presence_);
 }
 void YamlConfigReader::Field(std::string_view key, std::vector<int>* value) {
-  current().Read(key, value, Presence::kOptional);
+  current().Read(key, value, presence_);
 }
 
 void YamlConfigReader::Section(std::string_view key, const std::function<void()>& body) {
-  if (!current().Has(key)) return;
+  if (presence_ == Presence::kOptional && !current().Has(key)) return;
   stack_.push_back(current().Map(key));
   body();
   stack_.back().Finish();

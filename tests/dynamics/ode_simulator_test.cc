@@ -1,8 +1,7 @@
 #include "serl/dynamics/ode_simulator.h"
 
-#include <thread>
-
 #include <catch2/catch.hpp>
+#include <thread>
 
 #include "serl/kinematics/angle.h"
 #include "support/wheel_commands.h"

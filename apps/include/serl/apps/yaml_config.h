@@ -9,11 +9,13 @@
 
 namespace serl {
 
-// Reads the keys a Visit function names from YAML; every key is optional (absent keys keep
-// the struct's value, so a file overrides key by key); unknown keys are errors.
+// Reads the keys a Visit function names from YAML; unknown keys are errors. With kOptional
+// (config files) absent keys keep the struct's value, so a file overrides key by key; with
+// kRequired (robot files) every key must be there.
 class YamlConfigReader final : public ConfigVisitor {
  public:
-  explicit YamlConfigReader(YamlReader reader);
+  explicit YamlConfigReader(YamlReader reader,
+                            YamlReader::Presence presence = YamlReader::Presence::kOptional);
 
   void Field(std::string_view key, double* value) override;
   void Field(std::string_view key, int* value) override;
@@ -32,6 +34,7 @@ class YamlConfigReader final : public ConfigVisitor {
  private:
   YamlReader& current() { return stack_.back(); }
   std::vector<YamlReader> stack_;
+  YamlReader::Presence presence_;
 };
 
 // Prints the keys a Visit function names as YAML, nested by sections.

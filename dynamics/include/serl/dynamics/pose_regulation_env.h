@@ -17,6 +17,7 @@ inline constexpr int kActionSize = 12;
 using Action = std::array<double, kActionSize>;
 
 enum class Truncation { kNone, kTimeLimit, kUnhealthy };
+std::string_view ToString(Truncation truncation);  // "none", "time_limit", "unhealthy"
 
 struct StepResult {
   double reward{0.0};
