@@ -40,7 +40,7 @@ enum Stream : std::uint64_t {
 
 constexpr char kEpisodesHeader[] =
     "episode,env_steps,level,goal_x,goal_y,goal_theta,initial_lin,initial_ang,final_lin,"
-    "final_ang,label,return,steps,truncation,noise_scale";
+    "final_ang,label,return,steps,truncation,noise_scale,critic_loss,actor_q";
 constexpr char kEvaluationsHeader[] = "episode,level,outcome,successes,goals_run,goals";
 constexpr char kModelsHeader[] = "episode,level,reason,file";
 
@@ -182,8 +182,14 @@ class TrainingRun {
       return;
     for (int k = 0; k < config_.training.gradient_steps; ++k) {
       replay_.Sample(config_.td3.batch_size, &batch_);
-      td3_.Update(batch_);
+      const Td3UpdateStats stats = td3_.Update(batch_);
       replay_.UpdatePriorities(batch_.indices, td3_.td_errors());
+      critic_loss_sum_ += stats.critic_loss;
+      ++critic_updates_;
+      if (stats.actor_updated) {
+        actor_q_sum_ -= stats.actor_loss;  // the actor loss is −mean Q1(s, π(s))
+        ++actor_updates_;
+      }
     }
   }
 
@@ -237,8 +243,13 @@ class TrainingRun {
         << r.distances.initial_linear_m << "," << r.distances.initial_angular_rad << ","
         << r.distances.final_linear_m << "," << r.distances.final_angular_rad << ","
         << ToString(r.label) << "," << r.episode_return << "," << r.steps << ","
-        << ToString(r.truncation) << "," << noise_->scale();
+        << ToString(r.truncation) << "," << noise_->scale() << ","
+        << (critic_updates_ > 0 ? critic_loss_sum_ / critic_updates_ : 0.0) << ","
+        << (actor_updates_ > 0 ? actor_q_sum_ / actor_updates_ : 0.0);
     episodes_log_->Append(row.str());
+    // The learning diagnostics are per episode.
+    critic_loss_sum_ = actor_q_sum_ = 0.0;
+    critic_updates_ = actor_updates_ = 0;
   }
 
   void ShowProgress(double elapsed, std::int64_t steps, int episodes) {
@@ -432,6 +443,10 @@ class TrainingRun {
   int episode_{0};
   std::int64_t env_steps_{0};
   std::deque<bool> recent_;
+  // Means over the episode's updates of the critic loss and of Q1(s, π(s)), logged to spot a
+  // diverging critic.
+  double critic_loss_sum_{0.0}, actor_q_sum_{0.0};
+  std::int64_t critic_updates_{0}, actor_updates_{0};
   bool interactive_{isatty(STDOUT_FILENO) != 0};
 };
 
