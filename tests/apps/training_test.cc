@@ -69,8 +69,8 @@ TEST_CASE("A short training writes every file of its run directory", "[apps][tra
   const CsvTable episodes = CsvTable::Read((run / "episodes.csv").string());
   CHECK(episodes.rows() == 12);
   CHECK(episodes.Text(11, "episode") == "12");
-  for (const char* column :
-       {"goal_x", "initial_lin", "label", "return", "final_lin", "steps", "level", "noise_scale"})
+  for (const char* column : {"goal_x", "initial_lin", "label", "return", "final_lin", "steps",
+                             "level", "noise_scale", "critic_loss", "actor_q"})
     CHECK(episodes.HasColumn(column));
   // bl saves a model every save_every_episodes (5): after episodes 5 and 10.
   const CsvTable models = CsvTable::Read((run / "models.csv").string());
