@@ -130,7 +130,7 @@ class TrainingRun {
       recent_.push_back(result.label == EpisodeLabel::kSuccess);
       if (recent_.size() > 50) recent_.pop_front();
       if (evaluator_.CriteriaMet()) Evaluate();
-      if (!config_.goals.difficulty_manager && episode_ % config_.training.save_every_episodes == 0)
+      if (episode_ % config_.training.save_every_episodes == 0)
         SaveModel("every" + std::to_string(config_.training.save_every_episodes));
       if (episode_ % config_.training.checkpoint_every_episodes == 0 ||
           episode_ == config_.episodes)

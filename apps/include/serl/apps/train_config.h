@@ -27,7 +27,9 @@ struct TrainingLoopConfig {
   int train_every_steps{1};
   int gradient_steps{1};
   int checkpoint_every_episodes{25};  // K: a checkpoint to resume from
-  int save_every_episodes{500};       // models of the agents without DM, as the paper does
+  // A model every this many episodes, beside those of passed evaluations: the paper does it
+  // for the agents without DM; we do it for all, since TD3 can collapse after its last pass.
+  int save_every_episodes{500};
   std::string test_goals{"goals/test200.csv"};  // under data/, or a path
   int progress_every_episodes{10};              // progress lines when stdout is not a terminal
 
