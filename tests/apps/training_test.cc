@@ -124,8 +124,13 @@ TEST_CASE("A run killed at any moment resumes to the same results", "[apps][trai
   bool past_checkpoint = false;
   while (!past_checkpoint && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    if (fs::exists(killed / "checkpoint.ckpt") && fs::exists(killed / "episodes.csv"))
-      past_checkpoint = CsvTable::Read((killed / "episodes.csv").string()).rows() >= 5;
+    if (fs::exists(killed / "checkpoint.ckpt") && fs::exists(killed / "episodes.csv")) {
+      try {
+        past_checkpoint = CsvTable::Read((killed / "episodes.csv").string()).rows() >= 5;
+      } catch (const std::exception&) {
+        // A row being written right now: look again.
+      }
+    }
   }
   kill(child, SIGKILL);
   int status = 0;
