@@ -43,10 +43,8 @@ int RunEval(const CommandArgs& args) {
     TrainConfig config;
     ApplyTrainConfigSection(policy.provenance, policy_path + " (provenance)", "config", &config);
     if (values.count("sim")) config.sim = sim;
-    const RobotParams robot = LoadRobotFile(
-        values.count("robot")
-            ? robot_path
-            : (std::filesystem::exists(config.robot) ? config.robot : DataPath(config.robot)));
+    const RobotParams robot =
+        LoadRobotFile(values.count("robot") ? robot_path : ResolveDataPath(config.robot));
     const std::vector<Pose2> goals = LoadGoalFile(goals_path);
     PoseRegulationEnv env = MakeEnvironment(config, robot, ParseSimKind(config.sim));
     if (policy.actor.inputs() != env.ObservationSize() || policy.actor.outputs() != kActionSize)

@@ -68,9 +68,7 @@ int RunTrain(const CommandArgs& args) {
       if (values.count("sim")) config.sim = sim;
       if (values.count("seed")) config.seed = seed;
       if (values.count("robot")) config.robot = robot_path;
-      const std::string robot_file =
-          std::filesystem::exists(config.robot) ? config.robot : DataPath(config.robot);
-      robot = LoadRobotFile(robot_file);
+      robot = LoadRobotFile(ResolveDataPath(config.robot));
     }
     if (values.count("episodes")) config.episodes = episodes;
     const double best = Train(config, robot, {out, resume, Joined(args)}, std::cout);

@@ -1,6 +1,7 @@
 #include "serl/apps/data_paths.h"
 
 #include <cstdlib>
+#include <filesystem>
 
 namespace serl {
 
@@ -10,5 +11,10 @@ std::string DataDir() {
 }
 
 std::string DataPath(const std::string& relative) { return DataDir() + "/" + relative; }
+
+std::string ResolveDataPath(const std::string& path) {
+  const std::filesystem::path p(path);
+  return p.is_absolute() || std::filesystem::exists(p) ? path : DataPath(path);
+}
 
 }  // namespace serl

@@ -44,10 +44,6 @@ constexpr char kEpisodesHeader[] =
 constexpr char kEvaluationsHeader[] = "episode,level,outcome,successes,goals_run,goals";
 constexpr char kModelsHeader[] = "episode,level,reason,file";
 
-std::string ResolveData(const std::string& path) {
-  return fs::path(path).is_absolute() || fs::exists(path) ? path : DataPath(path);
-}
-
 std::string Indented(const std::string& text) {
   std::istringstream in(text);
   std::ostringstream out;
@@ -355,7 +351,7 @@ class TrainingRun {
       SaveModel("final");
       models = SavedModels();
     }
-    const std::vector<Pose2> goals = LoadGoalFile(ResolveData(config_.training.test_goals));
+    const std::vector<Pose2> goals = LoadGoalFile(ResolveDataPath(config_.training.test_goals));
     fs::create_directories(dir_ / "test");
     progress_ << "test protocol: " << models.size() << " model(s) x " << goals.size()
               << " goals on the " << config_.sim << " simulator\n";

@@ -9,5 +9,8 @@ namespace serl {
 std::string DataDir();
 // DataDir() + "/" + relative.
 std::string DataPath(const std::string& relative);
+// A path as configs write it: absolute, or relative to the working directory if it exists
+// there, else under data/ ("robots/default.yaml").
+std::string ResolveDataPath(const std::string& path);
 
 }  // namespace serl
