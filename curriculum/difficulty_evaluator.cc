@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "serl/kinematics/enum_names.h"
 #include "serl/kinematics/validate.h"
 
 namespace serl {
@@ -20,17 +21,16 @@ int EvaluatorConfig::RequiredSuccesses() const {
   return static_cast<int>(std::ceil(pass_fraction * evaluation_goals - 1e-9));
 }
 
-std::string_view ToString(EvaluationOutcome outcome) {
-  switch (outcome) {
-    case EvaluationOutcome::kPassed:
-      return "S";
-    case EvaluationOutcome::kFailed:
-      return "F";
-    case EvaluationOutcome::kAborted:
-      return "SF-aborted";
-  }
-  return "?";
-}
+namespace {
+
+constexpr EnumNames<EvaluationOutcome, 3> kOutcomeNames{
+    {{EvaluationOutcome::kPassed, "S"},
+     {EvaluationOutcome::kFailed, "F"},
+     {EvaluationOutcome::kAborted, "SF-aborted"}}};
+
+}  // namespace
+
+std::string_view ToString(EvaluationOutcome outcome) { return NameOf(kOutcomeNames, outcome); }
 
 DifficultyEvaluator::DifficultyEvaluator(const EvaluatorConfig& config)
     : config_(config), window_(config.window) {}

@@ -2,21 +2,20 @@
 
 #include <algorithm>
 
+#include "serl/kinematics/enum_names.h"
 #include "serl/kinematics/validate.h"
 
 namespace serl {
 
-std::string_view ToString(EpisodeLabel label) {
-  switch (label) {
-    case EpisodeLabel::kSuccess:
-      return "S";
-    case EpisodeLabel::kFailure:
-      return "F";
-    case EpisodeLabel::kSeriousFailure:
-      return "SF";
-  }
-  return "?";
-}
+namespace {
+
+constexpr EnumNames<EpisodeLabel, 3> kLabelNames{{{EpisodeLabel::kSuccess, "S"},
+                                                  {EpisodeLabel::kFailure, "F"},
+                                                  {EpisodeLabel::kSeriousFailure, "SF"}}};
+
+}  // namespace
+
+std::string_view ToString(EpisodeLabel label) { return NameOf(kLabelNames, label); }
 
 bool ClassifierConfig::Validate(std::string* error) const {
   return CheckPositive(error, "success_distance_m", success_distance_m) &&

@@ -4,27 +4,21 @@
 #include <cmath>
 
 #include "serl/kinematics/angle.h"
+#include "serl/kinematics/enum_names.h"
 #include "serl/kinematics/ideal_reference.h"
 
 namespace serl {
 namespace {
 
 constexpr int kPaperObservationSize = 14;
+constexpr EnumNames<Truncation, 3> kTruncationNames{{{Truncation::kNone, "none"},
+                                                     {Truncation::kTimeLimit, "time_limit"},
+                                                     {Truncation::kUnhealthy, "unhealthy"}}};
 constexpr int kSteerObservationSize = 2 * static_cast<int>(kNumWheels);
 
 }  // namespace
 
-std::string_view ToString(Truncation truncation) {
-  switch (truncation) {
-    case Truncation::kNone:
-      return "none";
-    case Truncation::kTimeLimit:
-      return "time_limit";
-    case Truncation::kUnhealthy:
-      return "unhealthy";
-  }
-  return "?";
-}
+std::string_view ToString(Truncation truncation) { return NameOf(kTruncationNames, truncation); }
 
 double LinearDistance(const Pose2& X_WR, const Pose2& X_WG) {
   return std::hypot(X_WG.x_m - X_WR.x_m, X_WG.y_m - X_WR.y_m);
