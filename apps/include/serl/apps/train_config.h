@@ -36,6 +36,14 @@ struct TrainingLoopConfig {
   bool Validate(std::string* error) const;
 };
 
+// The environment of training runs: EnvConfig's defaults, but the policy sees the steering
+// angles (see below).
+inline EnvConfig TrainingEnvDefaults() {
+  EnvConfig env;
+  env.observation = ObservationLayout::kPaperSteer;
+  return env;
+}
+
 // Everything a training run is made of; a preset (data/configs/<name>.yaml) and a config file
 // override the defaults here key by key. The resolved config is written into the run.
 struct TrainConfig {
@@ -45,7 +53,9 @@ struct TrainConfig {
   std::uint64_t seed{1};
   int episodes{1000};
   std::string robot{"robots/default.yaml"};  // under data/, or a path
-  EnvConfig env;
+  // The policy sees the steering angles (paper_steer, 22 values), unlike the paper's 14: on
+  // ODE this took ours from 29.5–59.5% to 92.5–97.5% on test200 in 1000 episodes (3 seeds).
+  EnvConfig env{TrainingEnvDefaults()};
   OdeConfig ode;
   Td3Config td3;
   ReplayConfig replay;
