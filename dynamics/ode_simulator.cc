@@ -109,8 +109,9 @@ struct OdeSimulator::World {
     return ToEigen(axis);
   }
   // Physical steering angle: the spin axis seen from the chassis, β + δ = atan2(−a_x, a_y).
-  double PhysicalSteer(std::size_t i) const {
-    const Eigen::Vector3d a = Rotation(chassis).transpose() * SpinAxis(i);
+  // R_WC is the chassis rotation, read once per step by the caller.
+  double PhysicalSteer(std::size_t i, const Eigen::Matrix3d& R_WC) const {
+    const Eigen::Vector3d a = R_WC.transpose() * SpinAxis(i);
     return std::atan2(-a.x(), a.y());
   }
   // Wheel spin relative to the chassis about the spin axis; positive rolls forward.
@@ -241,12 +242,14 @@ void OdeSimulator::PhysicsStep() {
   World& w = *world_;
   const double dt = config_.physics_dt_s;
   const double steer_rate_limit = true_robot_.limits.steer_rate_radps;
+  const Eigen::Matrix3d R_WC = Rotation(w.chassis);
   for (std::size_t i = 0; i < kNumWheels; ++i) {
     // Steering servo: rate = kp · wrap(target − angle), clamped to the rate limit. The target
     // is physical: the encoder's command plus the wheel's true offset.
     const double target = commands_[i].steer_rad + true_robot_.wheels[i].steer_offset_rad;
-    w.SetSteerRate(i, std::clamp(config_.steer_gain_per_s * WrapAngle(target - w.PhysicalSteer(i)),
-                                 -steer_rate_limit, steer_rate_limit));
+    w.SetSteerRate(
+        i, std::clamp(config_.steer_gain_per_s * WrapAngle(target - w.PhysicalSteer(i, R_WC)),
+                      -steer_rate_limit, steer_rate_limit));
     const double spin_limit = robot_file_.limits.wheel_speed_mps / robot_file_.wheels[i].radius_m;
     w.SetSpinRate(i, std::clamp(commands_[i].spin_rate_radps, -spin_limit, spin_limit));
   }
@@ -303,7 +306,7 @@ void OdeSimulator::ReadTruth() {
   truth_.twist = {c * v.x() + s * v.y(), -s * v.x() + c * v.y(), dBodyGetAngularVel(w.chassis)[2]};
   for (std::size_t i = 0; i < kNumWheels; ++i) {
     truth_.wheels[i].steer_rad =
-        WrapAngle(w.PhysicalSteer(i) - true_robot_.wheels[i].steer_offset_rad);
+        WrapAngle(w.PhysicalSteer(i, R) - true_robot_.wheels[i].steer_offset_rad);
     truth_.wheels[i].spin_rate_radps = w.SpinRate(i);
   }
 }
