@@ -13,15 +13,8 @@ constexpr double kStandstillSpeed_mps = 1e-9;
 
 }  // namespace
 
-SwerveKinematics::SwerveKinematics(const RobotParams& robot) : robot_(robot) {
-  // Eq. (K1): rows 2i, 2i+1 map t = (vx, vy, ω) to wheel i's contact velocity.
-  for (std::size_t i = 0; i < kNumWheels; ++i) {
-    const Eigen::Vector2d& p = robot_.wheels[i].position_m;
-    A_.row(2 * i) << 1.0, 0.0, -p.y();
-    A_.row(2 * i + 1) << 0.0, 1.0, p.x();
-  }
-  A_qr_.compute(A_);
-}
+SwerveKinematics::SwerveKinematics(const RobotParams& robot)
+    : robot_(robot), wheel_params_(WheelParamsOf(robot)) {}
 
 Eigen::Vector2d SwerveKinematics::ContactVelocity(const Twist2& V, std::size_t wheel) const {
   const Eigen::Vector2d& p = robot_.wheels[wheel].position_m;
@@ -30,10 +23,8 @@ Eigen::Vector2d SwerveKinematics::ContactVelocity(const Twist2& V, std::size_t w
 
 Eigen::Vector2d SwerveKinematics::ContactVelocity(const WheelState& state,
                                                   std::size_t wheel) const {
-  const WheelGeometry& g = robot_.wheels[wheel];
-  const double direction = state.steer_rad + g.steer_offset_rad;
-  const double speed = g.radius_m * state.spin_rate_radps;
-  return {speed * std::cos(direction), speed * std::sin(direction)};
+  const std::array<double, 2> u = MeasuredContactVelocity(wheel_params_[wheel], state);
+  return {u[0], u[1]};
 }
 
 double SwerveKinematics::MaxWheelSpeed(const Twist2& V) const {
@@ -77,10 +68,11 @@ WheelCommands SwerveKinematics::ToWheelCommands(
 }
 
 ForwardKinematicsResult SwerveKinematics::ToBodyTwist(const WheelStates& states) const {
-  Eigen::Matrix<double, 2 * kNumWheels, 1> v;
-  for (std::size_t i = 0; i < kNumWheels; ++i) v.segment<2>(2 * i) = ContactVelocity(states[i], i);
-  const Eigen::Vector3d t = A_qr_.solve(v);
-  return {{t.x(), t.y(), t.z()}, (A_ * t - v).norm()};
+  const Twist2 twist = LeastSquaresTwist(wheel_params_, states);
+  double squared_residual = 0.0;
+  for (std::size_t i = 0; i < kNumWheels; ++i)
+    squared_residual += (ContactVelocity(twist, i) - ContactVelocity(states[i], i)).squaredNorm();
+  return {twist, std::sqrt(squared_residual)};
 }
 
 }  // namespace serl

@@ -1,9 +1,9 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <Eigen/QR>
 #include <array>
 
+#include "serl/kinematics/forward_kinematics.h"
 #include "serl/kinematics/pose2.h"
 #include "serl/kinematics/robot_params.h"
 #include "serl/kinematics/wheel.h"
@@ -17,7 +17,6 @@ struct ForwardKinematicsResult {
 };
 
 // Inverse and forward kinematics of a 4WS4WD robot, kinematics/README.md eqs. (K1)–(K4).
-// The 8×3 matrix A of eq. (K1) and its QR factorization are built once here.
 class SwerveKinematics {
  public:
   explicit SwerveKinematics(const RobotParams& robot);
@@ -49,8 +48,7 @@ class SwerveKinematics {
 
  private:
   RobotParams robot_;
-  Eigen::Matrix<double, 2 * kNumWheels, 3> A_;
-  Eigen::ColPivHouseholderQR<Eigen::Matrix<double, 2 * kNumWheels, 3>> A_qr_;
+  WheelParamSet<double> wheel_params_;  // robot_'s wheels in the form of (K3)
 };
 
 // Eq. (K2) for one wheel: the command that makes its contact point move at v (body frame),

@@ -1,0 +1,279 @@
+#include "serl/kinematics/calibration.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+
+#include "fit_problem.h"
+#include "global_start.h"
+#include "serl/kinematics/angle.h"
+#include "serl/kinematics/validate.h"
+
+namespace serl {
+namespace {
+
+using calibration::FitProblem;
+using calibration::kNumParameters;
+using calibration::kParametersPerWheel;
+using calibration::MotionWindow;
+using calibration::ParameterBounds;
+using calibration::ParameterVector;
+using calibration::WindowResidual;
+
+// θ's slots named as the robot file's keys (kinematics/calibration/window_residual.h layout).
+constexpr std::string_view kSlotKeys[kParametersPerWheel] = {"x_m", "y_m", "radius_m",
+                                                             "steer_offset_rad"};
+
+// A parameter is excited when the logs remove at least half of its prior variance.
+constexpr double kExcitedInformation = 0.5;
+// A combination of parameters is determined when the logs halve its prior σ.
+constexpr double kDeterminedVarianceRatio = 0.25;
+// Floor of the residual variance (residual units²): 0.1 mm, 0.1 mrad per window, so that
+// noise-free synthetic logs do not make the weights explode.
+constexpr double kMinResidualVariance = 1e-4;
+
+int Slot(int k) { return k % kParametersPerWheel; }
+std::size_t WheelOf(int k) { return static_cast<std::size_t>(k / kParametersPerWheel); }
+
+std::string ParameterName(int k) {
+  return "wheels." + std::string(kWheelNames[WheelOf(k)]) + "." + std::string(kSlotKeys[Slot(k)]);
+}
+
+ParameterVector Pack(const RobotParams& robot) {
+  ParameterVector theta;
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    const WheelGeometry& g = robot.wheels[i];
+    double* w = theta.data() + kParametersPerWheel * i;
+    w[calibration::kX] = g.position_m.x();
+    w[calibration::kY] = g.position_m.y();
+    w[calibration::kRadius] = g.radius_m;
+    w[calibration::kSteerOffset] = g.steer_offset_rad;
+  }
+  return theta;
+}
+
+RobotParams Unpack(const RobotParams& base, const ParameterVector& theta) {
+  RobotParams robot = base;
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    const double* w = theta.data() + kParametersPerWheel * i;
+    WheelGeometry& g = robot.wheels[i];
+    g.position_m = {w[calibration::kX], w[calibration::kY]};
+    g.radius_m = w[calibration::kRadius];
+    g.steer_offset_rad = WrapAngle(w[calibration::kSteerOffset]);
+  }
+  return robot;
+}
+
+bool Fitted(const CalibrationFit& fit, int k) {
+  switch (Slot(k)) {
+    case calibration::kX:
+    case calibration::kY:
+      return fit.position;
+    case calibration::kRadius:
+      return fit.radius;
+    default:
+      return fit.steer_offset;
+  }
+}
+
+ParameterVector PriorSigma(const ParameterVector& start, const CalibrationOptions& options) {
+  ParameterVector sigma;
+  for (int k = 0; k < kNumParameters; ++k) {
+    switch (Slot(k)) {
+      case calibration::kX:
+      case calibration::kY:
+        sigma[k] = options.position_prior_m;
+        break;
+      case calibration::kRadius:
+        sigma[k] = options.radius_prior * start[k];
+        break;
+      default:
+        sigma[k] = options.steer_offset_prior_rad;
+    }
+  }
+  return sigma;
+}
+
+// Bounds of the local fit: radii and positions within their ranges; offsets are angles and
+// stay free. The global search needs a finite box: offsets over one turn.
+ParameterBounds FitBounds(const ParameterVector& start, const CalibrationOptions& options,
+                          bool for_global_search) {
+  ParameterBounds b;
+  for (int k = 0; k < kNumParameters; ++k) {
+    if (Slot(k) == calibration::kSteerOffset) {
+      const double inf = std::numeric_limits<double>::infinity();
+      b.lower[k] = for_global_search ? -kPi : -inf;
+      b.upper[k] = for_global_search ? kPi : inf;
+    } else {
+      const double range = Slot(k) == calibration::kRadius ? options.radius_range * start[k]
+                                                           : options.position_range_m;
+      b.lower[k] = start[k] - range;
+      b.upper[k] = start[k] + range;
+    }
+  }
+  return b;
+}
+
+std::string Sources(const std::vector<MotionLog>& logs) {
+  std::string names;
+  for (const MotionLog& log : logs) names += (names.empty() ? "" : ", ") + log.source;
+  return names;
+}
+
+// σ̂² = Σ ‖r‖² / (m − n) over the window residuals (no robust loss: outliers make it larger,
+// the covariance more cautious).
+double ResidualVariance(const std::vector<MotionWindow>& windows, const CalibrationOptions& options,
+                        const ParameterVector& theta, std::size_t free_count) {
+  double sum = 0.0;
+  for (const MotionWindow& w : windows) {
+    double r[3];
+    WindowResidual(w, options.position_scale_m, options.angle_scale_rad)(theta.data(), r);
+    sum += r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+  }
+  const double dof = std::max(1.0, 3.0 * windows.size() - static_cast<double>(free_count));
+  return std::max(kMinResidualVariance, sum / dof);
+}
+
+std::vector<WindowError> WindowErrors(const std::vector<MotionWindow>& windows,
+                                      const CalibrationOptions& options,
+                                      const ParameterVector& before, const ParameterVector& after) {
+  std::vector<WindowError> errors;
+  for (const MotionWindow& w : windows) {
+    const WindowResidual residual(w, options.position_scale_m, options.angle_scale_rad);
+    double rb[3], ra[3];
+    residual(before.data(), rb);
+    residual(after.data(), ra);
+    errors.push_back({w.log->source, w.CentreTime(),
+                      std::hypot(rb[0], rb[1]) * options.position_scale_m,
+                      std::abs(rb[2]) * options.angle_scale_rad,
+                      std::hypot(ra[0], ra[1]) * options.position_scale_m,
+                      std::abs(ra[2]) * options.angle_scale_rad});
+  }
+  return errors;
+}
+
+ResidualRms Rms(const std::vector<WindowError>& errors, bool after) {
+  double position = 0.0, heading = 0.0;
+  for (const WindowError& e : errors) {
+    position += std::pow(after ? e.after_m : e.before_m, 2);
+    heading += std::pow(after ? e.after_rad : e.before_rad, 2);
+  }
+  const double n = static_cast<double>(errors.size());
+  return {std::sqrt(position / n), std::sqrt(heading / n)};
+}
+
+}  // namespace
+
+bool CalibrationOptions::Validate(std::string* error) const {
+  return CheckPositive(error, "window_s", window_s) &&
+         CheckPositive(error, "position_scale_m", position_scale_m) &&
+         CheckPositive(error, "angle_scale_rad", angle_scale_rad) &&
+         CheckPositive(error, "huber_threshold", huber_threshold) &&
+         CheckPositive(error, "radius_prior", radius_prior) &&
+         CheckPositive(error, "position_prior_m", position_prior_m) &&
+         CheckPositive(error, "steer_offset_prior_rad", steer_offset_prior_rad) &&
+         CheckInRange(error, "radius_range", radius_range, 1e-6, 0.9) &&
+         CheckPositive(error, "position_range_m", position_range_m) &&
+         CheckInRange(error, "max_iterations", max_iterations, 1, 1e6) &&
+         CheckInRange(error, "global_evaluations", global_evaluations, 1, 1e9);
+}
+
+CalibrationReport Calibrate(const RobotParams& start, const std::vector<MotionLog>& logs,
+                            const CalibrationOptions& options) {
+  std::string error;
+  if (!options.Validate(&error)) throw std::invalid_argument("calibration options: " + error);
+  const std::string sources = Sources(logs);
+  const ParameterVector theta0 = Pack(start);
+  std::vector<int> fitted;
+  for (int k = 0; k < kNumParameters; ++k)
+    if (Fitted(options.fit, k)) fitted.push_back(k);
+  if (fitted.empty()) throw std::invalid_argument("calibration: no parameter chosen to fit");
+  const std::vector<MotionWindow> windows = calibration::CutWindows(logs, options.window_s);
+  if (3 * windows.size() < 2 * fitted.size()) {
+    char message[300];
+    std::snprintf(message, sizeof message,
+                  "%s: %zu windows of %.2f s give %zu residuals, too few for %zu parameters "
+                  "(at least %zu windows, i.e. %.1f s of logged motion)",
+                  sources.c_str(), windows.size(), options.window_s, 3 * windows.size(),
+                  fitted.size(), (2 * fitted.size() + 2) / 3,
+                  options.window_s * static_cast<double>((2 * fitted.size() + 2) / 3));
+    throw std::invalid_argument(message);
+  }
+
+  CalibrationReport report;
+  ParameterVector theta = theta0;
+  const ParameterBounds bounds = FitBounds(theta0, options, false);
+  const ParameterVector prior_sigma = PriorSigma(theta0, options);
+  // The priors hold the start file's values, or with --global where the search landed: the
+  // search is for a start far from the file, whose prior would pull it back.
+  ParameterVector prior_centre = theta0;
+  auto problem = [&](double data_weight) {
+    return std::make_unique<FitProblem>(windows, options, fitted, bounds, &prior_centre,
+                                        prior_sigma, data_weight, &theta);
+  };
+  if (options.global) {
+    FitProblem data_only(windows, options, fitted, bounds, nullptr, prior_sigma, 1.0, &theta);
+    report.global_summary =
+        calibration::SearchGlobalStart(data_only, fitted, FitBounds(theta0, options, true),
+                                       options.global_evaluations, options.seed, &theta);
+    prior_centre = theta;
+  }
+  // Fit with unit weights, then again with the data weighted by the inverse residual variance
+  // so that the priors and the covariance see the logs' real noise level.
+  problem(1.0)->Solve(options.max_iterations);
+  const double weight = 1.0 / ResidualVariance(windows, options, theta, fitted.size());
+  const std::unique_ptr<FitProblem> weighted = problem(weight);
+  const ceres::Solver::Summary summary = weighted->Solve(options.max_iterations);
+
+  std::vector<double> stddev(kNumParameters, 0.0);
+  std::vector<double> information(kNumParameters, 0.0);
+  Eigen::MatrixXd covariance;
+  report.fitted_combinations = static_cast<int>(fitted.size());
+  if (weighted->Covariance(&covariance)) {
+    // In prior units: eigenvalues near 1 are combinations the logs say nothing about.
+    Eigen::MatrixXd normalized = covariance;
+    for (std::size_t a = 0; a < fitted.size(); ++a) {
+      stddev[fitted[a]] = std::sqrt(covariance(a, a));
+      for (std::size_t b = 0; b < fitted.size(); ++b)
+        normalized(a, b) /= prior_sigma[fitted[a]] * prior_sigma[fitted[b]];
+      information[fitted[a]] = 1.0 - normalized(a, a);
+    }
+    const Eigen::VectorXd ratios =
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(normalized).eigenvalues();
+    report.determined_combinations =
+        static_cast<int>((ratios.array() < kDeterminedVarianceRatio).count());
+  } else {
+    report.warnings.push_back("ceres::Covariance failed: no standard deviations");
+    for (int k : fitted) stddev[k] = std::numeric_limits<double>::quiet_NaN();
+  }
+  std::string weak;
+  for (int k : fitted) {
+    if (!(information[k] >= kExcitedInformation))
+      weak += (weak.empty() ? "" : ", ") + ParameterName(k);
+  }
+  if (!weak.empty()) {
+    report.warnings.push_back(
+        "not excited by " + sources + ": " + weak +
+        " (the logs remove less than half of their prior variance; they stay near their start "
+        "values). Motion with consistent wheels shows 9 of the 16 combinations, README.md K7; "
+        "--excitation random shows all");
+  }
+  report.calibrated = Unpack(start, theta);
+  const ParameterVector wrapped = Pack(report.calibrated);
+  for (int k = 0; k < kNumParameters; ++k) {
+    const bool is_fitted = Fitted(options.fit, k);
+    report.parameters.push_back({ParameterName(k), theta0[k], wrapped[k], stddev[k], information[k],
+                                 is_fitted, is_fitted && information[k] >= kExcitedInformation});
+  }
+  report.windows = WindowErrors(windows, options, theta0, theta);
+  report.before = Rms(report.windows, false);
+  report.after = Rms(report.windows, true);
+  report.solver_summary = summary.BriefReport();
+  return report;
+}
+
+}  // namespace serl

@@ -1,0 +1,83 @@
+#include "fit_problem.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace serl::calibration {
+
+FitProblem::FitProblem(const std::vector<MotionWindow>& windows, const CalibrationOptions& options,
+                       const std::vector<int>& free, const ParameterBounds& bounds,
+                       const ParameterVector* prior_centre, const ParameterVector& prior_sigma,
+                       double data_weight, ParameterVector* theta)
+    : free_(free), theta_(theta->data()) {
+  for (const MotionWindow& w : windows) {
+    problem_.AddResidualBlock(
+        new ceres::AutoDiffCostFunction<WindowResidual, 3, kNumParameters>(
+            new WindowResidual(w, options.position_scale_m, options.angle_scale_rad)),
+        new ceres::ScaledLoss(new ceres::HuberLoss(options.huber_threshold), data_weight,
+                              ceres::TAKE_OWNERSHIP),
+        theta_);
+  }
+  if (prior_centre != nullptr) {
+    problem_.AddResidualBlock(
+        new ceres::AutoDiffCostFunction<ParameterPrior, kNumParameters, kNumParameters>(
+            new ParameterPrior(prior_centre->data(), prior_sigma.data())),
+        nullptr, theta_);
+  }
+  std::vector<int> constant;
+  for (int k = 0; k < kNumParameters; ++k)
+    if (std::find(free.begin(), free.end(), k) == free.end()) constant.push_back(k);
+  if (!constant.empty())
+    problem_.SetManifold(theta_, new ceres::SubsetManifold(kNumParameters, constant));
+  for (int k : free) {
+    if (std::isfinite(bounds.lower[k])) problem_.SetParameterLowerBound(theta_, k, bounds.lower[k]);
+    if (std::isfinite(bounds.upper[k])) problem_.SetParameterUpperBound(theta_, k, bounds.upper[k]);
+  }
+}
+
+double FitProblem::Cost() {
+  double cost = 0.0;
+  problem_.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr);
+  return cost;
+}
+
+ceres::Solver::Summary FitProblem::Solve(int max_iterations) {
+  ceres::Solver::Options solver;
+  solver.linear_solver_type = ceres::DENSE_QR;
+  solver.max_num_iterations = max_iterations;
+  solver.function_tolerance = 1e-12;
+  solver.parameter_tolerance = 1e-12;
+  solver.num_threads = 1;  // bit-identical reruns
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver, &problem_, &summary);
+  return summary;
+}
+
+Eigen::MatrixXd FitProblem::Jacobian() {
+  ceres::CRSMatrix crs;
+  problem_.Evaluate(ceres::Problem::EvaluateOptions(), nullptr, nullptr, nullptr, &crs);
+  Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
+  for (int row = 0; row < crs.num_rows; ++row)
+    for (int k = crs.rows[row]; k < crs.rows[row + 1]; ++k)
+      jacobian(row, crs.cols[k]) = crs.values[k];
+  return jacobian;
+}
+
+bool FitProblem::Covariance(Eigen::MatrixXd* covariance) {
+  ceres::Covariance::Options options;
+  options.algorithm_type = ceres::DENSE_SVD;
+  options.num_threads = 1;
+  ceres::Covariance estimator(options);
+  const std::vector<std::pair<const double*, const double*>> blocks{{theta_, theta_}};
+  if (!estimator.Compute(blocks, &problem_)) return false;
+  // In the tangent space of the SubsetManifold: the free entries in increasing index order,
+  // which is `free_`'s order. (Ceres 2.1's ambient-space variant corrupts the heap with a
+  // SubsetManifold here.)
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> tangent(free_.size(),
+                                                                                 free_.size());
+  if (!estimator.GetCovarianceBlockInTangentSpace(theta_, theta_, tangent.data())) return false;
+  *covariance = tangent;
+  return true;
+}
+
+}  // namespace serl::calibration

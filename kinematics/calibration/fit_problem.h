@@ -1,0 +1,50 @@
+#pragma once
+
+#include <ceres/ceres.h>
+
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+#include "motion_windows.h"
+#include "serl/kinematics/calibration.h"
+#include "window_residual.h"
+
+namespace serl::calibration {
+
+using ParameterVector = std::array<double, kNumParameters>;
+
+// Box of each parameter; ±infinity where unbounded.
+struct ParameterBounds {
+  ParameterVector lower;
+  ParameterVector upper;
+};
+
+// The Ceres problem of eq. (K7) over θ (held by the caller): one residual block per window
+// with a Huber loss, its cost weighted by `data_weight` (1/σ̂², the inverse residual variance,
+// so that the residuals have unit variance), plus, unless prior_centre is null, the priors
+// (θ_k − centre_k)/σ_k; θ's entries outside `free` held constant, bounds on the free ones.
+class FitProblem {
+ public:
+  // `free` in increasing order.
+  FitProblem(const std::vector<MotionWindow>& windows, const CalibrationOptions& options,
+             const std::vector<int>& free, const ParameterBounds& bounds,
+             const ParameterVector* prior_centre, const ParameterVector& prior_sigma,
+             double data_weight, ParameterVector* theta);
+
+  // ½ Σ ρ(‖r‖²) at the current θ.
+  double Cost();
+  ceres::Solver::Summary Solve(int max_iterations);
+  // Robustified Jacobian at θ, one column per free parameter (in `free` order).
+  Eigen::MatrixXd Jacobian();
+  // The free parameters' covariance (in `free` order) from ceres::Covariance; false if the
+  // Jacobian is rank deficient.
+  bool Covariance(Eigen::MatrixXd* covariance);
+
+ private:
+  ceres::Problem problem_;
+  std::vector<int> free_;
+  double* theta_;
+};
+
+}  // namespace serl::calibration

@@ -1,0 +1,27 @@
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "serl/kinematics/motion_log.h"
+#include "serl/kinematics/pose2.h"
+
+namespace serl::calibration {
+
+// Rows [begin, end] (both included) of one log over which measured and predicted motion are
+// compared: consecutive windows share their boundary row, none spans a gap in the log.
+struct MotionWindow {
+  const MotionLog* log{nullptr};
+  std::size_t begin{0};
+  std::size_t end{0};
+  Pose2 measured_delta;  // X_{R_begin R_end}: the measured motion in the first row's frame
+
+  double CentreTime() const;
+};
+
+// Cuts every log into windows of at least window_s. A step longer than five times the log's
+// median time step is a gap (the log was paused, or several drives were concatenated) that no
+// window spans.
+std::vector<MotionWindow> CutWindows(const std::vector<MotionLog>& logs, double window_s);
+
+}  // namespace serl::calibration

@@ -1,0 +1,91 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "serl/kinematics/motion_log.h"
+#include "serl/kinematics/robot_params.h"
+
+namespace serl {
+
+// Which wheel parameters a calibration fits; the others keep the start robot file's values.
+struct CalibrationFit {
+  bool radius{true};        // r_i
+  bool position{true};      // x_i, y_i
+  bool steer_offset{true};  // δ_i
+};
+
+// kinematics/README.md eq. (K7). Residuals are scaled so that position_scale_m of position and
+// angle_scale_rad of heading weigh the same; the Huber threshold is in those units.
+struct CalibrationOptions {
+  CalibrationFit fit;
+  double window_s{1.0};           // measured and predicted motion compared over windows this long
+  double position_scale_m{0.01};  // 1 cm ...
+  double angle_scale_rad{0.01};   // ... weighs as much as 0.01 rad
+  double huber_threshold{3.0};    // windows off by more than 3 units count linearly (slip, bumps)
+  // Priors (1σ) on how far the true robot is from the start file. A symmetric 4WS4WD robot
+  // driven with consistent wheels shows only 9 of the 16 wheel parameters' combinations in its
+  // motion (README.md, K7); the priors hold the other combinations at the start values, and a
+  // parameter whose σ the logs do not halve is reported as weakly excited.
+  double radius_prior{0.05};            // fraction of r_i
+  double position_prior_m{0.02};        // x_i, y_i
+  double steer_offset_prior_rad{0.05};  // δ_i, about 3°
+  // Bounds of the fit and of the global search. Steering offsets are angles: unbounded for
+  // Ceres, searched over [−π, π).
+  double radius_range{0.3};       // r_i within ±30% of the start
+  double position_range_m{0.15};  // x_i, y_i within ±15 cm of the start
+  int max_iterations{200};
+  // --global: NLopt's controlled random search (CRS2 with local mutation, bounded,
+  // derivative-free) over the ranges picks the start that Ceres then refines.
+  bool global{false};
+  int global_evaluations{30000};
+  std::uint64_t seed{1};
+
+  bool Validate(std::string* error) const;
+};
+
+// One fitted quantity, named as in the robot file ("wheels.fl.radius_m").
+struct CalibratedParameter {
+  std::string name;
+  double start{0.0};
+  double calibrated{0.0};
+  double stddev{0.0};       // 1σ from ceres::Covariance; 0 if not fitted
+  double information{0.0};  // share of its prior variance the logs remove: 1 − (σ/σ_prior)²
+  bool fitted{false};       // asked for by CalibrationFit
+  bool excited{false};      // information ≥ 0.5
+};
+
+// Root mean square over windows of the position error (m) and the heading error (rad).
+struct ResidualRms {
+  double position_m{0.0};
+  double heading_rad{0.0};
+};
+
+// One window's error before (start parameters) and after the fit, for the residual plot.
+struct WindowError {
+  std::string source;
+  double t_s{0.0};  // window centre
+  double before_m{0.0}, before_rad{0.0};
+  double after_m{0.0}, after_rad{0.0};
+};
+
+struct CalibrationReport {
+  RobotParams calibrated;
+  std::vector<CalibratedParameter> parameters;  // the 16 wheel parameters, robot-file order
+  ResidualRms before, after;
+  std::string solver_summary;  // Ceres' one-line report
+  std::string global_summary;  // NLopt's outcome; empty without global
+  // Directions of the fitted parameters (prior-normalized) whose σ the logs halve, of all.
+  int determined_combinations{0};
+  int fitted_combinations{0};
+  std::vector<std::string> warnings;
+  std::vector<WindowError> windows;
+};
+
+// Fits the wheel parameters of `start` to `logs` (eq. K7). Throws std::invalid_argument naming
+// the logs when they hold too little motion for the parameters asked for.
+CalibrationReport Calibrate(const RobotParams& start, const std::vector<MotionLog>& logs,
+                            const CalibrationOptions& options);
+
+}  // namespace serl

@@ -1,0 +1,225 @@
+// Calibration (kinematics/README.md eq. K7) on synthetic logs from the kinematic simulator,
+// whose true robot differs from the start robot file by known amounts.
+#include "serl/kinematics/calibration.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdio>
+
+#include "serl/dynamics/excitation.h"
+#include "serl/dynamics/kinematic_simulator.h"
+#include "serl/dynamics/simulator_factory.h"
+#include "serl/kinematics/angle.h"
+
+namespace serl {
+namespace {
+
+constexpr double kDeg = kPi / 180.0;
+
+// The robot the log is recorded on: radii ±5%, positions ±2 cm, steering offsets ±3° off the
+// nominal robot file.
+RobotParams PerturbedRobot() {
+  RobotParams truth;
+  const double radius_scale[] = {1.05, 0.95, 1.03, 0.96};
+  const double dx_cm[] = {2.0, -1.5, -2.0, 1.0};
+  const double dy_cm[] = {-1.0, 2.0, 1.5, -2.0};
+  const double offset_deg[] = {3.0, -3.0, 2.0, -1.5};
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    WheelGeometry& g = truth.wheels[i];
+    g.radius_m *= radius_scale[i];
+    g.position_m += Eigen::Vector2d(dx_cm[i], dy_cm[i]) / 100.0;
+    g.steer_offset_rad = offset_deg[i] * kDeg;
+  }
+  return truth;
+}
+
+PlantOptions MeasurementNoise() {
+  PlantOptions noise;
+  noise.pose_noise_m = 0.002;
+  noise.pose_noise_rad = 0.002;
+  noise.steer_noise_rad = 0.002;
+  noise.spin_noise_radps = 0.02;
+  return noise;
+}
+
+MotionLog SyntheticLog(const RobotParams& truth, const RobotParams& believed, Excitation excitation,
+                       double seconds, const PlantOptions& plant, std::uint64_t seed) {
+  KinematicSimulator simulator(truth, plant);
+  const SwerveKinematics kinematics(believed);
+  MotionLog log =
+      RecordMotionLog(simulator, ExcitationSchedule(excitation, kinematics, seconds, seed), seconds,
+                      0.05, 0.005, seed);
+  log.source = "synthetic.csv";
+  return log;
+}
+
+const CalibratedParameter& Find(const CalibrationReport& report, const std::string& name) {
+  for (const CalibratedParameter& p : report.parameters)
+    if (p.name == name) return p;
+  FAIL("no parameter " << name);
+  return report.parameters.front();
+}
+
+}  // namespace
+
+double Error(const CalibrationReport& report, const RobotParams& truth, std::size_t wheel,
+             const std::string& key) {
+  const WheelGeometry& t = truth.wheels[wheel];
+  const double true_value = key == "x_m"        ? t.position_m.x()
+                            : key == "y_m"      ? t.position_m.y()
+                            : key == "radius_m" ? t.radius_m
+                                                : t.steer_offset_rad;
+  const CalibratedParameter& p =
+      Find(report, "wheels." + std::string(kWheelNames[wheel]) + "." + key);
+  return p.calibrated - true_value;
+}
+
+const CalibratedParameter& Parameter(const CalibrationReport& report, std::size_t wheel,
+                                     const std::string& key) {
+  return Find(report, "wheels." + std::string(kWheelNames[wheel]) + "." + key);
+}
+
+TEST_CASE("calibration recovers perturbed radii, positions and offsets from a noisy log",
+          "[calibration]") {
+  const RobotParams nominal;
+  const RobotParams truth = PerturbedRobot();
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    CAPTURE(seed);
+    const MotionLog log =
+        SyntheticLog(truth, nominal, Excitation::kRandom, 240.0, MeasurementNoise(), seed);
+    const CalibrationReport report = Calibrate(nominal, {log}, CalibrationOptions{});
+    CHECK(report.warnings.empty());
+    for (std::size_t i = 0; i < kNumWheels; ++i) {
+      CAPTURE(kWheelNames[i]);
+      const double r_error = Error(report, truth, i, "radius_m");
+      const double x_error = Error(report, truth, i, "x_m");
+      const double y_error = Error(report, truth, i, "y_m");
+      const double d_error = Error(report, truth, i, "steer_offset_rad");
+      CHECK(std::abs(r_error) < 0.01 * truth.wheels[i].radius_m);
+      CHECK(std::abs(x_error) < 0.005);
+      CHECK(std::abs(y_error) < 0.005);
+      CHECK(std::abs(d_error) < 0.5 * kDeg);
+      // The reported 1σ covers the true error (3σ).
+      CHECK(std::abs(r_error) < 3 * Parameter(report, i, "radius_m").stddev);
+      CHECK(std::abs(x_error) < 3 * Parameter(report, i, "x_m").stddev);
+      CHECK(std::abs(y_error) < 3 * Parameter(report, i, "y_m").stddev);
+      CHECK(std::abs(d_error) < 3 * Parameter(report, i, "steer_offset_rad").stddev);
+    }
+    CHECK(report.after.position_m < 0.5 * report.before.position_m);
+    CHECK(report.after.heading_rad < 0.5 * report.before.heading_rad);
+  }
+}
+
+TEST_CASE("consistent wheels leave some combinations unexcited; the fit still explains the motion",
+          "[calibration]") {
+  const RobotParams nominal;
+  const MotionLog log =
+      SyntheticLog(PerturbedRobot(), nominal, Excitation::kSweep, 120.0, MeasurementNoise(), 3);
+  const CalibrationReport report = Calibrate(nominal, {log}, CalibrationOptions{});
+  REQUIRE(report.warnings.size() == 1);
+  CHECK_THAT(report.warnings[0], Catch::Contains("not excited by synthetic.csv"));
+  int excited = 0;
+  for (const CalibratedParameter& p : report.parameters) excited += p.excited ? 1 : 0;
+  CHECK(excited < 16);
+  CHECK(report.after.position_m < 0.5 * report.before.position_m);
+  CHECK(report.after.heading_rad < 0.5 * report.before.heading_rad);
+}
+
+TEST_CASE("a log without turning does not excite the wheel positions", "[calibration]") {
+  const RobotParams nominal;
+  MotionLog log =
+      SyntheticLog(PerturbedRobot(), nominal, Excitation::kSweep, 16.0, MeasurementNoise(), 3);
+  // The sweep's first 16 s are translations only.
+  CalibrationOptions options;
+  options.fit = {.radius = false, .position = true, .steer_offset = false};
+  const CalibrationReport report = Calibrate(nominal, {log}, options);
+  REQUIRE(report.warnings.size() == 1);
+  for (std::string_view w : kWheelNames) {
+    CHECK_THAT(report.warnings[0], Catch::Contains("wheels." + std::string(w) + ".x_m"));
+    CHECK_THAT(report.warnings[0], Catch::Contains("wheels." + std::string(w) + ".y_m"));
+  }
+  CHECK_THAT(report.warnings[0], Catch::Contains("synthetic.csv"));
+  for (const CalibratedParameter& p : report.parameters) {
+    CHECK_FALSE(p.excited);
+    if (p.name.ends_with("radius_m") || p.name.ends_with("steer_offset_rad")) {
+      CHECK_FALSE(p.fitted);
+      CHECK(p.calibrated == p.start);
+    }
+  }
+}
+
+TEST_CASE("the global search finds the robot from a start where the local fit alone does not",
+          "[calibration]") {
+  const RobotParams truth = PerturbedRobot();
+  // A robot file written as if the front-left and rear-right modules were mounted the other
+  // way round: their encoder zeros are half a turn off. From there Ceres alone ends in a local
+  // minimum.
+  RobotParams start;
+  start.wheels[0].steer_offset_rad = kPi;
+  start.wheels[3].steer_offset_rad = kPi;
+  const MotionLog log =
+      SyntheticLog(truth, RobotParams{}, Excitation::kRandom, 240.0, MeasurementNoise(), 5);
+  CalibrationOptions options;
+  const CalibrationReport local = Calibrate(start, {log}, options);
+  options.global = true;
+  const CalibrationReport global = Calibrate(start, {log}, options);
+  double worst_local = 0.0;
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    CAPTURE(kWheelNames[i]);
+    worst_local =
+        std::max(worst_local, std::abs(WrapAngle(Error(local, truth, i, "steer_offset_rad"))));
+    CHECK(std::abs(WrapAngle(Error(global, truth, i, "steer_offset_rad"))) < 0.5 * kDeg);
+    CHECK(std::abs(Error(global, truth, i, "radius_m")) < 0.01 * truth.wheels[i].radius_m);
+    CHECK(std::abs(Error(global, truth, i, "x_m")) < 0.005);
+    CHECK(std::abs(Error(global, truth, i, "y_m")) < 0.005);
+  }
+  CHECK(worst_local > 0.1);
+  CHECK(global.after.position_m < 0.5 * local.after.position_m);
+  CHECK_THAT(global.global_summary, Catch::Contains("NLopt GN_CRS2_LM over 16 parameters"));
+}
+
+TEST_CASE("on the ODE robot with a smaller wheel and a turned encoder the fit moves to the truth",
+          "[calibration]") {
+  const RobotParams nominal;
+  PlantOptions mismatch;
+  mismatch.radius_scale[0] = 0.95;            // fl: 9.5 cm instead of 10
+  mismatch.steer_offset_rad[1] = 3.0 * kDeg;  // fr: encoder 3° off
+  const std::unique_ptr<Simulator> ode = MakeSimulator(SimKind::kOde, nominal, mismatch);
+  const SwerveKinematics kinematics(nominal);
+  MotionLog log = RecordMotionLog(
+      *ode, ExcitationSchedule(Excitation::kSweep, kinematics, 120.0, 1), 120.0, 0.05, 0.005, 1);
+  log.source = "ode.csv";
+  const CalibrationReport report = Calibrate(nominal, {log}, CalibrationOptions{});
+  const double fl_radius = Parameter(report, 0, "radius_m").calibrated;
+  const double fr_offset = Parameter(report, 1, "steer_offset_rad").calibrated;
+  std::printf(
+      "ODE mismatch: fl radius %.5f (truth 0.095), fr offset %.2f deg (truth 3), rms %.4f m "
+      "%.4f rad -> %.4f m %.4f rad\n",
+      fl_radius, fr_offset / kDeg, report.before.position_m, report.before.heading_rad,
+      report.after.position_m, report.after.heading_rad);
+  // At least half way from the file's value to the truth.
+  CHECK(std::abs(fl_radius - 0.095) < 0.5 * 0.005);
+  CHECK(std::abs(fr_offset - 3.0 * kDeg) < 0.5 * 3.0 * kDeg);
+  CHECK(report.after.position_m < 0.5 * report.before.position_m);
+  CHECK(report.after.heading_rad < 0.5 * report.before.heading_rad);
+}
+
+TEST_CASE("calibration refuses logs too short for the parameters, and bad options",
+          "[calibration]") {
+  const RobotParams nominal;
+  const MotionLog log = SyntheticLog(nominal, nominal, Excitation::kSweep, 4.0, PlantOptions{}, 1);
+  try {
+    Calibrate(nominal, {log}, CalibrationOptions{});
+    FAIL("a 4 s log for 16 parameters was accepted");
+  } catch (const std::invalid_argument& e) {
+    CHECK_THAT(e.what(), Catch::Contains("synthetic.csv") && Catch::Contains("too few"));
+  }
+  CalibrationOptions nothing;
+  nothing.fit = {false, false, false};
+  CHECK_THROWS_WITH(Calibrate(nominal, {log}, nothing), Catch::Contains("no parameter"));
+  CalibrationOptions bad;
+  bad.window_s = -1.0;
+  CHECK_THROWS_WITH(Calibrate(nominal, {log}, bad), Catch::Contains("window_s"));
+}
+
+}  // namespace serl
