@@ -1,7 +1,6 @@
 // serl plot: the paper's figures for one or several run directories, rendered by gnuplot.
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <deque>
 #include <filesystem>
 #include <iomanip>
@@ -11,6 +10,7 @@
 #include "serl/apps/atomic_file.h"
 #include "serl/apps/cli_options.h"
 #include "serl/apps/csv_table.h"
+#include "serl/apps/gnuplot.h"
 
 namespace serl {
 namespace {
@@ -29,8 +29,6 @@ constexpr char kUsage[] =
     "Needs gnuplot (Debian package gnuplot-nox).";
 
 std::string Name(const fs::path& run) { return run.filename().string(); }
-
-std::string Quoted(const std::string& s) { return "'" + s + "'"; }
 
 // Moving averages of success and return per episode, from episodes.csv.
 std::string LearningCurveData(const fs::path& run, int window) {
@@ -95,12 +93,12 @@ int RunPlot(const CommandArgs& args) {
       for (std::size_t r = 0; r < dirs.size(); ++r) {
         const std::string file = (data / (Name(dirs[r]) + "_curve.dat")).string();
         WriteFileAtomically(file, LearningCurveData(dirs[r], window));
-        success << (r ? ", " : "plot ") << Quoted(file) << " using 1:2 with lines lw 2 title "
-                << Quoted(Name(dirs[r]));
-        returns << (r ? ", " : "plot ") << Quoted(file) << " using 1:3 with lines lw 2 title "
-                << Quoted(Name(dirs[r]));
+        success << (r ? ", " : "plot ") << GnuplotQuoted(file)
+                << " using 1:2 with lines lw 2 title " << GnuplotQuoted(Name(dirs[r]));
+        returns << (r ? ", " : "plot ") << GnuplotQuoted(file)
+                << " using 1:3 with lines lw 2 title " << GnuplotQuoted(Name(dirs[r]));
       }
-      gp << "set output " << Quoted(out + "/learning_curve.png") << "\n"
+      gp << "set output " << GnuplotQuoted(out + "/learning_curve.png") << "\n"
          << "set multiplot layout 2,1 title 'Training (moving average over " << window
          << " episodes)'\n"
          << "set ylabel 'success (%)'\nset yrange [0:100]\n"
@@ -122,16 +120,17 @@ int RunPlot(const CommandArgs& args) {
                                 : 2)
                  << "\n";
         }
-        ytics << (r ? ", " : "") << Quoted(Name(dirs[r])) << " " << r;
+        ytics << (r ? ", " : "") << GnuplotQuoted(Name(dirs[r])) << " " << r;
       }
       const std::string file = (data / "evaluations.dat").string();
       WriteFileAtomically(file, points.str() + "\n");
-      gp << "set output " << Quoted(out + "/fig4a_evaluations.png") << "\n"
+      gp << "set output " << GnuplotQuoted(out + "/fig4a_evaluations.png") << "\n"
          << "set title 'Evaluations (Fig. 4a)'\nset xlabel 'episode'\nset ylabel ''\n"
          << "set ytics (" << ytics.str() << ")\nset yrange [-0.5:" << dirs.size() - 0.5 << "]\n"
          << "set palette defined (0 '#2ca02c', 1 '#ff7f0e', 2 '#d62728')\nset cbrange [0:2]\n"
          << "unset colorbox\n"
-         << "plot " << Quoted(file) << " using 1:2:3 with points pt 7 ps 1.5 palette notitle, "
+         << "plot " << GnuplotQuoted(file)
+         << " using 1:2:3 with points pt 7 ps 1.5 palette notitle, "
          << "NaN with points pt 7 lc rgb '#2ca02c' title 'passed', "
          << "NaN with points pt 7 lc rgb '#ff7f0e' title 'failed', "
          << "NaN with points pt 7 lc rgb '#d62728' title 'aborted (SF)'\n"
@@ -149,11 +148,11 @@ int RunPlot(const CommandArgs& args) {
           rows << t.Text(k, "episode") << " " << 100 * t.Number(k, "success_rate") << "\n";
         const std::string file = (data / (Name(dirs[r]) + "_tests.dat")).string();
         WriteFileAtomically(file, rows.str());
-        plot << (plot.tellp() > 0 ? ", " : "plot ") << Quoted(file)
-             << " using 1:2 with linespoints pt 7 lw 2 title " << Quoted(Name(dirs[r]));
+        plot << (plot.tellp() > 0 ? ", " : "plot ") << GnuplotQuoted(file)
+             << " using 1:2 with linespoints pt 7 lw 2 title " << GnuplotQuoted(Name(dirs[r]));
       }
       if (plot.tellp() > 0) {
-        gp << "set output " << Quoted(out + "/fig4b_test_success.png") << "\n"
+        gp << "set output " << GnuplotQuoted(out + "/fig4b_test_success.png") << "\n"
            << "set title 'Test success of the saved models (Fig. 4b)'\nset xlabel 'episode'\n"
            << "set ylabel 'test200 success (%)'\nset yrange [0:100]\n"
            << plot.str() << "\nset yrange [*:*]\nunset title\n";
@@ -173,11 +172,13 @@ int RunPlot(const CommandArgs& args) {
                << t.Number(k, "ccdf_ang") << "\n";
         const std::string file = (data / (Name(dirs[r]) + "_ccdf.dat")).string();
         WriteFileAtomically(file, rows.str());
-        lin << ", " << Quoted(file) << " using 1:2 with steps lw 2 title " << Quoted(Name(dirs[r]));
-        ang << ", " << Quoted(file) << " using 3:4 with steps lw 2 title " << Quoted(Name(dirs[r]));
+        lin << ", " << GnuplotQuoted(file) << " using 1:2 with steps lw 2 title "
+            << GnuplotQuoted(Name(dirs[r]));
+        ang << ", " << GnuplotQuoted(file) << " using 3:4 with steps lw 2 title "
+            << GnuplotQuoted(Name(dirs[r]));
       }
       if (lin.tellp() > 0) {
-        gp << "set output " << Quoted(out + "/fig5_ccdf.png") << "\n"
+        gp << "set output " << GnuplotQuoted(out + "/fig5_ccdf.png") << "\n"
            << "set multiplot layout 1,2 title 'CCDF of the final distances of the best models "
               "(Fig. 5)'\nset logscale x\nset xrange [1e-3:*]\nset yrange [0:1]\n"
            << "set arrow 1 from 1, graph 0 to 1, graph 1 nohead dt 2 lw 2 lc rgb 'black'\n"
@@ -196,11 +197,11 @@ int RunPlot(const CommandArgs& args) {
       if (fs::exists(traj) && fs::exists(goals)) {
         const CsvTable t = CsvTable::Read(traj.string());
         const CsvTable g = CsvTable::Read(goals.string());
-        gp << "set output " << Quoted(out + "/trajectories.png") << "\n"
+        gp << "set output " << GnuplotQuoted(out + "/trajectories.png") << "\n"
            << "set terminal pngcairo size 1600,1600 font ',9' noenhanced\n"
            << "set multiplot layout 4,4 title "
-           << Quoted(Name(dirs[0]) +
-                     ": best model, test goals 0-15 (path, heading every 1 s, goal in red)")
+           << GnuplotQuoted(Name(dirs[0]) +
+                            ": best model, test goals 0-15 (path, heading every 1 s, goal in red)")
            << "\n"
            << "set size ratio -1\nunset key\nunset xlabel\nunset ylabel\n";
         for (int goal = 0; goal < 16 && goal < static_cast<int>(g.rows()); ++goal) {
@@ -221,8 +222,9 @@ int RunPlot(const CommandArgs& args) {
           gp << "set title 'goal " << goal << ": " << g.Text(goal, "label") << "'\n"
              << "set arrow 2 from " << gx << "," << gy << " rto " << 0.4 * std::cos(gth) << ","
              << 0.4 * std::sin(gth) << " lw 3 lc rgb '#d62728'\n"
-             << "plot " << Quoted(stem + "_path.dat")
-             << " using 1:2 with lines lw 2 lc rgb '#1f77b4', " << Quoted(stem + "_arrows.dat")
+             << "plot " << GnuplotQuoted(stem + "_path.dat")
+             << " using 1:2 with lines lw 2 lc rgb '#1f77b4', "
+             << GnuplotQuoted(stem + "_arrows.dat")
              << " using 1:2:3:4 with vectors lc rgb '#444444', "
              << "'-' using 1:2 with points pt 7 ps 1.5 lc rgb '#d62728'\n"
              << gx << " " << gy << "\ne\n";
@@ -230,14 +232,7 @@ int RunPlot(const CommandArgs& args) {
         gp << "unset multiplot\nunset arrow 2\n";
       }
     }
-    const std::string script = (fs::path(out) / "figures.gp").string();
-    WriteFileAtomically(script, gp.str());
-    if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
-      throw ConfigError("gnuplot not found: install the Debian package gnuplot-nox (" + script +
-                        " is written)");
-    if (std::system(("gnuplot " + Quoted(script) + " 2>" + Quoted(out + "/gnuplot.log")).c_str()) !=
-        0)
-      throw ConfigError("gnuplot failed on " + script + " (see " + out + "/gnuplot.log)");
+    RenderWithGnuplot((fs::path(out) / "figures.gp").string(), gp.str(), out + "/gnuplot.log");
     std::printf(
         "figures in %s/: learning_curve.png fig4a_evaluations.png fig4b_test_success.png "
         "fig5_ccdf.png trajectories.png\n",

@@ -35,6 +35,7 @@ CsvTable CsvTable::Read(const std::string& path) {
                         " cells, the header has " + std::to_string(header.size()));
     }
     table.cells_.push_back(std::move(cells));
+    table.lines_.push_back(number);
   }
   return table;
 }
@@ -53,7 +54,7 @@ double CsvTable::Number(std::size_t row, const std::string& column) const {
     if (used == text.size()) return value;
   } catch (const std::exception&) {
   }
-  throw ConfigError(path_ + ":" + std::to_string(row + 2) + ": " + column +
+  throw ConfigError(path_ + ":" + std::to_string(Line(row)) + ": " + column +
                     ": expected a number, got '" + text + "'");
 }
 

@@ -15,5 +15,7 @@ int RunTrain(const CommandArgs& args);
 int RunEval(const CommandArgs& args);
 int RunGoals(const CommandArgs& args);
 int RunPlot(const CommandArgs& args);
+int RunLog(const CommandArgs& args);
+int RunCalibrate(const CommandArgs& args);
 
 }  // namespace serl

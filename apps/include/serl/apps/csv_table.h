@@ -13,6 +13,9 @@ class CsvTable {
   static CsvTable Read(const std::string& path);
 
   std::size_t rows() const { return cells_.size(); }
+  const std::string& path() const { return path_; }
+  // The file's line number of a row (blank lines are skipped, so rows and lines differ).
+  int Line(std::size_t row) const { return lines_.at(row); }
   const std::string& Text(std::size_t row, const std::string& column) const;
   double Number(std::size_t row, const std::string& column) const;
   bool HasColumn(const std::string& column) const { return columns_.contains(column); }
@@ -21,6 +24,7 @@ class CsvTable {
   std::string path_;
   std::map<std::string, std::size_t> columns_;
   std::vector<std::vector<std::string>> cells_;
+  std::vector<int> lines_;
 };
 
 }  // namespace serl
