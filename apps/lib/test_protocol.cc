@@ -5,6 +5,9 @@
 #include <iomanip>
 #include <sstream>
 
+#include "serl/apps/data_paths.h"
+#include "serl/apps/robot_file.h"
+
 namespace serl {
 namespace {
 
@@ -28,7 +31,9 @@ double NormalizedAngular(const EpisodeDistances& d, const ClassifierConfig& c) {
 
 PoseRegulationEnv MakeEnvironment(const TrainConfig& config, const RobotParams& robot,
                                   SimKind sim) {
-  return PoseRegulationEnv(MakeSimulator(sim, robot, PlantOptions{}, config.ode), robot,
+  const RobotParams plant_robot =
+      config.plant.robot.empty() ? robot : LoadRobotFile(ResolveDataPath(config.plant.robot));
+  return PoseRegulationEnv(MakeSimulator(sim, plant_robot, config.plant.options, config.ode), robot,
                            config.env);
 }
 

@@ -2,6 +2,7 @@
 
 #include "serl/apps/config_error.h"
 #include "serl/apps/data_paths.h"
+#include "serl/apps/plant_file.h"
 #include "serl/apps/yaml_config.h"
 #include "serl/kinematics/validate.h"
 
@@ -47,9 +48,10 @@ bool TrainConfig::Validate(std::string* error) const {
     return false;
   }
   return CheckInRange(error, "episodes", episodes, 1, 1e8) && ValidateSub(error, "env", env) &&
-         ValidateSub(error, "ode", ode) && ValidateSub(error, "td3", td3) &&
-         ValidateSub(error, "replay", replay) && ValidateSub(error, "noise", noise) &&
-         ValidateSub(error, "curriculum", goals) && ValidateSub(error, "curriculum", evaluator) &&
+         ValidateSub(error, "plant", plant.options) && ValidateSub(error, "ode", ode) &&
+         ValidateSub(error, "td3", td3) && ValidateSub(error, "replay", replay) &&
+         ValidateSub(error, "noise", noise) && ValidateSub(error, "curriculum", goals) &&
+         ValidateSub(error, "curriculum", evaluator) &&
          ValidateSub(error, "curriculum", Classifier()) && ValidateSub(error, "training", training);
 }
 
@@ -85,6 +87,10 @@ void VisitTrainConfig(ConfigVisitor& v, TrainConfig* c) {
       v.Field("slow_down_distance_m", &e.ideal.slow_down_distance_m);
       v.Field("slow_down_angle_rad", &e.ideal.slow_down_angle_rad);
     });
+  });
+  v.Section("plant", [&] {
+    v.Field("robot", &c->plant.robot);
+    VisitPlantOptions(v, &c->plant.options);
   });
   v.Section("ode", [&] {
     OdeConfig& o = c->ode;

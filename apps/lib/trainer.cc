@@ -104,6 +104,10 @@ class TrainingRun {
   void WriteRunFiles() {
     WriteFileAtomically((dir_ / "config.yaml").string(), TrainConfigText(config_));
     WriteFileAtomically((dir_ / "robot.yaml").string(), RobotFileText(robot_));
+    if (!config_.plant.robot.empty()) {  // the simulated robot's own file, for the record
+      WriteFileAtomically((dir_ / "plant_robot.yaml").string(),
+                          RobotFileText(LoadRobotFile(ResolveDataPath(config_.plant.robot))));
+    }
     std::ostringstream run;
     run << "seed: " << config_.seed << "\n"
         << "git_revision: " << SourceRevision() << "\n"

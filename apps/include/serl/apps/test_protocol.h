@@ -38,7 +38,8 @@ std::string TrajectoriesCsv(const TestReport& report);
 std::string CcdfCsv(const TestReport& report, const ClassifierConfig& classifier);
 std::string SummaryJson(const TestReport& report, const std::string& extra_fields);
 
-// The environment a policy was trained in, on `sim` with the given robot file.
+// The environment a policy was trained in, on `sim`, the controller believing `robot`; the
+// simulated robot is the config's plant (by default `robot` itself, without mismatch).
 PoseRegulationEnv MakeEnvironment(const TrainConfig& config, const RobotParams& robot, SimKind sim);
 
 }  // namespace serl

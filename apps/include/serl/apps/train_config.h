@@ -44,6 +44,14 @@ inline EnvConfig TrainingEnvDefaults() {
   return env;
 }
 
+// The simulated robot: its robot file (empty: the run's own, the one the controller believes)
+// and how it differs from that file (mismatch, faults, sensor noise). With a robot of its own,
+// runs that believe different robot files (e.g. nominal and calibrated) drive the same robot.
+struct PlantConfig {
+  std::string robot;  // under data/, or a path
+  PlantOptions options;
+};
+
 // Everything a training run is made of; a preset (data/configs/<name>.yaml) and a config file
 // override the defaults here key by key. The resolved config is written into the run.
 struct TrainConfig {
@@ -56,6 +64,7 @@ struct TrainConfig {
   // The policy sees the steering angles (paper_steer, 22 values), unlike the paper's 14: on
   // ODE this took ours from 29.5–59.5% to 92.5–97.5% on test200 in 1000 episodes (3 seeds).
   EnvConfig env{TrainingEnvDefaults()};
+  PlantConfig plant;
   OdeConfig ode;
   Td3Config td3;
   ReplayConfig replay;
