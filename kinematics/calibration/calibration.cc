@@ -32,6 +32,8 @@ constexpr std::string_view kSlotKeys[kParametersPerWheel] = {"x_m", "y_m", "radi
 constexpr double kExcitedInformation = 0.5;
 // A combination of parameters is determined when the logs halve its prior σ.
 constexpr double kDeterminedVarianceRatio = 0.25;
+// How much wider the priors are during the global search than in the local fit.
+constexpr double kGlobalPriorWidening = 10.0;
 // Floor of the residual variance (residual units²): 0.1 mm, 0.1 mrad per window, so that
 // noise-free synthetic logs do not make the weights explode.
 constexpr double kMinResidualVariance = 1e-4;
@@ -138,6 +140,39 @@ double ResidualVariance(const std::vector<MotionWindow>& windows, const Calibrat
   return std::max(kMinResidualVariance, sum / dof);
 }
 
+// The posterior of a weighted problem over `free`: 1σ of each parameter, the share of its prior
+// variance the logs removed, and how many prior-normalized directions they determine.
+struct Posterior {
+  bool computed{false};
+  std::vector<double> stddev = std::vector<double>(kNumParameters, 0.0);
+  std::vector<double> information = std::vector<double>(kNumParameters, 0.0);
+  int determined_combinations{0};
+};
+
+Posterior PosteriorOf(FitProblem& problem, const std::vector<int>& free,
+                      const ParameterVector& prior_sigma) {
+  Posterior posterior;
+  Eigen::MatrixXd covariance;
+  if (!problem.Covariance(&covariance)) {
+    for (int k : free) posterior.stddev[k] = std::numeric_limits<double>::quiet_NaN();
+    return posterior;
+  }
+  posterior.computed = true;
+  // In prior units: eigenvalues near 1 are combinations the logs say nothing about.
+  Eigen::MatrixXd normalized = covariance;
+  for (std::size_t a = 0; a < free.size(); ++a) {
+    posterior.stddev[free[a]] = std::sqrt(covariance(a, a));
+    for (std::size_t b = 0; b < free.size(); ++b)
+      normalized(a, b) /= prior_sigma[free[a]] * prior_sigma[free[b]];
+    posterior.information[free[a]] = 1.0 - normalized(a, a);
+  }
+  const Eigen::VectorXd ratios =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(normalized).eigenvalues();
+  posterior.determined_combinations =
+      static_cast<int>((ratios.array() < kDeterminedVarianceRatio).count());
+  return posterior;
+}
+
 std::vector<WindowError> WindowErrors(const std::vector<MotionWindow>& windows,
                                       const CalibrationOptions& options,
                                       const ParameterVector& before, const ParameterVector& after) {
@@ -208,59 +243,67 @@ CalibrationReport Calibrate(const RobotParams& start, const std::vector<MotionLo
   ParameterVector theta = theta0;
   const ParameterBounds bounds = FitBounds(theta0, options, false);
   const ParameterVector prior_sigma = PriorSigma(theta0, options);
-  // The priors hold the start file's values, or with --global where the search landed: the
-  // search is for a start far from the file, whose prior would pull it back.
+  // The priors hold the start file's values, or with --global where the search landed (a
+  // start far from the file, which the file's priors would pull back).
   ParameterVector prior_centre = theta0;
-  auto problem = [&](double data_weight) {
-    return std::make_unique<FitProblem>(windows, options, fitted, bounds, &prior_centre,
-                                        prior_sigma, data_weight, &theta);
+  auto problem = [&](const std::vector<int>& free, double data_weight) {
+    return std::make_unique<FitProblem>(windows, options, free, bounds, &prior_centre, prior_sigma,
+                                        data_weight, &theta);
   };
   if (options.global) {
-    FitProblem data_only(windows, options, fitted, bounds, nullptr, prior_sigma, 1.0, &theta);
+    // The search looks far from the file, so its priors are ten times wider: they no longer
+    // hold the observable combinations back, but keep the unobservable ones (which the data
+    // do not care about) from wandering over the whole box.
+    ParameterVector wide_sigma = prior_sigma;
+    for (double& sigma : wide_sigma) sigma *= kGlobalPriorWidening;
+    FitProblem search(windows, options, fitted, bounds, &theta0, wide_sigma, 1.0, &theta);
     report.global_summary =
-        calibration::SearchGlobalStart(data_only, fitted, FitBounds(theta0, options, true),
+        calibration::SearchGlobalStart(search, fitted, FitBounds(theta0, options, true),
                                        options.global_evaluations, options.seed, &theta);
     prior_centre = theta;
   }
   // Fit with unit weights, then again with the data weighted by the inverse residual variance
   // so that the priors and the covariance see the logs' real noise level.
-  problem(1.0)->Solve(options.max_iterations);
+  problem(fitted, 1.0)->Solve(options.max_iterations);
   const double weight = 1.0 / ResidualVariance(windows, options, theta, fitted.size());
-  const std::unique_ptr<FitProblem> weighted = problem(weight);
-  const ceres::Solver::Summary summary = weighted->Solve(options.max_iterations);
-
-  std::vector<double> stddev(kNumParameters, 0.0);
-  std::vector<double> information(kNumParameters, 0.0);
-  Eigen::MatrixXd covariance;
+  std::unique_ptr<FitProblem> weighted = problem(fitted, weight);
+  ceres::Solver::Summary summary = weighted->Solve(options.max_iterations);
   report.fitted_combinations = static_cast<int>(fitted.size());
-  if (weighted->Covariance(&covariance)) {
-    // In prior units: eigenvalues near 1 are combinations the logs say nothing about.
-    Eigen::MatrixXd normalized = covariance;
-    for (std::size_t a = 0; a < fitted.size(); ++a) {
-      stddev[fitted[a]] = std::sqrt(covariance(a, a));
-      for (std::size_t b = 0; b < fitted.size(); ++b)
-        normalized(a, b) /= prior_sigma[fitted[a]] * prior_sigma[fitted[b]];
-      information[fitted[a]] = 1.0 - normalized(a, a);
-    }
-    const Eigen::VectorXd ratios =
-        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(normalized).eigenvalues();
-    report.determined_combinations =
-        static_cast<int>((ratios.array() < kDeterminedVarianceRatio).count());
-  } else {
+  Posterior posterior = PosteriorOf(*weighted, fitted, prior_sigma);
+  if (!posterior.computed) {
     report.warnings.push_back("ceres::Covariance failed: no standard deviations");
-    for (int k : fitted) stddev[k] = std::numeric_limits<double>::quiet_NaN();
   }
+  report.determined_combinations = posterior.determined_combinations;
+  const std::vector<double> information = posterior.information;
+
+  // What the logs do not excite keeps its start value (it would only absorb noise and model
+  // error); the rest is fitted again without it.
+  std::vector<int> excited;
   std::string weak;
   for (int k : fitted) {
-    if (!(information[k] >= kExcitedInformation))
+    if (information[k] >= kExcitedInformation) {
+      excited.push_back(k);
+    } else {
       weak += (weak.empty() ? "" : ", ") + ParameterName(k);
+      theta[k] = prior_centre[k];
+    }
   }
   if (!weak.empty()) {
     report.warnings.push_back(
         "not excited by " + sources + ": " + weak +
-        " (the logs remove less than half of their prior variance; they stay near their start "
-        "values). Motion with consistent wheels shows 9 of the 16 combinations, README.md K7; "
+        " (the logs remove less than half of their prior variance): kept at their start values. "
+        "Motion with consistent wheels shows 9 of the 16 combinations, README.md K7; "
         "--excitation random shows all");
+    if (!excited.empty()) {
+      weighted = problem(excited, weight);
+      summary = weighted->Solve(options.max_iterations);
+      posterior = PosteriorOf(*weighted, excited, prior_sigma);
+    }
+  }
+  std::vector<double> stddev(kNumParameters, 0.0);
+  for (int k : fitted) {
+    const bool is_excited = std::find(excited.begin(), excited.end(), k) != excited.end();
+    stddev[k] = is_excited ? posterior.stddev[k] : prior_sigma[k];
   }
   report.calibrated = Unpack(start, theta);
   const ParameterVector wrapped = Pack(report.calibrated);

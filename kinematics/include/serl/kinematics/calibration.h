@@ -27,7 +27,8 @@ struct CalibrationOptions {
   // Priors (1σ) on how far the true robot is from the start file. A symmetric 4WS4WD robot
   // driven with consistent wheels shows only 9 of the 16 wheel parameters' combinations in its
   // motion (README.md, K7); the priors hold the other combinations at the start values, and a
-  // parameter whose σ the logs do not halve is reported as weakly excited.
+  // parameter that the logs do not remove half of the prior variance of is not excited and
+  // keeps its start value.
   double radius_prior{0.05};            // fraction of r_i
   double position_prior_m{0.02};        // x_i, y_i
   double steer_offset_prior_rad{0.05};  // δ_i, about 3°
@@ -50,10 +51,10 @@ struct CalibratedParameter {
   std::string name;
   double start{0.0};
   double calibrated{0.0};
-  double stddev{0.0};       // 1σ from ceres::Covariance; 0 if not fitted
+  double stddev{0.0};  // 1σ from ceres::Covariance; the prior's if not excited; 0 if not fitted
   double information{0.0};  // share of its prior variance the logs remove: 1 − (σ/σ_prior)²
   bool fitted{false};       // asked for by CalibrationFit
-  bool excited{false};      // information ≥ 0.5
+  bool excited{false};      // information ≥ 0.5; else it keeps its start value
 };
 
 // Root mean square over windows of the position error (m) and the heading error (rad).
