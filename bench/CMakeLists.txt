@@ -5,3 +5,8 @@ target_link_libraries(env_step_bench PRIVATE serl::dynamics serl_build_options)
 # Run: build/bench/td3_update_bench [seconds per configuration]
 add_executable(td3_update_bench td3_update_bench.cc)
 target_link_libraries(td3_update_bench PRIVATE serl::agents serl_build_options)
+
+# Run: build/bench/calibration_bench [log seconds]
+add_executable(calibration_bench calibration_bench.cc)
+target_link_libraries(calibration_bench PRIVATE serl::kinematics_calibration serl::dynamics
+                      serl_build_options)

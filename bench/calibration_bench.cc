@@ -1,0 +1,57 @@
+// Wall time of serl's calibration (eq. K7) on logs of a given length, one line per case:
+//   calibrate log=ode-sweep seconds=120 mode=local fit_s=N windows=M
+// Logs: the ODE robot with a smaller front-left wheel and a turned front-right encoder, driven
+// by the sweep; and the kinematic simulator of a perturbed robot driven by the random excitation.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+
+#include "serl/dynamics/excitation.h"
+#include "serl/dynamics/simulator_factory.h"
+#include "serl/kinematics/calibration.h"
+
+namespace serl {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+MotionLog Record(SimKind kind, const PlantOptions& plant, Excitation excitation, double seconds) {
+  const RobotParams robot;
+  const std::unique_ptr<Simulator> simulator = MakeSimulator(kind, robot, plant);
+  const SwerveKinematics kinematics(robot);
+  MotionLog log = RecordMotionLog(
+      *simulator, ExcitationSchedule(excitation, kinematics, seconds, 1), seconds, 0.05, 0.005, 1);
+  log.source = "bench";
+  return log;
+}
+
+void Time(const char* name, const MotionLog& log, double seconds, bool global) {
+  CalibrationOptions options;
+  options.global = global;
+  const auto start = Clock::now();
+  const CalibrationReport report = Calibrate(RobotParams{}, {log}, options);
+  const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+  std::printf("calibrate log=%s seconds=%.0f mode=%s fit_s=%.3f windows=%zu rms_mm=%.2f->%.2f\n",
+              name, seconds, global ? "global" : "local", elapsed, report.windows.size(),
+              1e3 * report.before.position_m, 1e3 * report.after.position_m);
+}
+
+}  // namespace
+}  // namespace serl
+
+int main(int argc, char** argv) {
+  using namespace serl;
+  const double seconds = argc > 1 ? std::atof(argv[1]) : 120.0;
+  PlantOptions mismatch;
+  mismatch.radius_scale[0] = 0.95;
+  mismatch.steer_offset_rad[1] = 0.0524;
+  mismatch.pose_noise_m = 0.001;
+  mismatch.pose_noise_rad = 0.001;
+  const MotionLog ode = Record(SimKind::kOde, mismatch, Excitation::kSweep, seconds);
+  const MotionLog kinematic = Record(SimKind::kKinematic, mismatch, Excitation::kRandom, seconds);
+  for (bool global : {false, true}) {
+    Time("ode-sweep", ode, seconds, global);
+    Time("kinematic-random", kinematic, seconds, global);
+  }
+  return 0;
+}
