@@ -6,10 +6,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "serl/dynamics/twist_drive.h"
 #include "serl/kinematics/angle.h"
 #include "serl/kinematics/enum_names.h"
 #include "serl/kinematics/ideal_reference.h"
+#include "serl/kinematics/steer_then_drive.h"
 
 namespace serl {
 namespace {

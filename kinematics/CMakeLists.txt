@@ -1,5 +1,5 @@
 serl_library(kinematics
-  SOURCES validate.cc robot_params.cc swerve_kinematics.cc ideal_reference.cc
+  SOURCES validate.cc robot_params.cc swerve_kinematics.cc ideal_reference.cc steer_then_drive.cc
   PUBLIC_DEPS Eigen3::Eigen)
 
 # Calibration (eq. K7): the kinematic model fitted to logs with Ceres, NLopt for a global start.

@@ -1,0 +1,21 @@
+#pragma once
+
+#include "serl/kinematics/pose2.h"
+#include "serl/kinematics/swerve_kinematics.h"
+#include "serl/kinematics/wheel.h"
+
+namespace serl {
+
+// Stop, steer, then drive: while any wheel is more than 0.1 rad from its commanded steer every
+// spin rate is zero, and the wheels hold their steer until all have stopped rolling; once
+// aligned, each spin rate is scaled by the cosine of its wheel's remaining steering error.
+// While wheels point different ways they share no instantaneous centre of rotation: a real
+// robot (and ODE) stays locked by friction where the kinematic model would let them slip, and
+// steering a rolling wheel scrubs it sideways.
+WheelCommands AlignBeforeDriving(WheelCommands commands, const WheelStates& measured);
+
+// Eq. (K2) commands for V from the measured steer, through AlignBeforeDriving.
+WheelCommands SteerThenDrive(const SwerveKinematics& kinematics, const Twist2& V,
+                             const WheelStates& measured);
+
+}  // namespace serl

@@ -1,0 +1,46 @@
+#include "serl/kinematics/steer_then_drive.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "serl/kinematics/angle.h"
+
+namespace serl {
+namespace {
+
+// Steering error below which the wheels count as aligned and may drive.
+constexpr double kAlignedSteer_rad = 0.1;
+// Spin rate below which a wheel counts as stopped (2 cm/s at r = 0.1 m).
+constexpr double kStoppedSpin_radps = 0.2;
+
+}  // namespace
+
+WheelCommands AlignBeforeDriving(WheelCommands commands, const WheelStates& measured) {
+  double worst_error = 0.0;
+  bool rolling = false;
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    worst_error =
+        std::max(worst_error, std::abs(WrapAngle(commands[i].steer_rad - measured[i].steer_rad)));
+    rolling = rolling || std::abs(measured[i].spin_rate_radps) > kStoppedSpin_radps;
+  }
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    if (worst_error <= kAlignedSteer_rad) {
+      // Cosine compensation keeps small misalignments from pushing sideways.
+      commands[i].spin_rate_radps *=
+          std::cos(WrapAngle(commands[i].steer_rad - measured[i].steer_rad));
+    } else {
+      commands[i].spin_rate_radps = 0.0;
+      if (rolling) commands[i].steer_rad = measured[i].steer_rad;
+    }
+  }
+  return commands;
+}
+
+WheelCommands SteerThenDrive(const SwerveKinematics& kinematics, const Twist2& V,
+                             const WheelStates& measured) {
+  std::array<double, kNumWheels> steer;
+  for (std::size_t i = 0; i < kNumWheels; ++i) steer[i] = measured[i].steer_rad;
+  return AlignBeforeDriving(kinematics.ToWheelCommands(V, steer), measured);
+}
+
+}  // namespace serl
