@@ -20,6 +20,7 @@ constexpr Subcommand kSubcommands[] = {
     {"goals", serl::RunGoals, "make a test goal set"},
     {"log", serl::RunLog,
      "drive a simulated robot with exciting commands, record a calibration log"},
+    {"tune", serl::RunTune, "tune the analytic controller's gains on a goal set (NLopt)"},
     {"calibrate", serl::RunCalibrate,
      "fit the robot file's wheel parameters to logs (Ceres, NLopt)"},
     {"plot", serl::RunPlot, "render a run's figures (PNG, gnuplot), several runs compared"},

@@ -14,8 +14,9 @@ namespace {
 namespace po = boost::program_options;
 
 constexpr char kUsage[] =
-    "usage: serl train --preset ours|bl|bl_dm|bl_epn|paper [--config FILE] [--robot FILE]\n"
-    "                  [--sim ode|kinematic] [--seed N] [--episodes N] --out DIR [--resume]\n"
+    "usage: serl train --preset ours|bl|bl_dm|bl_epn|paper|residual [--config FILE]\n"
+    "                  [--robot FILE] [--sim ode|kinematic] [--seed N] [--episodes N]\n"
+    "                  --out DIR [--resume]\n"
     "Trains TD3 (+ Difficulty Manager, + Episodic Noise as the preset says) on the\n"
     "pose-regulation task, writes the run into DIR (config, robot, episodes.csv,\n"
     "evaluations.csv, models/, checkpoint.ckpt), then runs the test protocol on every saved\n"
@@ -37,7 +38,7 @@ int RunTrain(const CommandArgs& args) {
     int episodes = 0;
     po::options_description options("options");
     options.add_options()("preset", po::value(&preset)->default_value("ours"),
-                          "data/configs/<preset>.yaml: ours, bl, bl_dm, bl_epn, paper")(
+                          "data/configs/<preset>.yaml: ours, bl, bl_dm, bl_epn, paper, residual")(
         "config", po::value(&config_file), "YAML file overriding the preset key by key")(
         "robot", po::value(&robot_path), "robot file (default: the config's, robots/default.yaml)")(
         "sim", po::value(&sim), "simulator: ode or kinematic (default: the config's)")(

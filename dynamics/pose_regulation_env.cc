@@ -73,9 +73,34 @@ WheelCommands PoseRegulationEnv::DecodeAction(const Action& action) const {
   return commands;
 }
 
+Action PoseRegulationEnv::EncodeAction(const WheelCommands& commands) const {
+  const RobotParams& robot = kinematics_.robot();
+  Action action;
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    const double direction = commands[i].steer_rad + robot.wheels[i].steer_offset_rad;
+    action[3 * i] =
+        commands[i].spin_rate_radps * robot.wheels[i].radius_m / robot.limits.wheel_speed_mps;
+    action[3 * i + 1] = std::sin(direction);
+    action[3 * i + 2] = std::cos(direction);
+  }
+  return action;
+}
+
+void PoseRegulationEnv::SetBaseController(BaseController base, double scale) {
+  base_ = std::move(base);
+  residual_scale_ = scale;
+}
+
 const StepResult& PoseRegulationEnv::Step(const Action& action) {
   const Twist2 ideal_before = ideal_;
-  simulator_->Command(DecodeAction(action));
+  if (base_) {
+    Action total = EncodeAction(base_(*this));
+    for (int j = 0; j < kActionSize; ++j)
+      total[j] = std::clamp(total[j] + residual_scale_ * action[j], -1.0, 1.0);
+    simulator_->Command(DecodeAction(total));
+  } else {
+    simulator_->Command(DecodeAction(action));
+  }
   simulator_->Advance(config_.control_dt_s);
   ++steps_;
 

@@ -31,7 +31,7 @@ EpisodeResult RunEpisode(PoseRegulationEnv& env, const Pose2& goal, std::uint64_
   Action action{};
   double episode_return = 0.0;
   for (;;) {
-    policy(env.Observation(), &action);
+    policy(env, &action);
     const StepResult& step = env.Step(action);
     episode_return += step.reward;
     if (trajectory != nullptr) trajectory->push_back(env.simulator().TruePose());

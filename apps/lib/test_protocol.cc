@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "serl/apps/analytic_policy.h"
 #include "serl/apps/data_paths.h"
 #include "serl/apps/robot_file.h"
 
@@ -33,8 +34,13 @@ PoseRegulationEnv MakeEnvironment(const TrainConfig& config, const RobotParams& 
                                   SimKind sim) {
   const RobotParams plant_robot =
       config.plant.robot.empty() ? robot : LoadRobotFile(ResolveDataPath(config.plant.robot));
-  return PoseRegulationEnv(MakeSimulator(sim, plant_robot, config.plant.options, config.ode), robot,
-                           config.env);
+  PoseRegulationEnv env(MakeSimulator(sim, plant_robot, config.plant.options, config.ode), robot,
+                        config.env);
+  if (config.residual.enabled) {
+    env.SetBaseController(AnalyticBase(AnalyticController(robot, config.analytic)),
+                          config.residual.scale);
+  }
+  return env;
 }
 
 TestReport RunTestProtocol(PoseRegulationEnv& env, const std::vector<Pose2>& goals,

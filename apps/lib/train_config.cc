@@ -1,5 +1,6 @@
 #include "serl/apps/train_config.h"
 
+#include "serl/apps/analytic_policy.h"
 #include "serl/apps/config_error.h"
 #include "serl/apps/data_paths.h"
 #include "serl/apps/plant_file.h"
@@ -32,6 +33,10 @@ void Apply(YamlReader reader, TrainConfig* config) {
 
 }  // namespace
 
+bool ResidualConfig::Validate(std::string* error) const {
+  return CheckInRange(error, "scale", scale, 1e-3, 2.0);
+}
+
 bool TrainingLoopConfig::Validate(std::string* error) const {
   return CheckInRange(error, "random_steps", static_cast<double>(random_steps), 0, 1e12) &&
          CheckInRange(error, "learning_starts", static_cast<double>(learning_starts), 1, 1e12) &&
@@ -48,7 +53,8 @@ bool TrainConfig::Validate(std::string* error) const {
     return false;
   }
   return CheckInRange(error, "episodes", episodes, 1, 1e8) && ValidateSub(error, "env", env) &&
-         ValidateSub(error, "plant", plant.options) && ValidateSub(error, "ode", ode) &&
+         ValidateSub(error, "plant", plant.options) && ValidateSub(error, "analytic", analytic) &&
+         ValidateSub(error, "residual", residual) && ValidateSub(error, "ode", ode) &&
          ValidateSub(error, "td3", td3) && ValidateSub(error, "replay", replay) &&
          ValidateSub(error, "noise", noise) && ValidateSub(error, "curriculum", goals) &&
          ValidateSub(error, "curriculum", evaluator) &&
@@ -91,6 +97,11 @@ void VisitTrainConfig(ConfigVisitor& v, TrainConfig* c) {
   v.Section("plant", [&] {
     v.Field("robot", &c->plant.robot);
     VisitPlantOptions(v, &c->plant.options);
+  });
+  v.Section("analytic", [&] { VisitAnalyticGains(v, &c->analytic); });
+  v.Section("residual", [&] {
+    v.Field("enabled", &c->residual.enabled);
+    v.Field("scale", &c->residual.scale);
   });
   v.Section("ode", [&] {
     OdeConfig& o = c->ode;

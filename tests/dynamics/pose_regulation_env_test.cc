@@ -237,3 +237,22 @@ TEST_CASE("An environment step allocates nothing on either simulator", "[dynamic
 
 }  // namespace
 }  // namespace serl
+
+namespace serl {
+
+TEST_CASE("EncodeAction is DecodeAction's inverse, flips and steering offsets included",
+          "[dynamics][env]") {
+  RobotParams robot;
+  robot.wheels[1].steer_offset_rad = 0.1;
+  robot.wheels[2].radius_m = 0.09;
+  PoseRegulationEnv env(std::make_unique<KinematicSimulator>(robot), robot, EnvConfig{});
+  env.Reset({1.0, 0.0, 0.0}, 0);
+  const WheelCommands commands{{{0.3, 4.0}, {-2.0, -6.0}, {3.0, 9.0}, {0.0, 0.0}}};
+  const WheelCommands decoded = env.DecodeAction(env.EncodeAction(commands));
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    CHECK(decoded[i].steer_rad == Approx(commands[i].steer_rad).margin(1e-12));
+    CHECK(decoded[i].spin_rate_radps == Approx(commands[i].spin_rate_radps).margin(1e-12));
+  }
+}
+
+}  // namespace serl

@@ -11,14 +11,14 @@ class ActorPolicy {
  public:
   explicit ActorPolicy(const Mlp<float>& actor) : actor_(actor), input_(actor.inputs()) {}
 
-  void operator()(const Eigen::VectorXd& observation, Action* action) {
-    input_ = observation.cast<float>();
+  void operator()(const PoseRegulationEnv& env, Action* action) {
+    input_ = env.Observation().cast<float>();
     const auto out = actor_.Forward(input_);
     for (int j = 0; j < kActionSize; ++j) (*action)[j] = static_cast<double>(out(j, 0));
   }
 
   PolicyFn AsFunction() {
-    return [this](const Eigen::VectorXd& o, Action* a) { (*this)(o, a); };
+    return [this](const PoseRegulationEnv& env, Action* a) { (*this)(env, a); };
   }
 
  private:

@@ -17,5 +17,6 @@ int RunGoals(const CommandArgs& args);
 int RunPlot(const CommandArgs& args);
 int RunLog(const CommandArgs& args);
 int RunCalibrate(const CommandArgs& args);
+int RunTune(const CommandArgs& args);
 
 }  // namespace serl

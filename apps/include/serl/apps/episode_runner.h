@@ -10,8 +10,9 @@
 
 namespace serl {
 
-// A controller as the environment sees it: observation in, action out (written in place).
-using PolicyFn = std::function<void(const Eigen::VectorXd& observation, Action* action)>;
+// A controller as the environment sees it: it reads the environment (a learned policy its
+// observation; an analytic one the measured state and the goal) and writes the action.
+using PolicyFn = std::function<void(const PoseRegulationEnv& env, Action* action)>;
 
 struct EpisodeResult {
   Pose2 goal;

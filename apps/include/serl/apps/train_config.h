@@ -4,6 +4,7 @@
 #include <string>
 
 #include "serl/agents/action_noise.h"
+#include "serl/agents/analytic_controller.h"
 #include "serl/agents/replay_buffer.h"
 #include "serl/agents/td3.h"
 #include "serl/apps/config_visitor.h"
@@ -52,6 +53,15 @@ struct PlantConfig {
   PlantOptions options;
 };
 
+// Residual RL (README.md "Residual RL"): the agent's action is added, times `scale`, to the
+// analytic controller's (the config's `analytic` gains, the run's robot file).
+struct ResidualConfig {
+  bool enabled{false};
+  double scale{0.3};
+
+  bool Validate(std::string* error) const;
+};
+
 // Everything a training run is made of; a preset (data/configs/<name>.yaml) and a config file
 // override the defaults here key by key. The resolved config is written into the run.
 struct TrainConfig {
@@ -65,6 +75,8 @@ struct TrainConfig {
   // ODE this took ours from 29.5–59.5% to 92.5–97.5% on test200 in 1000 episodes (3 seeds).
   EnvConfig env{TrainingEnvDefaults()};
   PlantConfig plant;
+  AnalyticGains analytic;  // the analytic controller: residual RL's base
+  ResidualConfig residual;
   OdeConfig ode;
   Td3Config td3;
   ReplayConfig replay;

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -47,6 +48,14 @@ class PoseRegulationEnv {
   // The wheel commands an action means: steer = atan2(sin, cos) less the file's offset (a zero
   // (sin, cos) keeps the current steer), spin = speed · v_max / r_i, actions clipped to [-1, 1].
   WheelCommands DecodeAction(const Action& action) const;
+  // The action that decodes to `commands` (speed = spin · r_i / v_max, direction = steer plus
+  // the file's offset): how a controller that thinks in motor commands speaks to the env.
+  Action EncodeAction(const WheelCommands& commands) const;
+
+  // Residual RL: from now on every action a is applied as clip(a_base + scale · a), a_base the
+  // encoded commands of `base` at the current state. An empty `base` removes it.
+  using BaseController = std::function<WheelCommands(const PoseRegulationEnv&)>;
+  void SetBaseController(BaseController base, double scale);
 
   const Simulator& simulator() const { return *simulator_; }
   const SwerveKinematics& kinematics() const { return kinematics_; }
@@ -68,6 +77,8 @@ class PoseRegulationEnv {
 
   std::unique_ptr<Simulator> simulator_;
   SwerveKinematics kinematics_;
+  BaseController base_;
+  double residual_scale_{1.0};
   EnvConfig config_;
   double max_yaw_rate_radps_;
   Pose2 goal_;

@@ -1,0 +1,40 @@
+#include "serl/agents/analytic_controller.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "serl/kinematics/ideal_reference.h"
+#include "serl/kinematics/steer_then_drive.h"
+#include "serl/kinematics/validate.h"
+
+namespace serl {
+
+bool AnalyticGains::Validate(std::string* error) const {
+  return CheckInRange(error, "position_gain_per_s", position_gain_per_s, 1e-3, 100.0) &&
+         CheckInRange(error, "heading_gain_per_s", heading_gain_per_s, 1e-3, 100.0);
+}
+
+AnalyticController::AnalyticController(const RobotParams& robot, const AnalyticGains& gains)
+    : kinematics_(robot), gains_(gains), max_yaw_rate_radps_(MaxYawRate(robot)) {}
+
+Twist2 AnalyticController::Twist(const Pose2& X_WR, const Pose2& X_WG) const {
+  const Pose2 e = Between(X_WR, X_WG);
+  double vx = gains_.position_gain_per_s * e.x_m;
+  double vy = gains_.position_gain_per_s * e.y_m;
+  const double speed = std::hypot(vx, vy);
+  const double v_max = kinematics_.robot().limits.wheel_speed_mps;
+  if (speed > v_max) {  // saturate the speed, keep the direction to the goal
+    vx *= v_max / speed;
+    vy *= v_max / speed;
+  }
+  const double omega = std::clamp(gains_.heading_gain_per_s * e.theta_rad, -max_yaw_rate_radps_,
+                                  max_yaw_rate_radps_);
+  return kinematics_.Desaturate({vx, vy, omega});
+}
+
+WheelCommands AnalyticController::Command(const Pose2& X_WR, const Pose2& X_WG,
+                                          const WheelStates& measured) const {
+  return SteerThenDrive(kinematics_, Twist(X_WR, X_WG), measured);
+}
+
+}  // namespace serl
