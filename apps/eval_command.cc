@@ -47,11 +47,7 @@ int RunEval(const CommandArgs& args) {
         LoadRobotFile(values.count("robot") ? robot_path : ResolveDataPath(config.robot));
     const std::vector<Pose2> goals = LoadGoalFile(goals_path);
     PoseRegulationEnv env = MakeEnvironment(config, robot, ParseSimKind(config.sim));
-    if (policy.actor.inputs() != env.ObservationSize() || policy.actor.outputs() != kActionSize)
-      throw ConfigError(policy_path + ": the actor takes " + std::to_string(policy.actor.inputs()) +
-                        " observations and gives " + std::to_string(policy.actor.outputs()) +
-                        " actions; the environment has " + std::to_string(env.ObservationSize()) +
-                        " and " + std::to_string(kActionSize));
+    CheckActorFits(policy.actor, env, policy_path);
     ActorPolicy actor(policy.actor);
     const ClassifierConfig classifier = config.Classifier();
     const TestReport report = RunTestProtocol(env, goals, actor.AsFunction(), classifier, true);

@@ -20,6 +20,8 @@ constexpr Subcommand kSubcommands[] = {
     {"goals", serl::RunGoals, "make a test goal set"},
     {"log", serl::RunLog,
      "drive a simulated robot with exciting commands, record a calibration log"},
+    {"compare", serl::RunCompare,
+     "learned vs analytic controllers on the same goals, in robustness scenarios"},
     {"tune", serl::RunTune, "tune the analytic controller's gains on a goal set (NLopt)"},
     {"calibrate", serl::RunCalibrate,
      "fit the robot file's wheel parameters to logs (Ceres, NLopt)"},

@@ -45,6 +45,7 @@ int PoseRegulationEnv::ObservationSize() const {
 const Eigen::VectorXd& PoseRegulationEnv::Reset(const Pose2& X_WG, std::uint64_t seed) {
   goal_ = X_WG;
   steps_ = 0;
+  applied_ = WheelCommands{};
   simulator_->Reset(Pose2{}, seed);
   const Pose2& X_WR = simulator_->State().pose;
   initial_distance_m_ = LinearDistance(X_WR, goal_);
@@ -97,10 +98,11 @@ const StepResult& PoseRegulationEnv::Step(const Action& action) {
     Action total = EncodeAction(base_(*this));
     for (int j = 0; j < kActionSize; ++j)
       total[j] = std::clamp(total[j] + residual_scale_ * action[j], -1.0, 1.0);
-    simulator_->Command(DecodeAction(total));
+    applied_ = DecodeAction(total);
   } else {
-    simulator_->Command(DecodeAction(action));
+    applied_ = DecodeAction(action);
   }
+  simulator_->Command(applied_);
   simulator_->Advance(config_.control_dt_s);
   ++steps_;
 

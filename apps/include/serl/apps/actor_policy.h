@@ -1,5 +1,7 @@
 #pragma once
 
+#include <string>
+
 #include "serl/agents/mlp.h"
 #include "serl/apps/episode_runner.h"
 
@@ -25,5 +27,9 @@ class ActorPolicy {
   Mlp<float> actor_;
   Eigen::VectorXf input_;
 };
+
+// Throws ConfigError (naming `name`) unless the actor's sizes fit the environment's
+// observation and action.
+void CheckActorFits(const Mlp<float>& actor, const PoseRegulationEnv& env, const std::string& name);
 
 }  // namespace serl

@@ -18,5 +18,6 @@ int RunPlot(const CommandArgs& args);
 int RunLog(const CommandArgs& args);
 int RunCalibrate(const CommandArgs& args);
 int RunTune(const CommandArgs& args);
+int RunCompare(const CommandArgs& args);
 
 }  // namespace serl

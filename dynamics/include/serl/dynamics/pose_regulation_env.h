@@ -58,6 +58,8 @@ class PoseRegulationEnv {
   void SetBaseController(BaseController base, double scale);
 
   const Simulator& simulator() const { return *simulator_; }
+  // The motor commands the last Step sent (after the residual sum, if any).
+  const WheelCommands& applied_commands() const { return applied_; }
   const SwerveKinematics& kinematics() const { return kinematics_; }
   const EnvConfig& config() const { return config_; }
   const Pose2& goal() const { return goal_; }
@@ -79,6 +81,7 @@ class PoseRegulationEnv {
   SwerveKinematics kinematics_;
   BaseController base_;
   double residual_scale_{1.0};
+  WheelCommands applied_{};
   EnvConfig config_;
   double max_yaw_rate_radps_;
   Pose2 goal_;
