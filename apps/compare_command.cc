@@ -24,7 +24,7 @@ namespace po = boost::program_options;
 namespace fs = std::filesystem;
 
 constexpr char kUsage[] =
-    "usage: serl compare --controller SPEC [--controller SPEC ...] [--goals FILE]\n"
+    "usage: serl compare [--controller SPEC ...] [--goals FILE]\n"
     "                    [--scenario nominal|mismatch|wheel-fault|noise ...] [--sim "
     "ode|kinematic]\n"
     "                    [--robot FILE] [--out DIR] [--plot-goals N]\n"
@@ -153,8 +153,9 @@ int RunCompare(const CommandArgs& args) {
     std::string goals_path, sim, robot_path, out;
     int plot_goals = 6;
     po::options_description options("options");
-    options.add_options()("controller", po::value(&specs)->required(),
-                          "analytic[=GAINS] or NAME=POLICY; repeat")(
+    options.add_options()("controller", po::value(&specs),
+                          "analytic[=GAINS] or NAME=POLICY; repeat (default: analytic and the "
+                          "shipped data/policies/ours.policy)")(
         "goals", po::value(&goals_path)->default_value(DataPath("goals/test200.csv")), "goal file")(
         "scenario", po::value(&scenario_names), "nominal, mismatch, wheel-fault, noise; repeat")(
         "sim", po::value(&sim)->default_value("ode"), "simulator: ode or kinematic")(
@@ -164,6 +165,7 @@ int RunCompare(const CommandArgs& args) {
         "plot-goals", po::value(&plot_goals)->default_value(6), "goals on the trajectory page");
     po::variables_map values;
     if (!ParseCommandLine(args, options, kUsage, &values)) return 0;
+    if (specs.empty()) specs = {"analytic", "ours=" + DataPath("policies/ours.policy")};
     if (scenario_names.empty()) scenario_names = {"nominal", "mismatch", "wheel-fault", "noise"};
     std::vector<Scenario> scenarios;
     for (const std::string& name : scenario_names) {

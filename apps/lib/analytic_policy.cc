@@ -24,19 +24,13 @@ void VisitAnalyticGains(ConfigVisitor& v, AnalyticGains* gains) {
 
 AnalyticGains LoadGainsFile(const std::string& path) {
   AnalyticGains gains;
-  YamlConfigReader visitor(YamlReader::FromFile(path), YamlReader::Presence::kOptional);
-  VisitAnalyticGains(visitor, &gains);
-  visitor.Finish();
-  std::string error;
-  if (!gains.Validate(&error)) visitor.FailValidation(error);
+  ReadValidated(YamlReader::FromFile(path), YamlReader::Presence::kOptional, VisitAnalyticGains,
+                &gains);
   return gains;
 }
 
 std::string GainsFileText(const AnalyticGains& gains, const std::string& comment) {
-  AnalyticGains copy = gains;
-  YamlConfigWriter writer;
-  VisitAnalyticGains(writer, &copy);
-  return comment + writer.text();
+  return comment + ConfigText(VisitAnalyticGains, gains);
 }
 
 }  // namespace serl

@@ -64,41 +64,31 @@ ComparisonRow MeasureController(PoseRegulationEnv& env, const std::vector<Pose2>
   long steps_total = 0;
   int successes = 0;
   for (std::size_t g = 0; g < goals.size(); ++g) {
-    env.Reset(goals[g], g);
-    std::vector<Pose2> trajectory{env.simulator().TruePose()};
-    std::array<double, kNumWheels> last_steer{}, last_direction{};
-    for (std::size_t i = 0; i < kNumWheels; ++i)
-      last_steer[i] = env.simulator().State().wheels[i].steer_rad;
-    Action action{};
-    double episode_return = 0.0;
-    for (;;) {
-      policy(env, &action);
-      const StepResult& step = env.Step(action);
-      episode_return += step.reward;
-      const Pose2 pose = env.simulator().TruePose();
-      path_sum += std::hypot(pose.x_m - trajectory.back().x_m, pose.y_m - trajectory.back().y_m);
-      trajectory.push_back(pose);
+    std::vector<Pose2> trajectory;
+    std::array<double, kNumWheels> last_steer{}, last_change{};
+    auto measure_step = [&](const PoseRegulationEnv& e) {
+      const Pose2& before = trajectory[trajectory.size() - 2];
+      path_sum +=
+          std::hypot(trajectory.back().x_m - before.x_m, trajectory.back().y_m - before.y_m);
       ++steps_total;
       for (std::size_t i = 0; i < kNumWheels; ++i) {
-        const WheelCommand& c = env.applied_commands()[i];
+        const WheelCommand& c = e.applied_commands()[i];
         effort_sum += std::pow(c.spin_rate_radps * robot.wheels[i].radius_m / v_max, 2);
         const double change = WrapAngle(c.steer_rad - last_steer[i]);
         if (std::abs(change) > kReversalStep_rad) {
-          if (change * last_direction[i] < 0.0) reversal_sum += 1.0;
-          last_direction[i] = change;
+          if (change * last_change[i] < 0.0) reversal_sum += 1.0;
+          last_change[i] = change;
           last_steer[i] = c.steer_rad;
         }
       }
-      if (step.terminated || step.truncated) {
-        const EpisodeResult result = EndOfEpisode(env, episode_return, step.truncation, classifier);
-        row.final_lin_m.push_back(result.distances.final_linear_m);
-        row.final_ang_rad.push_back(result.distances.final_angular_rad);
-        if (result.label == EpisodeLabel::kSuccess) {
-          ++successes;
-          times.push_back(result.steps * env.config().control_dt_s);
-        }
-        break;
-      }
+    };
+    const EpisodeResult result =
+        RunEpisode(env, goals[g], g, policy, classifier, &trajectory, measure_step);
+    row.final_lin_m.push_back(result.distances.final_linear_m);
+    row.final_ang_rad.push_back(result.distances.final_angular_rad);
+    if (result.label == EpisodeLabel::kSuccess) {
+      ++successes;
+      times.push_back(result.steps * env.config().control_dt_s);
     }
     row.trajectories.push_back(std::move(trajectory));
   }

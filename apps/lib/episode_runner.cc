@@ -25,7 +25,7 @@ EpisodeResult EndOfEpisode(const PoseRegulationEnv& env, double episode_return,
 
 EpisodeResult RunEpisode(PoseRegulationEnv& env, const Pose2& goal, std::uint64_t seed,
                          const PolicyFn& policy, const ClassifierConfig& classifier,
-                         std::vector<Pose2>* trajectory) {
+                         std::vector<Pose2>* trajectory, const StepObserver& after_step) {
   env.Reset(goal, seed);
   if (trajectory != nullptr) trajectory->push_back(env.simulator().TruePose());
   Action action{};
@@ -35,6 +35,7 @@ EpisodeResult RunEpisode(PoseRegulationEnv& env, const Pose2& goal, std::uint64_
     const StepResult& step = env.Step(action);
     episode_return += step.reward;
     if (trajectory != nullptr) trajectory->push_back(env.simulator().TruePose());
+    if (after_step) after_step(env);
     if (step.terminated || step.truncated)
       return EndOfEpisode(env, episode_return, step.truncation, classifier);
   }

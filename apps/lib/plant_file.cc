@@ -26,20 +26,14 @@ void VisitPlantOptions(ConfigVisitor& v, PlantOptions* plant) {
 
 PlantOptions LoadPlantFile(const std::string& path) {
   PlantOptions plant;
-  YamlConfigReader visitor(YamlReader::FromFile(path), YamlReader::Presence::kOptional);
-  VisitPlantOptions(visitor, &plant);
-  visitor.Finish();
-  std::string error;
-  if (!plant.Validate(&error)) visitor.FailValidation(error);
+  ReadValidated(YamlReader::FromFile(path), YamlReader::Presence::kOptional, VisitPlantOptions,
+                &plant);
   return plant;
 }
 
 std::string PlantFileText(const PlantOptions& plant) {
-  PlantOptions copy = plant;
-  YamlConfigWriter writer;
-  VisitPlantOptions(writer, &copy);
   return "# serl mismatch file: how the simulated robot differs from its robot file.\n" +
-         writer.text();
+         ConfigText(VisitPlantOptions, plant);
 }
 
 }  // namespace serl

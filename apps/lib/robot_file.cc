@@ -40,11 +40,7 @@ void VisitRobot(ConfigVisitor& v, RobotParams* robot) {
 
 RobotParams Parse(YamlReader reader) {
   RobotParams robot;
-  YamlConfigReader visitor(std::move(reader), YamlReader::Presence::kRequired);
-  VisitRobot(visitor, &robot);
-  visitor.Finish();
-  std::string error;
-  if (!robot.Validate(&error)) visitor.FailValidation(error);
+  ReadValidated(std::move(reader), YamlReader::Presence::kRequired, VisitRobot, &robot);
   return robot;
 }
 
@@ -57,11 +53,8 @@ RobotParams ParseRobotFile(const std::string& text, const std::string& name) {
 }
 
 std::string RobotFileText(const RobotParams& robot) {
-  RobotParams copy = robot;
-  YamlConfigWriter writer;
-  VisitRobot(writer, &copy);
   return "# serl robot file: SI units, radians; body frame x forward, y left (README.md).\n" +
-         writer.text();
+         ConfigText(VisitRobot, robot);
 }
 
 }  // namespace serl

@@ -24,11 +24,7 @@ bool ValidateSub(std::string* error, const std::string& section, const C& config
 }
 
 void Apply(YamlReader reader, TrainConfig* config) {
-  YamlConfigReader visitor(std::move(reader));
-  VisitTrainConfig(visitor, config);
-  visitor.Finish();
-  std::string error;
-  if (!config->Validate(&error)) visitor.FailValidation(error);
+  ReadValidated(std::move(reader), YamlReader::Presence::kOptional, VisitTrainConfig, config);
 }
 
 }  // namespace
@@ -195,10 +191,7 @@ TrainConfig LoadPreset(const std::string& name) {
 }
 
 std::string TrainConfigText(const TrainConfig& config) {
-  TrainConfig copy = config;
-  YamlConfigWriter writer;
-  VisitTrainConfig(writer, &copy);
-  return writer.text();
+  return ConfigText(VisitTrainConfig, config);
 }
 
 }  // namespace serl

@@ -23,11 +23,15 @@ struct EpisodeResult {
   Truncation truncation{Truncation::kNone};
 };
 
+// Called after every step of an episode, with the environment after the step.
+using StepObserver = std::function<void(const PoseRegulationEnv& env)>;
+
 // One episode of `policy` toward `goal`; when `trajectory` is given, the true pose after reset
-// and after every step is appended to it.
+// and after every step is appended to it; `after_step`, when given, sees every step.
 EpisodeResult RunEpisode(PoseRegulationEnv& env, const Pose2& goal, std::uint64_t seed,
                          const PolicyFn& policy, const ClassifierConfig& classifier,
-                         std::vector<Pose2>* trajectory = nullptr);
+                         std::vector<Pose2>* trajectory = nullptr,
+                         const StepObserver& after_step = nullptr);
 
 // Finishes an EpisodeResult from the environment's state at the end of an episode.
 EpisodeResult EndOfEpisode(const PoseRegulationEnv& env, double episode_return,

@@ -37,6 +37,17 @@ class YamlConfigReader final : public ConfigVisitor {
   YamlReader::Presence presence_;
 };
 
+// Reads `reader` into *value through `visit(visitor, value)` (keys as `presence` says), rejects
+// unknown keys, then fails at the key a value->Validate() error names.
+template <typename T, typename Visit>
+void ReadValidated(YamlReader reader, YamlReader::Presence presence, Visit&& visit, T* value) {
+  YamlConfigReader visitor(std::move(reader), presence);
+  visit(visitor, value);
+  visitor.Finish();
+  std::string error;
+  if (!value->Validate(&error)) visitor.FailValidation(error);
+}
+
 // Prints the keys a Visit function names as YAML, nested by sections.
 class YamlConfigWriter final : public ConfigVisitor {
  public:
@@ -56,5 +67,15 @@ class YamlConfigWriter final : public ConfigVisitor {
   std::ostringstream out_;
   int depth_{0};
 };
+
+// The YAML text of `value` through `visit(writer, value)` (which takes a mutable pointer, since
+// the same Visit function reads).
+template <typename T, typename Visit>
+std::string ConfigText(Visit&& visit, const T& value) {
+  T copy = value;
+  YamlConfigWriter writer;
+  visit(writer, &copy);
+  return writer.text();
+}
 
 }  // namespace serl
