@@ -2,6 +2,8 @@
 // whose true robot differs from the start robot file by known amounts.
 #include "serl/kinematics/calibration.h"
 
+#include <ceres/jet.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +12,8 @@
 #include "serl/dynamics/kinematic_simulator.h"
 #include "serl/dynamics/simulator_factory.h"
 #include "serl/kinematics/angle.h"
+#include "serl/kinematics/forward_kinematics.h"
+#include "support/gradient_check.h"
 
 namespace serl {
 namespace {
@@ -77,6 +81,40 @@ double Error(const CalibrationReport& report, const RobotParams& truth, std::siz
 const CalibratedParameter& Parameter(const CalibrationReport& report, std::size_t wheel,
                                      const std::string& key) {
   return Find(report, "wheels." + std::string(kWheelNames[wheel]) + "." + key);
+}
+
+TEST_CASE("the Jet derivatives of the forward kinematics match finite differences",
+          "[calibration]") {
+  // Ceres differentiates (K3) through this template; check it against central differences of
+  // the double instantiation, for each twist component, at a non-nominal robot.
+  using Jet = ceres::Jet<double, 16>;
+  const RobotParams robot = PerturbedRobot();
+  const WheelStates states{{{0.3, 4.0}, {-0.5, 6.0}, {2.0, -3.0}, {1.2, 5.0}}};
+  Eigen::VectorXd theta(16);
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    const WheelParamsT<double> w = WheelParamsOf(robot)[i];
+    theta.segment<4>(4 * i) << w.x_m, w.y_m, w.radius_m, w.steer_offset_rad;
+  }
+  auto unpack = [](const auto* t) {
+    using T = std::remove_cv_t<std::remove_pointer_t<decltype(t)>>;
+    WheelParamSet<T> set;
+    for (std::size_t i = 0; i < kNumWheels; ++i)
+      set[i] = {t[4 * i], t[4 * i + 1], t[4 * i + 2], t[4 * i + 3]};
+    return set;
+  };
+  Jet jets[16];
+  for (int k = 0; k < 16; ++k) jets[k] = Jet(theta[k], k);
+  const Twist2T<Jet> twist = LeastSquaresTwist(unpack(jets), states);
+  const Jet* components[3] = {&twist.vx_mps, &twist.vy_mps, &twist.omega_radps};
+  for (int c = 0; c < 3; ++c) {
+    CAPTURE(c);
+    const Eigen::VectorXd autodiff = components[c]->v;
+    const Eigen::VectorXd numeric = testing::NumericalGradient(theta, [&] {
+      const Twist2 t = LeastSquaresTwist(unpack(theta.data()), states);
+      return c == 0 ? t.vx_mps : c == 1 ? t.vy_mps : t.omega_radps;
+    });
+    CHECK(testing::RelativeError(autodiff, numeric) < 1e-7);
+  }
 }
 
 TEST_CASE("calibration recovers perturbed radii, positions and offsets from a noisy log",
