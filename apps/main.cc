@@ -15,17 +15,17 @@ struct Subcommand {
 
 constexpr Subcommand kSubcommands[] = {
     {"train", serl::RunTrain,
-     "train an agent (preset ours, bl, bl_dm, bl_epn, paper) into a run dir"},
+     "train an agent (preset ours, bl, bl_dm, bl_epn, paper, residual) into a run dir"},
     {"eval", serl::RunEval, "run a policy file on a goal set (the test protocol)"},
     {"goals", serl::RunGoals, "make a test goal set"},
-    {"log", serl::RunLog,
-     "drive a simulated robot with exciting commands, record a calibration log"},
+    {"plot", serl::RunPlot, "render a run's figures (PNG, gnuplot), several runs compared"},
     {"compare", serl::RunCompare,
      "learned vs analytic controllers on the same goals, in robustness scenarios"},
     {"tune", serl::RunTune, "tune the analytic controller's gains on a goal set (NLopt)"},
+    {"log", serl::RunLog,
+     "drive a simulated robot with exciting commands, record a calibration log"},
     {"calibrate", serl::RunCalibrate,
      "fit the robot file's wheel parameters to logs (Ceres, NLopt)"},
-    {"plot", serl::RunPlot, "render a run's figures (PNG, gnuplot), several runs compared"},
     {"drive", serl::RunDrive, "drive the robot with a constant body twist through the IK"},
     {"check-env", serl::RunCheckEnv, "check the pose-regulation environment (like check_env)"},
 };
