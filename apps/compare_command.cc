@@ -27,7 +27,7 @@ constexpr char kUsage[] =
     "usage: serl compare [--controller SPEC ...] [--goals FILE]\n"
     "                    [--scenario nominal|mismatch|wheel-fault|noise ...] [--sim "
     "ode|kinematic]\n"
-    "                    [--robot FILE] [--out DIR] [--plot-goals N]\n"
+    "                    [--robot FILE] [--plant-robot FILE] [--out DIR] [--plot-goals N]\n"
     "SPEC is analytic (the shipped tuned gains), analytic=GAINS.yaml, or NAME=POLICY (a trained\n"
     "policy file; its environment comes from its provenance). Every controller believes the\n"
     "robot file; each scenario changes the simulated robot (default: all four). Prints the table\n"
@@ -150,7 +150,7 @@ std::string Figures(const std::vector<ComparisonRow>& rows, const std::vector<st
 int RunCompare(const CommandArgs& args) {
   return RunGuarded("compare", [&] {
     std::vector<std::string> specs, scenario_names;
-    std::string goals_path, sim, robot_path, out;
+    std::string goals_path, sim, robot_path, plant_robot_path, out;
     int plot_goals = 6;
     po::options_description options("options");
     options.add_options()("controller", po::value(&specs),
@@ -160,8 +160,10 @@ int RunCompare(const CommandArgs& args) {
         "scenario", po::value(&scenario_names), "nominal, mismatch, wheel-fault, noise; repeat")(
         "sim", po::value(&sim)->default_value("ode"), "simulator: ode or kinematic")(
         "robot", po::value(&robot_path)->default_value(DataPath("robots/default.yaml")),
-        "robot file every controller believes")("out", po::value(&out)->default_value("compare"),
-                                                "output directory")(
+        "robot file every controller believes")(
+        "plant-robot", po::value(&plant_robot_path),
+        "robot file of the simulated robot, which the scenario then alters (default: --robot)")(
+        "out", po::value(&out)->default_value("compare"), "output directory")(
         "plot-goals", po::value(&plot_goals)->default_value(6), "goals on the trajectory page");
     po::variables_map values;
     if (!ParseCommandLine(args, options, kUsage, &values)) return 0;
@@ -191,7 +193,7 @@ int RunCompare(const CommandArgs& args) {
       for (Scenario s : scenarios) {
         const auto start = std::chrono::steady_clock::now();
         TrainConfig config = c.config;
-        config.plant = {"", ScenarioPlant(s)};
+        config.plant = {plant_robot_path, ScenarioPlant(s)};
         PoseRegulationEnv env = MakeEnvironment(config, robot, sim_kind);
         std::optional<ActorPolicy> actor;
         PolicyFn policy;
