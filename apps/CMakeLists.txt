@@ -5,10 +5,10 @@ add_library(serl_apps
   lib/simulator_factory.cc lib/yaml_reader.cc lib/yaml_config.cc lib/train_config.cc
   lib/goal_file.cc lib/episode_runner.cc lib/test_protocol.cc lib/run_files.cc lib/trainer.cc
   lib/csv_table.cc lib/gnuplot.cc lib/motion_log_file.cc lib/plant_file.cc
-  lib/calibration_report.cc lib/analytic_policy.cc lib/gain_tuning.cc lib/comparison.cc lib/actor_policy.cc
+  lib/calibration_report.cc lib/analytic_policy.cc lib/gain_tuning.cc lib/comparison.cc lib/actor_policy.cc lib/sweep.cc
   drive_command.cc check_env_command.cc train_command.cc eval_command.cc goals_command.cc
   plot_command.cc log_command.cc calibrate_command.cc tune_command.cc
-  compare_command.cc)
+  compare_command.cc sweep_command.cc)
 add_library(serl::apps ALIAS serl_apps)
 target_include_directories(serl_apps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(serl_apps PRIVATE SERL_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"

@@ -19,6 +19,7 @@ constexpr Subcommand kSubcommands[] = {
     {"eval", serl::RunEval, "run a policy file on a goal set (the test protocol)"},
     {"goals", serl::RunGoals, "make a test goal set"},
     {"plot", serl::RunPlot, "render a run's figures (PNG, gnuplot), several runs compared"},
+    {"sweep", serl::RunSweep, "many training runs (presets x seeds) from a sweep file, a table"},
     {"compare", serl::RunCompare,
      "learned vs analytic controllers on the same goals, in robustness scenarios"},
     {"tune", serl::RunTune, "tune the analytic controller's gains on a goal set (NLopt)"},

@@ -33,6 +33,7 @@ serl_test_suite(apps
   SOURCES apps/robot_file_test.cc apps/yaml_reader_test.cc apps/cli_test.cc
           apps/train_config_test.cc apps/training_test.cc apps/calibration_cli_test.cc
           apps/analytic_controller_test.cc apps/comparison_test.cc
+          apps/sweep_test.cc
   DEPS serl::apps)
 # The resume test kills a real `serl train` process.
 target_compile_definitions(apps_tests PRIVATE SERL_BINARY="$<TARGET_FILE:serl>")

@@ -10,11 +10,15 @@ namespace serl {
 namespace po = boost::program_options;
 
 bool ParseCommandLine(const CommandArgs& args, const po::options_description& options,
-                      const std::string& usage, po::variables_map* values) {
+                      const std::string& usage, po::variables_map* values,
+                      const po::positional_options_description* positional) {
   po::options_description all;
   all.add_options()("help,h", "show this help");
   all.add(options);
-  po::store(po::command_line_parser(args).options(all).run(), *values);
+  po::command_line_parser parser(args);
+  parser.options(all);
+  if (positional != nullptr) parser.positional(*positional);
+  po::store(parser.run(), *values);
   if (values->count("help") != 0) {
     std::cout << usage << "\n\n" << all << "\n";
     return false;

@@ -113,6 +113,12 @@ YamlReader YamlReader::Map(std::string_view key) {
   return YamlReader(node, file_, Path(key) + ".", lines_);
 }
 
+std::vector<std::string> YamlReader::Keys() const {
+  std::vector<std::string> keys;
+  for (const auto& entry : node_) keys.push_back(entry.first.as<std::string>());
+  return keys;
+}
+
 void YamlReader::Finish() const {
   for (const auto& entry : node_) {
     const std::string key = entry.first.as<std::string>();

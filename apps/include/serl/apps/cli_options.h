@@ -8,11 +8,13 @@
 
 namespace serl {
 
-// Parses `args` against `options`; prints `usage` + options and returns false for --help.
-// Throws boost::program_options::error on unknown or malformed options.
-bool ParseCommandLine(const CommandArgs& args,
-                      const boost::program_options::options_description& options,
-                      const std::string& usage, boost::program_options::variables_map* values);
+// Parses `args` against `options` (and `positional`, when given); prints `usage` + options and
+// returns false for --help. Throws boost::program_options::error on unknown or malformed
+// options.
+bool ParseCommandLine(
+    const CommandArgs& args, const boost::program_options::options_description& options,
+    const std::string& usage, boost::program_options::variables_map* values,
+    const boost::program_options::positional_options_description* positional = nullptr);
 
 // "VX,VY,W" → Twist2; throws ConfigError naming the option.
 Twist2 ParseTwist(const std::string& text, const std::string& option);

@@ -19,5 +19,6 @@ int RunLog(const CommandArgs& args);
 int RunCalibrate(const CommandArgs& args);
 int RunTune(const CommandArgs& args);
 int RunCompare(const CommandArgs& args);
+int RunSweep(const CommandArgs& args);
 
 }  // namespace serl

@@ -28,6 +28,8 @@ class YamlReader {
   void Read(std::string_view key, std::string* value, Presence presence);
   void Read(std::string_view key, std::vector<int>* value, Presence presence);
   bool Has(std::string_view key) const;
+  // The keys of this mapping, in file order.
+  std::vector<std::string> Keys() const;
   // The mapping under `key` (throws if missing or not a mapping).
   YamlReader Map(std::string_view key);
   // Throws ConfigError naming the first key that no Read/Map consumed.

@@ -1,0 +1,76 @@
+// serl sweep: runs as child processes, N at a time, skipped when completed, one table.
+#include "serl/apps/sweep.h"
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <sstream>
+
+#include "serl/apps/atomic_file.h"
+#include "serl/apps/config_error.h"
+#include "serl/apps/csv_table.h"
+
+namespace serl {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path SweepDir() {
+  const fs::path dir = fs::temp_directory_path() / "serl_test_sweep";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  WriteFileAtomically((dir / "goals.csv").string(), "x,y,theta\n0.5,0.2,0.3\n-0.4,0.6,-1.0\n");
+  WriteFileAtomically((dir / "small.yaml").string(),
+                      "sim: kinematic\nenv:\n  max_steps: 100\n"
+                      "curriculum:\n  evaluation_goals: 4\n  window: 2\n  eta: 0.6\n"
+                      "training:\n  learning_starts: 100\n  checkpoint_every_episodes: 3\n"
+                      "  save_every_episodes: 3\n  test_goals: " +
+                          (dir / "goals.csv").string() +
+                          "\ntd3:\n  actor_hidden: [16]\n  critic_hidden: [16]\n");
+  return dir;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "a sweep of 2 presets x 2 seeds runs 2 at a time, makes its table and skips "
+    "completed runs",
+    "[apps][sweep]") {
+  const fs::path dir = SweepDir();
+  const std::string config = (dir / "small.yaml").string();
+  WriteFileAtomically((dir / "sweep.yaml").string(),
+                      "seeds: [1, 2]\nepisodes: 4\nruns:\n  ours: {preset: ours, config: " +
+                          config + "}\n  bl: {preset: bl, config: " + config + "}\n");
+  const fs::path out = dir / "out";
+  const std::vector<SweepRun> runs = LoadSweepFile((dir / "sweep.yaml").string(), out);
+  REQUIRE(runs.size() == 4);
+  CHECK(runs[0].dir == out / "ours_s1");
+  CHECK(runs[3].dir == out / "bl_s2");
+  std::ostringstream progress;
+  CHECK(RunSweepLocally(runs, out, SERL_BINARY, 2, progress) == 0);
+  for (const SweepRun& run : runs) CHECK(fs::exists(run.dir / "summary.json"));
+  CHECK(CsvTable::Read((out / "sweep.csv").string()).rows() == 4);
+  const std::string table = SweepTable(runs, out);
+  CHECK_THAT(table,
+             Catch::Contains("ours | ") && Catch::Contains("bl | ") && Catch::Contains("(2/2)"));
+  // Rerun: everything is skipped, nothing is run again.
+  std::ostringstream again;
+  CHECK(RunSweepLocally(runs, out, SERL_BINARY, 2, again) == 0);
+  CHECK_THAT(again.str(), Catch::Contains("skip ours_s1 (completed)") && !Catch::Contains("start"));
+  CHECK(CsvTable::Read((out / "sweep.csv").string()).rows() == 4);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("bad sweep files name the file, the line and the key", "[apps][sweep]") {
+  const fs::path dir = SweepDir();
+  const std::string path = (dir / "bad.yaml").string();
+  WriteFileAtomically(path, "runs:\n  ours: {preset: ours, seed: [1]}\n");
+  CHECK_THROWS_WITH(LoadSweepFile(path, dir),
+                    Catch::Contains("bad.yaml:2") && Catch::Contains("runs.ours.seed"));
+  WriteFileAtomically(path, "seeds: [1]\n");
+  CHECK_THROWS_WITH(LoadSweepFile(path, dir), Catch::Contains("runs"));
+  WriteFileAtomically(path, "runs:\n  ours: {config: x.yaml}\n");
+  CHECK_THROWS_WITH(LoadSweepFile(path, dir), Catch::Contains("runs.ours.preset"));
+  fs::remove_all(dir);
+}
+
+}  // namespace serl
