@@ -14,8 +14,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path SweepDir() {
-  const fs::path dir = fs::temp_directory_path() / "serl_test_sweep";
+// Each test its own directory: ctest runs them in parallel.
+fs::path SweepDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("serl_test_sweep_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   WriteFileAtomically((dir / "goals.csv").string(), "x,y,theta\n0.5,0.2,0.3\n-0.4,0.6,-1.0\n");
@@ -35,7 +36,7 @@ TEST_CASE(
     "a sweep of 2 presets x 2 seeds runs 2 at a time, makes its table and skips "
     "completed runs",
     "[apps][sweep]") {
-  const fs::path dir = SweepDir();
+  const fs::path dir = SweepDir("runs");
   const std::string config = (dir / "small.yaml").string();
   WriteFileAtomically((dir / "sweep.yaml").string(),
                       "seeds: [1, 2]\nepisodes: 4\nruns:\n  ours: {preset: ours, config: " +
@@ -61,7 +62,7 @@ TEST_CASE(
 }
 
 TEST_CASE("bad sweep files name the file, the line and the key", "[apps][sweep]") {
-  const fs::path dir = SweepDir();
+  const fs::path dir = SweepDir("bad");
   const std::string path = (dir / "bad.yaml").string();
   WriteFileAtomically(path, "runs:\n  ours: {preset: ours, seed: [1]}\n");
   CHECK_THROWS_WITH(LoadSweepFile(path, dir),
