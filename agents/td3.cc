@@ -49,6 +49,11 @@ Td3<S>::Td3(int obs_dim, int act_dim, const Td3Config& config, std::uint64_t see
       critic1_adam_(critic1_.parameter_count(), config.critic_optimizer),
       critic2_adam_(critic1_.parameter_count(), config.critic_optimizer) {
   actor_.InitPyTorchDefault(rng_);
+  if (config_.actor_zero_last_layer) {
+    const int last = static_cast<int>(actor_.sizes().size()) - 2;
+    actor_.Weight(last).setZero();
+    actor_.Bias(last).setZero();
+  }
   critic1_.InitPyTorchDefault(rng_);
   critic2_.InitPyTorchDefault(rng_);
   actor_target_.parameters() = actor_.parameters();

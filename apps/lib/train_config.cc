@@ -119,6 +119,7 @@ void VisitTrainConfig(ConfigVisitor& v, TrainConfig* c) {
     v.Field("policy_delay", &t.policy_delay);
     v.Field("target_noise", &t.target_noise);
     v.Field("target_noise_clip", &t.target_noise_clip);
+    v.Field("actor_zero_last_layer", &t.actor_zero_last_layer);
   });
   v.Section("replay", [&] {
     ReplayConfig& r = c->replay;

@@ -4,6 +4,8 @@
 # the run's robot file.
 preset: residual
 description: "TD3 + DM + Episodic Noise as a residual on the tuned analytic controller"
+td3:
+  actor_zero_last_layer: true  # the first policy is exactly the analytic controller
 noise:
   kind: episodic
 curriculum:

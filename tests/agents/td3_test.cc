@@ -246,3 +246,19 @@ TEST_CASE("TD3 learns to park a double integrator, which random actions cannot",
 
 }  // namespace
 }  // namespace serl
+
+namespace serl {
+
+TEST_CASE("actor_zero_last_layer starts the actor at zero actions", "[agents][td3]") {
+  Td3Config config;
+  config.actor_hidden = {16};
+  config.critic_hidden = {16};
+  const Eigen::VectorXf state = Eigen::VectorXf::Random(3);
+  Td3<float> usual(3, 2, config, 1);
+  CHECK(usual.Act(state).cwiseAbs().maxCoeff() > 0.0f);
+  config.actor_zero_last_layer = true;
+  Td3<float> zero(3, 2, config, 1);
+  CHECK(zero.Act(state).cwiseAbs().maxCoeff() == 0.0f);
+}
+
+}  // namespace serl

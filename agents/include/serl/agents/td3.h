@@ -27,6 +27,9 @@ struct Td3Config {
   int policy_delay{2};
   double target_noise{0.2};       // σ of target policy smoothing (TD3 paper)
   double target_noise_clip{0.5};  // its clip (TD3 paper)
+  // The actor's last layer starts at zero, so that its first actions are 0: for residual RL,
+  // where 0 means "exactly the base controller" (Johannink et al. 2019).
+  bool actor_zero_last_layer{false};
 
   bool Validate(std::string* error) const;
 };
