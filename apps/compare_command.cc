@@ -184,6 +184,9 @@ int RunCompare(const CommandArgs& args) {
     std::vector<std::string> names;
     for (const std::string& spec : specs) {
       contenders.push_back(ParseContender(spec, robot));
+      if (std::find(names.begin(), names.end(), contenders.back().name) != names.end())
+        throw ConfigError("--controller: the name '" + contenders.back().name +
+                          "' is given twice (NAME=FILE names a policy)");
       names.push_back(contenders.back().name);
     }
     const SimKind sim_kind = ParseSimKind(sim);

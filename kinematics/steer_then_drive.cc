@@ -23,15 +23,18 @@ WheelCommands AlignBeforeDriving(WheelCommands commands, const WheelStates& meas
         std::max(worst_error, std::abs(WrapAngle(commands[i].steer_rad - measured[i].steer_rad)));
     rolling = rolling || std::abs(measured[i].spin_rate_radps) > kStoppedSpin_radps;
   }
+  if (worst_error <= kAlignedSteer_rad) return CompensateMisalignment(commands, measured);
   for (std::size_t i = 0; i < kNumWheels; ++i) {
-    if (worst_error <= kAlignedSteer_rad) {
-      // Cosine compensation keeps small misalignments from pushing sideways.
-      commands[i].spin_rate_radps *=
-          std::cos(WrapAngle(commands[i].steer_rad - measured[i].steer_rad));
-    } else {
-      commands[i].spin_rate_radps = 0.0;
-      if (rolling) commands[i].steer_rad = measured[i].steer_rad;
-    }
+    commands[i].spin_rate_radps = 0.0;
+    if (rolling) commands[i].steer_rad = measured[i].steer_rad;
+  }
+  return commands;
+}
+
+WheelCommands CompensateMisalignment(WheelCommands commands, const WheelStates& measured) {
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    commands[i].spin_rate_radps *=
+        std::max(0.0, std::cos(WrapAngle(commands[i].steer_rad - measured[i].steer_rad)));
   }
   return commands;
 }

@@ -14,5 +14,5 @@ residual:
   enabled: true
   scale: 0.3
 analytic:
-  position_gain_per_s: 2.3005208143747953
-  heading_gain_per_s: 1.0963276452169073
+  position_gain_per_s: 4.6940033052197032
+  heading_gain_per_s: 9.9513274219364298

@@ -1,4 +1,4 @@
 # Analytic controller gains (eq. A1), from: serl tune --goals data/goals/tune20.csv --sim ode --robot data/robots/default.yaml
-# cost 6.4472 s -> 5.4112 s over 20 goals in 40 evaluations
-position_gain_per_s: 2.3005208143747953
-heading_gain_per_s: 1.0963276452169073
+# cost 5.7419 s -> 3.7769 s over 20 goals in 52 evaluations
+position_gain_per_s: 4.6940033052197032
+heading_gain_per_s: 9.9513274219364298

@@ -19,8 +19,11 @@ struct AnalyticGains {
 // The analytic bar the paper never measured: with the goal in the robot frame
 // e = X_WR⁻¹ X_WG = (e_x, e_y, e_θ),
 //   v = sat_{v_max}(k_p (e_x, e_y)),  ω = sat_{ω_max}(k_θ e_θ),  (v, ω) ← (K4)       (A1)
-// then the inverse kinematics with flip (K2), stopping and steering before driving. It uses the
-// robot file it is given (nominal or calibrated) and the measured pose.
+// then the inverse kinematics with flip (K2), each wheel's speed scaled by the cosine of its
+// remaining steering error. (Stopping to steer first, as calibration logs do, measured slower
+// on ODE — 4.45 s against 3.95 s median on test200 — and stalls residual RL, whose steering
+// nudges would keep the robot stopped.) It uses the robot file it is given (nominal or
+// calibrated) and the measured pose.
 class AnalyticController {
  public:
   AnalyticController(const RobotParams& robot, const AnalyticGains& gains);

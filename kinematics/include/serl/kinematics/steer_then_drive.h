@@ -14,6 +14,10 @@ namespace serl {
 // steering a rolling wheel scrubs it sideways.
 WheelCommands AlignBeforeDriving(WheelCommands commands, const WheelStates& measured);
 
+// Only the cosine scaling: every wheel drives at once, at its speed times the cosine of its
+// remaining steering error (so a misaligned wheel pushes less sideways).
+WheelCommands CompensateMisalignment(WheelCommands commands, const WheelStates& measured);
+
 // Eq. (K2) commands for V from the measured steer, through AlignBeforeDriving.
 WheelCommands SteerThenDrive(const SwerveKinematics& kinematics, const Twist2& V,
                              const WheelStates& measured);
