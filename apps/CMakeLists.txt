@@ -10,9 +10,17 @@ add_library(serl_apps
   plot_command.cc log_command.cc calibrate_command.cc tune_command.cc
   compare_command.cc sweep_command.cc)
 add_library(serl::apps ALIAS serl_apps)
+# The revision the binary is built from (not the tree's when it runs): regenerated every build.
+set(SERL_REVISION_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/serl/apps/build_revision.h)
+add_custom_target(serl_build_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${SERL_REVISION_HEADER}
+          -P ${PROJECT_SOURCE_DIR}/cmake/WriteRevision.cmake
+  BYPRODUCTS ${SERL_REVISION_HEADER}
+  COMMENT "serl: recording the source revision")
+add_dependencies(serl_apps serl_build_revision)
+target_include_directories(serl_apps PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_include_directories(serl_apps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_compile_definitions(serl_apps PRIVATE SERL_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
-                                            SERL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(serl_apps PRIVATE SERL_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 target_link_libraries(serl_apps
   PUBLIC serl::kinematics serl::kinematics_calibration serl::dynamics serl::agents serl::curriculum yaml-cpp
          Boost::program_options Threads::Threads

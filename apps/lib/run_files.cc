@@ -2,8 +2,9 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <memory>
 #include <stdexcept>
+
+#include "serl/apps/build_revision.h"
 
 namespace serl {
 
@@ -32,23 +33,7 @@ void CsvLog::Append(const std::string& row) {
   size_ += row.size() + 1;
 }
 
-std::string SourceRevision() {
-  auto run = [](const std::string& command) {
-    std::string output;
-    std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-    if (!pipe) return output;
-    char buffer[256];
-    while (fgets(buffer, sizeof buffer, pipe.get()) != nullptr) output += buffer;
-    return output;
-  };
-  const std::string dir = SERL_SOURCE_DIR;
-  std::string revision = run("git -C '" + dir + "' rev-parse HEAD 2>/dev/null");
-  if (revision.empty()) return "unknown";
-  revision.erase(revision.find_last_not_of("\n") + 1);
-  if (!run("git -C '" + dir + "' status --porcelain --untracked-files=no 2>/dev/null").empty())
-    revision += "-dirty";
-  return revision;
-}
+std::string SourceRevision() { return SERL_BUILD_REVISION; }
 
 std::string FormatDuration(double seconds) {
   char text[32];

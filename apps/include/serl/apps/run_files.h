@@ -22,7 +22,8 @@ class CsvLog {
   std::uint64_t size_{0};
 };
 
-// "<commit>" of the source tree serl was built from, with "-dirty" when it has local changes,
+// "<commit>" of the source tree this binary was built from (recorded at build time), with
+// "-dirty" when it had local changes,
 // or "unknown" outside a git checkout.
 std::string SourceRevision();
 
