@@ -6,9 +6,11 @@
 #include <filesystem>
 
 #include "serl/agents/checkpoint.h"
+#include "serl/apps/actor_policy.h"
 #include "serl/apps/atomic_file.h"
 #include "serl/apps/command.h"
 #include "serl/apps/csv_table.h"
+#include "serl/apps/goal_file.h"
 #include "serl/apps/test_protocol.h"
 #include "serl/apps/train_config.h"
 #include "serl/dynamics/simulator_factory.h"
@@ -115,6 +117,24 @@ TEST_CASE("serl compare on two controllers and two goals writes the table and ev
   CHECK(RunCompare({"--controller", "ours"}) == 1);                          // no policy file
   CHECK(RunCompare({"--controller", "x=" + goals, "--goals", goals}) == 1);  // not a policy
   fs::remove_all(dir);
+}
+
+TEST_CASE("the shipped policy rebuilds its environment from its provenance and drives",
+          "[apps][compare]") {
+  const std::string path = std::string(SERL_TEST_DATA_DIR) + "/policies/ours.policy";
+  const Policy policy = ParsePolicyFile(ReadFile(path), path);
+  TrainConfig config;
+  ApplyTrainConfigSection(policy.provenance, path, "config", &config);
+  CHECK(config.preset == "ours");
+  CHECK(config.sim == "ode");
+  PoseRegulationEnv env = MakeEnvironment(config, RobotParams{}, SimKind::kOde);
+  CheckActorFits(policy.actor, env, path);
+  ActorPolicy actor(policy.actor);
+  std::vector<Pose2> goals = LoadGoalFile(std::string(SERL_TEST_DATA_DIR) + "/goals/test200.csv");
+  goals.resize(10);
+  const TestReport report =
+      RunTestProtocol(env, goals, actor.AsFunction(), config.Classifier(), false);
+  CHECK(report.success_rate >= 0.8);  // 92.5% on all 200 (data/policies/ours.yaml)
 }
 
 }  // namespace serl
