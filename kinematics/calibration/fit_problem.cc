@@ -53,16 +53,6 @@ ceres::Solver::Summary FitProblem::Solve(int max_iterations) {
   return summary;
 }
 
-Eigen::MatrixXd FitProblem::Jacobian() {
-  ceres::CRSMatrix crs;
-  problem_.Evaluate(ceres::Problem::EvaluateOptions(), nullptr, nullptr, nullptr, &crs);
-  Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
-  for (int row = 0; row < crs.num_rows; ++row)
-    for (int k = crs.rows[row]; k < crs.rows[row + 1]; ++k)
-      jacobian(row, crs.cols[k]) = crs.values[k];
-  return jacobian;
-}
-
 bool FitProblem::Covariance(Eigen::MatrixXd* covariance) {
   ceres::Covariance::Options options;
   options.algorithm_type = ceres::DENSE_SVD;

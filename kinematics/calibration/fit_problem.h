@@ -35,8 +35,6 @@ class FitProblem {
   // ½ Σ ρ(‖r‖²) at the current θ.
   double Cost();
   ceres::Solver::Summary Solve(int max_iterations);
-  // Robustified Jacobian at θ, one column per free parameter (in `free` order).
-  Eigen::MatrixXd Jacobian();
   // The free parameters' covariance (in `free` order) from ceres::Covariance; false if the
   // Jacobian is rank deficient.
   bool Covariance(Eigen::MatrixXd* covariance);
