@@ -34,10 +34,8 @@ Twist2 AnalyticController::Twist(const Pose2& X_WR, const Pose2& X_WG) const {
 
 WheelCommands AnalyticController::Command(const Pose2& X_WR, const Pose2& X_WG,
                                           const WheelStates& measured) const {
-  std::array<double, kNumWheels> steer;
-  for (std::size_t i = 0; i < kNumWheels; ++i) steer[i] = measured[i].steer_rad;
-  const WheelCommands ik = kinematics_.ToWheelCommands(Twist(X_WR, X_WG), steer);
-  return CompensateMisalignment(ik, measured);
+  return CompensateMisalignment(kinematics_.ToWheelCommandsFrom(Twist(X_WR, X_WG), measured),
+                                measured);
 }
 
 }  // namespace serl

@@ -4,7 +4,6 @@
 #include <deque>
 #include <filesystem>
 #include <iomanip>
-#include <iostream>
 #include <sstream>
 
 #include "serl/apps/atomic_file.h"
@@ -67,16 +66,7 @@ int RunPlot(const CommandArgs& args) {
     po::positional_options_description positional;
     positional.add("runs", -1);
     po::variables_map values;
-    po::options_description all;
-    all.add_options()("help,h", "show this help");
-    all.add(options);
-    po::store(po::command_line_parser(args).options(all).positional(positional).run(), values);
-    if (values.count("help")) {
-      std::printf("%s\n\n", kUsage);
-      std::cout << options << "\n";
-      return 0;
-    }
-    po::notify(values);
+    if (!ParseCommandLine(args, options, kUsage, &values, &positional)) return 0;
     if (dirs.empty()) throw ConfigError("no run directory given (see serl plot --help)");
     if (window < 1) throw ConfigError("--window: expected a positive number");
     if (out.empty()) out = dirs.size() == 1 ? (fs::path(dirs[0]) / "figures").string() : "figures";

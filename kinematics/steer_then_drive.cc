@@ -41,9 +41,7 @@ WheelCommands CompensateMisalignment(WheelCommands commands, const WheelStates& 
 
 WheelCommands SteerThenDrive(const SwerveKinematics& kinematics, const Twist2& V,
                              const WheelStates& measured) {
-  std::array<double, kNumWheels> steer;
-  for (std::size_t i = 0; i < kNumWheels; ++i) steer[i] = measured[i].steer_rad;
-  return AlignBeforeDriving(kinematics.ToWheelCommands(V, steer), measured);
+  return AlignBeforeDriving(kinematics.ToWheelCommandsFrom(V, measured), measured);
 }
 
 }  // namespace serl

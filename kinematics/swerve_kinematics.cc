@@ -67,6 +67,13 @@ WheelCommands SwerveKinematics::ToWheelCommands(
   return commands;
 }
 
+WheelCommands SwerveKinematics::ToWheelCommandsFrom(const Twist2& V, const WheelStates& measured,
+                                                    bool allow_flip) const {
+  std::array<double, kNumWheels> steer;
+  for (std::size_t i = 0; i < kNumWheels; ++i) steer[i] = measured[i].steer_rad;
+  return ToWheelCommands(V, steer, allow_flip);
+}
+
 ForwardKinematicsResult SwerveKinematics::ToBodyTwist(const WheelStates& states) const {
   const Twist2 twist = LeastSquaresTwist(wheel_params_, states);
   double squared_residual = 0.0;

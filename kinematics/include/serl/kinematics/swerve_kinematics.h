@@ -42,6 +42,9 @@ class SwerveKinematics {
   WheelCommands ToWheelCommands(const Twist2& V,
                                 const std::array<double, kNumWheels>& current_steer_rad,
                                 bool allow_flip = true) const;
+  // The same, turned from the measured wheels' steering angles.
+  WheelCommands ToWheelCommandsFrom(const Twist2& V, const WheelStates& measured,
+                                    bool allow_flip = true) const;
 
   // Eq. (K3): least-squares twist from the eight measured contact-velocity components.
   ForwardKinematicsResult ToBodyTwist(const WheelStates& states) const;
