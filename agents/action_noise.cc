@@ -36,14 +36,22 @@ void EpisodicNoise::Sample(Rng& rng, Eigen::Ref<Eigen::VectorXd> out) const {
 }
 
 std::unique_ptr<ActionNoise> MakeActionNoise(int dim, const NoiseConfig& config) {
-  if (config.kind == NoiseKind::kGaussian) return std::make_unique<GaussianNoise>(dim, config);
-  return std::make_unique<EpisodicNoise>(dim, config);
+  switch (config.kind) {
+    case NoiseKind::kGaussian:
+      return std::make_unique<GaussianNoise>(dim, config);
+    case NoiseKind::kEpisodic:
+      return std::make_unique<EpisodicNoise>(dim, config);
+    case NoiseKind::kNone:
+      break;
+  }
+  return std::make_unique<NoNoise>(dim, config);
 }
 
 namespace {
 
-constexpr EnumNames<NoiseKind, 2> kNoiseNames{
-    {{NoiseKind::kGaussian, "gaussian"}, {NoiseKind::kEpisodic, "episodic"}}};
+constexpr EnumNames<NoiseKind, 3> kNoiseNames{{{NoiseKind::kGaussian, "gaussian"},
+                                               {NoiseKind::kEpisodic, "episodic"},
+                                               {NoiseKind::kNone, "none"}}};
 
 }  // namespace
 

@@ -1,73 +1,10 @@
 #include "serl/agents/checkpoint.h"
 
 #include <cmath>
-#include <sstream>
+
+#include "checkpoint_parts.h"
 
 namespace serl {
-namespace {
-
-template <typename S>
-void PutMlp(ByteWriter& w, const Mlp<S>& net) {
-  w.Put<std::uint32_t>(static_cast<std::uint32_t>(net.sizes().size()));
-  for (int n : net.sizes()) w.Put<std::int32_t>(n);
-  w.Put<std::uint8_t>(net.output_activation() == OutputActivation::kTanh ? 1 : 0);
-  w.PutMatrix(net.parameters());
-}
-
-std::string ShapeText(const std::vector<int>& sizes) {
-  std::string text;
-  for (std::size_t k = 0; k < sizes.size(); ++k) {
-    if (k > 0) text += '-';
-    text += std::to_string(sizes[k]);
-  }
-  return text;
-}
-
-// Reads a network's parameters after checking its shape against `expected` (sizes, output).
-template <typename S>
-Eigen::Matrix<S, Eigen::Dynamic, 1> GetMlpParameters(ByteReader& r, const Mlp<S>& expected,
-                                                     const std::string& what) {
-  const auto layers = r.Get<std::uint32_t>(what + " layer count");
-  if (layers > 64) r.Fail(what + ": implausible layer count " + std::to_string(layers));
-  std::vector<int> sizes(layers);
-  for (int& n : sizes) n = r.Get<std::int32_t>(what + " layer size");
-  const bool tanh = r.Get<std::uint8_t>(what + " output") == 1;
-  if (sizes != expected.sizes() ||
-      tanh != (expected.output_activation() == OutputActivation::kTanh)) {
-    r.Fail(what + " has layers " + ShapeText(sizes) + (tanh ? " (tanh)" : " (linear)") +
-           " in the file, " + ShapeText(expected.sizes()) +
-           (expected.output_activation() == OutputActivation::kTanh ? " (tanh)" : " (linear)") +
-           " in this configuration");
-  }
-  Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic> p = r.GetMatrix<S>(what + " parameters");
-  if (p.cols() != 1 || p.rows() != expected.parameter_count())
-    r.Fail(what + ": parameter vector of the wrong length");
-  if (!p.allFinite()) r.Fail(what + ": non-finite parameters");
-  return p;
-}
-
-template <typename S>
-void CheckScalar(ByteReader& r) {
-  const auto bytes = r.Get<std::uint8_t>("scalar size");
-  if (bytes != sizeof(S))
-    r.Fail("stored in " + std::to_string(8 * bytes) + "-bit floats, expected " +
-           std::to_string(8 * sizeof(S)));
-}
-
-Rng ParseRng(ByteReader& r, const std::string& what) {
-  std::istringstream in(r.GetString(what));
-  Rng rng;
-  if (!(in >> rng)) r.Fail(what + ": unreadable generator state");
-  return rng;
-}
-
-std::string RngText(const Rng& rng) {
-  std::ostringstream out;
-  out << rng;
-  return out.str();
-}
-
-}  // namespace
 
 const std::string& SectionOf(const Sections& sections, const std::string& name,
                              const std::string& tag) {
@@ -91,11 +28,8 @@ void SaveTd3(Td3<S>& agent, Sections* sections) {
     PutMlp(w, agent.critic_target(k));
   }
   for (Adam<S>* adam :
-       {&agent.actor_optimizer(), &agent.critic_optimizer(0), &agent.critic_optimizer(1)}) {
-    w.Put<std::int64_t>(adam->steps());
-    w.PutMatrix(adam->first_moment());
-    w.PutMatrix(adam->second_moment());
-  }
+       {&agent.actor_optimizer(), &agent.critic_optimizer(0), &agent.critic_optimizer(1)})
+    PutAdam(w, *adam);
   (*sections)["td3"] = w.bytes();
 }
 
@@ -123,17 +57,8 @@ void RestoreTd3(const Sections& sections, const std::string& name, Td3<S>* agent
   }
   Adam<S>* adams[] = {&agent->actor_optimizer(), &agent->critic_optimizer(0),
                       &agent->critic_optimizer(1)};
-  std::vector<std::int64_t> steps;
-  std::vector<Vector> moments;
-  for (Adam<S>* adam : adams) {
-    steps.push_back(r.Get<std::int64_t>("optimizer steps"));
-    for (int m = 0; m < 2; ++m) {
-      Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic> v = r.GetMatrix<S>("optimizer moments");
-      if (v.cols() != 1 || v.rows() != adam->first_moment().size())
-        r.Fail("optimizer moments of the wrong length");
-      moments.push_back(v);
-    }
-  }
+  std::vector<AdamState<S>> optimizers;
+  for (Adam<S>* adam : adams) optimizers.push_back(GetAdam(r, *adam, "optimizer"));
   if (!r.AtEnd()) r.Fail("trailing bytes");
   // Everything read and checked: now change the agent.
   agent->mutable_updates() = updates;
@@ -144,11 +69,7 @@ void RestoreTd3(const Sections& sections, const std::string& name, Td3<S>* agent
     agent->critic(k).parameters() = params[2 + 2 * k];
     agent->critic_target(k).parameters() = params[3 + 2 * k];
   }
-  for (int a = 0; a < 3; ++a) {
-    adams[a]->mutable_steps() = steps[a];
-    adams[a]->first_moment() = moments[2 * a];
-    adams[a]->second_moment() = moments[2 * a + 1];
-  }
+  for (int a = 0; a < 3; ++a) optimizers[a].ApplyTo(adams[a]);
 }
 
 template <typename S>

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "serl/kinematics/validate.h"
+
 namespace serl {
 
 template <typename S>
@@ -60,6 +62,19 @@ void Mlp<S>::Reserve(Eigen::Index batch) {
     activations_[l].resize(sizes_[l], batch);
     deltas_[l].resize(sizes_[l], batch);
   }
+}
+
+std::vector<int> LayerSizes(int inputs, const std::vector<int>& hidden, int outputs) {
+  std::vector<int> sizes{inputs};
+  sizes.insert(sizes.end(), hidden.begin(), hidden.end());
+  sizes.push_back(outputs);
+  return sizes;
+}
+
+bool CheckHiddenSizes(std::string* error, std::string_view key, const std::vector<int>& hidden) {
+  for (int h : hidden)
+    if (!CheckInRange(error, key, h, 1, 1 << 16)) return false;
+  return true;
 }
 
 template class Mlp<float>;

@@ -6,24 +6,10 @@
 #include "serl/kinematics/validate.h"
 
 namespace serl {
-namespace {
-
-std::vector<int> Sizes(int in, const std::vector<int>& hidden, int out) {
-  std::vector<int> sizes{in};
-  sizes.insert(sizes.end(), hidden.begin(), hidden.end());
-  sizes.push_back(out);
-  return sizes;
-}
-
-}  // namespace
-
 bool Td3Config::Validate(std::string* error) const {
-  for (const auto& [key, hidden] :
-       {std::pair{"actor_hidden", &actor_hidden}, std::pair{"critic_hidden", &critic_hidden}}) {
-    for (int h : *hidden)
-      if (!CheckInRange(error, key, h, 1, 1 << 16)) return false;
-  }
-  return CheckPositive(error, "actor_lr", actor_optimizer.learning_rate) &&
+  return CheckHiddenSizes(error, "actor_hidden", actor_hidden) &&
+         CheckHiddenSizes(error, "critic_hidden", critic_hidden) &&
+         CheckPositive(error, "actor_lr", actor_optimizer.learning_rate) &&
          CheckPositive(error, "critic_lr", critic_optimizer.learning_rate) &&
          CheckInRange(error, "gamma", gamma, 0.0, 1.0) &&
          CheckInRange(error, "tau", tau, 0.0, 1.0) &&
@@ -39,9 +25,9 @@ Td3<S>::Td3(int obs_dim, int act_dim, const Td3Config& config, std::uint64_t see
       obs_dim_(obs_dim),
       act_dim_(act_dim),
       rng_(seed),
-      actor_(Sizes(obs_dim, config.actor_hidden, act_dim), OutputActivation::kTanh),
+      actor_(LayerSizes(obs_dim, config.actor_hidden, act_dim), OutputActivation::kTanh),
       actor_target_(actor_),
-      critic1_(Sizes(obs_dim + act_dim, config.critic_hidden, 1), OutputActivation::kLinear),
+      critic1_(LayerSizes(obs_dim + act_dim, config.critic_hidden, 1), OutputActivation::kLinear),
       critic2_(critic1_),
       critic1_target_(critic1_),
       critic2_target_(critic1_),

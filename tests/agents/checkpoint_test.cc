@@ -146,3 +146,103 @@ TEST_CASE("A policy file holds the actor and its provenance", "[agents][checkpoi
 
 }  // namespace
 }  // namespace serl
+
+namespace serl {
+namespace {
+
+// PPO and SSRL agents fed the same environment-free steps; `Step(n)` stops mid-rollout so
+// that the checkpoint holds a partial rollout.
+struct PolicySearchLearners {
+  Ppo<float> ppo;
+  Ssrl<float> ssrl;
+  Rng rng;
+
+  static PpoConfig PpoSmall() {
+    PpoConfig c;
+    c.actor_hidden = {8};
+    c.value_hidden = {8};
+    c.rollout_steps = 32;
+    c.minibatch_size = 8;
+    return c;
+  }
+  static SsrlConfig SsrlSmall() {
+    SsrlConfig c;
+    c.hidden = {8};
+    c.buffer_transitions = 40;
+    c.batch_size = 16;
+    return c;
+  }
+  explicit PolicySearchLearners(std::uint64_t seed)
+      : ppo(4, 3, PpoSmall(), seed), ssrl(4, 3, SsrlSmall(), seed + 1), rng(seed + 2) {}
+
+  void Step(int n) {
+    Eigen::VectorXd s(4), a(3), offset = Eigen::VectorXd::Constant(3, 0.1);
+    Eigen::MatrixXf episode_s(4, 10), episode_a(3, 10);
+    for (int k = 0; k < n; ++k) {
+      for (double& x : s) x = 2 * Uniform01(rng) - 1;
+      ppo.Explore(s, offset, rng, a);
+      ppo.Record(-s.norm(), k % 13 == 12, false, s);
+      if (ppo.RolloutFull()) ppo.Update();
+      episode_s.col(k % 10) = s.cast<float>();
+      episode_a.col(k % 10) = a.cast<float>().cwiseMax(-1).cwiseMin(1);
+      if (k % 10 == 9) ssrl.EndEpisode(episode_s, episode_a, -Uniform01(rng));
+    }
+  }
+  std::string Save() {
+    Sections sections;
+    SavePpo(ppo, &sections);
+    SaveSsrl(ssrl, &sections);
+    SaveRng("rng", rng, &sections);
+    return PackSections("CKPT", sections);
+  }
+  void Load(const std::string& bytes) {
+    const Sections sections = UnpackSections(bytes, "CKPT", "ps.ckpt");
+    RestorePpo(sections, "ps.ckpt", &ppo);
+    RestoreSsrl(sections, "ps.ckpt", &ssrl);
+    RestoreRng(sections, "ps.ckpt", "rng", &rng);
+  }
+};
+
+TEST_CASE("PPO and SSRL checkpoints continue training identically, mid-rollout too",
+          "[agents][checkpoint]") {
+  PolicySearchLearners original(1);
+  original.Step(75);  // 2 updates and 11 steps of the third rollout
+  REQUIRE(original.ppo.rollout_size() == 11);
+  PolicySearchLearners resumed(50);
+  resumed.Load(original.Save());
+  original.Step(60);
+  resumed.Step(60);
+  CHECK(resumed.ppo.actor().parameters() == original.ppo.actor().parameters());
+  CHECK(resumed.ppo.value().parameters() == original.ppo.value().parameters());
+  CHECK(resumed.ssrl.policy().parameters() == original.ssrl.policy().parameters());
+  CHECK(resumed.Save() == original.Save());
+}
+
+TEST_CASE("Truncated, corrupt or mismatched PPO and SSRL checkpoints are rejected",
+          "[agents][checkpoint]") {
+  PolicySearchLearners learners(2);
+  learners.Step(45);
+  const std::string bytes = learners.Save();
+  PolicySearchLearners target(3);
+  const std::string before = target.Save();
+  for (std::size_t cut : {std::size_t{20}, bytes.size() / 2, bytes.size() - 1}) {
+    const std::string e = ErrorOf([&] { target.Load(bytes.substr(0, cut)); });
+    INFO("cut at " << cut << ": " << e);
+    CHECK_THAT(e, Catch::Contains("ps.ckpt") &&
+                      (Catch::Contains("truncated") || Catch::Contains("not a serl file")));
+  }
+  std::string corrupt = bytes;
+  corrupt[bytes.size() / 3] = static_cast<char>(corrupt[bytes.size() / 3] ^ 0x5a);
+  CHECK_THAT(ErrorOf([&] { target.Load(corrupt); }), Catch::Contains("corrupt"));
+  CHECK(target.Save() == before);  // the failed loads changed nothing
+  // Another rollout length: the rollout's shape no longer fits.
+  PpoConfig longer = PolicySearchLearners::PpoSmall();
+  longer.rollout_steps = 64;
+  Ppo<float> other(4, 3, longer, 4);
+  const Sections sections = UnpackSections(bytes, "CKPT", "ps.ckpt");
+  CHECK_THAT(ErrorOf([&] { RestorePpo(sections, "ps.ckpt", &other); }),
+             Catch::Contains("ps.ckpt: section 'ppo'") && Catch::Contains("rollout observations"));
+}
+
+}  // namespace
+}  // namespace serl

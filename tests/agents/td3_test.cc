@@ -5,11 +5,14 @@
 
 #include "serl/agents/action_noise.h"
 #include "support/allocation_counter.h"
+#include "support/double_integrator.h"
 #include "support/gradient_check.h"
 
 namespace serl {
 namespace {
 
+using testing::DoubleIntegrator;
+using testing::Evaluate;
 using testing::NumericalGradient;
 using testing::RelativeError;
 
@@ -146,44 +149,6 @@ TEST_CASE("TD3 update does not allocate after its first call (paper sizes)", "[a
   CHECK(counter.count() == 0);
 }
 
-// A 2-D double integrator written for this test: position p and velocity v, action = bounded
-// acceleration, reward −‖p‖. Reaching the origin and staying there needs braking ahead of time,
-// which only a critic that bootstraps correctly values; a greedy policy overshoots.
-struct DoubleIntegrator {
-  static constexpr double kDt = 0.1;
-  static constexpr int kHorizon = 40;
-  Eigen::Vector2d p, v;
-  int t = 0;
-  Eigen::Vector4d Observe() const { return {p.x(), p.y(), v.x(), v.y()}; }
-  void Reset(Rng& rng) {
-    p = {2 * Uniform01(rng) - 1, 2 * Uniform01(rng) - 1};
-    v.setZero();
-    t = 0;
-  }
-  double Step(const Eigen::Vector2d& a) {
-    v += kDt * 2.0 * a.cwiseMax(-1).cwiseMin(1);
-    p += kDt * v;
-    ++t;
-    return -p.norm();
-  }
-};
-
-// Mean distance to the origin over the last 10 steps of 20 fixed test episodes.
-template <typename Policy>
-double Evaluate(Policy policy) {
-  Rng rng(1234);
-  DoubleIntegrator env;
-  double total = 0.0;
-  for (int e = 0; e < 20; ++e) {
-    env.Reset(rng);
-    for (int t = 0; t < DoubleIntegrator::kHorizon; ++t) {
-      env.Step(policy(env.Observe(), rng));
-      if (t >= DoubleIntegrator::kHorizon - 10) total += env.p.norm();
-    }
-  }
-  return total / 200.0;
-}
-
 TEST_CASE("TD3 learns to park a double integrator, which random actions cannot",
           "[agents][td3][learning]") {
   const auto start = std::chrono::steady_clock::now();
@@ -233,9 +198,7 @@ TEST_CASE("TD3 learns to park a double integrator, which random actions cannot",
   }
   const double learned =
       Evaluate([&](const Eigen::Vector4d& s, Rng&) -> Eigen::Vector2d { return td3.Act(s); });
-  const double random = Evaluate([](const Eigen::Vector4d&, Rng& r) -> Eigen::Vector2d {
-    return {2 * Uniform01(r) - 1, 2 * Uniform01(r) - 1};
-  });
+  const double random = testing::RandomPolicyDistance();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   INFO("final distance: learned " << learned << ", random " << random << ", " << seconds << " s");

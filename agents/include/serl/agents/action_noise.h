@@ -8,7 +8,8 @@
 
 namespace serl {
 
-enum class NoiseKind { kGaussian, kEpisodic };
+// kNone: no added noise (PPO explores with its own Gaussian policy).
+enum class NoiseKind { kGaussian, kEpisodic, kNone };
 
 struct NoiseConfig {
   NoiseKind kind{NoiseKind::kEpisodic};
@@ -75,6 +76,13 @@ class EpisodicNoise final : public ActionNoise {
  private:
   void DrawEpisode(Rng& rng) override;
   Eigen::VectorXd rho_;
+};
+
+// No exploration noise: Sample writes zeros (the scale still decays, for the logs).
+class NoNoise final : public ActionNoise {
+ public:
+  using ActionNoise::ActionNoise;
+  void Sample(Rng&, Eigen::Ref<Eigen::VectorXd> out) const override { out.setZero(); }
 };
 
 std::unique_ptr<ActionNoise> MakeActionNoise(int dim, const NoiseConfig& config);

@@ -6,7 +6,9 @@
 #include "serl/agents/action_noise.h"
 #include "serl/agents/binary_format.h"
 #include "serl/agents/mlp.h"
+#include "serl/agents/ppo.h"
 #include "serl/agents/replay_buffer.h"
+#include "serl/agents/ssrl.h"
 #include "serl/agents/td3.h"
 
 namespace serl {
@@ -21,6 +23,18 @@ template <typename S>
 void SaveTd3(Td3<S>& agent, Sections* sections);
 template <typename S>
 void RestoreTd3(const Sections& sections, const std::string& name, Td3<S>* agent);
+
+// PPO: networks, log σ, optimizers, observation statistics and the rollout so far.
+template <typename S>
+void SavePpo(Ppo<S>& agent, Sections* sections);
+template <typename S>
+void RestorePpo(const Sections& sections, const std::string& name, Ppo<S>* agent);
+
+// SSRL: policy, optimizer, the return-sorted buffer.
+template <typename S>
+void SaveSsrl(Ssrl<S>& agent, Sections* sections);
+template <typename S>
+void RestoreSsrl(const Sections& sections, const std::string& name, Ssrl<S>* agent);
 
 template <typename S>
 void SaveReplay(const ReplayBuffer<S>& replay, Sections* sections);

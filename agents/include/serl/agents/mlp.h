@@ -1,6 +1,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "serl/agents/random.h"
@@ -73,6 +75,11 @@ class Mlp {
   std::vector<Matrix> deltas_;  // dL/d(pre-activation) of each layer, then dL/dx in deltas_[0]
   Eigen::Index batch_{0};
 };
+
+// {inputs, hidden..., outputs}: the sizes of an Mlp.
+std::vector<int> LayerSizes(int inputs, const std::vector<int>& hidden, int outputs);
+// False with *error naming `key` unless every hidden size is in [1, 65536].
+bool CheckHiddenSizes(std::string* error, std::string_view key, const std::vector<int>& hidden);
 
 extern template class Mlp<float>;
 extern template class Mlp<double>;
