@@ -5,6 +5,7 @@
 #include "serl/apps/data_paths.h"
 #include "serl/apps/plant_file.h"
 #include "serl/apps/yaml_config.h"
+#include "serl/kinematics/enum_names.h"
 #include "serl/kinematics/validate.h"
 
 namespace serl {
@@ -27,7 +28,15 @@ void Apply(YamlReader reader, TrainConfig* config) {
   ReadValidated(std::move(reader), YamlReader::Presence::kOptional, VisitTrainConfig, config);
 }
 
+constexpr EnumNames<Algorithm, 3> kAlgorithmNames{
+    {{Algorithm::kTd3, "td3"}, {Algorithm::kPpo, "ppo"}, {Algorithm::kSsrl, "ssrl"}}};
+
 }  // namespace
+
+std::string_view ToString(Algorithm algorithm) { return NameOf(kAlgorithmNames, algorithm); }
+bool Parse(std::string_view name, Algorithm* algorithm) {
+  return ValueOf(kAlgorithmNames, name, algorithm);
+}
 
 bool ResidualConfig::Validate(std::string* error) const {
   return CheckInRange(error, "scale", scale, 1e-3, 2.0);
@@ -48,10 +57,18 @@ bool TrainConfig::Validate(std::string* error) const {
     if (error != nullptr) *error = "sim: expected ode or kinematic, got '" + sim + "'";
     return false;
   }
+  if (algorithm == Algorithm::kPpo && noise.kind == NoiseKind::kGaussian) {
+    if (error != nullptr)
+      *error =
+          "noise.kind: PPO explores with its own Gaussian policy; expected none or episodic "
+          "(the episodic noise shifts the policy's mean)";
+    return false;
+  }
   return CheckInRange(error, "episodes", episodes, 1, 1e8) && ValidateSub(error, "env", env) &&
          ValidateSub(error, "plant", plant.options) && ValidateSub(error, "analytic", analytic) &&
          ValidateSub(error, "residual", residual) && ValidateSub(error, "ode", ode) &&
-         ValidateSub(error, "td3", td3) && ValidateSub(error, "replay", replay) &&
+         ValidateSub(error, "td3", td3) && ValidateSub(error, "ppo", ppo) &&
+         ValidateSub(error, "ssrl", ssrl) && ValidateSub(error, "replay", replay) &&
          ValidateSub(error, "noise", noise) && ValidateSub(error, "curriculum", goals) &&
          ValidateSub(error, "curriculum", evaluator) &&
          ValidateSub(error, "curriculum", Classifier()) && ValidateSub(error, "training", training);
@@ -107,6 +124,7 @@ void VisitTrainConfig(ConfigVisitor& v, TrainConfig* c) {
     v.Field("contact_damping_nspm", &o.contact_damping_nspm);
     v.Field("steer_gain_per_s", &o.steer_gain_per_s);
   });
+  EnumField(v, "algorithm", &c->algorithm, "td3, ppo, ssrl");
   v.Section("td3", [&] {
     Td3Config& t = c->td3;
     v.Field("actor_hidden", &t.actor_hidden);
@@ -121,6 +139,31 @@ void VisitTrainConfig(ConfigVisitor& v, TrainConfig* c) {
     v.Field("target_noise_clip", &t.target_noise_clip);
     v.Field("actor_zero_last_layer", &t.actor_zero_last_layer);
   });
+  v.Section("ppo", [&] {
+    PpoConfig& p = c->ppo;
+    v.Field("actor_hidden", &p.actor_hidden);
+    v.Field("value_hidden", &p.value_hidden);
+    v.Field("lr", &p.optimizer.learning_rate);
+    v.Field("gamma", &p.gamma);
+    v.Field("gae_lambda", &p.gae_lambda);
+    v.Field("clip_range", &p.clip_range);
+    v.Field("rollout_steps", &p.rollout_steps);
+    v.Field("minibatch_size", &p.minibatch_size);
+    v.Field("epochs", &p.epochs);
+    v.Field("value_coef", &p.value_coef);
+    v.Field("entropy_coef", &p.entropy_coef);
+    v.Field("max_grad_norm", &p.max_grad_norm);
+    v.Field("log_std_init", &p.log_std_init);
+    v.Field("normalize_observations", &p.normalize_observations);
+  });
+  v.Section("ssrl", [&] {
+    SsrlConfig& s = c->ssrl;
+    v.Field("hidden", &s.hidden);
+    v.Field("lr", &s.optimizer.learning_rate);
+    v.Field("buffer_transitions", &s.buffer_transitions);
+    v.Field("updates_per_episode", &s.updates_per_episode);
+    v.Field("batch_size", &s.batch_size);
+  });
   v.Section("replay", [&] {
     ReplayConfig& r = c->replay;
     v.Field("capacity", &r.capacity);
@@ -132,7 +175,7 @@ void VisitTrainConfig(ConfigVisitor& v, TrainConfig* c) {
   });
   v.Section("noise", [&] {
     NoiseConfig& n = c->noise;
-    EnumField(v, "kind", &n.kind, "gaussian, episodic");
+    EnumField(v, "kind", &n.kind, "gaussian, episodic, none");
     v.Field("sigma", &n.sigma);
     v.Field("decay", &n.decay);
     v.Field("min_scale", &n.min_scale);

@@ -19,6 +19,7 @@
 #include "serl/apps/config_error.h"
 #include "serl/apps/data_paths.h"
 #include "serl/apps/goal_file.h"
+#include "serl/apps/learner.h"
 #include "serl/apps/robot_file.h"
 #include "serl/apps/run_files.h"
 #include "serl/apps/test_protocol.h"
@@ -29,18 +30,9 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-// Independent random streams of a run (StreamSeed).
-enum Stream : std::uint64_t {
-  kAgentStream,
-  kReplayStream,
-  kExploreStream,
-  kGoalStream,
-  kEvalStream
-};
-
 constexpr char kEpisodesHeader[] =
     "episode,env_steps,level,goal_x,goal_y,goal_theta,initial_lin,initial_ang,final_lin,"
-    "final_ang,label,return,steps,truncation,noise_scale,critic_loss,actor_q";
+    "final_ang,label,return,steps,truncation,noise_scale,learner_loss,learner_statistic";
 constexpr char kEvaluationsHeader[] = "episode,level,outcome,successes,goals_run,goals";
 constexpr char kModelsHeader[] = "episode,level,reason,file";
 
@@ -62,18 +54,12 @@ class TrainingRun {
         dir_(options.run_dir),
         sim_(ParseSimKind(config.sim)),
         env_(MakeEnvironment(config, robot, sim_)),
-        obs_dim_(env_.ObservationSize()),
-        td3_(obs_dim_, kActionSize, config.td3, StreamSeed(config.seed, kAgentStream)),
-        replay_(obs_dim_, kActionSize, config.replay, StreamSeed(config.seed, kReplayStream)),
-        noise_(MakeActionNoise(kActionSize, config.noise)),
-        explore_(StreamSeed(config.seed, kExploreStream)),
+        learner_(MakeLearner(config, env_.ObservationSize())),
         goal_rng_(StreamSeed(config.seed, kGoalStream)),
         eval_rng_(StreamSeed(config.seed, kEvalStream)),
         generator_(config.goals),
         evaluator_(config.evaluator),
-        classifier_(config.Classifier()),
-        input_(obs_dim_),
-        eps_(kActionSize) {}
+        classifier_(config.Classifier()) {}
 
   double Run() {
     fs::create_directories(dir_ / "models");
@@ -145,50 +131,20 @@ class TrainingRun {
     const int level = evaluator_.level();
     const Pose2 goal = generator_.TrainingGoal(level, goal_rng_);
     env_.Reset(goal, goal_rng_());
-    noise_->StartEpisode(explore_);
+    learner_->StartEpisode();
     double episode_return = 0.0;
     Action action;
     for (;;) {
       const Eigen::VectorXd& obs = env_.Observation();
-      ChooseAction(obs, &action);
+      learner_->Explore(obs, env_steps_, &action);
       observation_ = obs;  // the step overwrites the environment's observation
       const StepResult& step = env_.Step(action);
       episode_return += step.reward;
       ++env_steps_;
-      replay_.Add(
-          observation_, Eigen::Map<const Eigen::Matrix<double, kActionSize, 1>>(action.data()),
-          static_cast<float>(step.reward), env_.Observation(), step.terminated, step.truncated);
-      TrainStep();
-      if (step.terminated || step.truncated)
+      learner_->Learn(observation_, action, step, env_.Observation(), env_steps_);
+      if (step.terminated || step.truncated) {
+        learner_->EndEpisode(episode_return);
         return EndOfEpisode(env_, episode_return, step.truncation, classifier_);
-    }
-  }
-
-  void ChooseAction(const Eigen::VectorXd& obs, Action* action) {
-    if (env_steps_ < config_.training.random_steps) {
-      for (double& a : *action) a = 2.0 * Uniform01(explore_) - 1.0;
-      return;
-    }
-    input_ = obs.cast<float>();
-    const auto out = td3_.Act(input_);
-    noise_->Sample(explore_, eps_);
-    for (int j = 0; j < kActionSize; ++j)
-      (*action)[j] = std::clamp(static_cast<double>(out(j, 0)) + eps_[j], -1.0, 1.0);
-  }
-
-  void TrainStep() {
-    if (replay_.size() < config_.training.learning_starts ||
-        env_steps_ % config_.training.train_every_steps != 0)
-      return;
-    for (int k = 0; k < config_.training.gradient_steps; ++k) {
-      replay_.Sample(config_.td3.batch_size, &batch_);
-      const Td3UpdateStats stats = td3_.Update(batch_);
-      replay_.UpdatePriorities(batch_.indices, td3_.td_errors());
-      critic_loss_sum_ += stats.critic_loss;
-      ++critic_updates_;
-      if (stats.actor_updated) {
-        actor_q_sum_ -= stats.actor_loss;  // the actor loss is −mean Q1(s, π(s))
-        ++actor_updates_;
       }
     }
   }
@@ -197,7 +153,7 @@ class TrainingRun {
   // noise, aborted by the first SF.
   void Evaluate() {
     const int level = evaluator_.level();
-    ActorPolicy policy(td3_.actor());
+    ActorPolicy policy(learner_->Actor());
     const PolicyFn act = policy.AsFunction();
     evaluator_.BeginEvaluation();
     for (;;) {
@@ -222,6 +178,7 @@ class TrainingRun {
     std::ostringstream provenance;
     provenance << "serl_policy:\n"
                << "  preset: \"" << config_.preset << "\"\n"
+               << "  algorithm: " << ToString(config_.algorithm) << "\n"
                << "  episode: " << episode_ << "\n"
                << "  env_steps: " << env_steps_ << "\n"
                << "  level: " << evaluator_.level() << "\n"
@@ -231,25 +188,22 @@ class TrainingRun {
                << "config:\n"
                << Indented(TrainConfigText(config_));
     WriteFileAtomically((dir_ / "models" / name.str()).string(),
-                        PolicyFileBytes(td3_.actor(), provenance.str()));
+                        PolicyFileBytes(learner_->Actor(), provenance.str()));
     models_log_->Append(std::to_string(episode_) + "," + std::to_string(evaluator_.level()) + "," +
                         reason + ",models/" + name.str());
   }
 
   void LogEpisode(const EpisodeResult& r) {
+    const LearnerDiagnostics learned = learner_->TakeDiagnostics();
     std::ostringstream row;
     row << std::setprecision(7) << episode_ << "," << env_steps_ << "," << evaluator_.level() << ","
         << r.goal.x_m << "," << r.goal.y_m << "," << r.goal.theta_rad << ","
         << r.distances.initial_linear_m << "," << r.distances.initial_angular_rad << ","
         << r.distances.final_linear_m << "," << r.distances.final_angular_rad << ","
         << ToString(r.label) << "," << r.episode_return << "," << r.steps << ","
-        << ToString(r.truncation) << "," << noise_->scale() << ","
-        << (critic_updates_ > 0 ? critic_loss_sum_ / critic_updates_ : 0.0) << ","
-        << (actor_updates_ > 0 ? actor_q_sum_ / actor_updates_ : 0.0);
+        << ToString(r.truncation) << "," << learner_->noise_scale() << "," << learned.loss << ","
+        << learned.statistic;
     episodes_log_->Append(row.str());
-    // The learning diagnostics are per episode.
-    critic_loss_sum_ = actor_q_sum_ = 0.0;
-    critic_updates_ = actor_updates_ = 0;
   }
 
   void ShowProgress(double elapsed, std::int64_t steps, int episodes) {
@@ -276,10 +230,7 @@ class TrainingRun {
 
   void SaveCheckpoint() {
     Sections sections;
-    SaveTd3(td3_, &sections);
-    SaveReplay(replay_, &sections);
-    SaveNoise(*noise_, &sections);
-    SaveRng("explore", explore_, &sections);
+    learner_->Save(&sections);
     SaveRng("goals", goal_rng_, &sections);
     SaveRng("evaluation", eval_rng_, &sections);
     ByteWriter w;
@@ -314,10 +265,7 @@ class TrainingRun {
     }
     for (int k = 0; k < 3; ++k) sizes[k] = r.Get<std::uint64_t>("log size");
     if (episode < 0 || env_steps < 0 || level < 0) r.Fail("negative counters");
-    RestoreTd3(sections, name, &td3_);
-    RestoreReplay(sections, name, &replay_);
-    RestoreNoise(sections, name, noise_.get());
-    RestoreRng(sections, name, "explore", &explore_);
+    learner_->Restore(sections, name);
     RestoreRng(sections, name, "goals", &goal_rng_);
     RestoreRng(sections, name, "evaluation", &eval_rng_);
     episode_ = episode;
@@ -427,26 +375,16 @@ class TrainingRun {
   fs::path dir_;
   SimKind sim_;
   PoseRegulationEnv env_;
-  int obs_dim_;
-  Td3<float> td3_;
-  ReplayBuffer<float> replay_;
-  std::unique_ptr<ActionNoise> noise_;
-  Rng explore_, goal_rng_, eval_rng_;
+  std::unique_ptr<Learner> learner_;
+  Rng goal_rng_, eval_rng_;
   GoalGenerator generator_;
   DifficultyEvaluator evaluator_;
   ClassifierConfig classifier_;
   std::optional<CsvLog> episodes_log_, evaluations_log_, models_log_;
-  TransitionBatch<float> batch_;
-  Eigen::VectorXf input_;
-  Eigen::VectorXd eps_;
   Eigen::VectorXd observation_;
   int episode_{0};
   std::int64_t env_steps_{0};
   std::deque<bool> recent_;
-  // Means over the episode's updates of the critic loss and of Q1(s, π(s)), logged to spot a
-  // diverging critic.
-  double critic_loss_sum_{0.0}, actor_q_sum_{0.0};
-  std::int64_t critic_updates_{0}, actor_updates_{0};
   bool interactive_{isatty(STDOUT_FILENO) != 0};
 };
 

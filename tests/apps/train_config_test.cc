@@ -20,7 +20,8 @@ std::string ErrorOf(const std::string& text) {
 }
 
 TEST_CASE("Every preset loads; ours is the built-in default", "[apps][config]") {
-  for (const char* name : {"ours", "bl", "bl_dm", "bl_epn", "paper"}) {
+  for (const char* name : {"ours", "bl", "bl_dm", "bl_epn", "paper", "residual", "ppo", "ppo_tools",
+                           "ssrl", "ssrl_tools"}) {
     INFO(name);
     const TrainConfig c = LoadPreset(name);
     CHECK(c.preset == name);
@@ -36,6 +37,15 @@ TEST_CASE("Every preset loads; ours is the built-in default", "[apps][config]") 
   CHECK(LoadPreset("bl_dm").goals.difficulty_manager);
   CHECK(LoadPreset("bl_epn").noise.kind == NoiseKind::kEpisodic);
   CHECK(LoadPreset("paper").td3.policy_delay == 125);
+  CHECK(LoadPreset("ours").algorithm == Algorithm::kTd3);
+  for (const char* name : {"ppo", "ppo_tools"})
+    CHECK(LoadPreset(name).algorithm == Algorithm::kPpo);
+  for (const char* name : {"ssrl", "ssrl_tools"})
+    CHECK(LoadPreset(name).algorithm == Algorithm::kSsrl);
+  CHECK(LoadPreset("ppo").noise.kind == NoiseKind::kNone);
+  CHECK_FALSE(LoadPreset("ssrl").goals.difficulty_manager);
+  CHECK(LoadPreset("ppo_tools").goals.difficulty_manager);
+  CHECK(LoadPreset("ssrl_tools").noise.kind == NoiseKind::kEpisodic);
   CHECK_THROWS_WITH(LoadPreset("nonesuch"),
                     Catch::Contains("nonesuch.yaml") && Catch::Contains("cannot open"));
 }
@@ -68,6 +78,14 @@ TEST_CASE("Bad config keys and values name the file, the line and the key", "[ap
   CHECK_THAT(ErrorOf("sim: mujoco\n"), Catch::Contains("sim: expected ode or kinematic"));
   CHECK_THAT(ErrorOf("curriculum:\n  window: 0\n"), Catch::Contains("curriculum.window"));
   CHECK_THAT(ErrorOf("td3: 3\n"), Catch::Contains("td3: expected a mapping"));
+  CHECK_THAT(ErrorOf("algorithm: sac\n"),
+             Catch::Contains("my.yaml:1: algorithm") && Catch::Contains("td3, ppo, ssrl"));
+  CHECK_THAT(ErrorOf("algorithm: ppo\nnoise:\n  kind: gaussian\n"),
+             Catch::Contains("my.yaml") && Catch::Contains("noise.kind: PPO explores"));
+  CHECK_THAT(ErrorOf("ppo:\n  minibatch_size: 4096\n"),
+             Catch::Contains("my.yaml:2: ppo.minibatch_size"));
+  CHECK_THAT(ErrorOf("ssrl:\n  buffer_transitions: 0\n"),
+             Catch::Contains("my.yaml:2: ssrl.buffer_transitions"));
 }
 
 TEST_CASE("Goal files: the test set is reproducible and bad files name the line",

@@ -28,21 +28,24 @@ fs::path Scratch(const std::string& name) {
 }
 
 // A small, quick run on the kinematic simulator; the paper's network sizes keep episodes slow
-// enough that a kill lands mid-run.
-fs::path SmallConfig(const fs::path& dir) {
+// enough that a kill lands mid-run. `extra` adds keys.
+fs::path SmallConfig(const fs::path& dir, const std::string& sim = "kinematic", int episodes = 12,
+                     const std::string& extra = "") {
   WriteFileAtomically((dir / "goals.csv").string(),
                       "x,y,theta\n0.5,0.2,0.3\n-0.4,0.6,-1.0\n1,1,2\n");
-  const std::string config =
-      "sim: kinematic\n"
-      "seed: 7\n"
-      "episodes: 12\n"
-      "env:\n  max_steps: 150\n"
-      "curriculum:\n  evaluation_goals: 4\n  window: 2\n  eta: 0.6\n"
-      "training:\n  learning_starts: 100\n  checkpoint_every_episodes: 3\n"
-      "  test_goals: " +
-      (dir / "goals.csv").string() +
-      "\n"
-      "  save_every_episodes: 5\n";
+  const std::string config = "sim: " + sim + "\n" +
+                             "seed: 7\n"
+                             "episodes: " +
+                             std::to_string(episodes) +
+                             "\n"
+                             "env:\n  max_steps: 150\n"
+                             "curriculum:\n  evaluation_goals: 4\n  window: 2\n  eta: 0.6\n"
+                             "training:\n  learning_starts: 100\n  checkpoint_every_episodes: 3\n"
+                             "  test_goals: " +
+                             (dir / "goals.csv").string() +
+                             "\n"
+                             "  save_every_episodes: 5\n" +
+                             extra;
   WriteFileAtomically((dir / "small.yaml").string(), config);
   return dir / "small.yaml";
 }
@@ -70,7 +73,7 @@ TEST_CASE("A short training writes every file of its run directory", "[apps][tra
   CHECK(episodes.rows() == 12);
   CHECK(episodes.Text(11, "episode") == "12");
   for (const char* column : {"goal_x", "initial_lin", "label", "return", "final_lin", "steps",
-                             "level", "noise_scale", "critic_loss", "actor_q"})
+                             "level", "noise_scale", "learner_loss", "learner_statistic"})
     CHECK(episodes.HasColumn(column));
   // bl saves a model every save_every_episodes (5): after episodes 5 and 10.
   const CsvTable models = CsvTable::Read((run / "models.csv").string());
@@ -104,13 +107,12 @@ TEST_CASE("A short training writes every file of its run directory", "[apps][tra
   }
 }
 
-TEST_CASE("A run killed at any moment resumes to the same results", "[apps][training][slow]") {
-  const fs::path dir = Scratch("resume");
-  const fs::path config = SmallConfig(dir);
+// Runs `config` whole into DIR/whole, and again as a process killed with SIGKILL once past
+// its first checkpoint, then resumed, into DIR/killed: both must write the same files.
+void CheckKilledRunResumesIdentically(const fs::path& dir, const fs::path& config) {
   const fs::path whole = dir / "whole", killed = dir / "killed";
   REQUIRE(Run({"train", "--config", config.string(), "--out", whole.string()}) == 0);
 
-  // The same run as a process, killed with SIGKILL once it is past its first checkpoint.
   std::fflush(stdout);  // the child must not inherit (and print again) buffered output
   const pid_t child = fork();
   REQUIRE(child >= 0);
@@ -145,7 +147,26 @@ TEST_CASE("A run killed at any moment resumes to the same results", "[apps][trai
     INFO(file);
     CHECK(ReadFile((killed / file).string()) == ReadFile((whole / file).string()));
   }
-  CHECK(Run({"train", "--out", killed.string(), "--resume", "--seed", "3"}) == 1);
+}
+
+TEST_CASE("A run killed at any moment resumes to the same results", "[apps][training][slow]") {
+  const fs::path dir = Scratch("resume");
+  CheckKilledRunResumesIdentically(dir, SmallConfig(dir));
+  CHECK(Run({"train", "--out", (dir / "killed").string(), "--resume", "--seed", "3"}) == 1);
+}
+
+// PPO with rollouts of 100 steps: checkpoints land mid-rollout. On ODE, so that episodes are
+// slow enough for the kill to land mid-run with these small networks.
+TEST_CASE("PPO and SSRL runs killed mid-way resume to the same results", "[apps][training][slow]") {
+  for (const char* algorithm : {"ppo", "ssrl"}) {
+    INFO(algorithm);
+    const fs::path dir = Scratch(std::string("resume_") + algorithm);
+    const std::string extra = std::string("algorithm: ") + algorithm +
+                              "\nnoise:\n  kind: episodic\n"
+                              "ppo:\n  rollout_steps: 100\n  minibatch_size: 20\n"
+                              "ssrl:\n  batch_size: 32\n";
+    CheckKilledRunResumesIdentically(dir, SmallConfig(dir, "ode", 40, extra));
+  }
 }
 
 }  // namespace

@@ -31,6 +31,9 @@ class ActionNoise {
   void StartEpisode(Rng& rng);
   // Writes one step's noise (already scaled) into `out` (size dim); does not allocate.
   virtual void Sample(Rng& rng, Eigen::Ref<Eigen::VectorXd> out) const = 0;
+  // The noise's mean in this episode (already scaled): the episodic noise's scale·ρ, else 0.
+  // PPO shifts its policy's mean by it (DESIGN.md "Baselines of Fig. 3").
+  virtual void Mean(Eigen::Ref<Eigen::VectorXd> out) const { out.setZero(); }
 
   double scale() const { return scale_; }
   int dim() const { return dim_; }
@@ -69,6 +72,7 @@ class EpisodicNoise final : public ActionNoise {
   EpisodicNoise(int dim, const NoiseConfig& config)
       : ActionNoise(dim, config), rho_(Eigen::VectorXd::Zero(dim)) {}
   void Sample(Rng& rng, Eigen::Ref<Eigen::VectorXd> out) const override;
+  void Mean(Eigen::Ref<Eigen::VectorXd> out) const override { out = scale_ * rho_; }
   const Eigen::VectorXd& rho() const { return rho_; }
   Eigen::VectorXd EpisodeState() const override { return rho_; }
   void RestoreEpisodeState(const Eigen::VectorXd& rho) override { rho_ = rho; }

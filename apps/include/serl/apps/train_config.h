@@ -5,7 +5,9 @@
 
 #include "serl/agents/action_noise.h"
 #include "serl/agents/analytic_controller.h"
+#include "serl/agents/ppo.h"
 #include "serl/agents/replay_buffer.h"
+#include "serl/agents/ssrl.h"
 #include "serl/agents/td3.h"
 #include "serl/apps/config_visitor.h"
 #include "serl/apps/simulator_factory.h"
@@ -62,6 +64,12 @@ struct ResidualConfig {
   bool Validate(std::string* error) const;
 };
 
+// The learning algorithm of a run (README "Algorithms"): the paper's TD3, or the baselines of
+// its Fig. 3. The Difficulty Manager and the noise apply to all three.
+enum class Algorithm { kTd3, kPpo, kSsrl };
+std::string_view ToString(Algorithm algorithm);
+bool Parse(std::string_view name, Algorithm* algorithm);
+
 // Everything a training run is made of; a preset (data/configs/<name>.yaml) and a config file
 // override the defaults here key by key. The resolved config is written into the run.
 struct TrainConfig {
@@ -78,7 +86,10 @@ struct TrainConfig {
   AnalyticGains analytic;  // the analytic controller: residual RL's base
   ResidualConfig residual;
   OdeConfig ode;
+  Algorithm algorithm{Algorithm::kTd3};
   Td3Config td3;
+  PpoConfig ppo;
+  SsrlConfig ssrl;
   ReplayConfig replay;
   NoiseConfig noise;
   GoalGeneratorConfig goals;
