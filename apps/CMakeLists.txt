@@ -5,7 +5,7 @@ add_library(serl_apps
   lib/simulator_factory.cc lib/yaml_reader.cc lib/yaml_config.cc lib/train_config.cc
   lib/goal_file.cc lib/episode_runner.cc lib/test_protocol.cc lib/run_files.cc lib/trainer.cc
   lib/csv_table.cc lib/gnuplot.cc lib/motion_log_file.cc lib/plant_file.cc
-  lib/calibration_report.cc lib/analytic_policy.cc lib/gain_tuning.cc lib/comparison.cc lib/actor_policy.cc lib/sweep.cc
+  lib/calibration_report.cc lib/analytic_policy.cc lib/gain_tuning.cc lib/comparison.cc lib/actor_policy.cc lib/sweep.cc lib/sweep_mpi.cc
   lib/learner.cc lib/td3_learner.cc lib/ppo_learner.cc lib/ssrl_learner.cc
   drive_command.cc check_env_command.cc train_command.cc eval_command.cc goals_command.cc
   plot_command.cc log_command.cc calibrate_command.cc tune_command.cc
@@ -25,7 +25,7 @@ target_compile_definitions(serl_apps PRIVATE SERL_SOURCE_DATA_DIR="${PROJECT_SOU
 target_link_libraries(serl_apps
   PUBLIC serl::kinematics serl::kinematics_calibration serl::dynamics serl::agents serl::curriculum yaml-cpp
          Boost::program_options Threads::Threads
-  PRIVATE serl_build_options NLopt::nlopt)
+  PRIVATE serl_build_options NLopt::nlopt MPI::MPI_CXX)
 
 add_executable(serl main.cc)
 target_link_libraries(serl PRIVATE serl::apps serl_build_options)

@@ -19,3 +19,5 @@ if(SERL_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
   include(Catch)
 endif()
+# Sweeps across machines: OpenMPI (MPI::MPI_CXX), used only by `serl sweep` under mpirun/srun.
+find_package(MPI REQUIRED COMPONENTS CXX)

@@ -11,6 +11,7 @@ serl_packages=(
   libeigen3-dev libceres-dev libnlopt-cxx-dev libode-dev
   libboost-dev libboost-program-options-dev libboost-math-dev
   catch2 libyaml-cpp-dev libbenchmark-dev gnuplot-nox
+  libopenmpi-dev openmpi-bin
 )
 
 serl_install_missing() {

@@ -37,5 +37,6 @@ serl_test_suite(apps
           apps/sweep_test.cc
   DEPS serl::apps)
 # The resume test kills a real `serl train` process.
-target_compile_definitions(apps_tests PRIVATE SERL_BINARY="$<TARGET_FILE:serl>")
+target_compile_definitions(apps_tests PRIVATE SERL_BINARY="$<TARGET_FILE:serl>"
+                                             SERL_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 add_dependencies(apps_tests serl)

@@ -25,32 +25,6 @@ using Presence = YamlReader::Presence;
 
 bool Completed(const SweepRun& run) { return fs::exists(run.dir / "summary.json"); }
 
-// fork + exec of `serl train`, stdout and stderr into `log`; returns the child's pid.
-pid_t Start(const SweepRun& run, const std::string& binary, const fs::path& log, bool resume) {
-  std::vector<std::string> args{binary, "train"};
-  if (resume) {
-    args.insert(args.end(), {"--resume", "--out", run.dir.string()});
-  } else {
-    args.insert(args.end(), run.train_args.begin(), run.train_args.end());
-    args.insert(args.end(), {"--out", run.dir.string()});
-  }
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("fork failed for " + run.dir.string());
-  if (pid == 0) {
-    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    if (fd >= 0) {
-      dup2(fd, STDOUT_FILENO);
-      dup2(fd, STDERR_FILENO);
-    }
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(binary.c_str(), argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
 // Episode of the first passed evaluation, of the first saved model with ≥ 95% test success,
 // the best test success; NaN when never.
 struct RunMetrics {
@@ -149,11 +123,9 @@ std::vector<SweepRun> LoadSweepFile(const std::string& path, const fs::path& out
   return runs;
 }
 
-int RunSweepLocally(const std::vector<SweepRun>& runs, const fs::path& out,
-                    const std::string& serl_binary, int jobs, std::ostream& progress) {
+std::vector<const SweepRun*> PendingRuns(const std::vector<SweepRun>& runs, const fs::path& out,
+                                         std::ostream& progress) {
   fs::create_directories(out / "logs");
-  const fs::path table = out / "sweep.csv";
-  if (!fs::exists(table)) WriteFileAtomically(table.string(), "run,exit_code,wall_s\n");
   std::vector<const SweepRun*> queue;
   for (const SweepRun& run : runs) {
     if (Completed(run)) {
@@ -162,6 +134,67 @@ int RunSweepLocally(const std::vector<SweepRun>& runs, const fs::path& out,
       queue.push_back(&run);
     }
   }
+  progress << std::flush;
+  return queue;
+}
+
+int StartRun(const SweepRun& run, const std::string& binary, const fs::path& out,
+             std::ostream& progress) {
+  const fs::path log = out / "logs" / (run.dir.filename().string() + ".log");
+  const bool resume = fs::exists(run.dir / "checkpoint.ckpt");
+  std::vector<std::string> args{binary, "train"};
+  if (resume) {
+    args.insert(args.end(), {"--resume", "--out", run.dir.string()});
+  } else {
+    args.insert(args.end(), run.train_args.begin(), run.train_args.end());
+    args.insert(args.end(), {"--out", run.dir.string()});
+  }
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("fork failed for " + run.dir.string());
+  if (pid == 0) {
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    if (fd >= 0) {
+      dup2(fd, STDOUT_FILENO);
+      dup2(fd, STDERR_FILENO);
+    }
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(binary.c_str(), argv.data());
+    _exit(127);
+  }
+  progress << (resume ? "resume " : "start ") << run.dir.filename().string() << "\n" << std::flush;
+  return pid;
+}
+
+int ExitCode(int status) {
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+std::string HostName() {
+  char name[256] = {};
+  gethostname(name, sizeof name - 1);
+  return name;
+}
+
+void RecordRun(const fs::path& out, const std::string& name, int code, double wall, int rank,
+               const std::string& host, int finished, std::size_t total, std::ostream& progress) {
+  const fs::path table = out / "sweep.csv";
+  const std::string before =
+      fs::exists(table) ? ReadFile(table.string()) : "run,exit_code,wall_s,rank,host\n";
+  WriteFileAtomically(table.string(), before + name + "," + std::to_string(code) + "," +
+                                          std::to_string(wall) + "," + std::to_string(rank) + "," +
+                                          host + "\n");
+  char line[300];
+  std::snprintf(line, sizeof line, "done %s: exit %d, %.0f s on rank %d (%d/%zu finished)\n",
+                name.c_str(), code, wall, rank, finished, total);
+  progress << line << std::flush;
+}
+
+int RunSweepLocally(const std::vector<SweepRun>& runs, const fs::path& out,
+                    const std::string& serl_binary, int jobs, std::ostream& progress) {
+  const std::vector<const SweepRun*> queue = PendingRuns(runs, out, progress);
+  const std::string host = HostName();
   struct Running {
     const SweepRun* run;
     Clock::time_point start;
@@ -172,28 +205,19 @@ int RunSweepLocally(const std::vector<SweepRun>& runs, const fs::path& out,
   while (next < queue.size() || !running.empty()) {
     while (next < queue.size() && static_cast<int>(running.size()) < jobs) {
       const SweepRun& run = *queue[next++];
-      const fs::path log = out / "logs" / (run.dir.filename().string() + ".log");
-      const bool resume = fs::exists(run.dir / "checkpoint.ckpt");
-      running[Start(run, serl_binary, log, resume)] = {&run, Clock::now()};
-      progress << (resume ? "resume " : "start ") << run.dir.filename().string() << "\n";
+      running[StartRun(run, serl_binary, out, progress)] = {&run, Clock::now()};
     }
     int status = 0;
     const pid_t pid = waitpid(-1, &status, 0);
     const auto it = running.find(pid);
     if (it == running.end()) continue;
     const double wall = std::chrono::duration<double>(Clock::now() - it->second.start).count();
-    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    const int code = ExitCode(status);
     const std::string name = it->second.run->dir.filename().string();
     running.erase(it);
     ++finished;
     failures += code != 0;
-    WriteFileAtomically(table.string(), ReadFile(table.string()) + name + "," +
-                                            std::to_string(code) + "," + std::to_string(wall) +
-                                            "\n");
-    char line[200];
-    std::snprintf(line, sizeof line, "done %s: exit %d, %.0f s (%d/%zu finished)\n", name.c_str(),
-                  code, wall, finished, queue.size());
-    progress << line << std::flush;
+    RecordRun(out, name, code, wall, 0, host, finished, queue.size(), progress);
   }
   return failures;
 }

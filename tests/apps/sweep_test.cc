@@ -1,8 +1,12 @@
 // serl sweep: runs as child processes, N at a time, skipped when completed, one table.
 #include "serl/apps/sweep.h"
 
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
+#include <cstdlib>
 #include <filesystem>
+#include <set>
 #include <sstream>
 
 #include "serl/apps/atomic_file.h"
@@ -57,6 +61,45 @@ TEST_CASE(
   std::ostringstream again;
   CHECK(RunSweepLocally(runs, out, SERL_BINARY, 2, again) == 0);
   CHECK_THAT(again.str(), Catch::Contains("skip ours_s1 (completed)") && !Catch::Contains("start"));
+  CHECK(CsvTable::Read((out / "sweep.csv").string()).rows() == 4);
+  fs::remove_all(dir);
+}
+
+// `mpirun -np 2 serl sweep ...` as a shell command, output in LOG.
+int MpiSweep(const fs::path& sweep_file, const fs::path& out, const fs::path& log) {
+  std::string command = std::string(SERL_MPIEXEC) + " -np 2 --oversubscribe";
+  if (geteuid() == 0) command += " --allow-run-as-root";
+  command += std::string(" '") + SERL_BINARY + "' sweep '" + sweep_file.string() + "' --out '" +
+             out.string() + "' > '" + log.string() + "' 2>&1";
+  return std::system(command.c_str());
+}
+
+TEST_CASE("under mpirun -np 2 a sweep shares its runs between the ranks and skips completed ones",
+          "[apps][sweep]") {
+  const fs::path dir = SweepDir("mpi");
+  const std::string config = (dir / "small.yaml").string();
+  WriteFileAtomically((dir / "sweep.yaml").string(),
+                      "seeds: [1, 2]\nepisodes: 4\nruns:\n  ours: {preset: ours, config: " +
+                          config + "}\n  bl: {preset: bl, config: " + config + "}\n");
+  const fs::path out = dir / "out";
+  REQUIRE(MpiSweep(dir / "sweep.yaml", out, dir / "mpi.log") == 0);
+  INFO(ReadFile((dir / "mpi.log").string()));
+  for (const char* run : {"ours_s1", "ours_s2", "bl_s1", "bl_s2"})
+    CHECK(fs::exists(out / run / "summary.json"));
+  const CsvTable table = CsvTable::Read((out / "sweep.csv").string());
+  REQUIRE(table.rows() == 4);
+  std::set<std::string> ranks;
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    CHECK(table.Text(r, "exit_code") == "0");
+    ranks.insert(table.Text(r, "rank"));
+  }
+  CHECK(ranks == std::set<std::string>{"0", "1"});  // both ranks ran runs
+  CHECK_THAT(ReadFile((out / "table.txt").string()),
+             Catch::Contains("ours | ") && Catch::Contains("bl | ") && Catch::Contains("(2/2)"));
+  // Rerun under MPI: all four skipped.
+  REQUIRE(MpiSweep(dir / "sweep.yaml", out, dir / "again.log") == 0);
+  const std::string again = ReadFile((dir / "again.log").string());
+  CHECK_THAT(again, Catch::Contains("skip bl_s2 (completed)") && !Catch::Contains("start"));
   CHECK(CsvTable::Read((out / "sweep.csv").string()).rows() == 4);
   fs::remove_all(dir);
 }

@@ -32,6 +32,31 @@ std::vector<SweepRun> LoadSweepFile(const std::string& path, const std::filesyst
 int RunSweepLocally(const std::vector<SweepRun>& runs, const std::filesystem::path& out,
                     const std::string& serl_binary, int jobs, std::ostream& progress);
 
+// Under an MPI launcher (mpirun, or srun with PMI/PMIx): every rank runs one run at a time,
+// taken from a queue that rank 0 holds; rank 0 alone writes OUT/sweep.csv and the progress.
+// Each run is still a `serl train` child in its own directory (OUT must be shared by the
+// machines). Returns the number of failed runs on rank 0, 0 elsewhere; *is_root says which.
+int RunSweepMpi(const std::vector<SweepRun>& runs, const std::filesystem::path& out,
+                const std::string& serl_binary, std::ostream& progress, bool* is_root);
+// True when this process was started by an MPI launcher (its environment says so).
+bool StartedByMpiLauncher();
+
+// The pieces both schedulers share.
+// The runs without summary.json, in order; says "skip" for the others.
+std::vector<const SweepRun*> PendingRuns(const std::vector<SweepRun>& runs,
+                                         const std::filesystem::path& out, std::ostream& progress);
+// fork + exec of `serl train` for `run` (resumed when it has a checkpoint), output appended to
+// OUT/logs/<run>.log; returns the child's pid.
+int StartRun(const SweepRun& run, const std::string& serl_binary, const std::filesystem::path& out,
+             std::ostream& progress);
+// The exit code of a child's wait status (128 + signal when killed).
+int ExitCode(int wait_status);
+// Appends the finished run to OUT/sweep.csv (run, exit_code, wall_s, rank, host) and says so.
+void RecordRun(const std::filesystem::path& out, const std::string& name, int exit_code,
+               double wall_s, int rank, const std::string& host, int finished, std::size_t total,
+               std::ostream& progress);
+std::string HostName();
+
 // Per group over its seeds: mean ± std and the 95% bootstrap interval of the mean of episodes
 // to the first passed evaluation, episodes to ≥ 95% test success, best test success, and wall
 // time; "n/m" says how many seeds got there at all.
