@@ -1,7 +1,7 @@
 // serl plot: the paper's figures for one or several run directories, rendered by gnuplot.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <deque>
 #include <filesystem>
 #include <iomanip>
 #include <sstream>
@@ -10,6 +10,8 @@
 #include "serl/apps/cli_options.h"
 #include "serl/apps/csv_table.h"
 #include "serl/apps/gnuplot.h"
+#include "serl/apps/run_figures.h"
+#include "serl/apps/sweep_figures.h"
 
 namespace serl {
 namespace {
@@ -19,36 +21,28 @@ namespace po = boost::program_options;
 
 constexpr char kUsage[] =
     "usage: serl plot DIR... [--out DIR] [--window N]\n"
+    "       serl plot SWEEP_DIR... [--out DIR] [--window N]\n"
     "Renders, from training run directories (several compare agents), as PNG:\n"
     "  learning_curve.png   success rate and return vs episode (moving average)\n"
     "  fig4a_evaluations.png  every evaluation per agent: passed, failed, aborted by an SF\n"
     "  fig4b_test_success.png test200 success of every saved model\n"
     "  fig5_ccdf.png        CCDFs of the best models' final distances, tolerance lines\n"
     "  trajectories.png     the first run's best model on 16 test goals\n"
+    "From sweep directories (serl sweep's --out; runs <group>_s<seed>, seeds aggregated):\n"
+    "  fig3_algorithms.png  training success and return of every algorithm without and with\n"
+    "                       the tools (mean and min-max band over seeds)\n"
+    "  fig4a_evaluations.png, fig4b_test_success.png (best model so far), fig5_ccdf.png\n"
+    "                       (seeds pooled) across the TD3 groups\n"
     "Needs gnuplot (Debian package gnuplot-nox).";
 
 std::string Name(const fs::path& run) { return run.filename().string(); }
 
-// Moving averages of success and return per episode, from episodes.csv.
+// "episode success return" lines of the run's moving averages.
 std::string LearningCurveData(const fs::path& run, int window) {
-  const CsvTable t = CsvTable::Read((run / "episodes.csv").string());
+  const MovingAverages curve = TrainingCurve(run, window);
   std::ostringstream out;
-  std::deque<double> success, returns;
-  double sum_s = 0, sum_r = 0;
-  for (std::size_t k = 0; k < t.rows(); ++k) {
-    success.push_back(t.Text(k, "label") == "S" ? 100.0 : 0.0);
-    returns.push_back(t.Number(k, "return"));
-    sum_s += success.back();
-    sum_r += returns.back();
-    if (static_cast<int>(success.size()) > window) {
-      sum_s -= success.front();
-      sum_r -= returns.front();
-      success.pop_front();
-      returns.pop_front();
-    }
-    out << t.Text(k, "episode") << " " << sum_s / success.size() << " " << sum_r / returns.size()
-        << "\n";
-  }
+  for (std::size_t k = 0; k < curve.episode.size(); ++k)
+    out << curve.episode[k] << " " << curve.success[k] << " " << curve.ret[k] << "\n";
   return out.str();
 }
 
@@ -69,7 +63,21 @@ int RunPlot(const CommandArgs& args) {
     if (!ParseCommandLine(args, options, kUsage, &values, &positional)) return 0;
     if (dirs.empty()) throw ConfigError("no run directory given (see serl plot --help)");
     if (window < 1) throw ConfigError("--window: expected a positive number");
+    const std::size_t sweeps = static_cast<std::size_t>(std::count_if(
+        dirs.begin(), dirs.end(), [](const std::string& d) { return IsSweepDirectory(d); }));
+    if (sweeps > 0 && sweeps < dirs.size())
+      throw ConfigError(
+          "give either run directories or sweep directories (with sweep.csv), not both");
     if (out.empty()) out = dirs.size() == 1 ? (fs::path(dirs[0]) / "figures").string() : "figures";
+    if (sweeps > 0) {
+      fs::create_directories(out);
+      const std::vector<fs::path> sweep_dirs(dirs.begin(), dirs.end());
+      std::string names;
+      for (const std::string& f : RenderSweepFigures(FindSweepMembers(sweep_dirs), out, window))
+        names += " " + f;
+      std::printf("figures in %s/:%s\n", out.c_str(), names.c_str());
+      return 0;
+    }
     fs::create_directories(out);
     const fs::path data = fs::path(out) / "data";
     fs::create_directories(data);
@@ -98,33 +106,9 @@ int RunPlot(const CommandArgs& args) {
     }
     // Fig. 4a: evaluations per agent.
     {
-      std::ostringstream points;
-      std::ostringstream ytics;
-      for (std::size_t r = 0; r < dirs.size(); ++r) {
-        const CsvTable t = CsvTable::Read((fs::path(dirs[r]) / "evaluations.csv").string());
-        for (std::size_t k = 0; k < t.rows(); ++k) {
-          const std::string& o = t.Text(k, "outcome");
-          points << t.Text(k, "episode") << " " << r << " "
-                 << (o == "S"   ? 0
-                     : o == "F" ? 1
-                                : 2)
-                 << "\n";
-        }
-        ytics << (r ? ", " : "") << GnuplotQuoted(Name(dirs[r])) << " " << r;
-      }
-      const std::string file = (data / "evaluations.dat").string();
-      WriteFileAtomically(file, points.str() + "\n");
-      gp << "set output " << GnuplotQuoted(out + "/fig4a_evaluations.png") << "\n"
-         << "set title 'Evaluations (Fig. 4a)'\nset xlabel 'episode'\nset ylabel ''\n"
-         << "set ytics (" << ytics.str() << ")\nset yrange [-0.5:" << dirs.size() - 0.5 << "]\n"
-         << "set palette defined (0 '#2ca02c', 1 '#ff7f0e', 2 '#d62728')\nset cbrange [0:2]\n"
-         << "unset colorbox\n"
-         << "plot " << GnuplotQuoted(file)
-         << " using 1:2:3 with points pt 7 ps 1.5 palette notitle, "
-         << "NaN with points pt 7 lc rgb '#2ca02c' title 'passed', "
-         << "NaN with points pt 7 lc rgb '#ff7f0e' title 'failed', "
-         << "NaN with points pt 7 lc rgb '#d62728' title 'aborted (SF)'\n"
-         << "unset ytics\nset ytics\nset yrange [*:*]\nunset title\n";
+      std::vector<std::pair<std::string, fs::path>> runs;
+      for (const std::string& dir : dirs) runs.emplace_back(Name(dir), dir);
+      gp << EvaluationsFigure(runs, data, out + "/fig4a_evaluations.png");
     }
     // Fig. 4b: test success of every saved model.
     {

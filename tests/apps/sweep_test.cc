@@ -10,8 +10,10 @@
 #include <sstream>
 
 #include "serl/apps/atomic_file.h"
+#include "serl/apps/command.h"
 #include "serl/apps/config_error.h"
 #include "serl/apps/csv_table.h"
+#include "serl/apps/sweep_figures.h"
 
 namespace serl {
 namespace {
@@ -62,6 +64,23 @@ TEST_CASE(
   CHECK(RunSweepLocally(runs, out, SERL_BINARY, 2, again) == 0);
   CHECK_THAT(again.str(), Catch::Contains("skip ours_s1 (completed)") && !Catch::Contains("start"));
   CHECK(CsvTable::Read((out / "sweep.csv").string()).rows() == 4);
+
+  // The figures over seeds: groups from the directory names, tools from the configs.
+  const std::vector<SweepMember> members = FindSweepMembers({out});
+  REQUIRE(members.size() == 4);
+  CHECK(members[0].group == "bl");
+  CHECK(members[1].seed == 2);
+  CHECK(members[0].without_tools());
+  CHECK(members[2].with_tools());  // ours: DM and episodic noise
+  REQUIRE(RunPlot({out.string(), "--out", (dir / "figures").string()}) == 0);
+  for (const char* png : {"fig3_algorithms.png", "fig4a_evaluations.png", "fig4b_test_success.png",
+                          "fig5_ccdf.png"}) {
+    INFO(png);
+    REQUIRE(fs::exists(dir / "figures" / png));
+    CHECK(fs::file_size(dir / "figures" / png) > 1000);
+  }
+  // Sweep and run directories do not mix.
+  CHECK(RunPlot({out.string(), (out / "bl_s1").string(), "--out", (dir / "f2").string()}) != 0);
   fs::remove_all(dir);
 }
 

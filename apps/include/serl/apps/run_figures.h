@@ -1,0 +1,23 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace serl {
+
+// Moving averages over `window` episodes of a run's episodes.csv: training success (%) and
+// return, per episode.
+struct MovingAverages {
+  std::vector<double> episode, success, ret;
+};
+MovingAverages TrainingCurve(const std::filesystem::path& run, int window);
+
+// The gnuplot commands of Fig. 4a, every evaluation of the runs (a row each, named): passed,
+// failed, aborted by a serious failure; its data file goes into `data`.
+std::string EvaluationsFigure(
+    const std::vector<std::pair<std::string, std::filesystem::path>>& runs,
+    const std::filesystem::path& data, const std::string& png);
+
+}  // namespace serl
