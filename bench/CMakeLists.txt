@@ -10,3 +10,7 @@ target_link_libraries(td3_update_bench PRIVATE serl::agents serl_build_options)
 add_executable(calibration_bench calibration_bench.cc)
 target_link_libraries(calibration_bench PRIVATE serl::kinematics_calibration serl::dynamics
                       serl_build_options)
+
+# Run: build/bench/policy_search_bench
+add_executable(policy_search_bench policy_search_bench.cc)
+target_link_libraries(policy_search_bench PRIVATE serl::agents serl_build_options)
