@@ -14,10 +14,11 @@ namespace {
 namespace po = boost::program_options;
 
 constexpr char kUsage[] =
-    "usage: serl train --preset ours|bl|bl_dm|bl_epn|paper|residual [--config FILE]\n"
-    "                  [--robot FILE] [--sim ode|kinematic] [--seed N] [--episodes N]\n"
-    "                  --out DIR [--resume]\n"
-    "Trains TD3 (+ Difficulty Manager, + Episodic Noise as the preset says) on the\n"
+    "usage: serl train --preset ours|bl|bl_dm|bl_epn|paper|residual|ppo|ppo_tools|ssrl|\n"
+    "                  ssrl_tools [--config FILE] [--robot FILE] [--sim ode|kinematic]\n"
+    "                  [--seed N] [--episodes N] --out DIR [--resume]\n"
+    "Trains the preset's algorithm (TD3, PPO or SSRL; + Difficulty Manager, + Episodic Noise\n"
+    "as the preset says) on the\n"
     "pose-regulation task, writes the run into DIR (config, robot, episodes.csv,\n"
     "evaluations.csv, models/, checkpoint.ckpt), then runs the test protocol on every saved\n"
     "model and keeps the best as DIR/best.model. --resume continues DIR from its last\n"
@@ -38,7 +39,8 @@ int RunTrain(const CommandArgs& args) {
     int episodes = 0;
     po::options_description options("options");
     options.add_options()("preset", po::value(&preset)->default_value("ours"),
-                          "data/configs/<preset>.yaml: ours, bl, bl_dm, bl_epn, paper, residual")(
+                          "data/configs/<preset>.yaml: ours, bl, bl_dm, bl_epn, paper, residual, "
+                          "ppo, ppo_tools, ssrl, ssrl_tools")(
         "config", po::value(&config_file), "YAML file overriding the preset key by key")(
         "robot", po::value(&robot_path), "robot file (default: the config's, robots/default.yaml)")(
         "sim", po::value(&sim), "simulator: ode or kinematic (default: the config's)")(
