@@ -17,12 +17,12 @@ constexpr char kUsage[] =
     "usage: serl train --preset ours|bl|bl_dm|bl_epn|paper|residual|ppo|ppo_tools|ssrl|\n"
     "                  ssrl_tools [--config FILE] [--robot FILE] [--sim ode|kinematic]\n"
     "                  [--seed N] [--episodes N] --out DIR [--resume]\n"
-    "Trains the preset's algorithm (TD3, PPO or SSRL; + Difficulty Manager, + Episodic Noise\n"
-    "as the preset says) on the\n"
-    "pose-regulation task, writes the run into DIR (config, robot, episodes.csv,\n"
-    "evaluations.csv, models/, checkpoint.ckpt), then runs the test protocol on every saved\n"
-    "model and keeps the best as DIR/best.model. --resume continues DIR from its last\n"
-    "checkpoint with DIR's own config (only --episodes may extend it).";
+    "Trains the preset's algorithm (TD3, PPO or SSRL, with the Difficulty Manager and\n"
+    "Episodic Noise as the preset says) on the pose-regulation task, writes the run into DIR\n"
+    "(config, robot, episodes.csv, evaluations.csv, models/, checkpoint.ckpt), then runs the\n"
+    "test protocol on every saved model and keeps the best as DIR/best.model. --resume\n"
+    "continues DIR from its last checkpoint with DIR's own config (only --episodes may extend\n"
+    "it).";
 
 std::string Joined(const CommandArgs& args) {
   std::string line = "serl train";
