@@ -16,9 +16,7 @@ const std::string& SectionOf(const Sections& sections, const std::string& name,
 template <typename S>
 void SaveTd3(Td3<S>& agent, Sections* sections) {
   ByteWriter w;
-  w.Put<std::uint8_t>(sizeof(S));
-  w.Put<std::int32_t>(agent.obs_dim());
-  w.Put<std::int32_t>(agent.act_dim());
+  PutAgentHead<S>(w, agent.obs_dim(), agent.act_dim());
   w.Put<std::int64_t>(agent.updates());
   w.PutString(RngText(agent.rng()));
   PutMlp(w, agent.actor());
@@ -36,14 +34,7 @@ void SaveTd3(Td3<S>& agent, Sections* sections) {
 template <typename S>
 void RestoreTd3(const Sections& sections, const std::string& name, Td3<S>* agent) {
   ByteReader r(SectionOf(sections, name, "td3"), name + ": section 'td3'");
-  CheckScalar<S>(r);
-  const auto obs = r.Get<std::int32_t>("observation size");
-  const auto act = r.Get<std::int32_t>("action size");
-  if (obs != agent->obs_dim() || act != agent->act_dim()) {
-    r.Fail("observation/action sizes " + std::to_string(obs) + "/" + std::to_string(act) +
-           " in the file, " + std::to_string(agent->obs_dim()) + "/" +
-           std::to_string(agent->act_dim()) + " in this configuration");
-  }
+  CheckAgentHead<S>(r, agent->obs_dim(), agent->act_dim());
   const auto updates = r.Get<std::int64_t>("update count");
   const Rng rng = ParseRng(r, "target-noise generator");
   using Vector = Eigen::Matrix<S, Eigen::Dynamic, 1>;

@@ -60,6 +60,26 @@ void CheckScalar(ByteReader& r) {
            std::to_string(8 * sizeof(S)));
 }
 
+// The head of an agent's section: its scalar size and observation and action sizes.
+template <typename S>
+void PutAgentHead(ByteWriter& w, int obs_dim, int act_dim) {
+  w.Put<std::uint8_t>(sizeof(S));
+  w.Put<std::int32_t>(obs_dim);
+  w.Put<std::int32_t>(act_dim);
+}
+
+// Reads the head and checks it against the receiving agent's sizes.
+template <typename S>
+void CheckAgentHead(ByteReader& r, int obs_dim, int act_dim) {
+  CheckScalar<S>(r);
+  const auto obs = r.Get<std::int32_t>("observation size");
+  const auto act = r.Get<std::int32_t>("action size");
+  if (obs != obs_dim || act != act_dim)
+    r.Fail("observation/action sizes " + std::to_string(obs) + "/" + std::to_string(act) +
+           " in the file, " + std::to_string(obs_dim) + "/" + std::to_string(act_dim) +
+           " in this configuration");
+}
+
 inline Rng ParseRng(ByteReader& r, const std::string& what) {
   std::istringstream in(r.GetString(what));
   Rng rng;

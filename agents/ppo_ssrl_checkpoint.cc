@@ -20,21 +20,12 @@ Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> GetShaped(ByteReader& r, const 
   return m;
 }
 
-void CheckSizes(ByteReader& r, int obs, int act, int expected_obs, int expected_act) {
-  if (obs != expected_obs || act != expected_act)
-    r.Fail("observation/action sizes " + std::to_string(obs) + "/" + std::to_string(act) +
-           " in the file, " + std::to_string(expected_obs) + "/" + std::to_string(expected_act) +
-           " in this configuration");
-}
-
 }  // namespace
 
 template <typename S>
 void SavePpo(Ppo<S>& agent, Sections* sections) {
   ByteWriter w;
-  w.Put<std::uint8_t>(sizeof(S));
-  w.Put<std::int32_t>(agent.obs_dim());
-  w.Put<std::int32_t>(agent.act_dim());
+  PutAgentHead<S>(w, agent.obs_dim(), agent.act_dim());
   w.PutString(RngText(agent.rng()));
   PutMlp(w, agent.actor());
   PutMlp(w, agent.value());
@@ -60,10 +51,7 @@ void SavePpo(Ppo<S>& agent, Sections* sections) {
 template <typename S>
 void RestorePpo(const Sections& sections, const std::string& name, Ppo<S>* agent) {
   ByteReader r(SectionOf(sections, name, "ppo"), name + ": section 'ppo'");
-  CheckScalar<S>(r);
-  const auto obs = r.Get<std::int32_t>("observation size");
-  const auto act = r.Get<std::int32_t>("action size");
-  CheckSizes(r, obs, act, agent->obs_dim(), agent->act_dim());
+  CheckAgentHead<S>(r, agent->obs_dim(), agent->act_dim());
   const Rng rng = ParseRng(r, "shuffling generator");
   const auto actor = GetMlpParameters(r, agent->actor(), "actor");
   const auto value = GetMlpParameters(r, agent->value(), "value network");
@@ -110,9 +98,7 @@ void RestorePpo(const Sections& sections, const std::string& name, Ppo<S>* agent
 template <typename S>
 void SaveSsrl(Ssrl<S>& agent, Sections* sections) {
   ByteWriter w;
-  w.Put<std::uint8_t>(sizeof(S));
-  w.Put<std::int32_t>(agent.obs_dim());
-  w.Put<std::int32_t>(agent.act_dim());
+  PutAgentHead<S>(w, agent.obs_dim(), agent.act_dim());
   w.PutString(RngText(agent.rng()));
   PutMlp(w, agent.policy());
   PutAdam(w, agent.optimizer());
@@ -127,10 +113,7 @@ void SaveSsrl(Ssrl<S>& agent, Sections* sections) {
 template <typename S>
 void RestoreSsrl(const Sections& sections, const std::string& name, Ssrl<S>* agent) {
   ByteReader r(SectionOf(sections, name, "ssrl"), name + ": section 'ssrl'");
-  CheckScalar<S>(r);
-  const auto obs = r.Get<std::int32_t>("observation size");
-  const auto act = r.Get<std::int32_t>("action size");
-  CheckSizes(r, obs, act, agent->obs_dim(), agent->act_dim());
+  CheckAgentHead<S>(r, agent->obs_dim(), agent->act_dim());
   const Rng rng = ParseRng(r, "sampling generator");
   const auto policy = GetMlpParameters(r, agent->policy(), "policy");
   const AdamState<S> optimizer = GetAdam(r, agent->optimizer(), "optimizer");

@@ -64,6 +64,9 @@ TEST_CASE("PPO loss gradient agrees with finite differences, also where clipping
   std::vector<Eigen::Index> columns(12);
   std::iota(columns.begin(), columns.end(), 0);
   ppo.MinibatchLoss(columns);
+  // Both branches of the min are exercised.
+  CHECK(ppo.last_clip_fraction() > 0.0);
+  CHECK(ppo.last_clip_fraction() < 1.0);
   Eigen::VectorXd analytic(AllParameters(ppo).size());
   analytic << ppo.actor().gradients(), ppo.log_std_gradient(), ppo.value().gradients();
   Eigen::VectorXd x = AllParameters(ppo);

@@ -91,6 +91,8 @@ class Ppo {
   const Vector& advantages() const { return advantages_; }
   const Vector& returns() const { return returns_; }
   const Vector& log_std_gradient() const { return log_std_grad_; }
+  // Of the last MinibatchLoss: the share of samples whose ratio left [1 − ε, 1 + ε].
+  double last_clip_fraction() const { return last_clip_fraction_; }
 
   // Everything a checkpoint holds.
   Mlp<S>& actor() { return actor_; }
