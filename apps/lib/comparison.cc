@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "serl/apps/test_protocol.h"
 #include "serl/kinematics/angle.h"
 #include "serl/kinematics/enum_names.h"
 
@@ -17,12 +18,6 @@ constexpr EnumNames<Scenario, 4> kScenarioNames{{{Scenario::kNominal, "nominal"}
 
 // A steering reversal: the commanded steer moving one way by more than this, then the other.
 constexpr double kReversalStep_rad = 0.01;
-
-double Quantile(std::vector<double> x, double q) {
-  if (x.empty()) return 0.0;
-  std::sort(x.begin(), x.end());
-  return x[static_cast<std::size_t>(std::lround(q * static_cast<double>(x.size() - 1)))];
-}
 
 }  // namespace
 

@@ -12,15 +12,6 @@
 namespace serl {
 namespace {
 
-double Quantile(std::vector<double> x, double q) {
-  if (x.empty()) return 0.0;
-  std::sort(x.begin(), x.end());
-  const double position = q * (x.size() - 1);
-  const std::size_t lo = static_cast<std::size_t>(std::floor(position));
-  const std::size_t hi = std::min(lo + 1, x.size() - 1);
-  return x[lo] + (position - lo) * (x[hi] - x[lo]);
-}
-
 double NormalizedLinear(const EpisodeDistances& d, const ClassifierConfig& c) {
   return d.final_linear_m / std::max(d.initial_linear_m, c.success_distance_m);
 }
@@ -29,6 +20,15 @@ double NormalizedAngular(const EpisodeDistances& d, const ClassifierConfig& c) {
 }
 
 }  // namespace
+
+double Quantile(std::vector<double> x, double q) {
+  if (x.empty()) return 0.0;
+  std::sort(x.begin(), x.end());
+  const double position = q * (x.size() - 1);
+  const std::size_t lo = static_cast<std::size_t>(std::floor(position));
+  const std::size_t hi = std::min(lo + 1, x.size() - 1);
+  return x[lo] + (position - lo) * (x[hi] - x[lo]);
+}
 
 PoseRegulationEnv MakeEnvironment(const TrainConfig& config, const RobotParams& robot,
                                   SimKind sim) {

@@ -138,3 +138,15 @@ TEST_CASE("the shipped policy rebuilds its environment from its provenance and d
 }
 
 }  // namespace serl
+
+namespace serl {
+
+TEST_CASE("tables use one quantile: linear interpolation between order statistics",
+          "[apps][compare]") {
+  CHECK(Quantile({4.0, 1.0, 3.0, 2.0}, 0.5) == Approx(2.5));
+  CHECK(Quantile({4.0, 1.0, 3.0, 2.0}, 0.95) == Approx(3.85));
+  CHECK(Quantile({7.0}, 0.95) == 7.0);
+  CHECK(Quantile({}, 0.5) == 0.0);
+}
+
+}  // namespace serl

@@ -35,6 +35,10 @@ std::string TestEpisodesCsv(const TestReport& report, const ClassifierConfig& cl
 std::string TrajectoriesCsv(const TestReport& report);
 // The complementary CDFs of the final distances over their tolerances (Fig. 5; 1 is the
 // tolerance): value, P(X > value).
+// The q-quantile of x, linearly interpolated between order statistics (numpy's default);
+// 0 for no values. Every table of serl uses it.
+double Quantile(std::vector<double> x, double q);
+
 std::string CcdfCsv(const TestReport& report, const ClassifierConfig& classifier);
 std::string SummaryJson(const TestReport& report, const std::string& extra_fields);
 
