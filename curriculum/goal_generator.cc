@@ -5,17 +5,10 @@
 #include <cmath>
 
 #include "serl/kinematics/angle.h"
+#include "serl/kinematics/uniform_random.h"
 #include "serl/kinematics/validate.h"
 
 namespace serl {
-namespace {
-
-double Uniform(std::mt19937_64& rng, double lo, double hi) {
-  return lo + (hi - lo) * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
-}
-
-}  // namespace
-
 bool GoalGeneratorConfig::Validate(std::string* error) const {
   return CheckPositive(error, "initial_distance_m", initial_distance_m) &&
          CheckNonNegative(error, "distance_step_m", distance_step_m) &&
@@ -53,7 +46,7 @@ double GoalGenerator::SkewedMagnitude(double mean, double cap, std::mt19937_64& 
   const double delta = alpha / std::sqrt(1.0 + alpha * alpha);
   const double xi = mean - omega * delta * std::sqrt(2.0 / kPi);
   const boost::math::skew_normal_distribution<double> distribution(xi, omega, alpha);
-  const double u = std::clamp(Uniform(rng, 0.0, 1.0), 1e-12, 1.0 - 1e-12);
+  const double u = std::clamp(UniformIn(rng, 0.0, 1.0), 1e-12, 1.0 - 1e-12);
   return std::clamp(boost::math::quantile(distribution, u), 0.0, cap);
 }
 
@@ -62,12 +55,12 @@ Pose2 GoalGenerator::TrainingGoal(int level, std::mt19937_64& rng) const {
   if (config_.difficulty_manager) {
     distance = SkewedMagnitude(MeanDistance(level), config_.max_goal_distance_m, rng);
     heading = SkewedMagnitude(MeanAngle(level), kPi, rng);
-    if (Uniform(rng, 0.0, 1.0) < 0.5) heading = -heading;
+    if (UniformIn(rng, 0.0, 1.0) < 0.5) heading = -heading;
   } else {
-    distance = Uniform(rng, 0.0, config_.max_goal_distance_m);
-    heading = Uniform(rng, -kPi, kPi);
+    distance = UniformIn(rng, 0.0, config_.max_goal_distance_m);
+    heading = UniformIn(rng, -kPi, kPi);
   }
-  const double direction = Uniform(rng, -kPi, kPi);
+  const double direction = UniformIn(rng, -kPi, kPi);
   return {distance * std::cos(direction), distance * std::sin(direction), WrapAngle(heading)};
 }
 
@@ -75,9 +68,9 @@ Pose2 GoalGenerator::EvaluationGoal(int level, std::mt19937_64& rng) const {
   const double max_distance =
       config_.difficulty_manager ? MeanDistance(level) : config_.max_goal_distance_m;
   const double max_angle = config_.difficulty_manager ? MeanAngle(level) : kPi;
-  const double distance = Uniform(rng, 0.0, max_distance);
-  const double heading = Uniform(rng, -max_angle, max_angle);
-  const double direction = Uniform(rng, -kPi, kPi);
+  const double distance = UniformIn(rng, 0.0, max_distance);
+  const double heading = UniformIn(rng, -max_angle, max_angle);
+  const double direction = UniformIn(rng, -kPi, kPi);
   return {distance * std::cos(direction), distance * std::sin(direction), WrapAngle(heading)};
 }
 

@@ -10,6 +10,7 @@
 #include "serl/kinematics/enum_names.h"
 #include "serl/kinematics/ideal_reference.h"
 #include "serl/kinematics/steer_then_drive.h"
+#include "serl/kinematics/uniform_random.h"
 
 namespace serl {
 namespace {
@@ -43,9 +44,7 @@ ExcitationSchedule::ExcitationSchedule(Excitation excitation, const SwerveKinema
   const double v_max = robot_.limits.wheel_speed_mps;
   const double w_max = MaxYawRate(robot_);
   std::mt19937_64 rng(seed);
-  auto uniform = [&rng](double lo, double hi) {
-    return lo + (hi - lo) * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
-  };
+  auto uniform = [&rng](double lo, double hi) { return UniformIn(rng, lo, hi); };
   double t = 0.0;
   for (std::size_t k = 0; t < seconds; ++k) {
     Segment segment;

@@ -8,6 +8,7 @@
 #include "serl/apps/atomic_file.h"
 #include "serl/apps/config_error.h"
 #include "serl/kinematics/angle.h"
+#include "serl/kinematics/uniform_random.h"
 
 namespace serl {
 
@@ -55,9 +56,7 @@ std::string GoalFileText(const std::vector<Pose2>& goals) {
 
 std::vector<Pose2> MakeTestGoals(std::uint64_t seed, int count, double range_m) {
   std::mt19937_64 rng(seed);
-  auto uniform = [&rng](double lo, double hi) {
-    return lo + (hi - lo) * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
-  };
+  auto uniform = [&rng](double lo, double hi) { return UniformIn(rng, lo, hi); };
   std::vector<Pose2> goals;
   for (int k = 0; k < count; ++k) {
     const double x = uniform(-range_m / 2, range_m / 2);

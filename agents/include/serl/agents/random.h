@@ -6,14 +6,14 @@
 #include <random>
 #include <string>
 
+#include "serl/kinematics/uniform_random.h"
+
 namespace serl {
 
 // The one generator type of every learning component. Its state is a checkpointable string.
 using Rng = std::mt19937_64;
 
-// Uniform in [0, 1) from 53 random bits; stateless (unlike std::uniform_real_distribution,
-// whose result is implementation-defined), so a run is the same wherever its engine state is.
-inline double Uniform01(Rng& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+// Uniform01 (uniform_random.h): stateless, so the engine state alone determines later draws.
 
 // Standard normal by Box–Muller, drawing two uniforms per call and keeping no cached second
 // value, so that the engine state alone determines every later draw (exact resume).
