@@ -25,10 +25,10 @@ using Presence = YamlReader::Presence;
 
 bool Completed(const SweepRun& run) { return fs::exists(run.dir / "summary.json"); }
 
-// Episode of the first passed evaluation, of the first saved model with ≥ 95% test success,
-// the best test success; NaN when never.
+// Episode (and environment steps) of the first passed evaluation, episode of the first saved
+// model with ≥ 95% test success, the best test success; NaN when never.
 struct RunMetrics {
-  double first_pass{NAN}, to_95{NAN}, best{NAN}, wall_s{NAN};
+  double first_pass{NAN}, first_pass_steps{NAN}, to_95{NAN}, best{NAN}, wall_s{NAN};
 };
 
 RunMetrics Metrics(const SweepRun& run, const std::map<std::string, double>& walls) {
@@ -39,6 +39,12 @@ RunMetrics Metrics(const SweepRun& run, const std::map<std::string, double>& wal
       m.first_pass = evaluations.Number(r, "episode");
       break;
     }
+  }
+  if (!std::isnan(m.first_pass)) {
+    const CsvTable episodes = CsvTable::Read((run.dir / "episodes.csv").string());
+    for (std::size_t r = 0; r < episodes.rows(); ++r)
+      if (episodes.Number(r, "episode") == m.first_pass)
+        m.first_pass_steps = episodes.Number(r, "env_steps");
   }
   const CsvTable tests = CsvTable::Read((run.dir / "tests.csv").string());
   for (std::size_t r = 0; r < tests.rows(); ++r) {
@@ -235,21 +241,23 @@ std::string SweepTable(const std::vector<SweepRun>& runs, const fs::path& out) {
     if (std::find(groups.begin(), groups.end(), run.group) == groups.end())
       groups.push_back(run.group);
   std::string text =
-      "group | episodes to first pass | episodes to >= 95% test | best test success (%) | wall "
-      "time (s)\n";
+      "group | episodes to first pass | steps to first pass (k) | episodes to >= 95% test | best "
+      "test success (%) | wall time (s)\n";
   for (const std::string& group : groups) {
-    std::vector<double> pass, to95, best, wall;
+    std::vector<double> pass, pass_steps, to95, best, wall;
     for (const SweepRun& run : runs) {
       if (run.group != group) continue;
       RunMetrics m;
       if (Completed(run)) m = Metrics(run, walls);
       pass.push_back(m.first_pass);
+      pass_steps.push_back(m.first_pass_steps);
       to95.push_back(m.to_95);
       best.push_back(m.best);
       wall.push_back(m.wall_s);
     }
-    text += group + " | " + Statistic(pass, 1.0, "%.0f") + " | " + Statistic(to95, 1.0, "%.0f") +
-            " | " + Statistic(best, 100.0, "%.1f") + " | " + Statistic(wall, 1.0, "%.1f") + "\n";
+    text += group + " | " + Statistic(pass, 1.0, "%.0f") + " | " +
+            Statistic(pass_steps, 1e-3, "%.0f") + " | " + Statistic(to95, 1.0, "%.0f") + " | " +
+            Statistic(best, 100.0, "%.1f") + " | " + Statistic(wall, 1.0, "%.1f") + "\n";
   }
   return text;
 }

@@ -58,8 +58,8 @@ void RecordRun(const std::filesystem::path& out, const std::string& name, int ex
 std::string HostName();
 
 // Per group over its seeds: mean ± std and the 95% bootstrap interval of the mean of episodes
-// to the first passed evaluation, episodes to ≥ 95% test success, best test success, and wall
-// time; "n/m" says how many seeds got there at all.
+// (and thousands of environment steps) to the first passed evaluation, episodes to ≥ 95% test
+// success, best test success, and wall time; "n/m" says how many seeds got there at all.
 std::string SweepTable(const std::vector<SweepRun>& runs, const std::filesystem::path& out);
 
 }  // namespace serl
