@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
@@ -14,6 +15,7 @@
 #include "serl/apps/config_error.h"
 #include "serl/apps/csv_table.h"
 #include "serl/apps/sweep_figures.h"
+#include "serl/apps/train_config.h"
 
 namespace serl {
 namespace {
@@ -121,6 +123,21 @@ TEST_CASE("under mpirun -np 2 a sweep shares its runs between the ranks and skip
   CHECK_THAT(again, Catch::Contains("skip bl_s2 (completed)") && !Catch::Contains("start"));
   CHECK(CsvTable::Read((out / "sweep.csv").string()).rows() == 4);
   fs::remove_all(dir);
+}
+
+TEST_CASE("the shipped sweep files of the paper's study load, every preset exists",
+          "[apps][sweep]") {
+  for (const char* name : {"paper_td3", "paper_fig3"}) {
+    INFO(name);
+    const std::vector<SweepRun> runs =
+        LoadSweepFile(std::string(SERL_TEST_DATA_DIR) + "/sweeps/" + name + ".yaml", "out");
+    CHECK(runs.size() == 12);
+    for (const SweepRun& run : runs) {
+      const auto preset = std::find(run.train_args.begin(), run.train_args.end(), "--preset");
+      REQUIRE(preset + 1 < run.train_args.end());
+      CHECK_NOTHROW(LoadPreset(*(preset + 1)));
+    }
+  }
 }
 
 TEST_CASE("bad sweep files name the file, the line and the key", "[apps][sweep]") {
