@@ -47,7 +47,9 @@ Ppo<S>::Ppo(int obs_dim, int act_dim, const PpoConfig& config, std::uint64_t see
       advantages_(config.rollout_steps),
       returns_(config.rollout_steps),
       order_(config.rollout_steps),
-      log_std_grad_(act_dim) {
+      log_std_grad_(act_dim),
+      sigma_(act_dim),
+      residual_(act_dim) {
   actor_.InitPyTorchDefault(rng_);
   value_.InitPyTorchDefault(rng_);
   // Small last layer, as SB3's 0.01-gain policy head: the first means are near 0, so the
@@ -146,15 +148,17 @@ double Ppo<S>::MinibatchLoss(std::span<const Eigen::Index> columns) {
   log_std_grad_.setZero();
   double policy_loss = 0.0, approx_kl = 0.0, clipped = 0.0;
   const double eps = config_.clip_range;
+  for (int j = 0; j < act_dim_; ++j) sigma_[j] = std::exp(static_cast<double>(log_std_[j]));
   for (Eigen::Index i = 0; i < b; ++i) {
     const Eigen::Index c = columns[i];
     double log_prob = 0.0;
     for (int j = 0; j < act_dim_; ++j) {
-      const double sigma = std::exp(static_cast<double>(log_std_[j]));
       const double d = static_cast<double>(rollout_.actions(j, c)) -
                        static_cast<double>(mean(j, i)) -
                        static_cast<double>(rollout_.offsets(j, c));
-      log_prob += -0.5 * d * d / (sigma * sigma) - static_cast<double>(log_std_[j]) - kHalfLogTwoPi;
+      residual_[j] = d;
+      log_prob +=
+          -0.5 * d * d / (sigma_[j] * sigma_[j]) - static_cast<double>(log_std_[j]) - kHalfLogTwoPi;
     }
     const double ratio = std::exp(log_prob - rollout_.log_probs[c]);
     const double adv = (static_cast<double>(batch_adv_[i]) - adv_mean) * adv_scale;
@@ -166,12 +170,9 @@ double Ppo<S>::MinibatchLoss(std::span<const Eigen::Index> columns) {
     // The gradient flows through the unclipped term only where the min selects it.
     const double dloss_dlogp = unclipped_term <= clipped_term ? -adv * ratio / b : 0.0;
     for (int j = 0; j < act_dim_; ++j) {
-      const double sigma = std::exp(static_cast<double>(log_std_[j]));
-      const double d = static_cast<double>(rollout_.actions(j, c)) -
-                       static_cast<double>(mean(j, i)) -
-                       static_cast<double>(rollout_.offsets(j, c));
-      grad_mean_(j, i) = static_cast<S>(dloss_dlogp * d / (sigma * sigma));  // ∂log π/∂μ
-      log_std_grad_[j] += static_cast<S>(dloss_dlogp * (d * d / (sigma * sigma) - 1.0));
+      const double d = residual_[j], var = sigma_[j] * sigma_[j];
+      grad_mean_(j, i) = static_cast<S>(dloss_dlogp * d / var);  // ∂log π/∂μ
+      log_std_grad_[j] += static_cast<S>(dloss_dlogp * (d * d / var - 1.0));
     }
   }
   actor_.Backward(grad_mean_, Mlp<S>::Want::kParameters);

@@ -10,15 +10,14 @@
 #include "serl/apps/motion_log_file.h"
 #include "serl/apps/plant_file.h"
 #include "serl/apps/robot_file.h"
+#include "support/temp_paths.h"
 
 namespace serl {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string TempPath(const std::string& name) {
-  return (fs::temp_directory_path() / ("serl_test_" + name)).string();
-}
+std::string TempPath(const std::string& name) { return testing::TempPath(name).string(); }
 
 // A small valid log: 30 rows of the robot rolling forward at 0.5 m/s.
 MotionLog ForwardLog() {

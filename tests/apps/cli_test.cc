@@ -4,13 +4,12 @@
 
 #include "serl/apps/atomic_file.h"
 #include "serl/apps/command.h"
+#include "support/temp_paths.h"
 
 namespace serl {
 namespace {
 
-std::string TempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("serl_test_" + name)).string();
-}
+std::string TempPath(const std::string& name) { return testing::TempPath(name).string(); }
 
 TEST_CASE("serl drive writes its trajectory as CSV", "[apps][cli]") {
   const std::string csv = TempPath("drive.csv");

@@ -16,6 +16,7 @@
 #include "serl/apps/csv_table.h"
 #include "serl/apps/sweep_figures.h"
 #include "serl/apps/train_config.h"
+#include "support/temp_paths.h"
 
 namespace serl {
 namespace {
@@ -24,9 +25,7 @@ namespace fs = std::filesystem;
 
 // Each test its own directory: ctest runs them in parallel.
 fs::path SweepDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("serl_test_sweep_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = testing::FreshTempDir("sweep_" + name);
   WriteFileAtomically((dir / "goals.csv").string(), "x,y,theta\n0.5,0.2,0.3\n-0.4,0.6,-1.0\n");
   WriteFileAtomically((dir / "small.yaml").string(),
                       "sim: kinematic\nenv:\n  max_steps: 100\n"

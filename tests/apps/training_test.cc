@@ -13,19 +13,14 @@
 #include "serl/apps/atomic_file.h"
 #include "serl/apps/command.h"
 #include "serl/apps/csv_table.h"
+#include "support/temp_paths.h"
 
 namespace serl {
 namespace {
 
 namespace fs = std::filesystem;
 
-// A fresh directory under the temp dir.
-fs::path Scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("serl_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path Scratch(const std::string& name) { return testing::FreshTempDir(name); }
 
 // A small, quick run on the kinematic simulator; the paper's network sizes keep episodes slow
 // enough that a kill lands mid-run. `extra` adds keys.

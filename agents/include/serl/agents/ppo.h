@@ -134,6 +134,7 @@ class Ppo {
   Matrix batch_obs_, grad_mean_, grad_value_;
   Vector batch_adv_;
   Vector log_std_grad_, actor_step_, log_std_step_, value_step_;
+  Eigen::VectorXd sigma_, residual_;  // per action: σ, and a − μ − offset of one sample
   double last_approx_kl_{0.0}, last_clip_fraction_{0.0}, last_policy_loss_{0.0},
       last_value_loss_{0.0};
 };

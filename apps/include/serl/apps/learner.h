@@ -41,7 +41,7 @@ class Learner {
   virtual void Learn(const Eigen::VectorXd& observation, const Action& action,
                      const StepResult& step, const Eigen::VectorXd& next_observation,
                      std::int64_t env_steps) = 0;
-  virtual void EndEpisode(double episode_return) { (void)episode_return; }
+  virtual void EndEpisode(double /*episode_return*/) {}
   // The deterministic policy as a network reading raw observations.
   virtual const Mlp<float>& Actor() = 0;
   // The means since the last call, then reset.

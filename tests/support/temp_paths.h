@@ -1,0 +1,22 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace serl::testing {
+
+// A path under the temp directory, serl_test_<name>: each test names its own, since ctest
+// runs tests in parallel.
+inline std::filesystem::path TempPath(const std::string& name) {
+  return std::filesystem::temp_directory_path() / ("serl_test_" + name);
+}
+
+// TempPath(name) as a new, empty directory.
+inline std::filesystem::path FreshTempDir(const std::string& name) {
+  const std::filesystem::path dir = TempPath(name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+}  // namespace serl::testing
