@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <iomanip>
 #include <sstream>
 
 #include "serl/apps/atomic_file.h"
