@@ -3,6 +3,7 @@
 #include <string>
 #include <string_view>
 
+#include "serl/agents/float_environment.h"
 #include "serl/apps/command.h"
 
 namespace {
@@ -45,6 +46,7 @@ void PrintHelp() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  serl::FlushSubnormalsOnThisThread();  // before any thread starts: they inherit it
   if (argc < 2) {
     PrintHelp();
     return 2;

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "serl/agents/float_environment.h"
 #include "serl/dynamics/excitation.h"
 #include "serl/dynamics/simulator_factory.h"
 #include "serl/kinematics/calibration.h"
@@ -41,6 +42,7 @@ void Time(const char* name, const MotionLog& log, double seconds, bool global) {
 
 int main(int argc, char** argv) {
   using namespace serl;
+  FlushSubnormalsOnThisThread();
   const double seconds = argc > 1 ? std::atof(argv[1]) : 120.0;
   PlantOptions mismatch;
   mismatch.radius_scale[0] = 0.95;

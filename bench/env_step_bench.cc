@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "serl/agents/float_environment.h"
 #include "serl/dynamics/kinematic_simulator.h"
 #include "serl/dynamics/ode_simulator.h"
 #include "serl/dynamics/pose_regulation_env.h"
@@ -70,6 +71,7 @@ void Report(const char* what, const char* sim, const char* actions, int steps, d
 
 int main(int argc, char** argv) {
   using namespace serl;
+  FlushSubnormalsOnThisThread();
   const int steps = argc > 1 ? std::atoi(argv[1]) : 40000;
   const RobotParams robot;
   for (const bool consistent : {false, true}) {

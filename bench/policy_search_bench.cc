@@ -10,6 +10,7 @@
 #include <functional>
 #include <vector>
 
+#include "serl/agents/float_environment.h"
 #include "serl/agents/ppo.h"
 #include "serl/agents/ssrl.h"
 
@@ -81,6 +82,7 @@ void BenchSsrl() {
 }  // namespace serl
 
 int main() {
+  serl::FlushSubnormalsOnThisThread();
   serl::BenchPpo();
   serl::BenchSsrl();
   return 0;

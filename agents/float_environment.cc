@@ -1,0 +1,26 @@
+#include "serl/agents/float_environment.h"
+
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
+
+namespace serl {
+
+#if defined(__SSE__)
+namespace {
+constexpr unsigned kFlushToZero = 0x8000;       // MXCSR.FTZ: subnormal results become 0
+constexpr unsigned kDenormalsAreZero = 0x0040;  // MXCSR.DAZ: subnormal inputs read as 0
+}  // namespace
+
+void FlushSubnormalsOnThisThread() { _mm_setcsr(_mm_getcsr() | kFlushToZero | kDenormalsAreZero); }
+
+bool SubnormalsFlushedOnThisThread() {
+  const unsigned both = kFlushToZero | kDenormalsAreZero;
+  return (_mm_getcsr() & both) == both;
+}
+#else
+void FlushSubnormalsOnThisThread() {}
+bool SubnormalsFlushedOnThisThread() { return false; }
+#endif
+
+}  // namespace serl

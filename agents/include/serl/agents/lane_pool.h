@@ -1,0 +1,74 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <atomic>
+#include <cstdint>
+#include <exception>
+#include <functional>
+#include <thread>
+#include <type_traits>
+
+namespace serl {
+
+// The fork–join steps of a TD3 update split their work into exactly kLanes lanes (the twin
+// critics; the two halves of a batch; the two halves of a parameter vector). The split never
+// depends on the number of threads: with one thread the lanes run one after the other on the
+// caller, with two they run at once, and the results are the same bits either way.
+//
+// The worker spins briefly between Run calls (a TD3 update has several of them a few
+// microseconds apart), then sleeps on a futex so that an idle pool costs no CPU.
+class LanePool {
+ public:
+  static constexpr int kLanes = 2;
+
+  // threads: 1 (everything on the caller) or more (one worker thread; lanes are only two).
+  explicit LanePool(int threads);
+  ~LanePool();
+  LanePool(const LanePool&) = delete;
+  LanePool& operator=(const LanePool&) = delete;
+
+  int threads() const { return worker_.joinable() ? 2 : 1; }
+
+  // Calls task(0) and task(1) and returns when both have returned; an exception thrown by
+  // either is rethrown here. Allocates nothing.
+  template <typename Task>
+  void Run(Task&& task) {
+    using Callable = std::remove_reference_t<Task>;
+    Dispatch(const_cast<void*>(static_cast<const void*>(&task)),
+             [](void* t, int lane) { (*static_cast<Callable*>(t))(lane); });
+  }
+
+ private:
+  using Trampoline = void (*)(void*, int);
+  void Dispatch(void* task, Trampoline call);
+  void WorkerLoop();
+
+  void* task_{nullptr};
+  Trampoline call_{nullptr};
+  std::exception_ptr worker_error_;
+  std::atomic<std::uint32_t> posted_{0};  // generation of the last posted task
+  std::atomic<std::uint32_t> done_{0};    // generation the worker finished last
+  std::atomic<bool> stop_{false};
+  std::thread worker_;
+};
+
+// The half-open range [begin, end) of lane `lane` when n items are split into kLanes parts
+// whose boundaries are multiples of `granule` (so that vectorized loops and matrix kernels see
+// the same blocks whichever lane runs them).
+struct LaneRange {
+  Eigen::Index begin;
+  Eigen::Index end;
+  Eigen::Index size() const { return end - begin; }
+};
+LaneRange SplitForLane(Eigen::Index n, int lane, Eigen::Index granule = 1);
+
+// The number of threads `requested` resolves to: requested itself when positive, else all
+// cores up to LanePool::kLanes (a TD3 update has no more parallel work than that).
+int ResolveThreads(int requested);
+
+// Calls work(i) for i in [0, count) on `threads` threads (the caller and threads − 1 started
+// for this call, subnormals flushed in each), each taking the next index when it is free.
+// Rethrows the first exception after all have stopped.
+void ParallelFor(int count, int threads, const std::function<void(int)>& work);
+
+}  // namespace serl

@@ -1,0 +1,131 @@
+#include "serl/agents/lane_pool.h"
+
+#include <algorithm>
+#include <chrono>
+#include <mutex>
+#include <utility>
+#include <vector>
+
+#include "serl/agents/float_environment.h"
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace serl {
+namespace {
+
+void CpuRelax() {
+#if defined(__SSE2__)
+  _mm_pause();
+#endif
+}
+
+// Spins until `flag` differs from `seen` for up to ~50 µs (the gap between the fork–join steps
+// of one update), then sleeps until it is notified. Returns the new value.
+std::uint32_t AwaitChange(const std::atomic<std::uint32_t>& flag, std::uint32_t seen) {
+  using Clock = std::chrono::steady_clock;
+  const auto give_up = Clock::now() + std::chrono::microseconds(50);
+  for (int spin = 0;; ++spin) {
+    const std::uint32_t now = flag.load(std::memory_order_acquire);
+    if (now != seen) return now;
+    CpuRelax();
+    if (spin % 64 == 63 && Clock::now() > give_up) break;
+  }
+  for (;;) {
+    flag.wait(seen, std::memory_order_acquire);
+    const std::uint32_t now = flag.load(std::memory_order_acquire);
+    if (now != seen) return now;
+  }
+}
+
+}  // namespace
+
+LanePool::LanePool(int threads) {
+  if (threads > 1) worker_ = std::thread([this] { WorkerLoop(); });
+}
+
+LanePool::~LanePool() {
+  if (!worker_.joinable()) return;
+  stop_.store(true, std::memory_order_relaxed);
+  posted_.fetch_add(1, std::memory_order_release);
+  posted_.notify_one();
+  worker_.join();
+}
+
+void LanePool::Dispatch(void* task, Trampoline call) {
+  if (!worker_.joinable()) {
+    for (int lane = 0; lane < kLanes; ++lane) call(task, lane);
+    return;
+  }
+  task_ = task;
+  call_ = call;
+  const std::uint32_t generation = posted_.fetch_add(1, std::memory_order_release) + 1;
+  posted_.notify_one();
+  std::exception_ptr caller_error;
+  try {
+    call(task, 0);
+  } catch (...) {
+    caller_error = std::current_exception();
+  }
+  for (std::uint32_t seen = done_.load(std::memory_order_acquire); seen != generation;)
+    seen = AwaitChange(done_, seen);
+  if (caller_error) std::rethrow_exception(caller_error);
+  if (worker_error_) std::rethrow_exception(std::exchange(worker_error_, nullptr));
+}
+
+void LanePool::WorkerLoop() {
+  FlushSubnormalsOnThisThread();
+  std::uint32_t seen = 0;
+  for (;;) {
+    seen = AwaitChange(posted_, seen);
+    if (stop_.load(std::memory_order_relaxed)) return;
+    try {
+      call_(task_, 1);
+    } catch (...) {
+      worker_error_ = std::current_exception();
+    }
+    done_.store(seen, std::memory_order_release);
+    done_.notify_one();
+  }
+}
+
+LaneRange SplitForLane(Eigen::Index n, int lane, Eigen::Index granule) {
+  // The boundary is n/2 rounded to the nearest multiple of the granule.
+  const Eigen::Index middle = std::min(n, (n / 2 + granule / 2) / granule * granule);
+  return lane == 0 ? LaneRange{0, middle} : LaneRange{middle, n};
+}
+
+int ResolveThreads(int requested) {
+  if (requested > 0) return requested;
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  return static_cast<int>(std::min<unsigned>(cores, LanePool::kLanes));
+}
+
+void ParallelFor(int count, int threads, const std::function<void(int)>& work) {
+  std::atomic<int> next{0};
+  std::mutex error_mutex;
+  std::exception_ptr error;
+  auto drain = [&] {
+    for (int i; (i = next++) < count;) {
+      try {
+        work(i);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+        next = count;
+      }
+    }
+  };
+  std::vector<std::thread> helpers;
+  for (int t = 1; t < std::min(threads, count); ++t)
+    helpers.emplace_back([&] {
+      FlushSubnormalsOnThisThread();
+      drain();
+    });
+  drain();
+  for (std::thread& t : helpers) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
+}  // namespace serl
