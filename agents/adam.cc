@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "serl/agents/lane_pool.h"
+
 namespace serl {
 
 template <typename S>
@@ -10,26 +12,57 @@ Adam<S>::Adam(Eigen::Index parameter_count, const AdamConfig& config)
     : config_(config), m_(Vector::Zero(parameter_count)), v_(Vector::Zero(parameter_count)) {}
 
 template <typename S>
-void Adam<S>::Step(Vector& parameters, const Vector& gradients) {
+void Adam<S>::BeginStep() {
   ++t_;
-  const S b1 = S(config_.beta1), b2 = S(config_.beta2);
   const double correction1 = 1.0 - std::pow(config_.beta1, static_cast<double>(t_));
   const double correction2 = 1.0 - std::pow(config_.beta2, static_cast<double>(t_));
-  const S step_size = S(config_.learning_rate / correction1);
-  const S inv_sqrt_c2 = S(1.0 / std::sqrt(correction2));
+  step_size_ = S(config_.learning_rate / correction1);
+  inv_sqrt_c2_ = S(1.0 / std::sqrt(correction2));
+}
+
+template <typename S>
+template <typename G>
+void Adam<S>::UpdateRange(Vector& parameters, G& gradients, Eigen::Index begin, Eigen::Index end,
+                          const PolyakTarget<S>* polyak) {
+  const S b1 = S(config_.beta1), b2 = S(config_.beta2);
   const S eps = S(config_.epsilon);
-  // In L1-sized chunks, so that each chunk's five arrays are read from memory once while
-  // Eigen vectorizes the three statements (a plain scalar loop would not vectorize sqrt).
-  constexpr Eigen::Index kChunk = 1024;
-  for (Eigen::Index begin = 0, n = parameters.size(); begin < n; begin += kChunk) {
-    const Eigen::Index len = std::min(kChunk, n - begin);
-    auto m = m_.segment(begin, len).array();
-    auto v = v_.segment(begin, len).array();
-    const auto g = gradients.segment(begin, len).array();
+  // In L1-sized chunks, so that each chunk's arrays are read from memory once while Eigen
+  // vectorizes the statements (a plain scalar loop would not vectorize sqrt).
+  for (Eigen::Index at = begin; at < end; at += kAdamChunk) {
+    const Eigen::Index len = std::min(kAdamChunk, end - at);
+    auto m = m_.segment(at, len).array();
+    auto v = v_.segment(at, len).array();
+    auto g = gradients.segment(at, len).array();
+    auto theta = parameters.segment(at, len).array();
     m = b1 * m + (S(1) - b1) * g;
     v = b2 * v + (S(1) - b2) * g.square();
-    parameters.segment(begin, len).array() -= step_size * m / (v.sqrt() * inv_sqrt_c2 + eps);
+    theta -= step_size_ * m / (v.sqrt() * inv_sqrt_c2_ + eps);
+    if constexpr (!std::is_const_v<G>) g.setZero();
+    if (polyak != nullptr) {
+      // θ' ← τ θ + (1 − τ) θ', as PolyakUpdate writes it.
+      auto target = polyak->parameters->segment(at, len).array();
+      target = S(polyak->tau) * theta + S(1.0 - polyak->tau) * target;
+    }
   }
+}
+
+template <typename S>
+void Adam<S>::Step(Vector& parameters, const Vector& gradients) {
+  BeginStep();
+  UpdateRange(parameters, gradients, 0, parameters.size(), nullptr);
+}
+
+template <typename S>
+void Adam<S>::StepAndClear(Vector& parameters, Vector& gradients, const PolyakTarget<S>* polyak) {
+  BeginStep();
+  UpdateRange(parameters, gradients, 0, parameters.size(), polyak);
+}
+
+template <typename S>
+void Adam<S>::StepLane(Vector& parameters, Vector& gradients, int lane,
+                       const PolyakTarget<S>* polyak) {
+  const LaneRange range = SplitForLane(parameters.size(), lane, kAdamChunk);
+  UpdateRange(parameters, gradients, range.begin, range.end, polyak);
 }
 
 template class Adam<float>;

@@ -56,11 +56,74 @@ Eigen::Map<typename Mlp<S>::Vector> Mlp<S>::Bias(int layer) {
 }
 
 template <typename S>
-void Mlp<S>::Reserve(Eigen::Index batch) {
+void Mlp<S>::PrepareBatch(Eigen::Index batch) {
+  batch_ = batch;
   if (activations_[0].cols() >= batch) return;
   for (std::size_t l = 0; l < sizes_.size(); ++l) {
     activations_[l].resize(sizes_[l], batch);
     deltas_[l].resize(sizes_[l], batch);
+  }
+}
+
+template <typename S>
+void Mlp<S>::ForwardLayerRows(int layer, int lane) {
+  const LaneRange rows = LaneRows(sizes_[layer + 1], lane);
+  if (rows.size() == 0) return;
+  auto z = activations_[layer + 1].leftCols(batch_).middleRows(rows.begin, rows.size());
+  z.noalias() =
+      Weight(layer).middleRows(rows.begin, rows.size()) * activations_[layer].leftCols(batch_);
+  z.colwise() += Bias(layer).segment(rows.begin, rows.size());
+  if (layer + 1 < layers()) {
+    z = z.cwiseMax(S(0));
+  } else if (output_ == OutputActivation::kTanh) {
+    z = z.array().tanh();
+  }
+}
+
+template <typename S>
+void Mlp<S>::BackpropagateLayerRows(int layer, int lane) {
+  // δ_{l-1} = W_lᵀ δ_l ⊙ relu'(z_{l-1}) (ReLU' is 1 where the activation is positive); the
+  // rows of W_lᵀ are the columns of W_l.
+  const LaneRange rows = LaneRows(sizes_[layer], lane);
+  if (rows.size() == 0) return;
+  auto delta_in = deltas_[layer].leftCols(batch_).middleRows(rows.begin, rows.size());
+  delta_in.noalias() = Weight(layer).middleCols(rows.begin, rows.size()).transpose() *
+                       deltas_[layer + 1].leftCols(batch_);
+  if (layer > 0) {
+    const auto a_in = activations_[layer].leftCols(batch_).middleRows(rows.begin, rows.size());
+    delta_in = (a_in.array() > S(0)).select(delta_in.array(), S(0)).matrix();
+  }
+}
+
+template <typename S>
+void Mlp<S>::AccumulateParameterGradients(int lane) {
+  for (int l = 0; l < layers(); ++l) {
+    const Eigen::Index rows = sizes_[l + 1], cols = sizes_[l];
+    // Lanes take column blocks of dW_l (contiguous memory: a row split would interleave the
+    // two cores' cache lines, and their prefetchers would fight over them), cut at a multiple
+    // of the kernel's column block, so that each element is the same sum as in the whole
+    // product; lane 1 takes the bias. Products small enough for Eigen's coefficient-wise path
+    // stay whole, on lane 0.
+    LaneRange columns{0, cols};
+    bool with_bias = true;
+    if (lane != kAllRows) {
+      if (rows + cols / 2 + batch_ >= EIGEN_GEMM_TO_COEFFBASED_THRESHOLD) {
+        columns = SplitForLane(cols, lane, Eigen::internal::gebp_traits<S, S>::nr);
+        with_bias = lane == 1;
+      } else if (lane != 0) {
+        continue;
+      }
+    }
+    const auto delta = deltas_[l + 1].leftCols(batch_);
+    const auto inputs = activations_[l].leftCols(batch_).middleRows(columns.begin, columns.size());
+    // dL/dW_l += δ_l a_{l-1}ᵀ, dL/db_l += Σ_batch δ_l.
+    if (columns.size() > 0) {
+      MatrixMap(grads_.data() + weight_offset_[l], rows, cols)
+          .middleCols(columns.begin, columns.size())
+          .noalias() += delta * inputs.transpose();
+    }
+    if (with_bias)
+      Eigen::Map<Vector>(grads_.data() + bias_offset_[l], rows) += delta.rowwise().sum();
   }
 }
 

@@ -175,6 +175,7 @@ double Ppo<S>::MinibatchLoss(std::span<const Eigen::Index> columns) {
       log_std_grad_[j] += static_cast<S>(dloss_dlogp * (d * d / var - 1.0));
     }
   }
+  actor_.ZeroGradients();  // Backward adds; this loss sets the gradients
   actor_.Backward(grad_mean_, Mlp<S>::Want::kParameters);
 
   // Entropy of the diagonal Gaussian, H = Σ_j (log σ_j + ½ log 2πe).
@@ -189,6 +190,7 @@ double Ppo<S>::MinibatchLoss(std::span<const Eigen::Index> columns) {
     value_loss += e * e / static_cast<double>(b);
     grad_value_(0, i) = static_cast<S>(config_.value_coef * 2.0 * e / static_cast<double>(b));
   }
+  value_.ZeroGradients();
   value_.Backward(grad_value_, Mlp<S>::Want::kParameters);
 
   last_policy_loss_ = policy_loss;

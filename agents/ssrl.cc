@@ -75,6 +75,7 @@ double Ssrl<S>::ImitationLoss(const Matrix& observations, const Matrix& actions)
   const double n = static_cast<double>(grad_.size());
   const double loss = static_cast<double>(grad_.squaredNorm()) / n;
   grad_ *= S(2.0 / n);
+  policy_.ZeroGradients();  // Backward adds; this loss sets the gradients
   policy_.Backward(grad_, Mlp<S>::Want::kParameters);
   return loss;
 }

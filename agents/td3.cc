@@ -20,7 +20,7 @@ bool Td3Config::Validate(std::string* error) const {
 }
 
 template <typename S>
-Td3<S>::Td3(int obs_dim, int act_dim, const Td3Config& config, std::uint64_t seed)
+Td3<S>::Td3(int obs_dim, int act_dim, const Td3Config& config, std::uint64_t seed, int threads)
     : config_(config),
       obs_dim_(obs_dim),
       act_dim_(act_dim),
@@ -33,7 +33,8 @@ Td3<S>::Td3(int obs_dim, int act_dim, const Td3Config& config, std::uint64_t see
       critic2_target_(critic1_),
       actor_adam_(actor_.parameter_count(), config.actor_optimizer),
       critic1_adam_(critic1_.parameter_count(), config.critic_optimizer),
-      critic2_adam_(critic1_.parameter_count(), config.critic_optimizer) {
+      critic2_adam_(critic1_.parameter_count(), config.critic_optimizer),
+      lanes_(std::make_unique<LanePool>(threads)) {
   actor_.InitPyTorchDefault(rng_);
   if (config_.actor_zero_last_layer) {
     const int last = static_cast<int>(actor_.sizes().size()) - 2;
@@ -51,11 +52,12 @@ template <typename S>
 const typename Td3<S>::Vector& Td3<S>::ComputeTargets(const TransitionBatch<S>& batch) {
   const Eigen::Index b = batch.size();
   // Target policy smoothing: a' = clip(π'(s') + clip(N(0, σ), −c, c), −1, 1).
-  next_action_.resize(act_dim_, b);
-  next_action_ = actor_target_.Forward(batch.next_observation);
-  const double c = config_.target_noise_clip;
+  actor_target_.SetInput(batch.next_observation);
+  RunForward(actor_target_);
+  next_action_ = actor_target_.Output();
+  const double clip = config_.target_noise_clip;
   for (Eigen::Index k = 0; k < next_action_.size(); ++k) {
-    const double noise = std::clamp(config_.target_noise * StandardNormal(rng_), -c, c);
+    const double noise = std::clamp(config_.target_noise * StandardNormal(rng_), -clip, clip);
     next_action_.data()[k] =
         std::clamp(next_action_.data()[k] + static_cast<S>(noise), S(-1), S(1));
   }
@@ -63,8 +65,9 @@ const typename Td3<S>::Vector& Td3<S>::ComputeTargets(const TransitionBatch<S>& 
   critic_input_.resize(obs_dim_ + act_dim_, b);
   critic_input_.topRows(obs_dim_) = batch.next_observation;
   critic_input_.bottomRows(act_dim_) = next_action_;
-  targets_ = critic1_target_.Forward(critic_input_).row(0).transpose();
-  targets_ = targets_.cwiseMin(critic2_target_.Forward(critic_input_).row(0).transpose());
+  lanes_->Run([&](int k) { critic_target(k).Forward(critic_input_); });
+  targets_ = critic1_target_.Output().row(0).transpose();
+  targets_ = targets_.cwiseMin(critic2_target_.Output().row(0).transpose());
   targets_ = batch.reward.array() +
              S(config_.gamma) * (S(1) - batch.terminated.array()) * targets_.array();
   return targets_;
@@ -76,34 +79,48 @@ double Td3<S>::CriticLoss(const TransitionBatch<S>& batch, const Vector& targets
   critic_input_.resize(obs_dim_ + act_dim_, b);
   critic_input_.topRows(obs_dim_) = batch.observation;
   critic_input_.bottomRows(act_dim_) = batch.action;
-  double loss = 0.0;
-  td_errors_.setZero(b);
-  for (Mlp<S>* critic : {&critic1_, &critic2_}) {
+  lanes_->Run([&](int k) {
     // dL/dQ_i = 2 w_i (Q_i − y_i) / B.
-    grad_q_ = critic->Forward(critic_input_) - targets.transpose();
-    td_errors_ += S(0.5) * grad_q_.row(0).transpose().cwiseAbs();
-    loss +=
-        static_cast<double>((batch.weight.transpose().array() * grad_q_.array().square()).sum());
-    grad_q_.array() *= S(2.0 / static_cast<double>(b)) * batch.weight.transpose().array();
-    critic->Backward(grad_q_, Mlp<S>::Want::kParameters);
-  }
-  return loss / static_cast<double>(b);
+    Matrix& grad_q = grad_q_[k];
+    grad_q = critic(k).Forward(critic_input_) - targets.transpose();
+    half_td_[k] = S(0.5) * grad_q.row(0).transpose().cwiseAbs();
+    critic_loss_[k] =
+        static_cast<double>((batch.weight.transpose().array() * grad_q.array().square()).sum());
+    grad_q.array() *= S(2.0 / static_cast<double>(b)) * batch.weight.transpose().array();
+    critic(k).Backward(grad_q, Mlp<S>::Want::kParameters);
+  });
+  td_errors_ = half_td_[0] + half_td_[1];
+  return (critic_loss_[0] + critic_loss_[1]) / static_cast<double>(b);
 }
 
 template <typename S>
-Td3UpdateStats Td3<S>::Update(const TransitionBatch<S>& batch) {
+Td3UpdateStats Td3<S>::Update(const TransitionBatch<S>& batch, UpdatePhases* phases) {
+  auto lap = [phases](UpdatePhases::Phase phase) {
+    if (phases) phases->Lap(phase);
+  };
   Td3UpdateStats stats;
   ComputeTargets(batch);
   stats.critic_loss = CriticLoss(batch, targets_);
-  critic1_adam_.Step(critic1_.parameters(), critic1_.gradients());
-  critic2_adam_.Step(critic2_.parameters(), critic2_.gradients());
+  lap(UpdatePhases::kCritic);
   ++updates_;
-  if (updates_ % config_.policy_delay == 0) {
+  const bool actor_update = updates_ % config_.policy_delay == 0;
+  // The critics' targets follow after an actor update (Algorithm 1); the actor loss reads the
+  // online critics only, so the averaging is done here, in the same pass as the Adam step.
+  lanes_->Run([&](int k) {
+    const PolyakTarget<S> target{&critic_target(k).parameters(), config_.tau};
+    critic_optimizer(k).StepAndClear(critic(k).parameters(), critic(k).mutable_gradients(),
+                                     actor_update ? &target : nullptr);
+  });
+  lap(UpdatePhases::kOptimizer);
+  if (actor_update) {
     stats.actor_loss = ActorLoss(batch.observation);
-    actor_adam_.Step(actor_.parameters(), actor_.gradients());
-    PolyakUpdate(actor_.parameters(), config_.tau, actor_target_.parameters());
-    PolyakUpdate(critic1_.parameters(), config_.tau, critic1_target_.parameters());
-    PolyakUpdate(critic2_.parameters(), config_.tau, critic2_target_.parameters());
+    lap(UpdatePhases::kActor);
+    actor_adam_.BeginStep();
+    const PolyakTarget<S> target{&actor_target_.parameters(), config_.tau};
+    lanes_->Run([&](int lane) {
+      actor_adam_.StepLane(actor_.parameters(), actor_.mutable_gradients(), lane, &target);
+    });
+    lap(UpdatePhases::kOptimizer);
     stats.actor_updated = true;
   }
   return stats;

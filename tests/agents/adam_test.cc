@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "serl/agents/random.h"
+
 namespace serl {
 namespace {
 
@@ -50,6 +52,48 @@ TEST_CASE("Polyak averaging mixes by tau exactly", "[agents][adam]") {
   CHECK(target[2] == 0.1 * 4.0 + 0.9 * 4.0);
   PolyakUpdate(online, 1.0, target);
   CHECK(target == online);
+}
+
+TEST_CASE("Adam in two lanes and StepAndClear take Step's step bit for bit, Polyak fused",
+          "[agents][adam][lanes]") {
+  const Eigen::Index n = GENERATE(5, 1024, 150021);  // one lane empty; one chunk; many
+  Rng rng(9);
+  auto random = [&](Eigen::Index size) {
+    Eigen::VectorXf v(size);
+    for (float& x : v) x = static_cast<float>(2 * Uniform01(rng) - 1);
+    return v;
+  };
+  const Eigen::VectorXf theta0 = random(n);
+  Adam<float> whole(n, AdamConfig{}), cleared(n, AdamConfig{}), lanes(n, AdamConfig{});
+  Eigen::VectorXf a = theta0, b = theta0, c = theta0;
+  for (int step = 0; step < 3; ++step) {
+    const Eigen::VectorXf g = random(n);
+    Eigen::VectorXf gb = g, gc = g;
+    whole.Step(a, g);
+    cleared.StepAndClear(b, gb);
+    lanes.BeginStep();
+    lanes.StepLane(c, gc, 1);
+    lanes.StepLane(c, gc, 0);
+    CHECK((a.array() == b.array()).all());
+    CHECK((a.array() == c.array()).all());
+    CHECK(gb.norm() == 0.0f);
+    CHECK(gc.norm() == 0.0f);
+  }
+  CHECK((whole.second_moment().array() == lanes.second_moment().array()).all());
+  CHECK(lanes.steps() == 3);
+
+  // With a Polyak target: the same bits as the step, then PolyakUpdate.
+  Eigen::VectorXf target_whole = random(n), target_lanes = target_whole;
+  const Eigen::VectorXf g = random(n);
+  Eigen::VectorXf gb = g, gc = g;
+  whole.Step(a, g);
+  PolyakUpdate(a, 0.1, target_whole);
+  const PolyakTarget<float> polyak{&target_lanes, 0.1};
+  lanes.BeginStep();
+  lanes.StepLane(c, gc, 0, &polyak);
+  lanes.StepLane(c, gc, 1, &polyak);
+  CHECK((a.array() == c.array()).all());
+  CHECK((target_whole.array() == target_lanes.array()).all());
 }
 
 }  // namespace

@@ -95,5 +95,49 @@ TEST_CASE("MLP forward and backward do not allocate once the batch size was seen
   CHECK(counter.count() == 0);
 }
 
+TEST_CASE("MLP backward adds to the gradients until they are cleared", "[agents][mlp]") {
+  Rng rng(5);
+  Mlp<double> net({4, 8, 2}, OutputActivation::kTanh);
+  net.InitPyTorchDefault(rng);
+  const Eigen::MatrixXd x = RandomMatrix(4, 6, rng), c = RandomMatrix(2, 6, rng);
+  net.Forward(x);
+  net.Backward(c);
+  const Eigen::VectorXd once = net.gradients();
+  REQUIRE(once.norm() > 0);
+  net.Backward(c);
+  CHECK((net.gradients() - 2.0 * once).norm() < 1e-12 * once.norm());
+  net.ZeroGradients();
+  CHECK(net.gradients().norm() == 0.0);
+}
+
+// The pieces that lanes run, at the paper's sizes (the row split then falls inside each hidden
+// layer, at a multiple of the matrix kernel's row block), against the whole calls: same bits.
+TEST_CASE("MLP in two lanes computes the whole-batch forward and backward bit for bit",
+          "[agents][mlp][lanes]") {
+  const OutputActivation output = GENERATE(OutputActivation::kLinear, OutputActivation::kTanh);
+  const int batch = GENERATE(32, 256, 7);
+  Rng rng(6);
+  Mlp<float> whole({22, 512, 256, 12}, output);
+  whole.InitPyTorchDefault(rng);
+  Mlp<float> lanes = whole;
+  const Eigen::MatrixXf x = RandomMatrix(22, batch, rng).cast<float>();
+  const Eigen::MatrixXf g = RandomMatrix(12, batch, rng).cast<float>();
+  const Eigen::MatrixXf y = whole.Forward(x);
+  const Eigen::MatrixXf grad_x = whole.Backward(g, Mlp<float>::Want::kBoth);
+
+  // Lane 1 before lane 0 in every layer: the lanes are independent within a layer.
+  lanes.SetInput(x);
+  for (int l = 0; l < lanes.layers(); ++l)
+    for (int lane = 1; lane >= 0; --lane) lanes.ForwardLayerRows(l, lane);
+  CHECK((lanes.Output().array() == y.array()).all());
+  lanes.SetOutputGradient(g);
+  for (int l = lanes.layers() - 1; l >= 0; --l)
+    for (int lane = 1; lane >= 0; --lane) lanes.BackpropagateLayerRows(l, lane);
+  CHECK((lanes.InputGradient().array() == grad_x.array()).all());
+  lanes.AccumulateParameterGradients(1);
+  lanes.AccumulateParameterGradients(0);
+  CHECK((lanes.gradients().array() == whole.gradients().array()).all());
+}
+
 }  // namespace
 }  // namespace serl

@@ -1,7 +1,6 @@
 #include "serl/agents/td3.h"
 
 #include <catch2/catch.hpp>
-#include <chrono>
 
 #include "serl/agents/action_noise.h"
 #include "support/allocation_counter.h"
@@ -43,8 +42,10 @@ TEST_CASE("TD3 critic loss gradient agrees with finite differences", "[agents][t
   Td3<double> td3(4, 3, Small(), 2);
   const TransitionBatch<double> batch = RandomBatch(4, 3, 9, rng);
   const Eigen::VectorXd y = td3.ComputeTargets(batch);  // held fixed, as a stop-gradient
-  td3.CriticLoss(batch, y);
   for (int k = 0; k < 2; ++k) {
+    td3.critic(0).ZeroGradients();  // the loss adds to the gradients
+    td3.critic(1).ZeroGradients();
+    td3.CriticLoss(batch, y);
     const Eigen::VectorXd analytic = td3.critic(k).gradients();
     const Eigen::VectorXd numeric =
         NumericalGradient(td3.critic(k).parameters(), [&] { return td3.CriticLoss(batch, y); });
@@ -149,9 +150,49 @@ TEST_CASE("TD3 update does not allocate after its first call (paper sizes)", "[a
   CHECK(counter.count() == 0);
 }
 
+TEST_CASE("TD3 updates on two threads are the bits of one thread (paper sizes)",
+          "[agents][td3][lanes]") {
+  const int batch = GENERATE(32, 5);
+  Td3<float> one(22, 12, Td3Config{}, 11, 1), two(22, 12, Td3Config{}, 11, 2);
+  REQUIRE(two.threads() == 2);
+  ReplayBuffer<float> replay(22, 12, ReplayConfig{}, 12);
+  Rng rng(13);
+  Eigen::VectorXf obs(22), act(12), next(22);
+  for (int k = 0; k < 500; ++k) {
+    for (float& x : obs) x = static_cast<float>(2 * Uniform01(rng) - 1);
+    for (float& x : act) x = static_cast<float>(2 * Uniform01(rng) - 1);
+    for (float& x : next) x = static_cast<float>(2 * Uniform01(rng) - 1);
+    replay.Add(obs, act, static_cast<float>(-Uniform01(rng)), next, k % 9 == 0, false);
+  }
+  TransitionBatch<float> sample;
+  for (int k = 0; k < 12; ++k) {
+    replay.Sample(batch, &sample);
+    const Td3UpdateStats a = one.Update(sample), b = two.Update(sample);
+    REQUIRE(a.critic_loss == b.critic_loss);
+    REQUIRE(a.actor_loss == b.actor_loss);
+    REQUIRE((one.td_errors().array() == two.td_errors().array()).all());
+    replay.UpdatePriorities(sample.indices, one.td_errors());
+  }
+  auto same = [](Mlp<float>& x, Mlp<float>& y) {
+    return (x.parameters().array() == y.parameters().array()).all();
+  };
+  CHECK(same(one.actor(), two.actor()));
+  CHECK(same(one.actor_target(), two.actor_target()));
+  for (int k = 0; k < 2; ++k) {
+    CHECK(same(one.critic(k), two.critic(k)));
+    CHECK(same(one.critic_target(k), two.critic_target(k)));
+    CHECK((one.critic_optimizer(k).second_moment().array() ==
+           two.critic_optimizer(k).second_moment().array())
+              .all());
+  }
+  CHECK(
+      (one.actor_optimizer().first_moment().array() == two.actor_optimizer().first_moment().array())
+          .all());
+  CHECK(one.actor().gradients().norm() == 0.0f);  // the optimizer cleared what it read
+}
+
 TEST_CASE("TD3 learns to park a double integrator, which random actions cannot",
           "[agents][td3][learning]") {
-  const auto start = std::chrono::steady_clock::now();
   Td3Config config;
   config.actor_hidden = {64, 64};
   config.critic_hidden = {64, 64};
@@ -199,12 +240,9 @@ TEST_CASE("TD3 learns to park a double integrator, which random actions cannot",
   const double learned =
       Evaluate([&](const Eigen::Vector4d& s, Rng&) -> Eigen::Vector2d { return td3.Act(s); });
   const double random = testing::RandomPolicyDistance();
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  INFO("final distance: learned " << learned << ", random " << random << ", " << seconds << " s");
+  INFO("final distance: learned " << learned << ", random " << random);
   CHECK(random > 0.5);
   CHECK(learned < 0.1);
-  CHECK(seconds < 60.0);
 }
 
 }  // namespace

@@ -15,6 +15,14 @@ struct AdamConfig {
 // Adam (Kingma & Ba 2015) with bias correction, as torch.optim.Adam computes it:
 //   m ← β1 m + (1 − β1) g,   v ← β2 v + (1 − β2) g²,
 //   θ ← θ − lr/(1 − β1^t) · m / (√v / √(1 − β2^t) + ε).
+// A target network's parameters that a step also Polyak-averages into (see PolyakUpdate), in
+// the same pass over memory as the step.
+template <typename S>
+struct PolyakTarget {
+  Eigen::Matrix<S, Eigen::Dynamic, 1>* parameters;
+  double tau;
+};
+
 template <typename S>
 class Adam {
  public:
@@ -23,6 +31,15 @@ class Adam {
   Adam(Eigen::Index parameter_count, const AdamConfig& config);
 
   void Step(Vector& parameters, const Vector& gradients);
+  // The same step, leaving the gradients zero for the next accumulation (Mlp::Backward adds);
+  // with `polyak`, then PolyakUpdate(parameters, tau, *target) in the same pass, same bits.
+  void StepAndClear(Vector& parameters, Vector& gradients, const PolyakTarget<S>* polyak = nullptr);
+  // The same step in lanes of a LanePool: BeginStep() once, then StepLane for lane 0 and 1
+  // (at once, if wanted), each on its part of the vectors (split at whole chunks, so the bits
+  // are the same as StepAndClear's).
+  void BeginStep();
+  void StepLane(Vector& parameters, Vector& gradients, int lane,
+                const PolyakTarget<S>* polyak = nullptr);
 
   const AdamConfig& config() const { return config_; }
   std::int64_t steps() const { return t_; }
@@ -32,7 +49,13 @@ class Adam {
   std::int64_t& mutable_steps() { return t_; }
 
  private:
+  // The step on [begin, end), with the factors of BeginStep; clears the gradients if asked.
+  template <typename G>
+  void UpdateRange(Vector& parameters, G& gradients, Eigen::Index begin, Eigen::Index end,
+                   const PolyakTarget<S>* polyak);
+
   AdamConfig config_;
+  S step_size_{0}, inv_sqrt_c2_{0};  // lr/(1 − β1^t), 1/√(1 − β2^t) of the current step
   Vector m_;
   Vector v_;
   std::int64_t t_{0};
@@ -44,6 +67,8 @@ void PolyakUpdate(const Eigen::Matrix<S, Eigen::Dynamic, 1>& online, double tau,
                   Eigen::Matrix<S, Eigen::Dynamic, 1>& target) {
   target = S(tau) * online + S(1.0 - tau) * target;
 }
+// Adam and Polyak work in chunks of this many elements; lanes split at whole chunks.
+inline constexpr Eigen::Index kAdamChunk = 1024;
 
 extern template class Adam<float>;
 extern template class Adam<double>;

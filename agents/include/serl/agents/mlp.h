@@ -5,6 +5,7 @@
 #include <string_view>
 #include <vector>
 
+#include "serl/agents/lane_pool.h"
 #include "serl/agents/random.h"
 
 namespace serl {
@@ -41,8 +42,12 @@ class Mlp {
 
   Vector& parameters() { return params_; }
   const Vector& parameters() const { return params_; }
-  // Gradient of the loss handed to the last Backward, same layout as parameters().
+  // dL/dθ summed over the Backward calls since the gradients were last cleared (as PyTorch's
+  // .grad), same layout as parameters(). Zero at construction; Adam::Step clears it as it
+  // reads it, so that no pass over the buffer is spent zeroing it before each product.
   const Vector& gradients() const { return grads_; }
+  Vector& mutable_gradients() { return grads_; }
+  void ZeroGradients() { grads_.setZero(); }
 
   // y = f(x) for a batch x (inputs × B); the result stays valid until the next Forward.
   template <typename Derived>
@@ -51,18 +56,46 @@ class Mlp {
   // What Backward computes: parameter gradients, the input gradient, or both.
   enum class Want { kParameters, kInput, kBoth };
 
-  // Given dL/dy (outputs × B) for the last Forward's batch, sets gradients() = dL/dθ (unless
+  // Given dL/dy (outputs × B) for the last Forward's batch, adds dL/dθ to gradients() (unless
   // want == kInput) and returns dL/dx (inputs × B; left stale when want == kParameters).
   template <typename Derived>
   Columns Backward(const Eigen::MatrixBase<Derived>& grad_y, Want want = Want::kBoth);
+
+  // Forward and Backward in pieces that the two lanes of a LanePool run at once, each on its
+  // share of every layer's rows (so each lane reads only its share of the weights: at small
+  // batches, reading and packing the weights is what a product costs). Each piece computes
+  // exactly the bits of the whole-batch call. In order: SetInput (it alone may allocate), then
+  // ForwardLayerRows(l, lane) for l = 0, 1, ... with both lanes of a layer done before the
+  // next; SetOutputGradient, then BackpropagateLayerRows(l, lane) from the top layer down to 1
+  // (to 0 for dL/dx); AccumulateParameterGradients(lane) once the deltas are complete.
+  template <typename Derived>
+  void SetInput(const Eigen::MatrixBase<Derived>& x);
+  void ForwardLayerRows(int layer, int lane);
+  template <typename Derived>
+  void SetOutputGradient(const Eigen::MatrixBase<Derived>& grad_y);
+  // δ of layer `layer`'s inputs (W_lᵀ δ_{l+1}, masked by ReLU' below the input layer).
+  void BackpropagateLayerRows(int layer, int lane);
+  void AccumulateParameterGradients(int lane);
+  // The `lane` of the pieces above that means "every row" (what Forward and Backward use).
+  static constexpr int kAllRows = -1;
+  Eigen::Index batch() const { return batch_; }  // of the last SetInput (or Forward)
+  Columns Output() { return activations_.back().leftCols(batch_); }
+  Columns InputGradient() { return deltas_[0].leftCols(batch_); }
+  int layers() const { return static_cast<int>(sizes_.size()) - 1; }
 
   MatrixMap Weight(int layer);
   ConstMatrixMap Weight(int layer) const;
   Eigen::Map<Vector> Bias(int layer);
 
  private:
-  void Reserve(Eigen::Index batch);
-  int layers() const { return static_cast<int>(sizes_.size()) - 1; }
+  // Lane `lane`'s rows of a layer of n units, split at a multiple of the matrix kernel's row
+  // block (mr): the kernel then sums every element in the order the whole product does.
+  static LaneRange LaneRows(Eigen::Index n, int lane) {
+    return lane == kAllRows ? LaneRange{0, n}
+                            : SplitForLane(n, lane, Eigen::internal::gebp_traits<S, S>::mr);
+  }
+
+  void PrepareBatch(Eigen::Index batch);
 
   std::vector<int> sizes_;
   OutputActivation output_;

@@ -1,11 +1,14 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "serl/agents/adam.h"
+#include "serl/agents/lane_pool.h"
 #include "serl/agents/mlp.h"
 #include "serl/agents/random.h"
 #include "serl/agents/replay_buffer.h"
@@ -34,6 +37,14 @@ struct Td3Config {
   bool Validate(std::string* error) const;
 };
 
+// Where an update's time goes, for the training benchmark: a phase ends at each Lap.
+class UpdatePhases {
+ public:
+  virtual ~UpdatePhases() = default;
+  enum Phase { kCritic, kActor, kOptimizer };
+  virtual void Lap(Phase phase) = 0;
+};
+
 struct Td3UpdateStats {
   double critic_loss{0.0};
   double actor_loss{0.0};  // of the last actor update
@@ -43,13 +54,18 @@ struct Td3UpdateStats {
 // Twin critics, clipped double-Q target, target policy smoothing, delayed actor and target
 // updates, importance weights in the critic loss, TD errors handed back for priorities.
 // Actions are in [-1, 1] (tanh actor). Update() allocates nothing after its first call.
+//
+// Every step of an update runs as the two lanes of a LanePool (the twin critics side by side;
+// the actor and the target actor layer by layer, each layer's rows in two halves; the
+// optimizers' vectors in two halves), on `threads` threads. The result does not depend on
+// `threads`, and is bit for bit the one-thread, whole-batch computation.
 template <typename S>
 class Td3 {
  public:
   using Matrix = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
   using Vector = Eigen::Matrix<S, Eigen::Dynamic, 1>;
 
-  Td3(int obs_dim, int act_dim, const Td3Config& config, std::uint64_t seed);
+  Td3(int obs_dim, int act_dim, const Td3Config& config, std::uint64_t seed, int threads = 1);
 
   // The actor's deterministic action for a batch of observations (obs_dim × B).
   template <typename Derived>
@@ -57,23 +73,27 @@ class Td3 {
     return actor_.Forward(observations);
   }
 
-  // One TD3 step on `batch`, in the order of the TD3 paper's Algorithm 1.
-  Td3UpdateStats Update(const TransitionBatch<S>& batch);
+  // One TD3 step on `batch`, in the order of the TD3 paper's Algorithm 1; `phases`, if given,
+  // hears where each phase ends.
+  Td3UpdateStats Update(const TransitionBatch<S>& batch, UpdatePhases* phases = nullptr);
   // |δ| of the last Update's batch, mean over the twin critics: the new priorities.
   const Vector& td_errors() const { return td_errors_; }
 
   // The pieces of Update, public so that tests can check them against finite differences.
   // y = r + γ (1 − terminated) min_k Q'_k(s', clip(π'(s') + clip(ε, −c, c), −1, 1)).
   const Vector& ComputeTargets(const TransitionBatch<S>& batch);
-  // L = (1/B) Σ_i w_i [(Q1_i − y_i)² + (Q2_i − y_i)²]; sets both critics' gradients.
+  // L = (1/B) Σ_i w_i [(Q1_i − y_i)² + (Q2_i − y_i)²]; adds dL/dθ to both critics'
+  // gradients (zero after every Update).
   double CriticLoss(const TransitionBatch<S>& batch, const Vector& targets);
-  // L = −(1/B) Σ_i Q1(s_i, π(s_i)); sets the actor's gradients (the critics' stay as they are).
+  // L = −(1/B) Σ_i Q1(s_i, π(s_i)); adds dL/dθ to the actor's gradients (zero after every
+  // Update); the critics' stay as they are.
   template <typename Derived>
   double ActorLoss(const Eigen::MatrixBase<Derived>& observations);
 
   const Td3Config& config() const { return config_; }
   int obs_dim() const { return obs_dim_; }
   int act_dim() const { return act_dim_; }
+  int threads() const { return lanes_->threads(); }
   std::int64_t updates() const { return updates_; }
 
   // Everything a checkpoint holds, in a fixed order: networks (online, target), optimizers.
@@ -87,6 +107,35 @@ class Td3 {
   std::int64_t& mutable_updates() { return updates_; }
 
  private:
+  // A network's forward pass from its input, and its backward pass down to layer `lowest`
+  // (0: to the input), each large layer's rows split over the lanes. A layer of fewer
+  // multiply-adds than kLaneMacs runs whole on the caller: starting vector work on the other
+  // core costs a few microseconds (measured on AMD EPYC: a 512×22 product at batch 32 took 8 µs
+  // on one core, 12 µs split over two), more than such a lane saves.
+  static constexpr double kLaneMacs = 1e6;
+  bool WorthSplitting(const Mlp<S>& net, int layer) const {
+    return static_cast<double>(net.sizes()[layer]) * net.sizes()[layer + 1] * net.batch() >=
+           kLaneMacs;
+  }
+  void RunForward(Mlp<S>& net) {
+    for (int l = 0; l < net.layers(); ++l) {
+      if (WorthSplitting(net, l)) {
+        lanes_->Run([&](int lane) { net.ForwardLayerRows(l, lane); });
+      } else {
+        net.ForwardLayerRows(l, Mlp<S>::kAllRows);
+      }
+    }
+  }
+  void RunBackward(Mlp<S>& net, int lowest) {
+    for (int l = net.layers() - 1; l >= lowest; --l) {
+      if (WorthSplitting(net, l)) {
+        lanes_->Run([&](int lane) { net.BackpropagateLayerRows(l, lane); });
+      } else {
+        net.BackpropagateLayerRows(l, Mlp<S>::kAllRows);
+      }
+    }
+  }
+
   Td3Config config_;
   int obs_dim_;
   int act_dim_;
@@ -94,12 +143,16 @@ class Td3 {
   Mlp<S> actor_, actor_target_, critic1_, critic2_, critic1_target_, critic2_target_;
   Adam<S> actor_adam_, critic1_adam_, critic2_adam_;
   std::int64_t updates_{0};
+  std::unique_ptr<LanePool> lanes_;
   // Workspaces.
   Matrix critic_input_;  // [s; a], (obs + act) × B
   Matrix next_action_;
   Vector targets_;
   Vector td_errors_;
-  Matrix grad_q_;  // 1 × B
+  std::array<Matrix, 2> grad_q_;   // 1 × B per critic
+  std::array<Vector, 2> half_td_;  // |δ_k| / 2 per critic
+  std::array<double, 2> critic_loss_{};
+  Matrix actor_grad_q_;  // 1 × B
 };
 
 extern template class Td3<float>;
@@ -110,15 +163,20 @@ template <typename Derived>
 double Td3<S>::ActorLoss(const Eigen::MatrixBase<Derived>& observations) {
   const Eigen::Index batch = observations.cols();
   critic_input_.resize(obs_dim_ + act_dim_, batch);  // no-op when the size is unchanged
+  actor_grad_q_.setConstant(1, batch, S(-1.0 / static_cast<double>(batch)));
+  actor_.SetInput(observations);
+  RunForward(actor_);
   critic_input_.topRows(obs_dim_) = observations;
-  critic_input_.bottomRows(act_dim_) = actor_.Forward(observations);
-  const auto q = critic1_.Forward(critic_input_);
-  const double loss = -static_cast<double>(q.sum()) / static_cast<double>(batch);
-  grad_q_.setConstant(1, batch, S(-1.0 / static_cast<double>(batch)));
+  critic_input_.bottomRows(act_dim_) = actor_.Output();
+  critic1_.SetInput(critic_input_);
+  RunForward(critic1_);
   // The critic is only differentiated with respect to its input (dQ/da), never updated here.
-  const auto grad_input = critic1_.Backward(grad_q_, Mlp<S>::Want::kInput);
-  actor_.Backward(grad_input.bottomRows(act_dim_), Mlp<S>::Want::kParameters);
-  return loss;
+  critic1_.SetOutputGradient(actor_grad_q_);
+  RunBackward(critic1_, 0);
+  actor_.SetOutputGradient(critic1_.InputGradient().bottomRows(act_dim_));
+  RunBackward(actor_, 1);
+  lanes_->Run([&](int lane) { actor_.AccumulateParameterGradients(lane); });
+  return -static_cast<double>(critic1_.Output().sum()) / static_cast<double>(batch);
 }
 
 }  // namespace serl
