@@ -7,7 +7,7 @@ add_library(serl_apps
   lib/csv_table.cc lib/gnuplot.cc lib/motion_log_file.cc lib/plant_file.cc
   lib/calibration_report.cc lib/analytic_policy.cc lib/gain_tuning.cc lib/comparison.cc lib/actor_policy.cc lib/sweep.cc lib/sweep_mpi.cc
   lib/run_figures.cc lib/sweep_figures.cc
-  lib/learner.cc lib/td3_learner.cc lib/ppo_learner.cc lib/ssrl_learner.cc
+  lib/learner.cc lib/time_split.cc lib/td3_learner.cc lib/ppo_learner.cc lib/ssrl_learner.cc
   drive_command.cc check_env_command.cc train_command.cc eval_command.cc goals_command.cc
   plot_command.cc log_command.cc calibrate_command.cc tune_command.cc
   compare_command.cc sweep_command.cc)

@@ -16,7 +16,7 @@ namespace po = boost::program_options;
 constexpr char kUsage[] =
     "usage: serl train --preset ours|bl|bl_dm|bl_epn|paper|residual|ppo|ppo_tools|ssrl|\n"
     "                  ssrl_tools [--config FILE] [--robot FILE] [--sim ode|kinematic]\n"
-    "                  [--seed N] [--episodes N] --out DIR [--resume]\n"
+    "                  [--seed N] [--episodes N] [--threads N] --out DIR [--resume]\n"
     "Trains the preset's algorithm (TD3, PPO or SSRL, with the Difficulty Manager and\n"
     "Episodic Noise as the preset says) on the pose-regulation task, writes the run into DIR\n"
     "(config, robot, episodes.csv, evaluations.csv, models/, checkpoint.ckpt), then runs the\n"
@@ -37,6 +37,7 @@ int RunTrain(const CommandArgs& args) {
     std::string preset, config_file, robot_path, sim, out;
     std::uint64_t seed = 0;
     int episodes = 0;
+    int threads = 0;
     po::options_description options("options");
     options.add_options()("preset", po::value(&preset)->default_value("ours"),
                           "data/configs/<preset>.yaml: ours, bl, bl_dm, bl_epn, paper, residual, "
@@ -46,7 +47,10 @@ int RunTrain(const CommandArgs& args) {
         "sim", po::value(&sim), "simulator: ode or kinematic (default: the config's)")(
         "seed", po::value(&seed), "run seed (default: the config's)")(
         "episodes", po::value(&episodes), "training episodes (default: the config's)")(
-        "out", po::value(&out)->required(), "run directory")(
+        "threads", po::value(&threads),
+        "threads of the TD3 update and the test protocol (default: the config's; 0 = all "
+        "cores up to 2); the results do not depend on it")("out", po::value(&out)->required(),
+                                                           "run directory")(
         "resume", po::bool_switch(), "continue DIR from its last checkpoint");
     po::variables_map values;
     if (!ParseCommandLine(args, options, kUsage, &values)) return 0;
@@ -74,6 +78,7 @@ int RunTrain(const CommandArgs& args) {
       robot = LoadRobotFile(ResolveDataPath(config.robot));
     }
     if (values.count("episodes")) config.episodes = episodes;
+    if (values.count("threads")) config.training.threads = threads;
     const double best = Train(config, robot, {out, resume, Joined(args)}, std::cout);
     std::printf("best test success on %s: %.1f%% (%s/best.model)\n",
                 config.training.test_goals.c_str(), 100 * best, out.c_str());

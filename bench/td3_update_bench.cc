@@ -1,17 +1,35 @@
-// TD3 gradient updates per second at the paper's sizes (obs 14, action 12, hidden 512-256), on
-// one thread, one line per configuration for scripts:
+// TD3 gradient updates per second at the paper's sizes (hidden 512-256, action 12, the
+// training observation of 22 values), on one and on two threads, lines for scripts:
 //   td3_update batch=32 delay=2 threads=1 updates_per_s=N gflops=G
+//   td3_update batch=32 delay=2 speedup_2_threads=X
+//
+// The networks, optimizer moments and replay buffer come from a real training run (the ours
+// preset on the ODE robot, seed 1, `warm-up episodes` episodes), restored from its checkpoint:
+// random data would not produce what training produces (dead units, subnormal moments), and a
+// benchmark on it once hid where training spent half its time.
+//
 // GFLOP/s counts the matrix products an update performs (2·m·k·n each): target actor and twin
 // target critics forward; both critics forward and backward (weights and inputs); every
 // `delay` updates the actor forward, critic 1 forward and backward, actor backward. Sampling
-// from a full prioritized buffer and the priority update are inside the timing.
+// from the prioritized buffer and the priority update are inside the timing.
+// Usage: td3_update_bench [seconds per configuration (10)] [warm-up episodes (60)]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <vector>
 
+#include "bench_training.h"
+#include "serl/agents/checkpoint.h"
+#include "serl/agents/float_environment.h"
 #include "serl/agents/replay_buffer.h"
 #include "serl/agents/td3.h"
+#include "serl/apps/atomic_file.h"
+#include "serl/apps/data_paths.h"
+#include "serl/apps/robot_file.h"
+#include "serl/apps/test_protocol.h"
+#include "serl/dynamics/pose_regulation_env.h"
 
 namespace serl {
 namespace {
@@ -24,72 +42,109 @@ double ForwardMacs(const std::vector<int>& sizes) {
 }
 
 double FlopsPerUpdate(int obs, int act, const Td3Config& c, int batch, int delay) {
-  std::vector<int> actor{obs}, critic{obs + act};
-  actor.insert(actor.end(), c.actor_hidden.begin(), c.actor_hidden.end());
-  actor.push_back(act);
-  critic.insert(critic.end(), c.critic_hidden.begin(), c.critic_hidden.end());
-  critic.push_back(1);
-  const double a = ForwardMacs(actor), q = ForwardMacs(critic);
+  const double a = ForwardMacs(LayerSizes(obs, c.actor_hidden, act));
+  const double q = ForwardMacs(LayerSizes(obs + act, c.critic_hidden, 1));
   const double targets = a + 2 * q;
   const double critics = 2 * (q + 2 * q);
   const double actor_step = a + q + 2 * q + 2 * a;
   return 2.0 * batch * (targets + critics + actor_step / delay);
 }
 
-void Run(int batch, int delay, double seconds) {
-  constexpr int kObs = 14, kAct = 12;
-  Td3Config config;
+struct Trained {
+  TrainConfig config;
+  int obs_dim;
+  Sections checkpoint;
+  std::string name;
+};
+
+// An agent and its replay buffer restored from the warm-up run, updating on `threads` threads.
+class Updater {
+ public:
+  Updater(const Trained& trained, const Td3Config& config, int threads)
+      : td3_(trained.obs_dim, kActionSize, config, 1, threads),
+        replay_(trained.obs_dim, kActionSize, trained.config.replay, 2) {
+    RestoreTd3(trained.checkpoint, trained.name, &td3_);
+    RestoreReplay(trained.checkpoint, trained.name, &replay_);
+  }
+  void Update() {
+    replay_.Sample(td3_.config().batch_size, &sample_);
+    td3_.Update(sample_);
+    replay_.UpdatePriorities(sample_.indices, td3_.td_errors());
+  }
+
+ private:
+  Td3<float> td3_;
+  ReplayBuffer<float> replay_;
+  TransitionBatch<float> sample_;
+};
+
+double Median(std::vector<double> x) {
+  std::sort(x.begin(), x.end());
+  return x[x.size() / 2];
+}
+
+// One and two threads timed in alternating slices (five each), so that both see the same
+// machine: it is shared, and its speed drifts by ±30% over a minute.
+void Run(const Trained& trained, int batch, int delay, double seconds) {
+  Td3Config config = trained.config.td3;
   config.batch_size = batch;
   config.policy_delay = delay;
-  Td3<float> td3(kObs, kAct, config, 1);
-  ReplayBuffer<float> replay(kObs, kAct, ReplayConfig{}, 2);
-  Rng rng(3);
-  Eigen::VectorXf obs(kObs), act(kAct), next(kObs);
-  for (std::int64_t k = 0; k < replay.capacity(); ++k) {
-    for (float& x : obs) x = float(2 * Uniform01(rng) - 1);
-    for (float& x : act) x = float(2 * Uniform01(rng) - 1);
-    for (float& x : next) x = float(2 * Uniform01(rng) - 1);
-    replay.Add(obs, act, float(-Uniform01(rng)), next, k % 50 == 0, false);
-  }
-  TransitionBatch<float> sample;
-  auto update = [&] {
-    replay.Sample(batch, &sample);
-    td3.Update(sample);
-    replay.UpdatePriorities(sample.indices, td3.td_errors());
-  };
-  for (int k = 0; k < 2 * delay; ++k) update();  // warm up: workspaces, caches
-  // The median of five timed runs: the machine is shared, single runs vary by ±15%.
+  Updater one(trained, config, 1), two(trained, config, 2);
+  Updater* updaters[2] = {&one, &two};
   using Clock = std::chrono::steady_clock;
-  std::vector<double> rates;
-  for (int run = 0; run < 5; ++run) {
+  std::vector<double> rates[2];
+  for (Updater* u : updaters)
+    for (int k = 0; k < 2 * delay; ++k) u->Update();  // warm up: workspaces, caches
+  for (int slice = 0; slice < 10; ++slice) {
+    Updater& u = *updaters[slice % 2];
     const auto start = Clock::now();
     int updates = 0;
     double elapsed = 0.0;
     // Whole actor periods, so that delay 125 is measured with its share of actor updates.
     do {
-      for (int k = 0; k < delay; ++k) update();
+      for (int k = 0; k < delay; ++k) u.Update();
       updates += delay;
       elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-    } while (elapsed < seconds / 5);
-    rates.push_back(updates / elapsed);
+    } while (elapsed < seconds / 10);
+    rates[slice % 2].push_back(updates / elapsed);
   }
-  std::sort(rates.begin(), rates.end());
-  const double per_s = rates[2];
-  std::printf(
-      "td3_update batch=%d delay=%d threads=1 updates_per_s=%.0f gflops=%.1f"
-      " (median of 5; range %.0f-%.0f)\n",
-      batch, delay, per_s, per_s * FlopsPerUpdate(kObs, kAct, config, batch, delay) * 1e-9,
-      rates.front(), rates.back());
+  const double flops = FlopsPerUpdate(trained.obs_dim, kActionSize, config, batch, delay);
+  for (int t = 0; t < 2; ++t) {
+    const double per_s = Median(rates[t]);
+    std::printf(
+        "td3_update batch=%d delay=%d threads=%d updates_per_s=%.0f gflops=%.1f"
+        " (median of 5; range %.0f-%.0f)\n",
+        batch, delay, t + 1, per_s, per_s * flops * 1e-9,
+        *std::min_element(rates[t].begin(), rates[t].end()),
+        *std::max_element(rates[t].begin(), rates[t].end()));
+  }
+  std::printf("td3_update batch=%d delay=%d speedup_2_threads=%.2f\n", batch, delay,
+              Median(rates[1]) / Median(rates[0]));
+  std::fflush(stdout);
 }
 
 }  // namespace
 }  // namespace serl
 
 int main(int argc, char** argv) {
-  const double seconds = argc > 1 ? std::atof(argv[1]) : 5.0;
+  using namespace serl;
+  FlushSubnormalsOnThisThread();
+  const double seconds = argc > 1 ? std::atof(argv[1]) : 10.0;
+  const int warmup_episodes = argc > 2 ? std::atoi(argv[2]) : 60;
   Eigen::setNbThreads(1);
+  const BenchRun run = TrainForBench("ours", warmup_episodes, 1, nullptr);
+  Trained trained;
+  trained.config = run.config;
+  trained.name = (run.dir / "checkpoint.ckpt").string();
+  trained.checkpoint = UnpackSections(ReadFile(trained.name), "CKPT", trained.name);
+  trained.obs_dim =
+      MakeEnvironment(run.config, LoadRobotFile(ResolveDataPath(run.config.robot)), SimKind::kOde)
+          .ObservationSize();
+  std::printf("state: ours on ODE, seed 1, after %d episodes (%lld steps)\n", warmup_episodes,
+              run.steps);
   for (const auto& [batch, delay] :
        {std::pair{32, 2}, std::pair{32, 125}, std::pair{256, 2}, std::pair{256, 125}})
-    serl::Run(batch, delay, seconds);
+    serl::Run(trained, batch, delay, seconds);
+  std::filesystem::remove_all(run.dir.parent_path());
   return 0;
 }

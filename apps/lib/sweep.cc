@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <map>
 #include <random>
+#include <thread>
 
 #include "serl/apps/atomic_file.h"
 #include "serl/apps/config_error.h"
@@ -144,11 +145,11 @@ std::vector<const SweepRun*> PendingRuns(const std::vector<SweepRun>& runs, cons
   return queue;
 }
 
-int StartRun(const SweepRun& run, const std::string& binary, const fs::path& out,
+int StartRun(const SweepRun& run, const std::string& binary, const fs::path& out, int threads,
              std::ostream& progress) {
   const fs::path log = out / "logs" / (run.dir.filename().string() + ".log");
   const bool resume = fs::exists(run.dir / "checkpoint.ckpt");
-  std::vector<std::string> args{binary, "train"};
+  std::vector<std::string> args{binary, "train", "--threads", std::to_string(threads)};
   if (resume) {
     args.insert(args.end(), {"--resume", "--out", run.dir.string()});
   } else {
@@ -206,12 +207,14 @@ int RunSweepLocally(const std::vector<SweepRun>& runs, const fs::path& out,
     Clock::time_point start;
   };
   std::map<pid_t, Running> running;
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = std::max(1, cores / std::max(1, jobs));
   std::size_t next = 0;
   int failures = 0, finished = 0;
   while (next < queue.size() || !running.empty()) {
     while (next < queue.size() && static_cast<int>(running.size()) < jobs) {
       const SweepRun& run = *queue[next++];
-      running[StartRun(run, serl_binary, out, progress)] = {&run, Clock::now()};
+      running[StartRun(run, serl_binary, out, threads, progress)] = {&run, Clock::now()};
     }
     int status = 0;
     const pid_t pid = waitpid(-1, &status, 0);

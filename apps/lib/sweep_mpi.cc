@@ -14,6 +14,9 @@
 namespace serl {
 namespace {
 
+// A rank runs one run at a time; launchers start one rank per core, so each run gets one.
+constexpr int kThreadsPerRank = 1;
+
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
@@ -49,7 +52,7 @@ Report RunToEnd(const SweepRun& run, int index, const std::string& binary, const
                 const std::string& host) {
   std::ostringstream quiet;
   const auto start = Clock::now();
-  const int pid = StartRun(run, binary, out, quiet);
+  const int pid = StartRun(run, binary, out, kThreadsPerRank, quiet);
   int status = 0;
   waitpid(pid, &status, 0);
   return {index, ExitCode(status), std::chrono::duration<double>(Clock::now() - start).count(),
@@ -91,7 +94,7 @@ int Root(const std::vector<SweepRun>& runs, const fs::path& out, const std::stri
       own_index = index_of(queue[next++]);
       own_start = Clock::now();
       std::ostringstream quiet;
-      own_pid = StartRun(runs[own_index], binary, out, quiet);
+      own_pid = StartRun(runs[own_index], binary, out, kThreadsPerRank, quiet);
       progress << "rank 0 (" << host << "): " << quiet.str() << std::flush;
       busy = true;
     }

@@ -15,7 +15,8 @@ class Td3Learner final : public Learner {
   Td3Learner(const TrainConfig& config, int obs_dim)
       : Learner(config.noise, StreamSeed(config.seed, kExploreStream)),
         loop_(config.training),
-        td3_(obs_dim, kActionSize, config.td3, StreamSeed(config.seed, kAgentStream)),
+        td3_(obs_dim, kActionSize, config.td3, StreamSeed(config.seed, kAgentStream),
+             ResolveThreads(config.training.threads)),
         replay_(obs_dim, kActionSize, config.replay, StreamSeed(config.seed, kReplayStream)),
         input_(obs_dim) {}
 
@@ -38,8 +39,10 @@ class Td3Learner final : public Learner {
     if (replay_.size() < loop_.learning_starts || env_steps % loop_.train_every_steps != 0) return;
     for (int k = 0; k < loop_.gradient_steps; ++k) {
       replay_.Sample(td3_.config().batch_size, &batch_);
-      const Td3UpdateStats stats = td3_.Update(batch_);
+      Lap(TimeSplit::kReplay);
+      const Td3UpdateStats stats = td3_.Update(batch_, time_split_);
       replay_.UpdatePriorities(batch_.indices, td3_.td_errors());
+      Lap(TimeSplit::kReplay);
       critic_loss_sum_ += stats.critic_loss;
       ++critic_updates_;
       if (stats.actor_updated) {

@@ -49,7 +49,8 @@ bool TrainingLoopConfig::Validate(std::string* error) const {
          CheckInRange(error, "gradient_steps", gradient_steps, 0, 1e6) &&
          CheckInRange(error, "checkpoint_every_episodes", checkpoint_every_episodes, 1, 1e9) &&
          CheckInRange(error, "save_every_episodes", save_every_episodes, 1, 1e9) &&
-         CheckInRange(error, "progress_every_episodes", progress_every_episodes, 1, 1e9);
+         CheckInRange(error, "progress_every_episodes", progress_every_episodes, 1, 1e9) &&
+         CheckInRange(error, "threads", threads, 0, 1024);
 }
 
 bool TrainConfig::Validate(std::string* error) const {
@@ -208,6 +209,7 @@ void VisitTrainConfig(ConfigVisitor& v, TrainConfig* c) {
     v.Field("save_every_episodes", &l.save_every_episodes);
     v.Field("test_goals", &l.test_goals);
     v.Field("progress_every_episodes", &l.progress_every_episodes);
+    v.Field("threads", &l.threads);
   });
 }
 

@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <deque>
@@ -14,6 +13,7 @@
 #include <thread>
 
 #include "serl/agents/checkpoint.h"
+#include "serl/agents/lane_pool.h"
 #include "serl/apps/actor_policy.h"
 #include "serl/apps/atomic_file.h"
 #include "serl/apps/config_error.h"
@@ -23,6 +23,7 @@
 #include "serl/apps/robot_file.h"
 #include "serl/apps/run_files.h"
 #include "serl/apps/test_protocol.h"
+#include "serl/apps/time_split.h"
 
 namespace serl {
 namespace {
@@ -80,12 +81,23 @@ class TrainingRun {
       progress_ << "resuming " << dir_.string() << " after episode " << episode_ << " ("
                 << env_steps_ << " steps)\n";
     }
+    if (options_.time_split) {
+      learner_->SetTimeSplit(options_.time_split);
+      options_.time_split->Start();
+    }
     TrainEpisodes();
-    return TestModels();
+    if (!options_.test_models) return 0.0;
+    const double best = TestModels();
+    Lap(TimeSplit::kTestProtocol);
+    return best;
   }
 
  private:
   fs::path CheckpointPath() const { return dir_ / "checkpoint.ckpt"; }
+
+  void Lap(TimeSplit::Part part) {
+    if (options_.time_split) options_.time_split->Lap(part);
+  }
 
   void WriteRunFiles() {
     WriteFileAtomically((dir_ / "config.yaml").string(), TrainConfigText(config_));
@@ -115,7 +127,11 @@ class TrainingRun {
       evaluator_.RecordTraining(result.label);
       recent_.push_back(result.label == EpisodeLabel::kSuccess);
       if (recent_.size() > 50) recent_.pop_front();
-      if (evaluator_.CriteriaMet()) Evaluate();
+      Lap(TimeSplit::kLogging);
+      if (evaluator_.CriteriaMet()) {
+        Evaluate();
+        Lap(TimeSplit::kEvaluations);
+      }
       if (episode_ % config_.training.save_every_episodes == 0)
         SaveModel("every" + std::to_string(config_.training.save_every_episodes));
       if (episode_ % config_.training.checkpoint_every_episodes == 0 ||
@@ -123,6 +139,7 @@ class TrainingRun {
         SaveCheckpoint();
       const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
       ShowProgress(elapsed, env_steps_ - steps_at_start, episode_ - episodes_at_start);
+      Lap(TimeSplit::kLogging);
     }
     if (interactive_) progress_ << "\n";
   }
@@ -132,16 +149,20 @@ class TrainingRun {
     const Pose2 goal = generator_.TrainingGoal(level, goal_rng_);
     env_.Reset(goal, goal_rng_());
     learner_->StartEpisode();
+    Lap(TimeSplit::kEnvironment);
     double episode_return = 0.0;
     Action action;
     for (;;) {
       const Eigen::VectorXd& obs = env_.Observation();
       learner_->Explore(obs, env_steps_, &action);
       observation_ = obs;  // the step overwrites the environment's observation
+      Lap(TimeSplit::kActing);
       const StepResult& step = env_.Step(action);
       episode_return += step.reward;
       ++env_steps_;
+      Lap(TimeSplit::kEnvironment);
       learner_->Learn(observation_, action, step, env_.Observation(), env_steps_);
+      Lap(TimeSplit::kReplay);
       if (step.terminated || step.truncated) {
         learner_->EndEpisode(episode_return);
         return EndOfEpisode(env_, episode_return, step.truncation, classifier_);
@@ -308,20 +329,15 @@ class TrainingRun {
     progress_ << "test protocol: " << models.size() << " model(s) x " << goals.size()
               << " goals on the " << config_.sim << " simulator\n";
     std::vector<TestReport> reports(models.size());
-    std::atomic<std::size_t> next{0};
-    auto worker = [&] {
+    const int threads = config_.training.threads > 0
+                            ? config_.training.threads
+                            : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    ParallelFor(static_cast<int>(models.size()), threads, [&](int m) {
       PoseRegulationEnv env = MakeEnvironment(config_, robot_, sim_);
-      for (std::size_t m; (m = next++) < models.size();) {
-        const std::string path = (dir_ / models[m].file).string();
-        ActorPolicy policy(ParsePolicyFile(ReadFile(path), path).actor);
-        reports[m] = RunTestProtocol(env, goals, policy.AsFunction(), classifier_, false);
-      }
-    };
-    std::vector<std::thread> workers;
-    const unsigned threads =
-        std::max(1u, std::min<unsigned>(std::thread::hardware_concurrency(), models.size()));
-    for (unsigned t = 0; t < threads; ++t) workers.emplace_back(worker);
-    for (std::thread& t : workers) t.join();
+      const std::string path = (dir_ / models[m].file).string();
+      ActorPolicy policy(ParsePolicyFile(ReadFile(path), path).actor);
+      reports[m] = RunTestProtocol(env, goals, policy.AsFunction(), classifier_, false);
+    });
 
     std::ostringstream table;
     table << "model,episode,level,reason,success_rate,success_at_0.1,success_at_0.2,"

@@ -86,6 +86,7 @@ TEST_CASE("Bad config keys and values name the file, the line and the key", "[ap
              Catch::Contains("my.yaml:2: ppo.minibatch_size"));
   CHECK_THAT(ErrorOf("ssrl:\n  buffer_transitions: 0\n"),
              Catch::Contains("my.yaml:2: ssrl.buffer_transitions"));
+  CHECK_THAT(ErrorOf("training:\n  threads: -1\n"), Catch::Contains("my.yaml:2: training.threads"));
 }
 
 TEST_CASE("Goal files: the test set is reproducible and bad files name the line",

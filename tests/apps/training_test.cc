@@ -8,11 +8,14 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 #include <thread>
 
 #include "serl/apps/atomic_file.h"
 #include "serl/apps/command.h"
 #include "serl/apps/csv_table.h"
+#include "serl/apps/time_split.h"
+#include "serl/apps/trainer.h"
 #include "support/temp_paths.h"
 
 namespace serl {
@@ -102,8 +105,9 @@ TEST_CASE("A short training writes every file of its run directory", "[apps][tra
   }
 }
 
-// Runs `config` whole into DIR/whole, and again as a process killed with SIGKILL once past
-// its first checkpoint, then resumed, into DIR/killed: both must write the same files.
+// Runs `config` whole into DIR/whole, and again as a process on two threads killed with SIGKILL
+// once past its first checkpoint, then resumed on one thread, into DIR/killed: both must write
+// the same files.
 void CheckKilledRunResumesIdentically(const fs::path& dir, const fs::path& config) {
   const fs::path whole = dir / "whole", killed = dir / "killed";
   REQUIRE(Run({"train", "--config", config.string(), "--out", whole.string()}) == 0);
@@ -114,7 +118,7 @@ void CheckKilledRunResumesIdentically(const fs::path& dir, const fs::path& confi
   if (child == 0) {
     std::freopen("/dev/null", "w", stdout);
     execl(SERL_BINARY, SERL_BINARY, "train", "--config", config.c_str(), "--out", killed.c_str(),
-          static_cast<char*>(nullptr));
+          "--threads", "2", static_cast<char*>(nullptr));
     _exit(127);
   }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
@@ -136,12 +140,38 @@ void CheckKilledRunResumesIdentically(const fs::path& dir, const fs::path& confi
   REQUIRE(WIFSIGNALED(status));  // killed, not finished
   REQUIRE_FALSE(fs::exists(killed / "tests.csv"));
 
-  REQUIRE(Run({"train", "--out", killed.string(), "--resume"}) == 0);
+  // Resumed on one thread: the thread count changes nothing.
+  REQUIRE(Run({"train", "--out", killed.string(), "--resume", "--threads", "1"}) == 0);
   for (const char* file : {"episodes.csv", "evaluations.csv", "models.csv", "tests.csv",
                            "summary.json", "best.model", "checkpoint.ckpt"}) {
     INFO(file);
     CHECK(ReadFile((killed / file).string()) == ReadFile((whole / file).string()));
   }
+}
+
+TEST_CASE("A timed run charges its wall time to the parts of the training loop",
+          "[apps][training]") {
+  const fs::path dir = Scratch("time_split");
+  TrainConfig config = LoadPreset("ours");
+  ApplyTrainConfigFile(SmallConfig(dir, "kinematic", 6).string(), &config);
+  TimeSplit split;
+  const auto start = std::chrono::steady_clock::now();
+  std::ostringstream progress;
+  const double best =
+      Train(config, RobotParams{}, {(dir / "run").string(), false, "test", &split}, progress);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  CHECK(best >= 0.0);
+  for (TimeSplit::Part part :
+       {TimeSplit::kEnvironment, TimeSplit::kActing, TimeSplit::kReplay, TimeSplit::kCritic,
+        TimeSplit::kActor, TimeSplit::kOptimizer, TimeSplit::kLogging, TimeSplit::kTestProtocol}) {
+    INFO(TimeSplit::Name(part));
+    CHECK(split.seconds(part) > 0.0);
+  }
+  CHECK(split.total_seconds() <= wall);
+  CHECK(split.total_seconds() > 0.8 * wall);  // the parts cover the run
+  CHECK_THAT(split.Percentages(), Catch::StartsWith("environment=") &&
+                                      Catch::Contains(" critic=") && Catch::EndsWith("%"));
 }
 
 TEST_CASE("A run killed at any moment resumes to the same results", "[apps][training][slow]") {

@@ -8,6 +8,7 @@
 #include "serl/agents/action_noise.h"
 #include "serl/agents/checkpoint.h"
 #include "serl/agents/mlp.h"
+#include "serl/apps/time_split.h"
 #include "serl/apps/train_config.h"
 #include "serl/dynamics/pose_regulation_env.h"
 
@@ -50,6 +51,8 @@ class Learner {
   void Save(Sections* sections);
   void Restore(const Sections& sections, const std::string& name);
   double noise_scale() const { return noise_->scale(); }
+  // Where Learn's time goes, when the training loop is timed (none by default).
+  void SetTimeSplit(TimeSplit* split) { time_split_ = split; }
 
  protected:
   virtual void OnEpisodeStart() {}
@@ -61,8 +64,13 @@ class Learner {
     ++diagnostics_;
   }
 
+  void Lap(TimeSplit::Part part) {
+    if (time_split_) time_split_->Lap(part);
+  }
+
   std::unique_ptr<ActionNoise> noise_;
   Rng explore_;
+  TimeSplit* time_split_{nullptr};
   Eigen::VectorXd eps_;  // one step's noise
 
  private:

@@ -45,10 +45,11 @@ bool StartedByMpiLauncher();
 // The runs without summary.json, in order; says "skip" for the others.
 std::vector<const SweepRun*> PendingRuns(const std::vector<SweepRun>& runs,
                                          const std::filesystem::path& out, std::ostream& progress);
-// fork + exec of `serl train` for `run` (resumed when it has a checkpoint), output appended to
-// OUT/logs/<run>.log; returns the child's pid.
+// fork + exec of `serl train --threads THREADS` for `run` (resumed when it has a checkpoint),
+// output appended to OUT/logs/<run>.log; returns the child's pid. Runs side by side share the
+// cores: THREADS is the cores per run (the results do not depend on it).
 int StartRun(const SweepRun& run, const std::string& serl_binary, const std::filesystem::path& out,
-             std::ostream& progress);
+             int threads, std::ostream& progress);
 // The exit code of a child's wait status (128 + signal when killed).
 int ExitCode(int wait_status);
 // Appends the finished run to OUT/sweep.csv (run, exit_code, wall_s, rank, host) and says so.

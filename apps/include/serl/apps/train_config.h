@@ -35,6 +35,9 @@ struct TrainingLoopConfig {
   int save_every_episodes{500};
   std::string test_goals{"goals/test200.csv"};  // under data/, or a path
   int progress_every_episodes{10};              // progress lines when stdout is not a terminal
+  // Threads of the TD3 update and the test protocol; 0: all cores, up to 2 (the update has two
+  // lanes). The results are the same bits for every value.
+  int threads{0};
 
   bool Validate(std::string* error) const;
 };

@@ -8,10 +8,16 @@
 
 namespace serl {
 
+class TimeSplit;
+
 struct TrainOptions {
   std::string run_dir;
   bool resume{false};
   std::string command_line;  // recorded in run.yaml
+  // For benchmarks: where the time goes (none by default), and whether the test protocol runs
+  // after training (without it, Train returns 0).
+  TimeSplit* time_split{nullptr};
+  bool test_models{true};
 };
 
 // A training run in `run_dir` (README "Training runs" lists its files): trains config.episodes
