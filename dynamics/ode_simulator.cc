@@ -84,7 +84,7 @@ struct OdeSimulator::Context {
   ~Context() { dThreadingFreeImplementation(threading); }
 };
 
-// Every ODE handle of one robot world. Signs of hinge2 (ODE-NOTES.md) are confined to
+// Every ODE handle of one robot world. Signs of hinge2 (docs/ode.md) are confined to
 // SetSteerRate/SetSpinRate/PhysicalSteer/SpinRate below.
 struct OdeSimulator::World {
   dWorldID world = nullptr;
@@ -264,7 +264,7 @@ void OdeSimulator::PhysicsStep() {
     const int n = dCollide(geom, w.ground, kMaxContacts, &contact[0].geom, sizeof(dContact));
     for (int k = 0; k < n; ++k) {
       dSurfaceParameters& surface = contact[k].surface;
-      // Approx1: mu is a coefficient, not a force cap in newtons (ODE-NOTES.md).
+      // Approx1: mu is a coefficient, not a force cap in newtons (docs/ode.md).
       surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM | dContactMu2;
       surface.mu = mu;
       surface.mu2 = mu;

@@ -1,4 +1,4 @@
-# The default robot of DESIGN.md ("Robot"): numbers are ours, the paper gives none.
+# The default robot of docs/design.md ("Robot"): numbers are ours, the paper gives none.
 # SI units, radians; body frame x forward, y left; every key is required.
 name: default
 chassis:

@@ -32,7 +32,7 @@ class ActionNoise {
   // Writes one step's noise (already scaled) into `out` (size dim); does not allocate.
   virtual void Sample(Rng& rng, Eigen::Ref<Eigen::VectorXd> out) const = 0;
   // The noise's mean in this episode (already scaled): the episodic noise's scale·ρ, else 0.
-  // PPO shifts its policy's mean by it (DESIGN.md "Baselines of Fig. 3").
+  // PPO shifts its policy's mean by it (docs/design.md "Baselines of Fig. 3").
   virtual void Mean(Eigen::Ref<Eigen::VectorXd> out) const { out.setZero(); }
 
   double scale() const { return scale_; }

@@ -11,7 +11,7 @@ namespace serl {
 struct EvaluatorConfig {
   int window{10};              // W (Table I)
   double eta{0.1};             // η (Table I): evaluate only when |W^F| / |W| < η
-  int evaluation_goals{40};    // N; 20 goals are noisy (DESIGN.md), so 40
+  int evaluation_goals{40};    // N; 20 goals are noisy (docs/design.md "Evaluations"), so 40
   double pass_fraction{0.85};  // T (Table I): pass when successes ≥ T · N
   // After a failed evaluation, wait for a fresh window (true) or evaluate again as soon as the
   // criteria hold, which the paper's condensed sequences of evaluations suggest (false).

@@ -10,7 +10,7 @@
 
 namespace serl {
 
-// Physics of the ODE robot (ODE-NOTES.md has the measurements behind each default).
+// Physics of the ODE robot (docs/ode.md has the measurements behind each default).
 struct OdeConfig {
   double physics_dt_s{0.005};
   double gravity_mps2{9.81};
@@ -22,7 +22,7 @@ struct OdeConfig {
   double suspension_stiffness_npm{2e5};
   double suspension_damping_nspm{4e3};
   // Steering has no position servo in ODE: velocity = kp · angle error, clamped to the rate
-  // limit. kp · dt ≤ 1 does not overshoot (kp · dt = 2.5 oscillates, ODE-NOTES.md).
+  // limit. kp · dt ≤ 1 does not overshoot (kp · dt = 2.5 oscillates, docs/ode.md).
   double steer_gain_per_s{100.0};
   // A chassis faster than this, or tilted beyond this, is an exploded or toppled simulation.
   double max_speed_mps{20.0};

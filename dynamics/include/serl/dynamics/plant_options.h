@@ -9,7 +9,7 @@
 namespace serl {
 
 // How the simulated robot differs from the robot file the controller believes in: parameter
-// mismatch, motor faults and sensor noise (DESIGN.md "Dynamics"). Defaults: none.
+// mismatch, motor faults and sensor noise (docs/design.md "Dynamics"). Defaults: none.
 struct PlantOptions {
   std::array<double, kNumWheels> radius_scale{1.0, 1.0, 1.0, 1.0};  // true r_i / file's r_i
   std::array<double, kNumWheels> steer_offset_rad{};                // added to the file's δ_i

@@ -7,7 +7,7 @@
 
 namespace serl {
 
-// The numbers are ours (DESIGN.md "Robot"); the paper gives none. data/robots/default.yaml
+// The numbers are ours (docs/design.md "Robot"); the paper gives none. data/robots/default.yaml
 // holds the same values, and a test keeps the two equal.
 struct ChassisParams {
   double length_m{0.8};  // along body x
