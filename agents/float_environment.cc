@@ -18,9 +18,17 @@ bool SubnormalsFlushedOnThisThread() {
   const unsigned both = kFlushToZero | kDenormalsAreZero;
   return (_mm_getcsr() & both) == both;
 }
+
+ScopedSubnormalFlush::ScopedSubnormalFlush() : saved_(_mm_getcsr()) {
+  _mm_setcsr(saved_ | kFlushToZero | kDenormalsAreZero);
+}
+
+ScopedSubnormalFlush::~ScopedSubnormalFlush() { _mm_setcsr(saved_); }
 #else
 void FlushSubnormalsOnThisThread() {}
 bool SubnormalsFlushedOnThisThread() { return false; }
+ScopedSubnormalFlush::ScopedSubnormalFlush() : saved_(0) {}
+ScopedSubnormalFlush::~ScopedSubnormalFlush() {}
 #endif
 
 }  // namespace serl

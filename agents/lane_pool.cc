@@ -54,6 +54,9 @@ LanePool::~LanePool() {
 }
 
 void LanePool::Dispatch(void* task, Trampoline call) {
+  // Lane 0 runs on the caller: with the worker's modes, whatever the caller's, so that the
+  // lanes' bits never depend on which thread runs them.
+  const ScopedSubnormalFlush flush;
   if (!worker_.joinable()) {
     for (int lane = 0; lane < kLanes; ++lane) call(task, lane);
     return;

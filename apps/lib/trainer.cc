@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "serl/agents/checkpoint.h"
+#include "serl/agents/float_environment.h"
 #include "serl/agents/lane_pool.h"
 #include "serl/apps/actor_policy.h"
 #include "serl/apps/atomic_file.h"
@@ -42,6 +43,14 @@ std::string Indented(const std::string& text) {
   std::ostringstream out;
   for (std::string line; std::getline(in, line);) out << "  " << line << "\n";
   return out.str();
+}
+
+// The config as it determines a model: the thread count never changes a result (the TD3
+// update gives the same bits on one thread or two), so a model file does not record it, and
+// the same run gives the same bytes on any machine and after a resume on other threads.
+TrainConfig WithoutThreads(TrainConfig config) {
+  config.training.threads = TrainingLoopConfig{}.threads;
+  return config;
 }
 
 class TrainingRun {
@@ -207,7 +216,7 @@ class TrainingRun {
                << "  seed: " << config_.seed << "\n"
                << "  git_revision: " << SourceRevision() << "\n"
                << "config:\n"
-               << Indented(TrainConfigText(config_));
+               << Indented(TrainConfigText(WithoutThreads(config_)));
     WriteFileAtomically((dir_ / "models" / name.str()).string(),
                         PolicyFileBytes(learner_->Actor(), provenance.str()));
     models_log_->Append(std::to_string(episode_) + "," + std::to_string(evaluator_.level()) + "," +
@@ -408,6 +417,7 @@ class TrainingRun {
 
 double Train(const TrainConfig& config, const RobotParams& robot, const TrainOptions& options,
              std::ostream& progress) {
+  const ScopedSubnormalFlush flush;  // the same run from serl, a test or another program
   std::string error;
   if (!config.Validate(&error)) throw ConfigError("config: " + error);
   TrainingRun run(config, robot, options, progress);

@@ -35,15 +35,20 @@ TEST_CASE("Threads the project starts flush subnormals, so Adam's moments do not
   REQUIRE_FALSE(SubnormalsFlushedOnThisThread());
   REQUIRE_FALSE(AdamFlushesSubnormalMoments());
 
-  LanePool pool(2);
-  bool worker_flushes = false, worker_adam_zero = false;
-  pool.Run([&](int lane) {
-    if (lane != 1) return;
-    worker_flushes = SubnormalsFlushedOnThisThread();
-    worker_adam_zero = AdamFlushesSubnormalMoments();
-  });
-  CHECK(worker_flushes);
-  CHECK(worker_adam_zero);
+  // Both lanes, the worker's and the caller's: the caller's modes are restored afterwards.
+  for (const int threads : {1, 2}) {
+    LanePool pool(threads);
+    bool flushes[2] = {false, false}, adam_zero[2] = {false, false};
+    pool.Run([&](int lane) {
+      flushes[lane] = SubnormalsFlushedOnThisThread();
+      adam_zero[lane] = AdamFlushesSubnormalMoments();
+    });
+    CHECK(flushes[0]);
+    CHECK(flushes[1]);
+    CHECK(adam_zero[0]);
+    CHECK(adam_zero[1]);
+    CHECK_FALSE(SubnormalsFlushedOnThisThread());
+  }
 
   // ParallelFor's helper thread (the items are slow enough that it takes some of them).
   std::vector<char> on_helper(8, 0), helper_flushes(8, 0);

@@ -18,4 +18,18 @@ void FlushSubnormalsOnThisThread();
 // True when the calling thread reads and writes subnormals as zero.
 bool SubnormalsFlushedOnThisThread();
 
+// Flushes subnormals on the calling thread while alive, then restores its previous modes: for
+// library entry points (Train, a LanePool step) whose caller may not have set them, so that a
+// run gives the same bits whether it is started by `serl`, a test or another program.
+class ScopedSubnormalFlush {
+ public:
+  ScopedSubnormalFlush();
+  ~ScopedSubnormalFlush();
+  ScopedSubnormalFlush(const ScopedSubnormalFlush&) = delete;
+  ScopedSubnormalFlush& operator=(const ScopedSubnormalFlush&) = delete;
+
+ private:
+  unsigned saved_;
+};
+
 }  // namespace serl

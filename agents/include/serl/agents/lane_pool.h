@@ -15,8 +15,9 @@ namespace serl {
 // depends on the number of threads: with one thread the lanes run one after the other on the
 // caller, with two they run at once, and the results are the same bits either way.
 //
-// The worker spins briefly between Run calls (a TD3 update has several of them a few
-// microseconds apart), then sleeps on a futex so that an idle pool costs no CPU.
+// Both lanes run with subnormals flushed (float_environment.h). The worker spins briefly
+// between Run calls (a TD3 update has several of them a few microseconds apart), then sleeps
+// on a futex so that an idle pool costs no CPU.
 class LanePool {
  public:
   static constexpr int kLanes = 2;
