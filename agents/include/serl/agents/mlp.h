@@ -43,8 +43,8 @@ class Mlp {
   Vector& parameters() { return params_; }
   const Vector& parameters() const { return params_; }
   // dL/dθ summed over the Backward calls since the gradients were last cleared (as PyTorch's
-  // .grad), same layout as parameters(). Zero at construction; Adam::Step clears it as it
-  // reads it, so that no pass over the buffer is spent zeroing it before each product.
+  // .grad), same layout as parameters(). Zero at construction; Adam::StepAndClear clears it as
+  // it reads it, so that no pass over the buffer is spent zeroing it before each product.
   const Vector& gradients() const { return grads_; }
   Vector& mutable_gradients() { return grads_; }
   void ZeroGradients() { grads_.setZero(); }
@@ -62,9 +62,9 @@ class Mlp {
   Columns Backward(const Eigen::MatrixBase<Derived>& grad_y, Want want = Want::kBoth);
 
   // Forward and Backward in pieces that the two lanes of a LanePool run at once, each on its
-  // share of every layer's rows (so each lane reads only its share of the weights: at small
-  // batches, reading and packing the weights is what a product costs). Each piece computes
-  // exactly the bits of the whole-batch call. In order: SetInput (it alone may allocate), then
+  // share of a layer's rows (so each lane reads only its share of the weights: at small
+  // batches, reading and packing the weights is what a product costs) and, for the weight
+  // gradients, of their columns. Each piece computes exactly the bits of the whole call. In order: SetInput (it alone may allocate), then
   // ForwardLayerRows(l, lane) for l = 0, 1, ... with both lanes of a layer done before the
   // next; SetOutputGradient, then BackpropagateLayerRows(l, lane) from the top layer down to 1
   // (to 0 for dL/dx); AccumulateParameterGradients(lane) once the deltas are complete.
