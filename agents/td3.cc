@@ -12,7 +12,8 @@ bool Td3Config::Validate(std::string* error) const {
          CheckPositive(error, "actor_lr", actor_optimizer.learning_rate) &&
          CheckPositive(error, "critic_lr", critic_optimizer.learning_rate) &&
          CheckInRange(error, "gamma", gamma, 0.0, 1.0) &&
-         CheckInRange(error, "tau", tau, 0.0, 1.0) &&
+         // τ = 0 would freeze the targets at their initial networks.
+         CheckPositive(error, "tau", tau) && CheckInRange(error, "tau", tau, 0.0, 1.0) &&
          CheckInRange(error, "batch_size", batch_size, 1, 1 << 16) &&
          CheckInRange(error, "policy_delay", policy_delay, 1, 1 << 20) &&
          CheckNonNegative(error, "target_noise", target_noise) &&

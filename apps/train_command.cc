@@ -58,9 +58,6 @@ int RunTrain(const CommandArgs& args) {
 
     TrainConfig config;
     RobotParams robot;
-    if (!resume && std::filesystem::exists(out + "/config.yaml"))
-      throw ConfigError(out +
-                        ": already holds a run; continue it with --resume or choose another --out");
     if (resume && std::filesystem::exists(out + "/config.yaml")) {
       for (const char* fixed : {"preset", "config", "robot", "sim", "seed"}) {
         if (!values[fixed].defaulted() && values.count(fixed))

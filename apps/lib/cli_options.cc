@@ -2,6 +2,8 @@
 
 #include <iostream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "serl/apps/config_error.h"
 
@@ -17,11 +19,25 @@ bool ParseCommandLine(const CommandArgs& args, const po::options_description& op
   all.add(options);
   po::command_line_parser parser(args);
   parser.options(all);
-  if (positional != nullptr) parser.positional(*positional);
+  // Without positional arguments of its own, a command refuses a stray one (Boost would
+  // otherwise drop it without a word).
+  const po::positional_options_description none;
+  parser.positional(positional != nullptr ? *positional : none);
   po::store(parser.run(), *values);
   if (values->count("help") != 0) {
     std::cout << usage << "\n\n" << all << "\n";
     return false;
+  }
+  // An empty text is never a valid file, directory or name: `--out ''` would write into the
+  // current directory.
+  for (const auto& [name, value] : *values) {
+    const boost::any& held = value.value();
+    bool empty = false;
+    if (const auto* text = boost::any_cast<std::string>(&held)) empty = text->empty();
+    if (const auto* texts = boost::any_cast<std::vector<std::string>>(&held)) {
+      for (const std::string& t : *texts) empty = empty || t.empty();
+    }
+    if (empty) throw ConfigError("--" + name + ": an empty value");
   }
   po::notify(*values);
   return true;

@@ -1,5 +1,7 @@
 #include "serl/apps/train_config.h"
 
+#include <limits>
+
 #include "serl/apps/analytic_policy.h"
 #include "serl/apps/config_error.h"
 #include "serl/apps/data_paths.h"
@@ -63,6 +65,14 @@ bool TrainConfig::Validate(std::string* error) const {
       *error =
           "noise.kind: PPO explores with its own Gaussian policy; expected none or episodic "
           "(the episodic noise shifts the policy's mean)";
+    return false;
+  }
+  // The YAML and the command line read a seed as a signed integer; a negative one would
+  // wrap to 2^64 − n and be recorded so.
+  if (seed > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) {
+    if (error != nullptr)
+      *error = "seed: expected an integer in [0, 2^63), got " +
+               std::to_string(static_cast<std::int64_t>(seed));
     return false;
   }
   return CheckInRange(error, "episodes", episodes, 1, 1e8) && ValidateSub(error, "env", env) &&

@@ -72,16 +72,10 @@ class TrainingRun {
         classifier_(config.Classifier()) {}
 
   double Run() {
+    const bool resumed = CheckRunDirectory();
     fs::create_directories(dir_ / "models");
-    const bool resumed = options_.resume && fs::exists(CheckpointPath());
-    if (options_.resume && !resumed)
-      progress_ << "no checkpoint in " << dir_.string() << ": starting the run from scratch\n";
     std::uint64_t sizes[3] = {0, 0, 0};
-    if (resumed) {
-      LoadCheckpoint(sizes);
-    } else {
-      WriteRunFiles();
-    }
+    if (resumed) LoadCheckpoint(sizes);
     episodes_log_.emplace((dir_ / "episodes.csv").string(), kEpisodesHeader, resumed, sizes[0]);
     evaluations_log_.emplace((dir_ / "evaluations.csv").string(), kEvaluationsHeader, resumed,
                              sizes[1]);
@@ -89,6 +83,11 @@ class TrainingRun {
     if (resumed) {
       progress_ << "resuming " << dir_.string() << " after episode " << episode_ << " ("
                 << env_steps_ << " steps)\n";
+    } else {
+      // A checkpoint at episode 0 before config.yaml marks the run as started, so that a
+      // directory with config.yaml always has a checkpoint to resume from.
+      SaveCheckpoint();
+      WriteRunFiles();
     }
     if (options_.time_split) {
       learner_->SetTimeSplit(options_.time_split);
@@ -103,6 +102,27 @@ class TrainingRun {
 
  private:
   fs::path CheckpointPath() const { return dir_ / "checkpoint.ckpt"; }
+
+  // Whether the run resumes; refuses, before anything is written, a directory that holds a run
+  // without --resume, or one that cannot be resumed exactly (its config or checkpoint lost).
+  bool CheckRunDirectory() const {
+    const bool has_config = fs::exists(dir_ / "config.yaml");
+    const bool has_checkpoint = fs::exists(CheckpointPath());
+    const std::string dir = dir_.string();
+    if (!options_.resume && (has_config || has_checkpoint))
+      throw ConfigError(dir +
+                        ": already holds a run; continue it with --resume or choose "
+                        "another --out");
+    if (options_.resume && has_config && !has_checkpoint)
+      throw ConfigError(dir +
+                        ": holds a run (config.yaml) but no checkpoint.ckpt to resume "
+                        "from; move the directory away to start the run again");
+    if (options_.resume && has_checkpoint && !has_config)
+      throw ConfigError(dir +
+                        ": holds checkpoint.ckpt but no config.yaml, the run's own "
+                        "config; move the directory away to start the run again");
+    return has_checkpoint;
+  }
 
   void Lap(TimeSplit::Part part) {
     if (options_.time_split) options_.time_split->Lap(part);

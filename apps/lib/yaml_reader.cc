@@ -1,6 +1,7 @@
 #include "serl/apps/yaml_reader.h"
 
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "serl/apps/config_error.h"
@@ -9,6 +10,35 @@ namespace serl {
 namespace {
 
 int LineOf(const YAML::Node& node) { return node.Mark().line >= 0 ? node.Mark().line + 1 : 0; }
+
+// yaml-cpp keeps a repeated key and its lookups see the first: a second `td3:` section or a
+// second `gamma:` would be ignored without a word. Rejected instead, at the repetition.
+void RejectRepeatedKeys(const YAML::Node& node, const std::string& name,
+                        const std::string& prefix) {
+  if (node.IsSequence()) {
+    for (const YAML::Node& item : node) RejectRepeatedKeys(item, name, prefix);
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::set<std::string> seen;
+  for (const auto& entry : node) {
+    const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "(a non-scalar key)";
+    if (!seen.insert(key).second) {
+      throw ConfigError(name + ":" + std::to_string(LineOf(entry.first)) + ": " + prefix + key +
+                        ": appears twice in the same mapping");
+    }
+    RejectRepeatedKeys(entry.second, name, prefix + key + ".");
+  }
+}
+
+// What a value that is not of the expected type looked like, for the message.
+std::string Shown(const YAML::Node& node) {
+  if (node.IsNull()) return "an empty value";
+  if (!node.IsScalar()) return node.IsMap() ? "a mapping" : "a list";
+  constexpr std::size_t kLongest = 80;  // a 5 MB line is not echoed back whole
+  const std::string& text = node.Scalar();
+  return "'" + (text.size() <= kLongest ? text : text.substr(0, kLongest) + "...") + "'";
+}
 
 }  // namespace
 
@@ -28,6 +58,7 @@ YamlReader YamlReader::FromString(const std::string& text, const std::string& na
     throw ConfigError(name + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
   if (!root.IsMap()) throw ConfigError(name + ": expected a YAML mapping of keys to values");
+  RejectRepeatedKeys(root, name, "");
   return YamlReader(root, file, "", std::make_shared<std::map<std::string, int>>());
 }
 
@@ -60,7 +91,12 @@ YAML::Node YamlReader::Take(std::string_view key, Presence presence) {
     return value;
   }
   consumed_.insert(std::string(key));
-  (*lines_)[Path(key)] = LineOf(value);
+  int line = LineOf(value);
+  if (value.IsNull()) {  // an empty value's mark is the next token's: take the key's line
+    for (const auto& entry : node_)
+      if (entry.first.IsScalar() && entry.first.Scalar() == key) line = LineOf(entry.first);
+  }
+  (*lines_)[Path(key)] = line;
   return value;
 }
 
@@ -73,8 +109,7 @@ void YamlReader::ReadScalar(std::string_view key, T* value, Presence presence,
     if (!node.IsScalar()) throw YAML::Exception(node.Mark(), "not a scalar");
     *value = node.as<T>();
   } catch (const YAML::Exception&) {
-    Fail(Path(key), "expected " + std::string(expected) + ", got '" +
-                        (node.IsScalar() ? node.Scalar() : std::string("a non-scalar")) + "'");
+    Fail(Path(key), "expected " + std::string(expected) + ", got " + Shown(node));
   }
 }
 
@@ -100,8 +135,7 @@ void YamlReader::Read(std::string_view key, std::vector<int>* value, Presence pr
     try {
       parsed.push_back(item.as<int>());
     } catch (const YAML::Exception&) {
-      Fail(Path(key), "expected a list of integers, got '" +
-                          (item.IsScalar() ? item.Scalar() : std::string("a non-scalar")) + "'");
+      Fail(Path(key), "expected a list of integers, got " + Shown(item));
     }
   }
   *value = parsed;

@@ -37,6 +37,10 @@ TEST_CASE("serl drive rejects bad arguments with a usage error", "[apps][cli]") 
   CHECK(RunDrive({"--twist", "0,0,1", "--sim", "mujoco"}) == 1);
   CHECK(RunDrive({"--twist", "0,0,1", "--robot", "/nonexistent.yaml"}) == 1);
   CHECK(RunDrive({"--twist", "0,0,1", "--bogus"}) == 2);
+  CHECK(RunDrive({"--twist", "0,0,1", "stray"}) == 2);      // a positional it does not take
+  CHECK(RunDrive({"--twist", "0,0,1", "--csv", ""}) == 1);  // an empty path
+  CHECK(RunGoals({"--seed", "1", "--count", "3", "--out", ""}) == 1);
+  CHECK(RunTrain({"--preset", "bl", "--out", ""}) == 1);
   CHECK(RunDrive({"--help"}) == 0);
 }
 

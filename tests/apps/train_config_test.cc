@@ -87,6 +87,9 @@ TEST_CASE("Bad config keys and values name the file, the line and the key", "[ap
   CHECK_THAT(ErrorOf("ssrl:\n  buffer_transitions: 0\n"),
              Catch::Contains("my.yaml:2: ssrl.buffer_transitions"));
   CHECK_THAT(ErrorOf("training:\n  threads: -1\n"), Catch::Contains("my.yaml:2: training.threads"));
+  CHECK_THAT(ErrorOf("seed: -1\n"),
+             Catch::Contains("my.yaml:1: seed: expected an integer in [0, 2^63), got -1"));
+  CHECK_THAT(ErrorOf("td3:\n  tau: 0\n"), Catch::Contains("my.yaml:2: td3.tau"));
 }
 
 TEST_CASE("Goal files: the test set is reproducible and bad files name the line",

@@ -149,6 +149,28 @@ void CheckKilledRunResumesIdentically(const fs::path& dir, const fs::path& confi
   }
 }
 
+TEST_CASE("A run directory that cannot be resumed exactly is refused and left untouched",
+          "[apps][training]") {
+  const fs::path dir = Scratch("refuse");
+  const fs::path config = SmallConfig(dir, "kinematic", 4);
+  const fs::path run = dir / "run";
+  // --resume on a directory that does not exist yet starts the run (the main job's first call).
+  REQUIRE(Run({"train", "--config", config.string(), "--out", run.string(), "--resume"}) == 0);
+  REQUIRE(fs::exists(run / "checkpoint.ckpt"));
+  CHECK(Run({"train", "--config", config.string(), "--out", run.string()}) == 1);  // no --resume
+  for (const char* lost : {"config.yaml", "checkpoint.ckpt"}) {
+    INFO(lost);
+    const fs::path copy = dir / (std::string("without_") + lost);
+    fs::copy(run, copy, fs::copy_options::recursive);
+    fs::remove(copy / lost);
+    const std::string episodes = ReadFile((copy / "episodes.csv").string());
+    const auto files = std::distance(fs::recursive_directory_iterator(copy), {});
+    CHECK(Run({"train", "--out", copy.string(), "--resume"}) == 1);
+    CHECK(ReadFile((copy / "episodes.csv").string()) == episodes);
+    CHECK(std::distance(fs::recursive_directory_iterator(copy), {}) == files);
+  }
+}
+
 TEST_CASE("A timed run charges its wall time to the parts of the training loop",
           "[apps][training]") {
   const fs::path dir = Scratch("time_split");
