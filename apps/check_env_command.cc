@@ -39,6 +39,7 @@ int RunCheckEnv(const CommandArgs& args) {
         "observation layout: paper (14) or paper_steer (22)");
     po::variables_map values;
     if (!ParseCommandLine(args, options, kUsage, &values)) return 0;
+    RequireOptionInRange("episodes", checker.random_episodes, 1, 10000);
 
     EnvConfig config;
     if (!Parse(reference_name, &config.wheel_reference))

@@ -30,8 +30,8 @@ int RunGoals(const CommandArgs& args) {
         "out", po::value(&out)->required(), "goal file to write");
     po::variables_map values;
     if (!ParseCommandLine(args, options, kUsage, &values)) return 0;
-    if (count <= 0) throw ConfigError("--count: expected a positive number");
-    if (!(range > 0)) throw ConfigError("--range: expected a positive number");
+    RequireOptionInRange("count", count, 1, 1e6);
+    RequireOptionInRange("range", range, 1e-3, 1000.0);
     WriteFileAtomically(out, GoalFileText(MakeTestGoals(seed, count, range)));
     std::printf("%d goals in %s\n", count, out.c_str());
     return 0;

@@ -46,7 +46,7 @@ int RunLog(const CommandArgs& args) {
     Excitation excitation;
     if (!Parse(excitation_name, &excitation))
       throw ConfigError("--excitation: expected sweep or random, got '" + excitation_name + "'");
-    if (!(seconds > 0.0)) throw ConfigError("--seconds: expected a positive number");
+    RequireOptionInRange("seconds", seconds, 1.0, 86400.0);
 
     const RobotParams robot = LoadRobotFile(robot_path);
     const PlantOptions plant =

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "serl/apps/config_error.h"
+#include "serl/kinematics/validate.h"
 
 namespace serl {
 
@@ -41,6 +42,11 @@ bool ParseCommandLine(const CommandArgs& args, const po::options_description& op
   }
   po::notify(*values);
   return true;
+}
+
+void RequireOptionInRange(const std::string& option, double value, double lo, double hi) {
+  std::string error;
+  if (!CheckInRange(&error, "--" + option, value, lo, hi)) throw ConfigError(error);
 }
 
 Twist2 ParseTwist(const std::string& text, const std::string& option) {

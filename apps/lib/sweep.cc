@@ -102,10 +102,21 @@ std::vector<SweepRun> LoadSweepFile(const std::string& path, const fs::path& out
   file.Read("seeds", &default_seeds, Presence::kOptional);
   file.Read("sim", &sim, Presence::kOptional);
   file.Read("episodes", &episodes, Presence::kOptional);
+  if (file.Has("episodes") && !(episodes >= 1 && episodes <= 100'000'000))
+    file.Fail("episodes", "expected an integer in [1, 1e8], got " + std::to_string(episodes));
   YamlReader groups = file.Map("runs");
   std::vector<SweepRun> runs;
   for (const std::string& name : groups.Keys()) {
     YamlReader group = groups.Map(name);
+    // A group names directories under --out: `../x` or `/x` would write outside it.
+    const bool plain = !name.empty() && name != "." && name != ".." &&
+                       name.find_first_not_of(
+                           "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                           "0123456789_.-") == std::string::npos;
+    if (!plain)
+      groups.Fail(groups.Path(name),
+                  "a group name must be letters, digits, '_', '.' or '-' (it names directories "
+                  "under --out)");
     std::string preset, config, robot;
     std::vector<int> seeds = default_seeds;
     group.Read("preset", &preset, Presence::kRequired);
@@ -115,6 +126,8 @@ std::vector<SweepRun> LoadSweepFile(const std::string& path, const fs::path& out
     group.Finish();
     if (seeds.empty()) group.Fail(group.Path("seeds"), "expected at least one seed");
     for (int seed : seeds) {
+      if (seed < 0)
+        group.Fail(group.Path("seeds"), "expected seeds >= 0, got " + std::to_string(seed));
       SweepRun run{name, seed, {"--preset", preset, "--seed", std::to_string(seed)}, {}};
       if (!config.empty()) run.train_args.insert(run.train_args.end(), {"--config", config});
       if (!robot.empty()) run.train_args.insert(run.train_args.end(), {"--robot", robot});

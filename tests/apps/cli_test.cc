@@ -41,6 +41,14 @@ TEST_CASE("serl drive rejects bad arguments with a usage error", "[apps][cli]") 
   CHECK(RunDrive({"--twist", "0,0,1", "--csv", ""}) == 1);  // an empty path
   CHECK(RunGoals({"--seed", "1", "--count", "3", "--out", ""}) == 1);
   CHECK(RunTrain({"--preset", "bl", "--out", ""}) == 1);
+  // Numbers out of their bounds: infinite, huge, zero.
+  CHECK(RunDrive({"--twist", "0,0,1", "--seconds", "inf"}) == 1);
+  CHECK(RunDrive({"--twist", "0,0,1", "--seconds", "1e9"}) == 1);
+  CHECK(RunGoals({"--seed", "1", "--count", "3", "--range", "inf", "--out",
+                  TempPath("inf_goals.csv")}) == 1);
+  CHECK_FALSE(std::filesystem::exists(TempPath("inf_goals.csv")));
+  CHECK(RunCheckEnv({"--sim", "kinematic", "--episodes", "0"}) == 1);
+  CHECK(RunLog({"--sim", "kinematic", "--seconds", "1e9", "--out", TempPath("huge_log.csv")}) == 1);
   CHECK(RunDrive({"--help"}) == 0);
 }
 

@@ -149,6 +149,21 @@ TEST_CASE("bad sweep files name the file, the line and the key", "[apps][sweep]"
   CHECK_THROWS_WITH(LoadSweepFile(path, dir), Catch::Contains("runs"));
   WriteFileAtomically(path, "runs:\n  ours: {config: x.yaml}\n");
   CHECK_THROWS_WITH(LoadSweepFile(path, dir), Catch::Contains("runs.ours.preset"));
+  // Paths out of --out, no episodes, negative seeds.
+  for (const char* name : {"../x", "/tmp/x", "a/b", "..", "''"}) {
+    INFO(name);
+    WriteFileAtomically(path, std::string("runs:\n  ") + name + ": {preset: ours}\n");
+    CHECK_THROWS_WITH(LoadSweepFile(path, dir),
+                      Catch::Contains("bad.yaml:2") && Catch::Contains("a group name must be"));
+  }
+  for (const char* episodes : {"0", "-1"}) {
+    WriteFileAtomically(path,
+                        std::string("episodes: ") + episodes + "\nruns:\n  ours: {preset: ours}\n");
+    CHECK_THROWS_WITH(LoadSweepFile(path, dir), Catch::Contains("bad.yaml:1: episodes"));
+  }
+  WriteFileAtomically(path, "runs:\n  ours: {preset: ours, seeds: [1, -2]}\n");
+  CHECK_THROWS_WITH(LoadSweepFile(path, dir), Catch::Contains("bad.yaml:2") &&
+                                                  Catch::Contains("expected seeds >= 0, got -2"));
   fs::remove_all(dir);
 }
 

@@ -16,6 +16,11 @@ bool ParseCommandLine(
     const std::string& usage, boost::program_options::variables_map* values,
     const boost::program_options::positional_options_description* positional = nullptr);
 
+// Throws ConfigError "--option: expected a number in [lo, hi], got v" unless v is finite and
+// in [lo, hi]: every numeric option has bounds (an infinite --seconds ran 0 steps, a huge
+// one ran out of memory).
+void RequireOptionInRange(const std::string& option, double value, double lo, double hi);
+
 // "VX,VY,W" → Twist2; throws ConfigError naming the option.
 Twist2 ParseTwist(const std::string& text, const std::string& option);
 
