@@ -121,6 +121,10 @@ AdamState<S> GetAdam(ByteReader& r, Adam<S>& expected, const std::string& what) 
     Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic> v = r.GetMatrix<S>(what + " moments");
     if (v.cols() != 1 || v.rows() != expected.first_moment().size())
       r.Fail(what + ": moments of the wrong length");
+    // A NaN moment would turn every parameter it touches into NaN at the next step.
+    if (!v.allFinite()) r.Fail(what + ": non-finite moments");
+    if ((v.array() < S(0)).any() && moment == &state.second)
+      r.Fail(what + ": negative second moments");
     *moment = v;
   }
   return state;

@@ -4,12 +4,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <deque>
 #include <filesystem>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include "serl/agents/checkpoint.h"
@@ -69,13 +71,19 @@ class TrainingRun {
         eval_rng_(StreamSeed(config.seed, kEvalStream)),
         generator_(config.goals),
         evaluator_(config.evaluator),
-        classifier_(config.Classifier()) {}
+        classifier_(config.Classifier()),
+        // Read now, before the run directory exists: a missing goal file found after training
+        // would leave a directory that blocks the rerun.
+        test_goals_(LoadGoalFile(ResolveDataPath(config.training.test_goals))) {}
 
   double Run() {
     const bool resumed = CheckRunDirectory();
     fs::create_directories(dir_ / "models");
     std::uint64_t sizes[3] = {0, 0, 0};
-    if (resumed) LoadCheckpoint(sizes);
+    if (resumed) {
+      LoadCheckpoint(sizes);
+      CheckLogsHold(sizes);
+    }
     episodes_log_.emplace((dir_ / "episodes.csv").string(), kEpisodesHeader, resumed, sizes[0]);
     evaluations_log_.emplace((dir_ / "evaluations.csv").string(), kEvaluationsHeader, resumed,
                              sizes[1]);
@@ -223,6 +231,7 @@ class TrainingRun {
   }
 
   void SaveModel(const std::string& reason) {
+    CheckActorFinite();
     std::ostringstream name;
     name << "ep" << std::setw(6) << std::setfill('0') << episode_ << "_" << reason << ".policy";
     std::ostringstream provenance;
@@ -245,6 +254,15 @@ class TrainingRun {
 
   void LogEpisode(const EpisodeResult& r) {
     const LearnerDiagnostics learned = learner_->TakeDiagnostics();
+    // A diverged learner stops the run here, before a NaN reaches episodes.csv, a model or
+    // the checkpoint; checkpoint.ckpt keeps the last good state.
+    const std::pair<const char*, double> values[] = {
+        {"return", r.episode_return},
+        {"final distance", r.distances.final_linear_m + r.distances.final_angular_rad},
+        {"learner loss", learned.loss},
+        {"learner statistic", learned.statistic}};
+    for (const auto& [what, value] : values)
+      if (!std::isfinite(value)) Diverged(std::string("a non-finite ") + what);
     std::ostringstream row;
     row << std::setprecision(7) << episode_ << "," << env_steps_ << "," << evaluator_.level() << ","
         << r.goal.x_m << "," << r.goal.y_m << "," << r.goal.theta_rad << ","
@@ -278,7 +296,21 @@ class TrainingRun {
 
   // ---- checkpoints ----
 
+  [[noreturn]] void Diverged(const std::string& what) const {
+    throw std::runtime_error(
+        dir_.string() + ": training diverged in episode " + std::to_string(episode_) + " (" + what +
+        "); nothing of it was written, and checkpoint.ckpt still holds "
+        "episode " +
+        std::to_string(checkpoint_episode_) + " (lower the learning rates or reward weights)");
+  }
+
+  void CheckActorFinite() const {
+    if (!learner_->Actor().parameters().allFinite()) Diverged("non-finite actor parameters");
+  }
+
   void SaveCheckpoint() {
+    CheckActorFinite();
+    checkpoint_episode_ = episode_;
     Sections sections;
     learner_->Save(&sections);
     SaveRng("goals", goal_rng_, &sections);
@@ -319,8 +351,23 @@ class TrainingRun {
     RestoreRng(sections, name, "goals", &goal_rng_);
     RestoreRng(sections, name, "evaluation", &eval_rng_);
     episode_ = episode;
+    checkpoint_episode_ = episode;
     env_steps_ = env_steps;
     evaluator_.Restore(level, window);
+  }
+
+  // Every log must still hold what the checkpoint counted, checked for all three before any
+  // is cut back to its checkpointed size.
+  void CheckLogsHold(const std::uint64_t sizes[3]) const {
+    const char* names[3] = {"episodes.csv", "evaluations.csv", "models.csv"};
+    for (int k = 0; k < 3; ++k) {
+      const fs::path log = dir_ / names[k];
+      if (!fs::exists(log) || fs::file_size(log) < sizes[k])
+        throw ConfigError(log.string() + ": " +
+                          (fs::exists(log) ? "shorter than" : "missing, unlike") +
+                          " at the last checkpoint (" + std::to_string(sizes[k]) +
+                          " bytes); the run cannot be resumed exactly");
+    }
   }
 
   // ---- the test protocol on every saved model ----
@@ -353,7 +400,7 @@ class TrainingRun {
       SaveModel("final");
       models = SavedModels();
     }
-    const std::vector<Pose2> goals = LoadGoalFile(ResolveDataPath(config_.training.test_goals));
+    const std::vector<Pose2>& goals = test_goals_;
     fs::create_directories(dir_ / "test");
     progress_ << "test protocol: " << models.size() << " model(s) x " << goals.size()
               << " goals on the " << config_.sim << " simulator\n";
@@ -425,9 +472,11 @@ class TrainingRun {
   GoalGenerator generator_;
   DifficultyEvaluator evaluator_;
   ClassifierConfig classifier_;
+  std::vector<Pose2> test_goals_;
   std::optional<CsvLog> episodes_log_, evaluations_log_, models_log_;
   Eigen::VectorXd observation_;
   int episode_{0};
+  int checkpoint_episode_{0};  // of the last checkpoint written or restored
   std::int64_t env_steps_{0};
   std::deque<bool> recent_;
   bool interactive_{isatty(STDOUT_FILENO) != 0};

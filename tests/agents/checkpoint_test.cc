@@ -1,6 +1,7 @@
 #include "serl/agents/checkpoint.h"
 
 #include <catch2/catch.hpp>
+#include <limits>
 
 namespace serl {
 namespace {
@@ -112,6 +113,23 @@ TEST_CASE("Truncated and corrupt checkpoints are rejected, never crash", "[agent
   // The failed loads left the target untouched.
   Learner fresh(3);
   CHECK(target.td3.actor().parameters() == fresh.td3.actor().parameters());
+}
+
+TEST_CASE("A checkpoint with a valid CRC but a NaN Adam moment is rejected, the target untouched",
+          "[agents][checkpoint]") {
+  for (const int optimizer : {0, 1, 2}) {
+    Learner learner(6);
+    learner.Train(12);
+    Adam<float>& adam = optimizer == 0 ? learner.td3.actor_optimizer()
+                                       : learner.td3.critic_optimizer(optimizer - 1);
+    adam.first_moment()[5] = std::numeric_limits<float>::quiet_NaN();
+    const std::string bytes = learner.Save();
+    Learner target(7), fresh(7);
+    CHECK_THAT(ErrorOf([&] { target.Load(bytes); }),
+               Catch::Contains("test.ckpt") && Catch::Contains("non-finite moments"));
+    CHECK(target.td3.actor().parameters() == fresh.td3.actor().parameters());
+    CHECK(target.td3.actor_optimizer().steps() == 0);
+  }
 }
 
 TEST_CASE("A checkpoint of other shapes is rejected naming the network", "[agents][checkpoint]") {

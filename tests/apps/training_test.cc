@@ -158,17 +158,43 @@ TEST_CASE("A run directory that cannot be resumed exactly is refused and left un
   REQUIRE(Run({"train", "--config", config.string(), "--out", run.string(), "--resume"}) == 0);
   REQUIRE(fs::exists(run / "checkpoint.ckpt"));
   CHECK(Run({"train", "--config", config.string(), "--out", run.string()}) == 1);  // no --resume
-  for (const char* lost : {"config.yaml", "checkpoint.ckpt"}) {
+  for (const char* lost : {"config.yaml", "checkpoint.ckpt", "evaluations.csv", "models.csv"}) {
     INFO(lost);
     const fs::path copy = dir / (std::string("without_") + lost);
     fs::copy(run, copy, fs::copy_options::recursive);
     fs::remove(copy / lost);
     const std::string episodes = ReadFile((copy / "episodes.csv").string());
+    REQUIRE(episodes.size() > 100);
     const auto files = std::distance(fs::recursive_directory_iterator(copy), {});
     CHECK(Run({"train", "--out", copy.string(), "--resume"}) == 1);
     CHECK(ReadFile((copy / "episodes.csv").string()) == episodes);
     CHECK(std::distance(fs::recursive_directory_iterator(copy), {}) == files);
   }
+}
+
+TEST_CASE("A diverging run stops before a NaN is written; its checkpoint stays good",
+          "[apps][training]") {
+  const fs::path dir = Scratch("diverge");
+  const fs::path config =
+      SmallConfig(dir, "kinematic", 12, "td3:\n  critic_lr: 1.0e30\n  actor_lr: 1.0e30\n");
+  const fs::path run = dir / "run";
+  CHECK(Run({"train", "--config", config.string(), "--out", run.string()}) == 1);
+  const std::string episodes = ReadFile((run / "episodes.csv").string());
+  CHECK(episodes.find("nan") == std::string::npos);
+  CHECK(episodes.find("inf") == std::string::npos);
+  CHECK(CsvTable::Read((run / "episodes.csv").string()).rows() < 12);
+  // The checkpoint restores, and the run resumes into the same divergence: an error again.
+  CHECK(Run({"train", "--out", run.string(), "--resume"}) == 1);
+  CHECK(ReadFile((run / "episodes.csv").string()) == episodes);
+}
+
+TEST_CASE("A missing test goal file is an error before the run directory exists",
+          "[apps][training]") {
+  const fs::path dir = Scratch("no_goals");
+  const fs::path config = SmallConfig(dir, "kinematic", 2);
+  fs::remove(dir / "goals.csv");
+  CHECK(Run({"train", "--config", config.string(), "--out", (dir / "run").string()}) == 1);
+  CHECK_FALSE(fs::exists(dir / "run"));
 }
 
 TEST_CASE("A timed run charges its wall time to the parts of the training loop",
