@@ -346,7 +346,16 @@ class TrainingRun {
       window.push_back(static_cast<EpisodeLabel>(label));
     }
     for (int k = 0; k < 3; ++k) sizes[k] = r.Get<std::uint64_t>("log size");
+    if (!r.AtEnd()) r.Fail("trailing bytes");
     if (episode < 0 || env_steps < 0 || level < 0) r.Fail("negative counters");
+    // A valid CRC does not make the counters plausible: a run takes at most max_steps steps
+    // an episode and passes at most one level an episode.
+    if (episode > 100'000'000) r.Fail("episode " + std::to_string(episode) + " beyond 1e8");
+    if (env_steps > static_cast<std::int64_t>(episode) * config_.env.max_steps)
+      r.Fail(std::to_string(env_steps) + " environment steps in " + std::to_string(episode) +
+             " episodes of at most " + std::to_string(config_.env.max_steps));
+    if (level > episode)
+      r.Fail("level " + std::to_string(level) + " after " + std::to_string(episode) + " episodes");
     learner_->Restore(sections, name);
     RestoreRng(sections, name, "goals", &goal_rng_);
     RestoreRng(sections, name, "evaluation", &eval_rng_);

@@ -7,10 +7,12 @@
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <sstream>
 #include <thread>
 
+#include "serl/agents/checkpoint.h"
 #include "serl/apps/atomic_file.h"
 #include "serl/apps/command.h"
 #include "serl/apps/csv_table.h"
@@ -186,6 +188,36 @@ TEST_CASE("A diverging run stops before a NaN is written; its checkpoint stays g
   // The checkpoint restores, and the run resumes into the same divergence: an error again.
   CHECK(Run({"train", "--out", run.string(), "--resume"}) == 1);
   CHECK(ReadFile((run / "episodes.csv").string()) == episodes);
+}
+
+TEST_CASE("A checkpoint with a valid CRC but absurd counters is refused, the run untouched",
+          "[apps][training]") {
+  const fs::path dir = Scratch("absurd");
+  const fs::path run = dir / "run";
+  REQUIRE(Run({"train", "--config", SmallConfig(dir, "kinematic", 3).string(), "--out",
+               run.string()}) == 0);
+  const std::string good = ReadFile((run / "checkpoint.ckpt").string());
+  const std::string episodes = ReadFile((run / "episodes.csv").string());
+  // The trainer section starts with episode (int32), environment steps (int64), level (int32).
+  auto patched = [&](std::size_t offset, auto value, const std::string& tail) {
+    Sections sections = UnpackSections(good, "CKPT", "good");
+    std::string& trainer = sections["trainer"];
+    std::memcpy(trainer.data() + offset, &value, sizeof value);
+    trainer += tail;
+    return PackSections("CKPT", sections);
+  };
+  const std::pair<std::string, std::string> cases[] = {
+      {patched(0, std::int32_t{2147483647}, ""), "beyond 1e8"},
+      {patched(4, std::int64_t{1} << 62, ""), "environment steps in 3 episodes"},
+      {patched(12, std::int32_t{1000000000}, ""), "after 3 episodes"},
+      {patched(0, std::int32_t{3}, "xyz"), "trailing bytes"}};
+  for (const auto& [bytes, message] : cases) {
+    INFO(message);
+    WriteFileAtomically((run / "checkpoint.ckpt").string(), bytes);
+    CHECK(Run({"train", "--out", run.string(), "--resume", "--episodes", "5"}) == 1);
+    CHECK(ReadFile((run / "episodes.csv").string()) == episodes);
+    CHECK(ReadFile((run / "checkpoint.ckpt").string()) == bytes);
+  }
 }
 
 TEST_CASE("A missing test goal file is an error before the run directory exists",
