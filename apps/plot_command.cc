@@ -62,6 +62,12 @@ int RunPlot(const CommandArgs& args) {
     if (!ParseCommandLine(args, options, kUsage, &values, &positional)) return 0;
     if (dirs.empty()) throw ConfigError("no run directory given (see serl plot --help)");
     if (window < 1) throw ConfigError("--window: expected a positive number");
+    // Every directory is checked before any figure directory is made.
+    for (const std::string& dir : dirs) {
+      if (!fs::is_directory(dir)) throw ConfigError(dir + ": no such run or sweep directory");
+      if (!IsSweepDirectory(dir) && !fs::exists(fs::path(dir) / "episodes.csv"))
+        throw ConfigError(dir + ": holds no run (episodes.csv) and no sweep (sweep.csv)");
+    }
     const std::size_t sweeps = static_cast<std::size_t>(std::count_if(
         dirs.begin(), dirs.end(), [](const std::string& d) { return IsSweepDirectory(d); }));
     if (sweeps > 0 && sweeps < dirs.size())

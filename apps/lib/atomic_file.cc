@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -45,6 +46,9 @@ void WriteFileAtomically(const std::string& path, std::string_view contents) {
 }
 
 std::string ReadFile(const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error))
+    throw std::runtime_error(path + ": is a directory, where a file was expected");
   std::ifstream in(path, std::ios::binary);
   if (!in) Throw(path, "cannot open");
   std::ostringstream out;

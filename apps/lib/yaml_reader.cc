@@ -1,5 +1,6 @@
 #include "serl/apps/yaml_reader.h"
 
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -63,6 +64,9 @@ YamlReader YamlReader::FromString(const std::string& text, const std::string& na
 }
 
 YamlReader YamlReader::FromFile(const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error))
+    throw ConfigError(path + ": is a directory, where a file was expected");
   std::ifstream in(path);
   if (!in) throw ConfigError(path + ": cannot open the file");
   std::ostringstream text;

@@ -52,6 +52,19 @@ TEST_CASE("serl drive rejects bad arguments with a usage error", "[apps][cli]") 
   CHECK(RunDrive({"--help"}) == 0);
 }
 
+TEST_CASE("A directory where a file is expected, and a missing run, are said so", "[apps][cli]") {
+  const std::filesystem::path dir = testing::FreshTempDir("a_directory");
+  CHECK_THROWS_WITH(ReadFile(dir.string()), Catch::Contains("is a directory"));
+  CHECK(RunTrain({"--config", dir.string(), "--out", (dir / "run").string()}) == 1);
+  CHECK_FALSE(std::filesystem::exists(dir / "run"));
+  CHECK(RunDrive({"--twist", "0,0,1", "--robot", dir.string()}) == 1);
+  // serl plot on a directory that does not exist makes no figure directory.
+  CHECK(RunPlot({(dir / "missing").string()}) == 1);
+  CHECK_FALSE(std::filesystem::exists(dir / "missing"));
+  CHECK(RunPlot({dir.string(), "--out", (dir / "fig").string()}) == 1);  // holds no run
+  CHECK_FALSE(std::filesystem::exists(dir / "fig"));
+}
+
 TEST_CASE("serl check-env passes on the kinematic simulator", "[apps][cli]") {
   CHECK(RunCheckEnv({"--sim", "kinematic", "--episodes", "1"}) == 0);
   CHECK(RunCheckEnv({"--sim", "kinematic", "--wheel-reference", "both"}) == 1);
