@@ -170,6 +170,16 @@ Policy ParsePolicyFile(std::string_view bytes, const std::string& name) {
     if (n <= 0 || n > (1 << 16)) r.Fail("implausible layer size " + std::to_string(n));
   }
   const bool tanh = r.Get<std::uint8_t>("output") == 1;
+  // The parameters the sizes declare must fit in the section before anything is allocated:
+  // a 57-byte file declaring 22-65536-65536-12 would ask for 17 GB.
+  std::uint64_t parameters = 0;
+  for (std::size_t l = 0; l + 1 < sizes.size(); ++l)
+    parameters +=
+        static_cast<std::uint64_t>(sizes[l] + 1) * static_cast<std::uint64_t>(sizes[l + 1]);
+  const std::size_t section_bytes = SectionOf(sections, name, "actor").size();
+  if (parameters * sizeof(float) > section_bytes)
+    r.Fail("declares " + std::to_string(parameters) + " parameters, but the section holds " +
+           std::to_string(section_bytes) + " bytes");
   Policy policy{Mlp<float>(sizes, tanh ? OutputActivation::kTanh : OutputActivation::kLinear),
                 SectionOf(sections, name, "provenance")};
   // Re-read from the start so that the shared shape check applies.

@@ -132,6 +132,19 @@ TEST_CASE("A checkpoint with a valid CRC but a NaN Adam moment is rejected, the 
   }
 }
 
+TEST_CASE("A policy file whose layer sizes its bytes cannot hold is rejected before allocating",
+          "[agents][checkpoint]") {
+  ByteWriter actor;
+  actor.Put<std::uint32_t>(4);
+  for (std::int32_t n : {22, 65536, 65536, 12}) actor.Put<std::int32_t>(n);
+  actor.Put<std::uint8_t>(1);
+  const std::string bytes =
+      PackSections("PLCY", {{"actor", actor.bytes()}, {"provenance", "crafted"}});
+  CHECK_THAT(ErrorOf([&] { ParsePolicyFile(bytes, "crafted.policy"); }),
+             Catch::Contains("crafted.policy") && Catch::Contains("declares 4297326604") &&
+                 Catch::Contains("parameters, but the section holds"));
+}
+
 TEST_CASE("A checkpoint of other shapes is rejected naming the network", "[agents][checkpoint]") {
   Learner learner(4, 16);
   const std::string bytes = learner.Save();
