@@ -9,7 +9,9 @@
 namespace serl {
 
 bool NoiseConfig::Validate(std::string* error) const {
-  return CheckNonNegative(error, "sigma", sigma) && CheckInRange(error, "decay", decay, 0.0, 1.0) &&
+  // Actions live in [−1, 1]: a σ beyond 10 only saturates them (1e308 made NaN).
+  return CheckInRange(error, "sigma", sigma, 0.0, 10.0) &&
+         CheckInRange(error, "decay", decay, 0.0, 1.0) &&
          CheckInRange(error, "min_scale", min_scale, 0.0, 1.0);
 }
 

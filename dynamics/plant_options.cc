@@ -13,11 +13,12 @@ bool PlantOptions::Validate(std::string* error) const {
         !CheckInRange(error, "drive_torque_scale." + wheel, drive_torque_scale[i], 0.0, 1.0))
       return false;
   }
+  // Sensor noise (1σ) beyond these is no sensor: a 1e308 m pose noise made NaN observations.
   return CheckInRange(error, "friction_scale", friction_scale, 0.05, 10.0) &&
-         CheckNonNegative(error, "pose_noise_m", pose_noise_m) &&
-         CheckNonNegative(error, "pose_noise_rad", pose_noise_rad) &&
-         CheckNonNegative(error, "steer_noise_rad", steer_noise_rad) &&
-         CheckNonNegative(error, "spin_noise_radps", spin_noise_radps);
+         CheckInRange(error, "pose_noise_m", pose_noise_m, 0.0, 1.0) &&
+         CheckInRange(error, "pose_noise_rad", pose_noise_rad, 0.0, kPi) &&
+         CheckInRange(error, "steer_noise_rad", steer_noise_rad, 0.0, kPi) &&
+         CheckInRange(error, "spin_noise_radps", spin_noise_radps, 0.0, 100.0);
 }
 
 bool PlantOptions::HasSensorNoise() const {

@@ -73,6 +73,25 @@ TEST_CASE("Bad robot files name the file, the line and the key", "[apps][config]
                       Catch::Contains("-2"));
     CHECK(e.rfind("bad.yaml:", 0) == 0);
   }
+  SECTION("physically absurd values") {
+    const std::pair<std::string, std::string> cases[] = {
+        {Replace(DefaultText(), "    radius_m: 0.10000000000000001\n", "    radius_m: 1e-9\n"),
+         "wheels.fl.radius_m"},
+        {Replace(DefaultText(), "  mass_kg: 40\n", "  mass_kg: 1e308\n"), "chassis.mass_kg"},
+        {Replace(DefaultText(), "  mass_kg: 40\n", "  mass_kg: 1e-300\n"), "chassis.mass_kg"},
+        {Replace(DefaultText(), "  length_m: 0.80000000000000004\n", "  length_m: 1e-9\n"),
+         "chassis.length_m"},
+        {Replace(DefaultText(), "  wheel_speed_mps: 1\n", "  wheel_speed_mps: 1e308\n"),
+         "limits.wheel_speed_mps"},
+        {Replace(DefaultText(), "    x_m: 0.29999999999999999\n", "    x_m: 500\n"),
+         "wheels.fl.x_m"}};
+    for (const auto& [text, key] : cases) {
+      const std::string e = ErrorOf(text);
+      INFO(e);
+      CHECK_THAT(
+          e, Catch::StartsWith("bad.yaml:") && Catch::Contains(key) && Catch::Contains("expected"));
+    }
+  }
   SECTION("a wheel missing") {
     std::string text = DefaultText();
     const std::size_t rr = text.find("  rr:");
