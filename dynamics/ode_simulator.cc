@@ -5,7 +5,12 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdarg>
+#include <cstdio>
 #include <mutex>
+#include <set>
+#include <stdexcept>
+#include <string>
 
 #include "serl/kinematics/angle.h"
 #include "serl/kinematics/validate.h"
@@ -13,14 +18,49 @@
 namespace serl {
 namespace {
 
+// An internal error or failed assertion inside ODE. ODE's default handlers abort the process;
+// ours throw this instead (libode is C++ with unwind tables), and Advance turns it into an
+// unhealthy simulator whose reason is ODE's message.
+class OdeFault : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+std::string FormatOdeMessage(int number, const char* format, va_list args) {
+  char text[512];
+  std::vsnprintf(text, sizeof text, format, args);
+  return "ODE error " + std::to_string(number) + ": " + text;
+}
+
+[[noreturn]] void ThrowOdeFault(int number, const char* format, va_list args) {
+  throw OdeFault(FormatOdeMessage(number, format, args));
+}
+
+// ODE's warnings (e.g. "LCP internal error, s <= 0 (s=...)") do not stop it: each kind (its
+// format) is shown once, not once per physics step.
+void WarnOnce(int number, const char* format, va_list args) {
+  static std::mutex mutex;
+  static std::set<std::string> shown;
+  const std::string text = FormatOdeMessage(number, format, args);
+  std::lock_guard<std::mutex> lock(mutex);
+  if (shown.insert(format).second)
+    std::fprintf(stderr, "serl: warning from ODE (shown once; more like it follow silently): %s\n",
+                 text.c_str());
+}
+
 // ODE keeps library-wide state: dInitODE2 may be called once until dCloseODE. This counts the
-// simulators alive in the process so that several can coexist; it is the only static in serl,
-// and it mirrors one that ODE itself holds.
+// simulators alive in the process so that several can coexist; with the handlers above, it is
+// the only static state in serl, and it mirrors what ODE itself holds.
 class OdeLibraryUse {
  public:
   OdeLibraryUse() {
     std::lock_guard<std::mutex> lock(Mutex());
-    if (Count()++ == 0) dInitODE2(0);
+    if (Count()++ == 0) {
+      dInitODE2(0);
+      dSetErrorHandler(&ThrowOdeFault);
+      dSetDebugHandler(&ThrowOdeFault);
+      dSetMessageHandler(&WarnOnce);
+    }
     dAllocateODEDataForThread(dAllocateMaskAll);
   }
   ~OdeLibraryUse() {
@@ -217,9 +257,20 @@ OdeSimulator::OdeSimulator(const RobotParams& robot_file, const PlantOptions& op
   Reset(Pose2{}, 0);
 }
 
-OdeSimulator::~OdeSimulator() = default;
+OdeSimulator::~OdeSimulator() {
+  if (faulted_) AbandonFaultedWorld();
+}
+
+void OdeSimulator::AbandonFaultedWorld() {
+  // Deliberately leaked: destroying them runs ODE's checks on the interrupted step, which fail.
+  static_cast<void>(world_.release());
+  static_cast<void>(context_.release());
+  context_ = std::make_unique<Context>();
+  faulted_ = false;
+}
 
 void OdeSimulator::Reset(const Pose2& start, std::uint64_t seed) {
+  if (faulted_) AbandonFaultedWorld();
   world_.reset();
   world_ = std::make_unique<World>(true_robot_, options_, config_, start, context_->threading);
   unhealthy_reason_.clear();
@@ -232,9 +283,14 @@ void OdeSimulator::Reset(const Pose2& start, std::uint64_t seed) {
 void OdeSimulator::Command(const WheelCommands& commands) { commands_ = commands; }
 
 void OdeSimulator::Advance(double dt_s) {
-  for (int k = PhysicsStepsIn(dt_s, config_.physics_dt_s); k > 0 && Healthy(); --k) PhysicsStep();
+  try {
+    for (int k = PhysicsStepsIn(dt_s, config_.physics_dt_s); k > 0 && Healthy(); --k) PhysicsStep();
+  } catch (const OdeFault& fault) {
+    unhealthy_reason_ = fault.what();  // the episode ends; Reset builds a new world
+    faulted_ = true;
+  }
   ReadTruth();
-  CheckHealth();
+  if (Healthy()) CheckHealth();
   measured_ = noise_.Measure(truth_);
 }
 

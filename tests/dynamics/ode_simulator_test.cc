@@ -161,5 +161,42 @@ TEST_CASE("ODE simulators step in parallel threads", "[dynamics][ode]") {
   CHECK(b.y_m == alone.y_m);
 }
 
+// Robot files refuse such robots (RobotParams::Validate); built directly, they make ODE fail
+// its own assertions (the cases that aborted `serl drive` and `train`), which must end the
+// episode as an unhealthy simulator with ODE's words, never an abort.
+TEST_CASE("An ODE fault makes the simulator unhealthy with ODE's words, never an abort",
+          "[dynamics][ode]") {
+  RobotParams tiny_wheels, tiny_chassis, heavy_chassis, feather_chassis;
+  for (WheelGeometry& w : tiny_wheels.wheels) w.radius_m = 1e-9;
+  tiny_wheels.wheel_body.mass_kg = 1e-9;
+  tiny_chassis.chassis.length_m = tiny_chassis.chassis.width_m = 1e-9;
+  tiny_chassis.chassis.height_m = 1e-9;
+  heavy_chassis.chassis.mass_kg = 1e308;
+  feather_chassis.chassis.mass_kg = 1e-300;
+  feather_chassis.wheel_body.mass_kg = 1e6;
+  // ODE 0.16 as Debian builds it asserts on the last three; the tiny wheels only warn.
+  int index = 0;
+  for (const RobotParams& robot : {tiny_wheels, tiny_chassis, heavy_chassis, feather_chassis}) {
+    INFO("robot " << index);
+    std::string error;
+    CHECK_FALSE(robot.Validate(&error));
+    OdeSimulator sim{robot};
+    for (int episode = 0; episode < 2; ++episode) {  // Reset after a fault builds a new world
+      sim.Reset(Pose2{}, 0);
+      Run(sim, AllWheels(0.5, 5.0), 5.0);
+      INFO(sim.UnhealthyReason());
+      if (index > 0) {
+        CHECK_FALSE(sim.Healthy());
+        CHECK_THAT(sim.UnhealthyReason(), Catch::StartsWith("ODE error"));
+      }
+    }
+    ++index;
+  }
+  OdeSimulator healthy{RobotParams{}};
+  Run(healthy, AllWheels(0.0, 5.0), 0.5);
+  CHECK(healthy.Healthy());
+  CHECK(healthy.State().pose.x_m > 0.1);
+}
+
 }  // namespace
 }  // namespace serl

@@ -60,6 +60,9 @@ class OdeSimulator final : public Simulator {
   void PhysicsStep();
   void ReadTruth();
   void CheckHealth();
+  // After an ODE fault, its world and threading state may be half-way through a step and
+  // assert again when destroyed: they are left allocated, and a fresh context is made.
+  void AbandonFaultedWorld();
 
   RobotParams robot_file_;
   RobotParams true_robot_;
@@ -72,6 +75,7 @@ class OdeSimulator final : public Simulator {
   SimState measured_;
   SensorNoise noise_;
   std::string unhealthy_reason_;
+  bool faulted_{false};  // ODE raised an error inside the current world
 };
 
 }  // namespace serl
