@@ -123,18 +123,31 @@ std::string CcdfCsv(const TestReport& report, const ClassifierConfig& classifier
   return out.str();
 }
 
+namespace {
+
+// JSON has no NaN or infinity: a statistic that is not finite (a diverged or unhealthy
+// simulator's distances) is written as null, so that the file always parses.
+std::string JsonNumber(double value) {
+  if (!std::isfinite(value)) return "null";
+  std::ostringstream out;
+  out << std::setprecision(9) << value;
+  return out.str();
+}
+
+}  // namespace
+
 std::string SummaryJson(const TestReport& report, const std::string& extra_fields) {
   std::ostringstream out;
-  out << std::setprecision(9) << "{\n"
+  out << "{\n"
       << "  \"goals\": " << report.episodes.size() << ",\n"
-      << "  \"success_rate\": " << report.success_rate << ",\n"
-      << "  \"success_rate_at_0.1\": " << report.success_at_0_1 << ",\n"
-      << "  \"success_rate_at_0.2\": " << report.success_at_0_2 << ",\n"
-      << "  \"median_final_lin\": " << report.median_final_lin << ",\n"
-      << "  \"median_final_ang\": " << report.median_final_ang << ",\n"
-      << "  \"p95_final_lin\": " << report.p95_final_lin << ",\n"
-      << "  \"p95_final_ang\": " << report.p95_final_ang << ",\n"
-      << "  \"median_steps_to_goal\": " << report.median_steps_success;
+      << "  \"success_rate\": " << JsonNumber(report.success_rate) << ",\n"
+      << "  \"success_rate_at_0.1\": " << JsonNumber(report.success_at_0_1) << ",\n"
+      << "  \"success_rate_at_0.2\": " << JsonNumber(report.success_at_0_2) << ",\n"
+      << "  \"median_final_lin\": " << JsonNumber(report.median_final_lin) << ",\n"
+      << "  \"median_final_ang\": " << JsonNumber(report.median_final_ang) << ",\n"
+      << "  \"p95_final_lin\": " << JsonNumber(report.p95_final_lin) << ",\n"
+      << "  \"p95_final_ang\": " << JsonNumber(report.p95_final_ang) << ",\n"
+      << "  \"median_steps_to_goal\": " << JsonNumber(report.median_steps_success);
   if (!extra_fields.empty()) out << ",\n" << extra_fields;
   out << "\n}\n";
   return out.str();

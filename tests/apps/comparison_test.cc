@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include "serl/agents/checkpoint.h"
 #include "serl/apps/actor_policy.h"
@@ -31,6 +32,19 @@ Pose2 DriveStraight(Simulator& simulator, double spin_radps, double seconds) {
 }
 
 }  // namespace
+
+TEST_CASE("summary.json stays valid JSON when a statistic is not finite", "[apps][eval]") {
+  TestReport report;
+  report.success_rate = 0.5;
+  report.median_final_lin = std::numeric_limits<double>::quiet_NaN();
+  report.p95_final_ang = std::numeric_limits<double>::infinity();
+  const std::string json = SummaryJson(report, "  \"episodes\": 3");
+  CHECK_THAT(json, Catch::Contains("\"median_final_lin\": null,") &&
+                       Catch::Contains("\"p95_final_ang\": null,") &&
+                       Catch::Contains("\"success_rate\": 0.5,"));
+  CHECK(json.find("nan") == std::string::npos);
+  CHECK(json.find("inf") == std::string::npos);
+}
 
 TEST_CASE("the mismatch scenario shrinks the front-left wheel and turns the front-right encoder",
           "[apps][compare]") {
