@@ -11,7 +11,8 @@
 namespace serl {
 
 // The fork–join steps of a TD3 update split their work into exactly kLanes lanes (the twin
-// critics; the two halves of a batch; the two halves of a parameter vector). The split never
+// critics; the two halves of a layer's rows, or of its weight gradient's columns; the two
+// halves of a parameter vector). The split never
 // depends on the number of threads: with one thread the lanes run one after the other on the
 // caller, with two they run at once, and the results are the same bits either way.
 //
