@@ -33,6 +33,34 @@ Pose2 DriveStraight(Simulator& simulator, double spin_radps, double seconds) {
 
 }  // namespace
 
+// The compare table's effort and steering-reversal columns rest on these two formulas: a
+// scripted policy whose commands are known gives them by hand.
+TEST_CASE("compare's effort and steering reversals match a hand-computed episode",
+          "[apps][compare]") {
+  TrainConfig config;
+  config.sim = "kinematic";
+  config.env.max_steps = 20;  // the far goal is never reached: 20 steps exactly
+  PoseRegulationEnv env = MakeEnvironment(config, RobotParams{}, SimKind::kKinematic);
+  // Every wheel at 40% of the wheel speed limit, its steering alternating +0.1, −0.1, ... rad.
+  int step = 0;
+  const PolicyFn wiggle = [&step](const PoseRegulationEnv&, Action* action) {
+    const double steer = step++ % 2 == 0 ? 0.1 : -0.1;
+    for (std::size_t i = 0; i < kNumWheels; ++i) {
+      (*action)[3 * i] = 0.4;
+      (*action)[3 * i + 1] = std::sin(steer);
+      (*action)[3 * i + 2] = std::cos(steer);
+    }
+  };
+  const ComparisonRow row =
+      MeasureController(env, {Pose2{3.0, 0.0, 0.0}}, wiggle, config.Classifier());
+  // Effort: mean over steps of Σ_i (commanded speed / v_max)² = 4 · 0.4².
+  CHECK(row.effort == Approx(4 * 0.16).epsilon(1e-12));
+  // Reversals: the first step moves each steer from 0 to +0.1 (no earlier direction); each of
+  // the 19 later steps turns it back the other way: 19 per wheel, 76 in the episode.
+  CHECK(row.reversals == 76.0);
+  CHECK(row.success_rate == 0.0);
+}
+
 TEST_CASE("summary.json stays valid JSON when a statistic is not finite", "[apps][eval]") {
   TestReport report;
   report.success_rate = 0.5;
