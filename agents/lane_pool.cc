@@ -99,10 +99,12 @@ LaneRange SplitForLane(Eigen::Index n, int lane, Eigen::Index granule) {
   return lane == 0 ? LaneRange{0, middle} : LaneRange{middle, n};
 }
 
+int HardwareThreads() {
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 int ResolveThreads(int requested) {
-  if (requested > 0) return requested;
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  return static_cast<int>(std::min<unsigned>(cores, LanePool::kLanes));
+  return requested > 0 ? requested : std::min(HardwareThreads(), LanePool::kLanes);
 }
 
 void ParallelFor(int count, int threads, const std::function<void(int)>& work) {

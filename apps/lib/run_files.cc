@@ -11,9 +11,8 @@ namespace serl {
 CsvLog::CsvLog(std::string path, const std::string& header, bool resume, std::uint64_t resume_size)
     : path_(std::move(path)) {
   namespace fs = std::filesystem;
-  if (resume && fs::exists(path_)) {
-    if (fs::file_size(path_) < resume_size)
-      throw std::runtime_error(path_ + ": shorter than at the last checkpoint");
+  if (resume) {
+    CheckResumable(path_, resume_size);
     fs::resize_file(path_, resume_size);
     out_.open(path_, std::ios::app);
     size_ = resume_size;
@@ -24,6 +23,15 @@ CsvLog::CsvLog(std::string path, const std::string& header, bool resume, std::ui
   }
   if (!out_) throw std::runtime_error(path_ + ": cannot open for writing");
   out_.flush();
+}
+
+void CsvLog::CheckResumable(const std::string& path, std::uint64_t resume_size) {
+  namespace fs = std::filesystem;
+  const bool exists = fs::exists(path);
+  if (!exists || fs::file_size(path) < resume_size)
+    throw std::runtime_error(path + ": " + (exists ? "shorter than" : "missing, unlike") +
+                             " at the last checkpoint (" + std::to_string(resume_size) +
+                             " bytes); the run cannot be resumed exactly");
 }
 
 void CsvLog::Append(const std::string& row) {

@@ -10,8 +10,8 @@
 #include <cstdio>
 #include <map>
 #include <random>
-#include <thread>
 
+#include "serl/agents/lane_pool.h"
 #include "serl/apps/atomic_file.h"
 #include "serl/apps/config_error.h"
 #include "serl/apps/csv_table.h"
@@ -220,8 +220,7 @@ int RunSweepLocally(const std::vector<SweepRun>& runs, const fs::path& out,
     Clock::time_point start;
   };
   std::map<pid_t, Running> running;
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int threads = std::max(1, cores / std::max(1, jobs));
+  const int threads = std::max(1, HardwareThreads() / std::max(1, jobs));
   std::size_t next = 0;
   int failures = 0, finished = 0;
   while (next < queue.size() || !running.empty()) {

@@ -12,7 +12,6 @@
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
 #include "serl/agents/checkpoint.h"
 #include "serl/agents/float_environment.h"
@@ -369,14 +368,7 @@ class TrainingRun {
   // is cut back to its checkpointed size.
   void CheckLogsHold(const std::uint64_t sizes[3]) const {
     const char* names[3] = {"episodes.csv", "evaluations.csv", "models.csv"};
-    for (int k = 0; k < 3; ++k) {
-      const fs::path log = dir_ / names[k];
-      if (!fs::exists(log) || fs::file_size(log) < sizes[k])
-        throw ConfigError(log.string() + ": " +
-                          (fs::exists(log) ? "shorter than" : "missing, unlike") +
-                          " at the last checkpoint (" + std::to_string(sizes[k]) +
-                          " bytes); the run cannot be resumed exactly");
-    }
+    for (int k = 0; k < 3; ++k) CsvLog::CheckResumable((dir_ / names[k]).string(), sizes[k]);
   }
 
   // ---- the test protocol on every saved model ----
@@ -414,9 +406,7 @@ class TrainingRun {
     progress_ << "test protocol: " << models.size() << " model(s) x " << goals.size()
               << " goals on the " << config_.sim << " simulator\n";
     std::vector<TestReport> reports(models.size());
-    const int threads = config_.training.threads > 0
-                            ? config_.training.threads
-                            : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const int threads = config_.training.threads > 0 ? config_.training.threads : HardwareThreads();
     ParallelFor(static_cast<int>(models.size()), threads, [&](int m) {
       PoseRegulationEnv env = MakeEnvironment(config_, robot_, sim_);
       const std::string path = (dir_ / models[m].file).string();

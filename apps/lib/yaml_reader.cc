@@ -1,10 +1,8 @@
 #include "serl/apps/yaml_reader.h"
 
-#include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 
+#include "serl/apps/atomic_file.h"
 #include "serl/apps/config_error.h"
 
 namespace serl {
@@ -64,14 +62,13 @@ YamlReader YamlReader::FromString(const std::string& text, const std::string& na
 }
 
 YamlReader YamlReader::FromFile(const std::string& path) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error))
-    throw ConfigError(path + ": is a directory, where a file was expected");
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return FromString(text.str(), path);
+  std::string text;
+  try {
+    text = ReadFile(path);
+  } catch (const std::runtime_error& e) {
+    throw ConfigError(e.what());  // a config the user gave: its error says so
+  }
+  return FromString(text, path);
 }
 
 std::string YamlReader::Path(std::string_view key) const { return prefix_ + std::string(key); }

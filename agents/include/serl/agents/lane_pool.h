@@ -64,6 +64,9 @@ struct LaneRange {
 };
 LaneRange SplitForLane(Eigen::Index n, int lane, Eigen::Index granule = 1);
 
+// The cores of this machine (at least 1).
+int HardwareThreads();
+
 // The number of threads `requested` resolves to: requested itself when positive, else all
 // cores up to LanePool::kLanes (a TD3 update has no more parallel work than that).
 int ResolveThreads(int requested);

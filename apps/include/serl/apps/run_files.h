@@ -12,6 +12,9 @@ namespace serl {
 class CsvLog {
  public:
   CsvLog(std::string path, const std::string& header, bool resume, std::uint64_t resume_size);
+  // Throws unless `path` exists and holds at least `resume_size` bytes: the check a resume
+  // makes for every log before any is cut back.
+  static void CheckResumable(const std::string& path, std::uint64_t resume_size);
   void Append(const std::string& row);
   std::uint64_t size() const { return size_; }
   const std::string& path() const { return path_; }
