@@ -4,7 +4,7 @@ target_link_libraries(env_step_bench PRIVATE serl::dynamics serl::agents serl_bu
 
 # The real training loop, shared by the benchmarks that train.
 add_library(serl_bench_training STATIC bench_training.cc)
-target_link_libraries(serl_bench_training PUBLIC serl::apps PRIVATE serl_build_options)
+target_link_libraries(serl_bench_training PUBLIC serl::training PRIVATE serl_build_options)
 
 # Run: build/bench/train_bench [episodes] [preset] [threads...]
 add_executable(train_bench train_bench.cc)

@@ -4,10 +4,10 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "serl/apps/csv_table.h"
-#include "serl/apps/data_paths.h"
-#include "serl/apps/robot_file.h"
-#include "serl/apps/trainer.h"
+#include "serl/io/csv_table.h"
+#include "serl/io/data_paths.h"
+#include "serl/io/robot_file.h"
+#include "serl/training/trainer.h"
 
 namespace serl {
 

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <string>
 
-#include "serl/apps/train_config.h"
+#include "serl/io/train_config.h"
 
 namespace serl {
 

@@ -25,11 +25,12 @@
 #include "serl/agents/float_environment.h"
 #include "serl/agents/replay_buffer.h"
 #include "serl/agents/td3.h"
-#include "serl/apps/atomic_file.h"
-#include "serl/apps/data_paths.h"
-#include "serl/apps/robot_file.h"
-#include "serl/apps/test_protocol.h"
 #include "serl/dynamics/pose_regulation_env.h"
+#include "serl/evaluation/environment_factory.h"
+#include "serl/evaluation/test_protocol.h"
+#include "serl/io/atomic_file.h"
+#include "serl/io/data_paths.h"
+#include "serl/io/robot_file.h"
 
 namespace serl {
 namespace {

@@ -12,7 +12,7 @@
 
 #include "bench_training.h"
 #include "serl/agents/float_environment.h"
-#include "serl/apps/time_split.h"
+#include "serl/training/time_split.h"
 
 int main(int argc, char** argv) {
   using namespace serl;

@@ -30,13 +30,26 @@ serl_test_suite(curriculum
   SOURCES curriculum/episode_classifier_test.cc curriculum/difficulty_evaluator_test.cc
           curriculum/goal_generator_test.cc
   DEPS serl::curriculum)
-serl_test_suite(apps
-  SOURCES apps/robot_file_test.cc apps/yaml_reader_test.cc apps/cli_test.cc
-          apps/train_config_test.cc apps/training_test.cc apps/calibration_cli_test.cc
-          apps/analytic_controller_test.cc apps/comparison_test.cc
-          apps/sweep_test.cc
-  DEPS serl::apps)
-# The resume test kills a real `serl train` process.
-target_compile_definitions(apps_tests PRIVATE SERL_BINARY="$<TARGET_FILE:serl>"
-                                             SERL_MPIEXEC="${MPIEXEC_EXECUTABLE}")
-add_dependencies(apps_tests serl)
+# The top floor, a suite per room; the suites that drive commands link serl::cli.
+serl_test_suite(io
+  SOURCES apps/io/robot_file_test.cc apps/io/yaml_reader_test.cc apps/io/train_config_test.cc
+  DEPS serl::io)
+serl_test_suite(evaluation
+  SOURCES apps/evaluation/analytic_controller_test.cc apps/evaluation/comparison_test.cc
+          apps/evaluation/environment_factory_test.cc apps/evaluation/statistics_test.cc
+  DEPS serl::evaluation serl::cli)
+serl_test_suite(training
+  SOURCES apps/training/training_test.cc
+  DEPS serl::training serl::cli)
+serl_test_suite(experiments
+  SOURCES apps/experiments/sweep_test.cc
+  DEPS serl::experiments serl::figures serl::io serl::cli)
+serl_test_suite(cli
+  SOURCES apps/cli/cli_test.cc apps/cli/calibration_cli_test.cc
+  DEPS serl::cli serl::figures serl::io)
+# The resume test kills a real `serl train` process; the sweep test runs real ones.
+foreach(suite training experiments)
+  target_compile_definitions(${suite}_tests PRIVATE SERL_BINARY="$<TARGET_FILE:serl>"
+                                                   SERL_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(${suite}_tests serl)
+endforeach()

@@ -1,0 +1,63 @@
+#include "serl/cli/cli_options.h"
+
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "serl/io/config_error.h"
+#include "serl/kinematics/validate.h"
+
+namespace serl {
+
+namespace po = boost::program_options;
+
+bool ParseCommandLine(const CommandArgs& args, const po::options_description& options,
+                      const std::string& usage, po::variables_map* values,
+                      const po::positional_options_description* positional) {
+  po::options_description all;
+  all.add_options()("help,h", "show this help");
+  all.add(options);
+  po::command_line_parser parser(args);
+  parser.options(all);
+  // Without positional arguments of its own, a command refuses a stray one (Boost would
+  // otherwise drop it without a word).
+  const po::positional_options_description none;
+  parser.positional(positional != nullptr ? *positional : none);
+  po::store(parser.run(), *values);
+  if (values->count("help") != 0) {
+    std::cout << usage << "\n\n" << all << "\n";
+    return false;
+  }
+  // An empty text is never a valid file, directory or name: `--out ''` would write into the
+  // current directory.
+  for (const auto& [name, value] : *values) {
+    const boost::any& held = value.value();
+    bool empty = false;
+    if (const auto* text = boost::any_cast<std::string>(&held)) empty = text->empty();
+    if (const auto* texts = boost::any_cast<std::vector<std::string>>(&held)) {
+      for (const std::string& t : *texts) empty = empty || t.empty();
+    }
+    if (empty) throw ConfigError("--" + name + ": an empty value");
+  }
+  po::notify(*values);
+  return true;
+}
+
+void RequireOptionInRange(const std::string& option, double value, double lo, double hi) {
+  std::string error;
+  if (!CheckInRange(&error, "--" + option, value, lo, hi)) throw ConfigError(error);
+}
+
+Twist2 ParseTwist(const std::string& text, const std::string& option) {
+  std::istringstream in(text);
+  Twist2 twist;
+  char comma1 = 0, comma2 = 0;
+  in >> twist.vx_mps >> comma1 >> twist.vy_mps >> comma2 >> twist.omega_radps;
+  if (!in || comma1 != ',' || comma2 != ',' || in.peek() != std::char_traits<char>::eof()) {
+    throw ConfigError(option + ": expected VX,VY,W (m/s, m/s, rad/s), got '" + text + "'");
+  }
+  return twist;
+}
+
+}  // namespace serl

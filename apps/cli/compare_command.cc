@@ -1,0 +1,152 @@
+// serl compare: learned and analytic controllers on the same goals, in robustness scenarios.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "serl/agents/checkpoint.h"
+#include "serl/cli/cli_options.h"
+#include "serl/evaluation/actor_policy.h"
+#include "serl/evaluation/analytic_policy.h"
+#include "serl/evaluation/comparison.h"
+#include "serl/evaluation/environment_factory.h"
+#include "serl/evaluation/test_protocol.h"
+#include "serl/figures/comparison_figures.h"
+#include "serl/figures/gnuplot.h"
+#include "serl/io/atomic_file.h"
+#include "serl/io/data_paths.h"
+#include "serl/io/gains_file.h"
+#include "serl/io/goal_file.h"
+#include "serl/io/robot_file.h"
+
+namespace serl {
+namespace {
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+
+constexpr char kUsage[] =
+    "usage: serl compare [--controller SPEC ...] [--goals FILE]\n"
+    "                    [--scenario nominal|mismatch|wheel-fault|noise ...] [--sim "
+    "ode|kinematic]\n"
+    "                    [--robot FILE] [--plant-robot FILE] [--out DIR] [--plot-goals N]\n"
+    "SPEC is analytic (the shipped tuned gains), analytic=GAINS.yaml, or NAME=POLICY (a trained\n"
+    "policy file; its environment comes from its provenance). Every controller believes the\n"
+    "robot file; each scenario changes the simulated robot (default: all four). Prints the table\n"
+    "and writes DIR/table.csv, DIR/ccdf.png, DIR/trajectories.png, DIR/success.png.";
+
+// A controller to compare: its name, its environment config and its policy.
+struct Contender {
+  std::string name;
+  TrainConfig config;
+  std::optional<AnalyticController> analytic;
+  std::optional<Policy> learned;
+};
+
+Contender ParseContender(const std::string& spec, const RobotParams& robot) {
+  const std::size_t eq = spec.find('=');
+  const std::string name = spec.substr(0, eq);
+  const std::string file = eq == std::string::npos ? "" : spec.substr(eq + 1);
+  Contender c;
+  c.name = name;
+  if (name == "analytic") {
+    const AnalyticGains gains =
+        LoadGainsFile(file.empty() ? DataPath("controllers/analytic.yaml") : file);
+    c.analytic.emplace(robot, gains);
+    return c;
+  }
+  if (name.empty() || file.empty())
+    throw ConfigError("--controller: expected analytic, analytic=GAINS or NAME=POLICY, got '" +
+                      spec + "'");
+  c.learned = ParsePolicyFile(ReadFile(file), file);
+  ApplyTrainConfigSection(c.learned->provenance, file + " (provenance)", "config", &c.config);
+  return c;
+}
+
+}  // namespace
+
+int RunCompare(const CommandArgs& args) {
+  return RunGuarded("compare", [&] {
+    std::vector<std::string> specs, scenario_names;
+    std::string goals_path, sim, robot_path, plant_robot_path, out;
+    int plot_goals = 6;
+    po::options_description options("options");
+    options.add_options()("controller", po::value(&specs),
+                          "analytic[=GAINS] or NAME=POLICY; repeat (default: analytic and the "
+                          "shipped data/policies/ours.policy)")(
+        "goals", po::value(&goals_path)->default_value(DataPath("goals/test200.csv")), "goal file")(
+        "scenario", po::value(&scenario_names), "nominal, mismatch, wheel-fault, noise; repeat")(
+        "sim", po::value(&sim)->default_value("ode"), "simulator: ode or kinematic")(
+        "robot", po::value(&robot_path)->default_value(DataPath("robots/default.yaml")),
+        "robot file every controller believes")(
+        "plant-robot", po::value(&plant_robot_path),
+        "robot file of the simulated robot, which the scenario then alters (default: --robot)")(
+        "out", po::value(&out)->default_value("compare"), "output directory")(
+        "plot-goals", po::value(&plot_goals)->default_value(6), "goals on the trajectory page");
+    po::variables_map values;
+    if (!ParseCommandLine(args, options, kUsage, &values)) return 0;
+    if (specs.empty()) specs = {"analytic", "ours=" + DataPath("policies/ours.policy")};
+    if (scenario_names.empty()) scenario_names = {"nominal", "mismatch", "wheel-fault", "noise"};
+    std::vector<Scenario> scenarios;
+    for (const std::string& name : scenario_names) {
+      Scenario s;
+      if (!Parse(name, &s))
+        throw ConfigError("--scenario: expected nominal, mismatch, wheel-fault or noise, got '" +
+                          name + "'");
+      scenarios.push_back(s);
+    }
+    if (plot_goals < 1) throw ConfigError("--plot-goals: expected a positive number");
+    const RobotParams robot = LoadRobotFile(robot_path);
+    const std::vector<Pose2> goals = LoadGoalFile(goals_path);
+    std::vector<Contender> contenders;
+    std::vector<std::string> names;
+    for (const std::string& spec : specs) {
+      contenders.push_back(ParseContender(spec, robot));
+      if (std::find(names.begin(), names.end(), contenders.back().name) != names.end())
+        throw ConfigError("--controller: the name '" + contenders.back().name +
+                          "' is given twice (NAME=FILE names a policy)");
+      names.push_back(contenders.back().name);
+    }
+    const SimKind sim_kind = ParseSimKind(sim);
+
+    std::vector<ComparisonRow> rows;
+    for (Contender& c : contenders) {
+      for (Scenario s : scenarios) {
+        const auto start = std::chrono::steady_clock::now();
+        TrainConfig config = c.config;
+        config.plant = {plant_robot_path, ScenarioPlant(s)};
+        PoseRegulationEnv env = MakeEnvironment(config, robot, sim_kind);
+        std::optional<ActorPolicy> actor;
+        PolicyFn policy;
+        if (c.learned) {
+          CheckActorFits(c.learned->actor, env, c.name);
+          actor.emplace(c.learned->actor);
+          policy = actor->AsFunction();
+        } else {
+          policy = AnalyticPolicy(*c.analytic);
+        }
+        rows.push_back(MeasureController(env, goals, policy, config.Classifier()));
+        rows.back().controller = c.name;
+        rows.back().scenario = std::string(ToString(s));
+        std::printf(
+            "%-14s %-12s %5.1f%%  (%.1f s)\n", c.name.c_str(), rows.back().scenario.c_str(),
+            100.0 * rows.back().success_rate,
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      }
+    }
+    fs::create_directories(out);
+    const std::string text = ComparisonTableText(rows);
+    std::printf("\n%s on %s, %s simulator\n%s", out.c_str(), goals_path.c_str(), sim.c_str(),
+                text.c_str());
+    WriteFileAtomically((fs::path(out) / "table.csv").string(), ComparisonTableCsv(rows));
+    WriteFileAtomically((fs::path(out) / "table.txt").string(), text);
+    RenderWithGnuplot((fs::path(out) / "figures.gp").string(),
+                      ComparisonFigures(rows, names, scenario_names, goals, plot_goals, out),
+                      (fs::path(out) / "gnuplot.log").string());
+    std::printf("figures: %s/ccdf.png, trajectories.png, success.png\n", out.c_str());
+    return 0;
+  });
+}
+
+}  // namespace serl

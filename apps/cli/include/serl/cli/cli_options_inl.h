@@ -1,0 +1,23 @@
+#pragma once
+
+#include <exception>
+#include <iostream>
+
+#include "serl/io/config_error.h"
+
+namespace serl {
+
+template <typename Body>
+int RunGuarded(const std::string& command, Body&& body) {
+  try {
+    return body();
+  } catch (const boost::program_options::error& e) {
+    std::cerr << "serl " << command << ": " << e.what() << " (see serl " << command << " --help)\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "serl " << command << ": " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace serl

@@ -1,0 +1,87 @@
+// serl train: train an agent (a preset, overridden by a config file and flags) into a run dir.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "serl/cli/cli_options.h"
+#include "serl/io/data_paths.h"
+#include "serl/io/robot_file.h"
+#include "serl/io/run_files.h"
+#include "serl/training/trainer.h"
+
+namespace serl {
+namespace {
+
+namespace po = boost::program_options;
+
+constexpr char kUsage[] =
+    "usage: serl train --preset ours|bl|bl_dm|bl_epn|paper|residual|ppo|ppo_tools|ssrl|\n"
+    "                  ssrl_tools [--config FILE] [--robot FILE] [--sim ode|kinematic]\n"
+    "                  [--seed N] [--episodes N] [--threads N] --out DIR [--resume]\n"
+    "Trains the preset's algorithm (TD3, PPO or SSRL, with the Difficulty Manager and\n"
+    "Episodic Noise as the preset says) on the pose-regulation task, writes the run into DIR\n"
+    "(config, robot, episodes.csv, evaluations.csv, models/, checkpoint.ckpt), then runs the\n"
+    "test protocol on every saved model and keeps the best as DIR/best.model. --resume\n"
+    "continues DIR from its last checkpoint with DIR's own config (only --episodes may extend\n"
+    "it).";
+
+std::string Joined(const CommandArgs& args) {
+  std::string line = "serl train";
+  for (const std::string& a : args) line += " " + a;
+  return line;
+}
+
+}  // namespace
+
+int RunTrain(const CommandArgs& args) {
+  return RunGuarded("train", [&] {
+    std::string preset, config_file, robot_path, sim, out;
+    std::uint64_t seed = 0;
+    int episodes = 0;
+    int threads = 0;
+    po::options_description options("options");
+    options.add_options()("preset", po::value(&preset)->default_value("ours"),
+                          "data/configs/<preset>.yaml: ours, bl, bl_dm, bl_epn, paper, residual, "
+                          "ppo, ppo_tools, ssrl, ssrl_tools")(
+        "config", po::value(&config_file), "YAML file overriding the preset key by key")(
+        "robot", po::value(&robot_path), "robot file (default: the config's, robots/default.yaml)")(
+        "sim", po::value(&sim), "simulator: ode or kinematic (default: the config's)")(
+        "seed", po::value(&seed), "run seed (default: the config's)")(
+        "episodes", po::value(&episodes), "training episodes (default: the config's)")(
+        "threads", po::value(&threads),
+        "threads of the TD3 update and the test protocol (default: the config's; 0 = all "
+        "cores up to 2); the results do not depend on it")("out", po::value(&out)->required(),
+                                                           "run directory")(
+        "resume", po::bool_switch(), "continue DIR from its last checkpoint");
+    po::variables_map values;
+    if (!ParseCommandLine(args, options, kUsage, &values)) return 0;
+    const bool resume = values["resume"].as<bool>();
+
+    TrainConfig config;
+    RobotParams robot;
+    if (resume && std::filesystem::exists(out + "/config.yaml")) {
+      for (const char* fixed : {"preset", "config", "robot", "sim", "seed"}) {
+        if (!values[fixed].defaulted() && values.count(fixed))
+          throw ConfigError(std::string("--") + fixed + ": a resumed run keeps its own (" + out +
+                            "/config.yaml)");
+      }
+      config = LoadRunConfig(out);
+      robot = LoadRunRobot(out);
+    } else {
+      config = LoadPreset(preset);
+      if (!config_file.empty()) ApplyTrainConfigFile(config_file, &config);
+      if (values.count("sim")) config.sim = sim;
+      if (values.count("seed")) config.seed = seed;
+      if (values.count("robot")) config.robot = robot_path;
+      robot = LoadRobotFile(ResolveDataPath(config.robot));
+    }
+    if (values.count("episodes")) config.episodes = episodes;
+    if (values.count("threads")) config.training.threads = threads;
+    const double best = Train(config, robot, {out, resume, Joined(args)}, std::cout);
+    std::printf("best test success on %s: %.1f%% (%s/best.model)\n",
+                config.training.test_goals.c_str(), 100 * best, out.c_str());
+    return 0;
+  });
+}
+
+}  // namespace serl

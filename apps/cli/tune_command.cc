@@ -1,0 +1,67 @@
+// serl tune: tune the analytic controller's gains on a goal set with NLopt.
+#include <cstdio>
+
+#include "serl/cli/cli_options.h"
+#include "serl/evaluation/environment_factory.h"
+#include "serl/evaluation/gain_tuning.h"
+#include "serl/io/atomic_file.h"
+#include "serl/io/data_paths.h"
+#include "serl/io/gains_file.h"
+#include "serl/io/goal_file.h"
+#include "serl/io/robot_file.h"
+#include "serl/io/train_config.h"
+
+namespace serl {
+namespace {
+
+namespace po = boost::program_options;
+
+constexpr char kUsage[] =
+    "usage: serl tune --controller analytic [--goals FILE] [--sim ode|kinematic]\n"
+    "                 [--robot FILE] [--start GAINS.yaml] [--evaluations N] --out GAINS.yaml\n"
+    "Tunes the analytic controller's gains (eq. A1) with NLopt's BOBYQA (derivative-free,\n"
+    "bounded to [0.1, 10] /s) to minimize the mean over the goals of t_end + 20 [missed] +\n"
+    "10 (d_lin + d_ang) (seconds), on the simulated robot of the robot file. Writes the gains.";
+
+}  // namespace
+
+int RunTune(const CommandArgs& args) {
+  return RunGuarded("tune", [&] {
+    std::string controller, goals_path, sim, robot_path, start_path, out;
+    int evaluations = 40;
+    po::options_description options("options");
+    options.add_options()("controller", po::value(&controller)->required(), "analytic")(
+        "goals", po::value(&goals_path)->default_value(DataPath("goals/tune20.csv")), "goal file")(
+        "sim", po::value(&sim)->default_value("ode"), "simulator: ode or kinematic")(
+        "robot", po::value(&robot_path)->default_value(DataPath("robots/default.yaml")),
+        "robot file")("start", po::value(&start_path), "gains to start from (default: 1, 1)")(
+        "evaluations", po::value(&evaluations)->default_value(40), "runs of the goal set")(
+        "out", po::value(&out)->required(), "gains file to write");
+    po::variables_map values;
+    if (!ParseCommandLine(args, options, kUsage, &values)) return 0;
+    if (controller != "analytic")
+      throw ConfigError("--controller: only 'analytic' has gains to tune, got '" + controller +
+                        "'");
+    if (evaluations < 2) throw ConfigError("--evaluations: expected at least 2");
+    const RobotParams robot = LoadRobotFile(robot_path);
+    const std::vector<Pose2> goals = LoadGoalFile(goals_path);
+    const AnalyticGains start = start_path.empty() ? AnalyticGains{} : LoadGainsFile(start_path);
+    TrainConfig config;
+    config.sim = sim;
+    PoseRegulationEnv env = MakeEnvironment(config, robot, ParseSimKind(sim));
+    const TuningResult result =
+        TuneAnalyticGains(env, goals, config.Classifier(), start, evaluations);
+    char comment[400];
+    std::snprintf(comment, sizeof comment,
+                  "# Analytic controller gains (eq. A1), from: serl tune --goals %s --sim %s "
+                  "--robot %s\n# cost %.4f s -> %.4f s over %zu goals in %d evaluations\n",
+                  goals_path.c_str(), sim.c_str(), robot_path.c_str(), result.start_cost,
+                  result.best_cost, goals.size(), result.evaluations);
+    WriteFileAtomically(out, GainsFileText(result.gains, comment));
+    std::printf("%sposition_gain_per_s %.4f, heading_gain_per_s %.4f -> %s\n", comment,
+                result.gains.position_gain_per_s, result.gains.heading_gain_per_s, out.c_str());
+    return 0;
+  });
+}
+
+}  // namespace serl

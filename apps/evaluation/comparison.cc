@@ -1,0 +1,139 @@
+#include "serl/evaluation/comparison.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "serl/evaluation/statistics.h"
+#include "serl/kinematics/angle.h"
+#include "serl/kinematics/enum_names.h"
+
+namespace serl {
+namespace {
+
+constexpr EnumNames<Scenario, 4> kScenarioNames{{{Scenario::kNominal, "nominal"},
+                                                 {Scenario::kMismatch, "mismatch"},
+                                                 {Scenario::kWheelFault, "wheel-fault"},
+                                                 {Scenario::kNoise, "noise"}}};
+
+// A steering reversal: the commanded steer moving one way by more than this, then the other.
+constexpr double kReversalStep_rad = 0.01;
+
+}  // namespace
+
+std::string_view ToString(Scenario scenario) { return NameOf(kScenarioNames, scenario); }
+bool Parse(std::string_view name, Scenario* scenario) {
+  return ValueOf(kScenarioNames, name, scenario);
+}
+
+PlantOptions ScenarioPlant(Scenario scenario) {
+  PlantOptions plant;
+  switch (scenario) {
+    case Scenario::kNominal:
+      break;
+    case Scenario::kMismatch:
+      plant.radius_scale[0] = 0.95;
+      plant.steer_offset_rad[1] = 3.0 * kPi / 180.0;
+      break;
+    case Scenario::kWheelFault:
+      plant.drive_torque_scale[2] = 0.0;
+      break;
+    case Scenario::kNoise:
+      plant.pose_noise_m = 0.005;
+      plant.pose_noise_rad = 0.01;
+      plant.steer_noise_rad = 0.01;
+      plant.spin_noise_radps = 0.2;
+      break;
+  }
+  return plant;
+}
+
+ComparisonRow MeasureController(PoseRegulationEnv& env, const std::vector<Pose2>& goals,
+                                const PolicyFn& policy, const ClassifierConfig& classifier) {
+  ComparisonRow row;
+  row.goals = static_cast<int>(goals.size());
+  const RobotParams& robot = env.kinematics().robot();
+  const double v_max = robot.limits.wheel_speed_mps;
+  std::vector<double> times;
+  double path_sum = 0.0, effort_sum = 0.0, reversal_sum = 0.0;
+  long steps_total = 0;
+  int successes = 0;
+  for (std::size_t g = 0; g < goals.size(); ++g) {
+    std::vector<Pose2> trajectory;
+    std::array<double, kNumWheels> last_steer{}, last_change{};
+    auto measure_step = [&](const PoseRegulationEnv& e) {
+      const Pose2& before = trajectory[trajectory.size() - 2];
+      path_sum +=
+          std::hypot(trajectory.back().x_m - before.x_m, trajectory.back().y_m - before.y_m);
+      ++steps_total;
+      for (std::size_t i = 0; i < kNumWheels; ++i) {
+        const WheelCommand& c = e.applied_commands()[i];
+        effort_sum += std::pow(c.spin_rate_radps * robot.wheels[i].radius_m / v_max, 2);
+        const double change = WrapAngle(c.steer_rad - last_steer[i]);
+        if (std::abs(change) > kReversalStep_rad) {
+          if (change * last_change[i] < 0.0) reversal_sum += 1.0;
+          last_change[i] = change;
+          last_steer[i] = c.steer_rad;
+        }
+      }
+    };
+    const EpisodeResult result =
+        RunEpisode(env, goals[g], g, policy, classifier, &trajectory, measure_step);
+    row.final_lin_m.push_back(result.distances.final_linear_m);
+    row.final_ang_rad.push_back(result.distances.final_angular_rad);
+    if (result.label == EpisodeLabel::kSuccess) {
+      ++successes;
+      times.push_back(result.steps * env.config().control_dt_s);
+    }
+    row.trajectories.push_back(std::move(trajectory));
+  }
+  const double n = static_cast<double>(goals.size());
+  row.success_rate = successes / n;
+  row.time_median_s = Quantile(times, 0.5);
+  row.time_p95_s = Quantile(times, 0.95);
+  row.path_mean_m = path_sum / n;
+  row.lin_median_m = Quantile(row.final_lin_m, 0.5);
+  row.lin_p95_m = Quantile(row.final_lin_m, 0.95);
+  row.ang_median_rad = Quantile(row.final_ang_rad, 0.5);
+  row.ang_p95_rad = Quantile(row.final_ang_rad, 0.95);
+  row.effort = steps_total > 0 ? effort_sum / static_cast<double>(steps_total) : 0.0;
+  row.reversals = reversal_sum / n;
+  return row;
+}
+
+std::string ComparisonTableCsv(const std::vector<ComparisonRow>& rows) {
+  std::string text =
+      "controller,scenario,goals,success_rate,time_median_s,time_p95_s,path_mean_m,"
+      "final_lin_median_m,final_lin_p95_m,final_ang_median_rad,final_ang_p95_rad,effort,"
+      "steering_reversals\n";
+  char line[512];
+  for (const ComparisonRow& r : rows) {
+    std::snprintf(line, sizeof line, "%s,%s,%d,%.4f,%.3f,%.3f,%.3f,%.4f,%.4f,%.4f,%.4f,%.4f,%.2f\n",
+                  r.controller.c_str(), r.scenario.c_str(), r.goals, r.success_rate,
+                  r.time_median_s, r.time_p95_s, r.path_mean_m, r.lin_median_m, r.lin_p95_m,
+                  r.ang_median_rad, r.ang_p95_rad, r.effort, r.reversals);
+    text += line;
+  }
+  return text;
+}
+
+std::string ComparisonTableText(const std::vector<ComparisonRow>& rows) {
+  std::string text;
+  char line[512];
+  std::snprintf(line, sizeof line, "%-14s %-12s %8s %8s %8s %7s %16s %16s %7s %6s\n", "controller",
+                "scenario", "success", "t med", "t p95", "path", "lin med/p95 (m)", "ang med/p95",
+                "effort", "rev");
+  text += line;
+  for (const ComparisonRow& r : rows) {
+    std::snprintf(
+        line, sizeof line,
+        "%-14s %-12s %7.1f%% %7.2fs %7.2fs %6.2fm %7.3f / %6.3f %7.3f / %6.3f %7.3f %6.1f\n",
+        r.controller.c_str(), r.scenario.c_str(), 100.0 * r.success_rate, r.time_median_s,
+        r.time_p95_s, r.path_mean_m, r.lin_median_m, r.lin_p95_m, r.ang_median_rad, r.ang_p95_rad,
+        r.effort, r.reversals);
+    text += line;
+  }
+  return text;
+}
+
+}  // namespace serl

@@ -1,0 +1,23 @@
+#include "serl/evaluation/environment_factory.h"
+
+#include "serl/dynamics/simulator_factory.h"
+#include "serl/evaluation/analytic_policy.h"
+#include "serl/io/data_paths.h"
+#include "serl/io/robot_file.h"
+
+namespace serl {
+
+PoseRegulationEnv MakeEnvironment(const TrainConfig& config, const RobotParams& robot,
+                                  SimKind sim) {
+  const RobotParams plant_robot =
+      config.plant.robot.empty() ? robot : LoadRobotFile(ResolveDataPath(config.plant.robot));
+  PoseRegulationEnv env(MakeSimulator(sim, plant_robot, config.plant.options, config.ode), robot,
+                        config.env);
+  if (config.residual.enabled) {
+    env.SetBaseController(AnalyticBase(AnalyticController(robot, config.analytic)),
+                          config.residual.scale);
+  }
+  return env;
+}
+
+}  // namespace serl

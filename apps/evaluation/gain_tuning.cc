@@ -1,0 +1,75 @@
+#include "serl/evaluation/gain_tuning.h"
+
+#include <limits>
+#include <nlopt.hpp>
+
+#include "serl/evaluation/analytic_policy.h"
+
+namespace serl {
+namespace {
+
+constexpr double kMissPenalty_s = 20.0;
+constexpr double kErrorWeight_s = 10.0;  // per metre or radian left at the end
+constexpr double kMinGain = 0.1, kMaxGain = 10.0;
+
+struct Search {
+  PoseRegulationEnv* env;
+  const std::vector<Pose2>* goals;
+  const ClassifierConfig* classifier;
+  TuningResult result;
+
+  double Cost(const AnalyticGains& gains) {
+    const AnalyticController controller(env->kinematics().robot(), gains);
+    ++result.evaluations;
+    return TuningCost(RunTestProtocol(*env, *goals, AnalyticPolicy(controller), *classifier, false),
+                      env->config().control_dt_s);
+  }
+};
+
+double Objective(const std::vector<double>& x, std::vector<double>& /*gradient*/, void* data) {
+  Search& search = *static_cast<Search*>(data);
+  const AnalyticGains gains{x[0], x[1]};
+  const double cost = search.Cost(gains);
+  if (cost < search.result.best_cost) {
+    search.result.best_cost = cost;
+    search.result.gains = gains;
+  }
+  return cost;
+}
+
+}  // namespace
+
+double TuningCost(const TestReport& report, double control_dt_s) {
+  double total = 0.0;
+  for (const EpisodeResult& e : report.episodes) {
+    total += e.steps * control_dt_s + (e.label == EpisodeLabel::kSuccess ? 0.0 : kMissPenalty_s) +
+             kErrorWeight_s * (e.distances.final_linear_m + e.distances.final_angular_rad);
+  }
+  return report.episodes.empty() ? 0.0 : total / static_cast<double>(report.episodes.size());
+}
+
+TuningResult TuneAnalyticGains(PoseRegulationEnv& env, const std::vector<Pose2>& goals,
+                               const ClassifierConfig& classifier, const AnalyticGains& start,
+                               int evaluations) {
+  Search search{&env, &goals, &classifier, {}};
+  search.result.gains = start;
+  search.result.start_cost = search.result.best_cost = search.Cost(start);
+  nlopt::opt opt(nlopt::LN_BOBYQA, 2);
+  opt.set_lower_bounds({kMinGain, kMinGain});
+  opt.set_upper_bounds({kMaxGain, kMaxGain});
+  opt.set_maxeval(evaluations - 1);
+  opt.set_xtol_rel(1e-3);
+  opt.set_initial_step(0.5);
+  opt.set_min_objective(Objective, &search);
+  std::vector<double> x{std::clamp(start.position_gain_per_s, kMinGain, kMaxGain),
+                        std::clamp(start.heading_gain_per_s, kMinGain, kMaxGain)};
+  double cost = 0.0;
+  try {
+    opt.optimize(x, cost);
+  } catch (const std::exception&) {
+    // NLopt stops by throwing on round-off; the best point is in search.result either way.
+  }
+  return search.result;
+}
+
+}  // namespace serl

@@ -1,0 +1,46 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "serl/dynamics/plant_options.h"
+#include "serl/evaluation/episode_runner.h"
+
+namespace serl {
+
+// The robustness scenarios of serl compare (README.md "Comparing controllers"), as the
+// simulated robot's differences from its robot file.
+enum class Scenario {
+  kNominal,     // the robot is its file
+  kMismatch,    // fl radius × 0.95, fr encoder 3° off (the calibration case)
+  kWheelFault,  // rl drive motor dead: the wheel rolls freely
+  kNoise,       // sensor noise: pose 5 mm / 0.01 rad, steer 0.01 rad, spin 0.2 rad/s (1σ)
+};
+std::string_view ToString(Scenario scenario);
+bool Parse(std::string_view name, Scenario* scenario);
+PlantOptions ScenarioPlant(Scenario scenario);
+
+// One controller on one goal set: the table's columns.
+struct ComparisonRow {
+  std::string controller;
+  std::string scenario;
+  int goals{0};
+  double success_rate{0.0};
+  double time_median_s{0.0}, time_p95_s{0.0};  // over the reached goals
+  double path_mean_m{0.0};                     // CoM path length, mean over episodes
+  double lin_median_m{0.0}, lin_p95_m{0.0};    // final distances
+  double ang_median_rad{0.0}, ang_p95_rad{0.0};
+  double effort{0.0};     // mean over steps of Σ_i (commanded wheel speed / v_max)²
+  double reversals{0.0};  // steering reversals per episode, summed over the wheels
+  std::vector<double> final_lin_m, final_ang_rad;  // per goal, for the CCDFs
+  std::vector<std::vector<Pose2>> trajectories;    // per goal (true poses)
+};
+
+// Runs `policy` from (0, 0, 0) to every goal (episode seed k for goal k) and measures it.
+ComparisonRow MeasureController(PoseRegulationEnv& env, const std::vector<Pose2>& goals,
+                                const PolicyFn& policy, const ClassifierConfig& classifier);
+
+std::string ComparisonTableCsv(const std::vector<ComparisonRow>& rows);
+std::string ComparisonTableText(const std::vector<ComparisonRow>& rows);
+
+}  // namespace serl

@@ -1,0 +1,29 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "serl/agents/analytic_controller.h"
+#include "serl/evaluation/test_protocol.h"
+
+namespace serl {
+
+// The cost serl tune minimizes over a goal set (README.md "Analytic controller"): the mean
+// over goals of  t_end + 20·[not reached] + 10·(d_lin + d_ang)_final,  t_end the episode's
+// length in seconds (20 s when it times out). Seconds, so a miss costs like 20 s more.
+double TuningCost(const TestReport& report, double control_dt_s);
+
+struct TuningResult {
+  AnalyticGains gains;
+  double start_cost{0.0};
+  double best_cost{0.0};
+  int evaluations{0};
+};
+
+// NLopt's BOBYQA (local, derivative-free, bounded) over both gains in [0.1, 10] /s, from
+// `start`, at most `evaluations` runs of the goal set in `env` (the robot file it believes).
+TuningResult TuneAnalyticGains(PoseRegulationEnv& env, const std::vector<Pose2>& goals,
+                               const ClassifierConfig& classifier, const AnalyticGains& start,
+                               int evaluations);
+
+}  // namespace serl

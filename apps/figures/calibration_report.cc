@@ -1,0 +1,111 @@
+#include "serl/figures/calibration_report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "serl/figures/gnuplot.h"
+#include "serl/io/config_error.h"
+
+namespace serl {
+
+CalibrationFit ParseCalibrationFit(const std::string& text) {
+  CalibrationFit fit{false, false, false};
+  std::istringstream in(text);
+  std::string name;
+  while (std::getline(in, name, ',')) {
+    if (name == "radius") {
+      fit.radius = true;
+    } else if (name == "position") {
+      fit.position = true;
+    } else if (name == "steer_offset") {
+      fit.steer_offset = true;
+    } else {
+      throw ConfigError(
+          "--fit: expected a comma-separated list of radius, position, "
+          "steer_offset, got '" +
+          name + "'");
+    }
+  }
+  if (!fit.radius && !fit.position && !fit.steer_offset)
+    throw ConfigError("--fit: names no parameter");
+  return fit;
+}
+
+std::string CalibrationReportText(const CalibrationReport& report, const std::string& robot_path,
+                                  const std::vector<MotionLog>& logs, double fit_seconds) {
+  std::ostringstream out;
+  char line[256];
+  out << "calibration of " << robot_path << " on " << logs.size() << " log(s):";
+  for (const MotionLog& log : logs) {
+    std::snprintf(line, sizeof line, " %s (%zu rows, %.1f s)", log.source.c_str(),
+                  log.samples.size(), log.samples.back().t_s - log.samples.front().t_s);
+    out << line;
+  }
+  std::snprintf(line, sizeof line, "\n%zu windows; fit in %.2f s\n\n", report.windows.size(),
+                fit_seconds);
+  out << line;
+  std::snprintf(line, sizeof line, "%-26s %11s %11s %10s %6s\n", "parameter", "start", "calibrated",
+                "± 1σ", "info");
+  out << line;
+  for (const CalibratedParameter& p : report.parameters) {
+    if (!p.fitted) {
+      std::snprintf(line, sizeof line, "%-26s %11.5f %11s\n", p.name.c_str(), p.start, "(kept)");
+    } else {
+      std::snprintf(line, sizeof line, "%-26s %11.5f %11.5f %10.5f %5.0f%%%s\n", p.name.c_str(),
+                    p.start, p.calibrated, p.stddev, 100.0 * p.information,
+                    p.excited ? "" : "  not excited");
+    }
+    out << line;
+  }
+  std::snprintf(line, sizeof line,
+                "\nresidual RMS per window: position %.2f mm -> %.2f mm, heading %.2f mrad -> "
+                "%.2f mrad\nthe logs determine %d of the %d fitted combinations (σ halved)\n",
+                1e3 * report.before.position_m, 1e3 * report.after.position_m,
+                1e3 * report.before.heading_rad, 1e3 * report.after.heading_rad,
+                report.determined_combinations, report.fitted_combinations);
+  out << line;
+  if (!report.global_summary.empty()) out << report.global_summary << "\n";
+  out << report.solver_summary << "\n";
+  for (const std::string& w : report.warnings) out << "warning: " << w << "\n";
+  return out.str();
+}
+
+std::string ResidualCsv(const CalibrationReport& report) {
+  std::string text = "source,t_s,t_plot_s,before_m,before_rad,after_m,after_rad\n";
+  double offset = 0.0, last = 0.0;
+  std::string source;
+  char line[512];
+  for (const WindowError& e : report.windows) {
+    if (e.source != source) {
+      offset = last;
+      source = e.source;
+    }
+    last = offset + e.t_s;
+    std::snprintf(line, sizeof line, "%s,%.4f,%.4f,%.6g,%.6g,%.6g,%.6g\n", e.source.c_str(), e.t_s,
+                  offset + e.t_s, e.before_m, e.before_rad, e.after_m, e.after_rad);
+    text += line;
+  }
+  return text;
+}
+
+std::string ResidualPlotScript(const std::string& csv_path, const std::string& png_path) {
+  const std::string data = GnuplotQuoted(csv_path);
+  std::ostringstream gp;
+  gp << "set terminal pngcairo size 1200,800 font ',11' noenhanced\n"
+     << "set output " << GnuplotQuoted(png_path) << "\n"
+     << "set datafile separator ','\nset grid\nset key top right\n"
+     << "set multiplot layout 2,1 title 'calibration residuals per window (eq. K7)'\n"
+     << "set ylabel 'position error (mm)'\n"
+     << "plot " << data << " using 3:($4*1000) every ::1 with impulses lw 2 lc rgb '#bbbbbb' "
+     << "title 'before (start robot file)', " << data
+     << " using 3:($6*1000) every ::1 with points pt 7 ps 0.6 lc rgb '#1f77b4' title 'after'\n"
+     << "set ylabel 'heading error (mrad)'\nset xlabel 'time (s)'\n"
+     << "plot " << data << " using 3:($5*1000) every ::1 with impulses lw 2 lc rgb '#bbbbbb' "
+     << "title 'before (start robot file)', " << data
+     << " using 3:($7*1000) every ::1 with points pt 7 ps 0.6 lc rgb '#d62728' title 'after'\n"
+     << "unset multiplot\n";
+  return gp.str();
+}
+
+}  // namespace serl

@@ -1,0 +1,61 @@
+#include "serl/io/csv_table.h"
+
+#include <sstream>
+
+#include "serl/io/atomic_file.h"
+#include "serl/io/config_error.h"
+
+namespace serl {
+namespace {
+
+std::vector<std::string> Split(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, ',')) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+}  // namespace
+
+CsvTable CsvTable::Read(const std::string& path) {
+  CsvTable table;
+  table.path_ = path;
+  std::istringstream in(ReadFile(path));
+  std::string line;
+  if (!std::getline(in, line)) throw ConfigError(path + ": empty, expected a header row");
+  const std::vector<std::string> header = Split(line);
+  for (std::size_t k = 0; k < header.size(); ++k) table.columns_[header[k]] = k;
+  for (int number = 2; std::getline(in, line); ++number) {
+    if (line.empty()) continue;
+    std::vector<std::string> cells = Split(line);
+    if (cells.size() != header.size()) {
+      throw ConfigError(path + ":" + std::to_string(number) + ": " + std::to_string(cells.size()) +
+                        " cells, the header has " + std::to_string(header.size()));
+    }
+    table.cells_.push_back(std::move(cells));
+    table.lines_.push_back(number);
+  }
+  return table;
+}
+
+const std::string& CsvTable::Text(std::size_t row, const std::string& column) const {
+  const auto it = columns_.find(column);
+  if (it == columns_.end()) throw ConfigError(path_ + ": has no column '" + column + "'");
+  return cells_.at(row)[it->second];
+}
+
+double CsvTable::Number(std::size_t row, const std::string& column) const {
+  const std::string& text = Text(row, column);
+  try {
+    std::size_t used = 0;
+    const double value = std::stod(text, &used);
+    if (used == text.size()) return value;
+  } catch (const std::exception&) {
+  }
+  throw ConfigError(path_ + ":" + std::to_string(Line(row)) + ": " + column +
+                    ": expected a number, got '" + text + "'");
+}
+
+}  // namespace serl

@@ -1,0 +1,253 @@
+#include "serl/io/train_config.h"
+
+#include <limits>
+
+#include "serl/io/config_error.h"
+#include "serl/io/data_paths.h"
+#include "serl/io/gains_file.h"
+#include "serl/io/plant_file.h"
+#include "serl/io/yaml_config.h"
+#include "serl/kinematics/enum_names.h"
+#include "serl/kinematics/validate.h"
+
+namespace serl {
+namespace {
+
+// Prefixes a sub-config's Validate error with its section.
+bool ValidateSection(std::string* error, const std::string& section, bool ok,
+                     const std::string& sub_error) {
+  if (!ok && error != nullptr) *error = section + "." + sub_error;
+  return ok;
+}
+
+template <typename C>
+bool ValidateSub(std::string* error, const std::string& section, const C& config) {
+  std::string sub;
+  return ValidateSection(error, section, config.Validate(&sub), sub);
+}
+
+void Apply(YamlReader reader, TrainConfig* config) {
+  ReadValidated(std::move(reader), YamlReader::Presence::kOptional, VisitTrainConfig, config);
+}
+
+constexpr EnumNames<Algorithm, 3> kAlgorithmNames{
+    {{Algorithm::kTd3, "td3"}, {Algorithm::kPpo, "ppo"}, {Algorithm::kSsrl, "ssrl"}}};
+
+}  // namespace
+
+std::string_view ToString(Algorithm algorithm) { return NameOf(kAlgorithmNames, algorithm); }
+bool Parse(std::string_view name, Algorithm* algorithm) {
+  return ValueOf(kAlgorithmNames, name, algorithm);
+}
+
+bool ResidualConfig::Validate(std::string* error) const {
+  return CheckInRange(error, "scale", scale, 1e-3, 2.0);
+}
+
+bool TrainingLoopConfig::Validate(std::string* error) const {
+  return CheckInRange(error, "random_steps", static_cast<double>(random_steps), 0, 1e12) &&
+         CheckInRange(error, "learning_starts", static_cast<double>(learning_starts), 1, 1e12) &&
+         CheckInRange(error, "train_every_steps", train_every_steps, 1, 1e6) &&
+         CheckInRange(error, "gradient_steps", gradient_steps, 0, 1e6) &&
+         CheckInRange(error, "checkpoint_every_episodes", checkpoint_every_episodes, 1, 1e9) &&
+         CheckInRange(error, "save_every_episodes", save_every_episodes, 1, 1e9) &&
+         CheckInRange(error, "progress_every_episodes", progress_every_episodes, 1, 1e9) &&
+         CheckInRange(error, "threads", threads, 0, 1024);
+}
+
+bool TrainConfig::Validate(std::string* error) const {
+  if (sim != "ode" && sim != "kinematic") {
+    if (error != nullptr) *error = "sim: expected ode or kinematic, got '" + sim + "'";
+    return false;
+  }
+  if (algorithm == Algorithm::kPpo && noise.kind == NoiseKind::kGaussian) {
+    if (error != nullptr)
+      *error =
+          "noise.kind: PPO explores with its own Gaussian policy; expected none or episodic "
+          "(the episodic noise shifts the policy's mean)";
+    return false;
+  }
+  // The YAML and the command line read a seed as a signed integer; a negative one would
+  // wrap to 2^64 − n and be recorded so.
+  if (seed > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) {
+    if (error != nullptr)
+      *error = "seed: expected an integer in [0, 2^63), got " +
+               std::to_string(static_cast<std::int64_t>(seed));
+    return false;
+  }
+  return CheckInRange(error, "episodes", episodes, 1, 1e8) && ValidateSub(error, "env", env) &&
+         ValidateSub(error, "plant", plant.options) && ValidateSub(error, "analytic", analytic) &&
+         ValidateSub(error, "residual", residual) && ValidateSub(error, "ode", ode) &&
+         ValidateSub(error, "td3", td3) && ValidateSub(error, "ppo", ppo) &&
+         ValidateSub(error, "ssrl", ssrl) && ValidateSub(error, "replay", replay) &&
+         ValidateSub(error, "noise", noise) && ValidateSub(error, "curriculum", goals) &&
+         ValidateSub(error, "curriculum", evaluator) &&
+         ValidateSub(error, "curriculum", Classifier()) && ValidateSub(error, "training", training);
+}
+
+ClassifierConfig TrainConfig::Classifier() const {
+  return {env.success_distance_m, env.success_angle_rad, serious_failure_margin};
+}
+
+void VisitTrainConfig(ConfigVisitor& v, TrainConfig* c) {
+  v.Field("preset", &c->preset);
+  v.Field("description", &c->description);
+  v.Field("sim", &c->sim);
+  std::int64_t seed = static_cast<std::int64_t>(c->seed);
+  v.Field("seed", &seed);
+  c->seed = static_cast<std::uint64_t>(seed);
+  v.Field("episodes", &c->episodes);
+  v.Field("robot", &c->robot);
+  v.Section("env", [&] {
+    EnvConfig& e = c->env;
+    v.Field("control_dt_s", &e.control_dt_s);
+    v.Field("max_steps", &e.max_steps);
+    v.Field("success_distance_m", &e.success_distance_m);
+    v.Field("success_angle_rad", &e.success_angle_rad);
+    EnumField(v, "wheel_reference", &e.wheel_reference, "com, ik");
+    EnumField(v, "observation", &e.observation, "paper, paper_steer");
+    v.Field("observation_clip", &e.observation_clip);
+    v.Section("reward", [&] {
+      v.Field("linear", &e.reward.linear);
+      v.Field("angular", &e.reward.angular);
+      v.Field("wheel_velocity", &e.reward.wheel_velocity);
+      v.Field("yaw_rate", &e.reward.yaw_rate);
+    });
+    v.Section("ideal", [&] {
+      v.Field("slow_down_distance_m", &e.ideal.slow_down_distance_m);
+      v.Field("slow_down_angle_rad", &e.ideal.slow_down_angle_rad);
+    });
+  });
+  v.Section("plant", [&] {
+    v.Field("robot", &c->plant.robot);
+    VisitPlantOptions(v, &c->plant.options);
+  });
+  v.Section("analytic", [&] { VisitAnalyticGains(v, &c->analytic); });
+  v.Section("residual", [&] {
+    v.Field("enabled", &c->residual.enabled);
+    v.Field("scale", &c->residual.scale);
+  });
+  v.Section("ode", [&] {
+    OdeConfig& o = c->ode;
+    v.Field("physics_dt_s", &o.physics_dt_s);
+    v.Field("friction", &o.friction);
+    v.Field("contact_stiffness_npm", &o.contact_stiffness_npm);
+    v.Field("contact_damping_nspm", &o.contact_damping_nspm);
+    v.Field("steer_gain_per_s", &o.steer_gain_per_s);
+  });
+  EnumField(v, "algorithm", &c->algorithm, "td3, ppo, ssrl");
+  v.Section("td3", [&] {
+    Td3Config& t = c->td3;
+    v.Field("actor_hidden", &t.actor_hidden);
+    v.Field("critic_hidden", &t.critic_hidden);
+    v.Field("actor_lr", &t.actor_optimizer.learning_rate);
+    v.Field("critic_lr", &t.critic_optimizer.learning_rate);
+    v.Field("gamma", &t.gamma);
+    v.Field("tau", &t.tau);
+    v.Field("batch_size", &t.batch_size);
+    v.Field("policy_delay", &t.policy_delay);
+    v.Field("target_noise", &t.target_noise);
+    v.Field("target_noise_clip", &t.target_noise_clip);
+    v.Field("actor_zero_last_layer", &t.actor_zero_last_layer);
+  });
+  v.Section("ppo", [&] {
+    PpoConfig& p = c->ppo;
+    v.Field("actor_hidden", &p.actor_hidden);
+    v.Field("value_hidden", &p.value_hidden);
+    v.Field("lr", &p.optimizer.learning_rate);
+    v.Field("gamma", &p.gamma);
+    v.Field("gae_lambda", &p.gae_lambda);
+    v.Field("clip_range", &p.clip_range);
+    v.Field("rollout_steps", &p.rollout_steps);
+    v.Field("minibatch_size", &p.minibatch_size);
+    v.Field("epochs", &p.epochs);
+    v.Field("value_coef", &p.value_coef);
+    v.Field("entropy_coef", &p.entropy_coef);
+    v.Field("max_grad_norm", &p.max_grad_norm);
+    v.Field("log_std_init", &p.log_std_init);
+    v.Field("normalize_observations", &p.normalize_observations);
+  });
+  v.Section("ssrl", [&] {
+    SsrlConfig& s = c->ssrl;
+    v.Field("hidden", &s.hidden);
+    v.Field("lr", &s.optimizer.learning_rate);
+    v.Field("buffer_transitions", &s.buffer_transitions);
+    v.Field("updates_per_episode", &s.updates_per_episode);
+    v.Field("batch_size", &s.batch_size);
+  });
+  v.Section("replay", [&] {
+    ReplayConfig& r = c->replay;
+    v.Field("capacity", &r.capacity);
+    v.Field("prioritized", &r.prioritized);
+    v.Field("alpha", &r.alpha);
+    v.Field("beta", &r.beta);
+    v.Field("beta_anneal_samples", &r.beta_anneal_samples);
+    v.Field("priority_epsilon", &r.priority_epsilon);
+  });
+  v.Section("noise", [&] {
+    NoiseConfig& n = c->noise;
+    EnumField(v, "kind", &n.kind, "gaussian, episodic, none");
+    v.Field("sigma", &n.sigma);
+    v.Field("decay", &n.decay);
+    v.Field("min_scale", &n.min_scale);
+  });
+  v.Section("curriculum", [&] {
+    GoalGeneratorConfig& g = c->goals;
+    EvaluatorConfig& e = c->evaluator;
+    v.Field("difficulty_manager", &g.difficulty_manager);
+    v.Field("initial_distance_m", &g.initial_distance_m);
+    v.Field("distance_step_m", &g.distance_step_m);
+    v.Field("initial_angle_rad", &g.initial_angle_rad);
+    v.Field("angle_step_rad", &g.angle_step_rad);
+    v.Field("max_goal_distance_m", &g.max_goal_distance_m);
+    v.Field("skew_shape", &g.skew_shape);
+    v.Field("spread_fraction", &g.spread_fraction);
+    v.Field("window", &e.window);
+    v.Field("eta", &e.eta);
+    v.Field("evaluation_goals", &e.evaluation_goals);
+    v.Field("pass_fraction", &e.pass_fraction);
+    v.Field("clear_window_after_failure", &e.clear_window_after_failure);
+    v.Field("serious_failure_margin", &c->serious_failure_margin);
+  });
+  v.Section("training", [&] {
+    TrainingLoopConfig& l = c->training;
+    v.Field("random_steps", &l.random_steps);
+    v.Field("learning_starts", &l.learning_starts);
+    v.Field("train_every_steps", &l.train_every_steps);
+    v.Field("gradient_steps", &l.gradient_steps);
+    v.Field("checkpoint_every_episodes", &l.checkpoint_every_episodes);
+    v.Field("save_every_episodes", &l.save_every_episodes);
+    v.Field("test_goals", &l.test_goals);
+    v.Field("progress_every_episodes", &l.progress_every_episodes);
+    v.Field("threads", &l.threads);
+  });
+}
+
+void ApplyTrainConfigFile(const std::string& path, TrainConfig* config) {
+  Apply(YamlReader::FromFile(path), config);
+}
+
+void ApplyTrainConfigText(const std::string& text, const std::string& name, TrainConfig* config) {
+  Apply(YamlReader::FromString(text, name), config);
+}
+
+void ApplyTrainConfigSection(const std::string& text, const std::string& name,
+                             const std::string& key, TrainConfig* config) {
+  YamlReader document = YamlReader::FromString(text, name);
+  Apply(document.Map(key), config);
+}
+
+TrainConfig LoadPreset(const std::string& name) {
+  TrainConfig config;
+  const std::string path = DataPath("configs/" + name + ".yaml");
+  ApplyTrainConfigFile(path, &config);
+  if (config.preset != name)
+    throw ConfigError(path + ": preset: the file names itself '" + config.preset + "'");
+  return config;
+}
+
+std::string TrainConfigText(const TrainConfig& config) {
+  return ConfigText(VisitTrainConfig, config);
+}
+
+}  // namespace serl

@@ -1,0 +1,91 @@
+// TD3 in the training loop: uniform random actions for the first random_steps, then the actor
+// plus the exploration noise; every train_every_steps steps, gradient_steps updates on replay.
+#include <algorithm>
+
+#include "serl/agents/replay_buffer.h"
+#include "serl/agents/td3.h"
+#include "serl/evaluation/episode_runner.h"
+#include "serl/training/learner.h"
+#include "serl/training/run_streams.h"
+
+namespace serl {
+namespace {
+
+class Td3Learner final : public Learner {
+ public:
+  Td3Learner(const TrainConfig& config, int obs_dim)
+      : Learner(config.noise, StreamSeed(config.seed, kExploreStream)),
+        loop_(config.training),
+        td3_(obs_dim, kActionSize, config.td3, StreamSeed(config.seed, kAgentStream),
+             ResolveThreads(config.training.threads)),
+        replay_(obs_dim, kActionSize, config.replay, StreamSeed(config.seed, kReplayStream)),
+        input_(obs_dim) {}
+
+  void Explore(const Eigen::VectorXd& obs, std::int64_t env_steps, Action* action) override {
+    if (env_steps < loop_.random_steps) {
+      for (double& a : *action) a = 2.0 * Uniform01(explore_) - 1.0;
+      return;
+    }
+    input_ = obs.cast<float>();
+    const auto out = td3_.Act(input_);
+    noise_->Sample(explore_, eps_);
+    for (int j = 0; j < kActionSize; ++j)
+      (*action)[j] = std::clamp(static_cast<double>(out(j, 0)) + eps_[j], -1.0, 1.0);
+  }
+
+  void Learn(const Eigen::VectorXd& obs, const Action& action, const StepResult& step,
+             const Eigen::VectorXd& next_obs, std::int64_t env_steps) override {
+    replay_.Add(obs, Eigen::Map<const Eigen::Matrix<double, kActionSize, 1>>(action.data()),
+                static_cast<float>(step.reward), next_obs, step.terminated, step.truncated);
+    if (replay_.size() < loop_.learning_starts || env_steps % loop_.train_every_steps != 0) return;
+    for (int k = 0; k < loop_.gradient_steps; ++k) {
+      replay_.Sample(td3_.config().batch_size, &batch_);
+      Lap(TimeSplit::kReplay);
+      const Td3UpdateStats stats = td3_.Update(batch_, time_split_);
+      replay_.UpdatePriorities(batch_.indices, td3_.td_errors());
+      Lap(TimeSplit::kReplay);
+      critic_loss_sum_ += stats.critic_loss;
+      ++critic_updates_;
+      if (stats.actor_updated) {
+        actor_q_sum_ -= stats.actor_loss;  // the actor loss is −mean Q1(s, π(s))
+        ++actor_updates_;
+      }
+    }
+  }
+
+  void EndEpisode(double) override {
+    if (critic_updates_ > 0)
+      AddDiagnostics(critic_loss_sum_ / critic_updates_,
+                     actor_updates_ > 0 ? actor_q_sum_ / actor_updates_ : 0.0);
+    critic_loss_sum_ = actor_q_sum_ = 0.0;
+    critic_updates_ = actor_updates_ = 0;
+  }
+
+  const Mlp<float>& Actor() override { return td3_.actor(); }
+
+ private:
+  void SaveAgent(Sections* sections) override {
+    SaveTd3(td3_, sections);
+    SaveReplay(replay_, sections);
+  }
+  void RestoreAgent(const Sections& sections, const std::string& name) override {
+    RestoreTd3(sections, name, &td3_);
+    RestoreReplay(sections, name, &replay_);
+  }
+
+  TrainingLoopConfig loop_;
+  Td3<float> td3_;
+  ReplayBuffer<float> replay_;
+  TransitionBatch<float> batch_;
+  Eigen::VectorXf input_;
+  double critic_loss_sum_{0.0}, actor_q_sum_{0.0};
+  std::int64_t critic_updates_{0}, actor_updates_{0};
+};
+
+}  // namespace
+
+std::unique_ptr<Learner> MakeTd3Learner(const TrainConfig& config, int obs_dim) {
+  return std::make_unique<Td3Learner>(config, obs_dim);
+}
+
+}  // namespace serl

@@ -1,0 +1,497 @@
+#include "serl/training/trainer.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+
+#include "serl/agents/checkpoint.h"
+#include "serl/agents/float_environment.h"
+#include "serl/agents/lane_pool.h"
+#include "serl/evaluation/actor_policy.h"
+#include "serl/evaluation/environment_factory.h"
+#include "serl/evaluation/test_protocol.h"
+#include "serl/io/atomic_file.h"
+#include "serl/io/config_error.h"
+#include "serl/io/data_paths.h"
+#include "serl/io/goal_file.h"
+#include "serl/io/robot_file.h"
+#include "serl/io/run_files.h"
+#include "serl/training/learner.h"
+#include "serl/training/run_streams.h"
+#include "serl/training/time_split.h"
+
+namespace serl {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr char kEpisodesHeader[] =
+    "episode,env_steps,level,goal_x,goal_y,goal_theta,initial_lin,initial_ang,final_lin,"
+    "final_ang,label,return,steps,truncation,noise_scale,learner_loss,learner_statistic";
+constexpr char kEvaluationsHeader[] = "episode,level,outcome,successes,goals_run,goals";
+constexpr char kModelsHeader[] = "episode,level,reason,file";
+
+std::string Indented(const std::string& text) {
+  std::istringstream in(text);
+  std::ostringstream out;
+  for (std::string line; std::getline(in, line);) out << "  " << line << "\n";
+  return out.str();
+}
+
+// The config as it determines a model: the thread count never changes a result (the TD3
+// update gives the same bits on one thread or two), so a model file does not record it, and
+// the same run gives the same bytes on any machine and after a resume on other threads.
+TrainConfig WithoutThreads(TrainConfig config) {
+  config.training.threads = TrainingLoopConfig{}.threads;
+  return config;
+}
+
+class TrainingRun {
+ public:
+  TrainingRun(const TrainConfig& config, const RobotParams& robot, const TrainOptions& options,
+              std::ostream& progress)
+      : config_(config),
+        robot_(robot),
+        options_(options),
+        progress_(progress),
+        dir_(options.run_dir),
+        sim_(ParseSimKind(config.sim)),
+        env_(MakeEnvironment(config, robot, sim_)),
+        learner_(MakeLearner(config, env_.ObservationSize())),
+        goal_rng_(StreamSeed(config.seed, kGoalStream)),
+        eval_rng_(StreamSeed(config.seed, kEvalStream)),
+        generator_(config.goals),
+        evaluator_(config.evaluator),
+        classifier_(config.Classifier()),
+        // Read now, before the run directory exists: a missing goal file found after training
+        // would leave a directory that blocks the rerun.
+        test_goals_(LoadGoalFile(ResolveDataPath(config.training.test_goals))) {}
+
+  double Run() {
+    const bool resumed = CheckRunDirectory();
+    fs::create_directories(dir_ / "models");
+    std::uint64_t sizes[3] = {0, 0, 0};
+    if (resumed) {
+      LoadCheckpoint(sizes);
+      CheckLogsHold(sizes);
+    }
+    episodes_log_.emplace((dir_ / "episodes.csv").string(), kEpisodesHeader, resumed, sizes[0]);
+    evaluations_log_.emplace((dir_ / "evaluations.csv").string(), kEvaluationsHeader, resumed,
+                             sizes[1]);
+    models_log_.emplace((dir_ / "models.csv").string(), kModelsHeader, resumed, sizes[2]);
+    if (resumed) {
+      progress_ << "resuming " << dir_.string() << " after episode " << episode_ << " ("
+                << env_steps_ << " steps)\n";
+    } else {
+      // A checkpoint at episode 0 before config.yaml marks the run as started, so that a
+      // directory with config.yaml always has a checkpoint to resume from.
+      SaveCheckpoint();
+      WriteRunFiles();
+    }
+    if (options_.time_split) {
+      learner_->SetTimeSplit(options_.time_split);
+      options_.time_split->Start();
+    }
+    TrainEpisodes();
+    if (!options_.test_models) return 0.0;
+    const double best = TestModels();
+    Lap(TimeSplit::kTestProtocol);
+    return best;
+  }
+
+ private:
+  fs::path CheckpointPath() const { return dir_ / "checkpoint.ckpt"; }
+
+  // Whether the run resumes; refuses, before anything is written, a directory that holds a run
+  // without --resume, or one that cannot be resumed exactly (its config or checkpoint lost).
+  bool CheckRunDirectory() const {
+    const bool has_config = fs::exists(dir_ / "config.yaml");
+    const bool has_checkpoint = fs::exists(CheckpointPath());
+    const std::string dir = dir_.string();
+    if (!options_.resume && (has_config || has_checkpoint))
+      throw ConfigError(dir +
+                        ": already holds a run; continue it with --resume or choose "
+                        "another --out");
+    if (options_.resume && has_config && !has_checkpoint)
+      throw ConfigError(dir +
+                        ": holds a run (config.yaml) but no checkpoint.ckpt to resume "
+                        "from; move the directory away to start the run again");
+    if (options_.resume && has_checkpoint && !has_config)
+      throw ConfigError(dir +
+                        ": holds checkpoint.ckpt but no config.yaml, the run's own "
+                        "config; move the directory away to start the run again");
+    return has_checkpoint;
+  }
+
+  void Lap(TimeSplit::Part part) {
+    if (options_.time_split) options_.time_split->Lap(part);
+  }
+
+  void WriteRunFiles() {
+    WriteFileAtomically((dir_ / "config.yaml").string(), TrainConfigText(config_));
+    WriteFileAtomically((dir_ / "robot.yaml").string(), RobotFileText(robot_));
+    if (!config_.plant.robot.empty()) {  // the simulated robot's own file, for the record
+      WriteFileAtomically((dir_ / "plant_robot.yaml").string(),
+                          RobotFileText(LoadRobotFile(ResolveDataPath(config_.plant.robot))));
+    }
+    std::ostringstream run;
+    run << "seed: " << config_.seed << "\n"
+        << "git_revision: " << SourceRevision() << "\n"
+        << "preset: " << config_.preset << "\n"
+        << "command: \"" << options_.command_line << "\"\n";
+    WriteFileAtomically((dir_ / "run.yaml").string(), run.str());
+  }
+
+  // ---- the training loop ----
+
+  void TrainEpisodes() {
+    const auto start = Clock::now();
+    const std::int64_t steps_at_start = env_steps_;
+    const int episodes_at_start = episode_;
+    while (episode_ < config_.episodes) {
+      const EpisodeResult result = TrainingEpisode();
+      ++episode_;
+      LogEpisode(result);
+      evaluator_.RecordTraining(result.label);
+      recent_.push_back(result.label == EpisodeLabel::kSuccess);
+      if (recent_.size() > 50) recent_.pop_front();
+      Lap(TimeSplit::kLogging);
+      if (evaluator_.CriteriaMet()) {
+        Evaluate();
+        Lap(TimeSplit::kEvaluations);
+      }
+      if (episode_ % config_.training.save_every_episodes == 0)
+        SaveModel("every" + std::to_string(config_.training.save_every_episodes));
+      if (episode_ % config_.training.checkpoint_every_episodes == 0 ||
+          episode_ == config_.episodes)
+        SaveCheckpoint();
+      const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+      ShowProgress(elapsed, env_steps_ - steps_at_start, episode_ - episodes_at_start);
+      Lap(TimeSplit::kLogging);
+    }
+    if (interactive_) progress_ << "\n";
+  }
+
+  EpisodeResult TrainingEpisode() {
+    const int level = evaluator_.level();
+    const Pose2 goal = generator_.TrainingGoal(level, goal_rng_);
+    env_.Reset(goal, goal_rng_());
+    learner_->StartEpisode();
+    Lap(TimeSplit::kEnvironment);
+    double episode_return = 0.0;
+    Action action;
+    for (;;) {
+      const Eigen::VectorXd& obs = env_.Observation();
+      learner_->Explore(obs, env_steps_, &action);
+      observation_ = obs;  // the step overwrites the environment's observation
+      Lap(TimeSplit::kActing);
+      const StepResult& step = env_.Step(action);
+      episode_return += step.reward;
+      ++env_steps_;
+      Lap(TimeSplit::kEnvironment);
+      learner_->Learn(observation_, action, step, env_.Observation(), env_steps_);
+      Lap(TimeSplit::kReplay);
+      if (step.terminated || step.truncated) {
+        learner_->EndEpisode(episode_return);
+        return EndOfEpisode(env_, episode_return, step.truncation, classifier_);
+      }
+    }
+  }
+
+  // The evaluation phase of §III-A: N goals over the range reached so far, the actor without
+  // noise, aborted by the first SF.
+  void Evaluate() {
+    const int level = evaluator_.level();
+    ActorPolicy policy(learner_->Actor());
+    const PolicyFn act = policy.AsFunction();
+    evaluator_.BeginEvaluation();
+    for (;;) {
+      const Pose2 goal = generator_.EvaluationGoal(level, eval_rng_);
+      const EpisodeResult r = RunEpisode(env_, goal, eval_rng_(), act, classifier_);
+      if (!evaluator_.RecordEvaluation(r.label)) break;
+    }
+    const int successes = evaluator_.evaluation_successes();
+    const int run = evaluator_.evaluation_episodes();
+    const EvaluationOutcome outcome = evaluator_.FinishEvaluation();
+    std::ostringstream row;
+    row << episode_ << "," << level << "," << ToString(outcome) << "," << successes << "," << run
+        << "," << config_.evaluator.evaluation_goals;
+    evaluations_log_->Append(row.str());
+    if (outcome == EvaluationOutcome::kPassed)
+      SaveModel(config_.goals.difficulty_manager ? "level" + std::to_string(level) : "pass");
+  }
+
+  void SaveModel(const std::string& reason) {
+    CheckActorFinite();
+    std::ostringstream name;
+    name << "ep" << std::setw(6) << std::setfill('0') << episode_ << "_" << reason << ".policy";
+    std::ostringstream provenance;
+    provenance << "serl_policy:\n"
+               << "  preset: \"" << config_.preset << "\"\n"
+               << "  algorithm: " << ToString(config_.algorithm) << "\n"
+               << "  episode: " << episode_ << "\n"
+               << "  env_steps: " << env_steps_ << "\n"
+               << "  level: " << evaluator_.level() << "\n"
+               << "  reason: " << reason << "\n"
+               << "  seed: " << config_.seed << "\n"
+               << "  git_revision: " << SourceRevision() << "\n"
+               << "config:\n"
+               << Indented(TrainConfigText(WithoutThreads(config_)));
+    WriteFileAtomically((dir_ / "models" / name.str()).string(),
+                        PolicyFileBytes(learner_->Actor(), provenance.str()));
+    models_log_->Append(std::to_string(episode_) + "," + std::to_string(evaluator_.level()) + "," +
+                        reason + ",models/" + name.str());
+  }
+
+  void LogEpisode(const EpisodeResult& r) {
+    const LearnerDiagnostics learned = learner_->TakeDiagnostics();
+    // A diverged learner stops the run here, before a NaN reaches episodes.csv, a model or
+    // the checkpoint; checkpoint.ckpt keeps the last good state.
+    const std::pair<const char*, double> values[] = {
+        {"return", r.episode_return},
+        {"final distance", r.distances.final_linear_m + r.distances.final_angular_rad},
+        {"learner loss", learned.loss},
+        {"learner statistic", learned.statistic}};
+    for (const auto& [what, value] : values)
+      if (!std::isfinite(value)) Diverged(std::string("a non-finite ") + what);
+    std::ostringstream row;
+    row << std::setprecision(7) << episode_ << "," << env_steps_ << "," << evaluator_.level() << ","
+        << r.goal.x_m << "," << r.goal.y_m << "," << r.goal.theta_rad << ","
+        << r.distances.initial_linear_m << "," << r.distances.initial_angular_rad << ","
+        << r.distances.final_linear_m << "," << r.distances.final_angular_rad << ","
+        << ToString(r.label) << "," << r.episode_return << "," << r.steps << ","
+        << ToString(r.truncation) << "," << learner_->noise_scale() << "," << learned.loss << ","
+        << learned.statistic;
+    episodes_log_->Append(row.str());
+  }
+
+  void ShowProgress(double elapsed, std::int64_t steps, int episodes) {
+    const bool line_due =
+        episode_ % config_.training.progress_every_episodes == 0 || episode_ == config_.episodes;
+    if (!interactive_ && !line_due) return;
+    const double rate = elapsed > 0 ? steps / elapsed : 0.0;
+    const double eta = episodes > 0 ? elapsed / episodes * (config_.episodes - episode_) : 0.0;
+    const double success =
+        recent_.empty() ? 0.0
+                        : 100.0 * std::count(recent_.begin(), recent_.end(), true) / recent_.size();
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "[%s] episode %d/%d  steps %lld  level %d  window %-*s  success(last %zu) %3.0f%%"
+                  "  %5.0f steps/s  ETA %s",
+                  config_.preset.c_str(), episode_, config_.episodes,
+                  static_cast<long long>(env_steps_), evaluator_.level(), config_.evaluator.window,
+                  evaluator_.WindowText().c_str(), recent_.size(), success, rate,
+                  FormatDuration(eta).c_str());
+    progress_ << (interactive_ ? "\r" : "") << line << (interactive_ ? "" : "\n") << std::flush;
+  }
+
+  // ---- checkpoints ----
+
+  [[noreturn]] void Diverged(const std::string& what) const {
+    throw std::runtime_error(
+        dir_.string() + ": training diverged in episode " + std::to_string(episode_) + " (" + what +
+        "); nothing of it was written, and checkpoint.ckpt still holds "
+        "episode " +
+        std::to_string(checkpoint_episode_) + " (lower the learning rates or reward weights)");
+  }
+
+  void CheckActorFinite() const {
+    if (!learner_->Actor().parameters().allFinite()) Diverged("non-finite actor parameters");
+  }
+
+  void SaveCheckpoint() {
+    CheckActorFinite();
+    checkpoint_episode_ = episode_;
+    Sections sections;
+    learner_->Save(&sections);
+    SaveRng("goals", goal_rng_, &sections);
+    SaveRng("evaluation", eval_rng_, &sections);
+    ByteWriter w;
+    w.Put<std::int32_t>(episode_);
+    w.Put<std::int64_t>(env_steps_);
+    w.Put<std::int32_t>(evaluator_.level());
+    w.Put<std::uint32_t>(static_cast<std::uint32_t>(evaluator_.window().size()));
+    for (EpisodeLabel l : evaluator_.window()) w.Put<std::uint8_t>(static_cast<std::uint8_t>(l));
+    w.Put<std::uint64_t>(episodes_log_->size());
+    w.Put<std::uint64_t>(evaluations_log_->size());
+    w.Put<std::uint64_t>(models_log_->size());
+    sections["trainer"] = w.bytes();
+    WriteFileAtomically(CheckpointPath().string(), PackSections("CKPT", sections));
+  }
+
+  void LoadCheckpoint(std::uint64_t sizes[3]) {
+    const std::string name = CheckpointPath().string();
+    const Sections sections = UnpackSections(ReadFile(name), "CKPT", name);
+    ByteReader r(SectionOf(sections, name, "trainer"), name + ": section 'trainer'");
+    const int episode = r.Get<std::int32_t>("episode");
+    const std::int64_t env_steps = r.Get<std::int64_t>("env steps");
+    const int level = r.Get<std::int32_t>("level");
+    const auto window_size = r.Get<std::uint32_t>("window size");
+    if (window_size > static_cast<std::uint32_t>(config_.evaluator.window))
+      r.Fail("window of " + std::to_string(window_size) +
+             " labels, the config has W = " + std::to_string(config_.evaluator.window));
+    std::vector<EpisodeLabel> window;
+    for (std::uint32_t k = 0; k < window_size; ++k) {
+      const auto label = r.Get<std::uint8_t>("window label");
+      if (label > 2) r.Fail("unknown episode label " + std::to_string(label));
+      window.push_back(static_cast<EpisodeLabel>(label));
+    }
+    for (int k = 0; k < 3; ++k) sizes[k] = r.Get<std::uint64_t>("log size");
+    if (!r.AtEnd()) r.Fail("trailing bytes");
+    if (episode < 0 || env_steps < 0 || level < 0) r.Fail("negative counters");
+    // A valid CRC does not make the counters plausible: a run takes at most max_steps steps
+    // an episode and passes at most one level an episode.
+    if (episode > 100'000'000) r.Fail("episode " + std::to_string(episode) + " beyond 1e8");
+    if (env_steps > static_cast<std::int64_t>(episode) * config_.env.max_steps)
+      r.Fail(std::to_string(env_steps) + " environment steps in " + std::to_string(episode) +
+             " episodes of at most " + std::to_string(config_.env.max_steps));
+    if (level > episode)
+      r.Fail("level " + std::to_string(level) + " after " + std::to_string(episode) + " episodes");
+    learner_->Restore(sections, name);
+    RestoreRng(sections, name, "goals", &goal_rng_);
+    RestoreRng(sections, name, "evaluation", &eval_rng_);
+    episode_ = episode;
+    checkpoint_episode_ = episode;
+    env_steps_ = env_steps;
+    evaluator_.Restore(level, window);
+  }
+
+  // Every log must still hold what the checkpoint counted, checked for all three before any
+  // is cut back to its checkpointed size.
+  void CheckLogsHold(const std::uint64_t sizes[3]) const {
+    const char* names[3] = {"episodes.csv", "evaluations.csv", "models.csv"};
+    for (int k = 0; k < 3; ++k) CsvLog::CheckResumable((dir_ / names[k]).string(), sizes[k]);
+  }
+
+  // ---- the test protocol on every saved model ----
+
+  struct ModelRow {
+    std::string episode, level, reason, file;
+  };
+
+  std::vector<ModelRow> SavedModels() const {
+    std::istringstream in(ReadFile((dir_ / "models.csv").string()));
+    std::vector<ModelRow> rows;
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) {
+      std::istringstream fields(line);
+      ModelRow row;
+      std::getline(fields, row.episode, ',');
+      std::getline(fields, row.level, ',');
+      std::getline(fields, row.reason, ',');
+      std::getline(fields, row.file, ',');
+      rows.push_back(row);
+    }
+    return rows;
+  }
+
+  double TestModels() {
+    std::vector<ModelRow> models = SavedModels();
+    // A run that never saved a model (no passed evaluation) is still tested: its final actor.
+    if (models.empty()) {
+      SaveModel("final");
+      models = SavedModels();
+    }
+    const std::vector<Pose2>& goals = test_goals_;
+    fs::create_directories(dir_ / "test");
+    progress_ << "test protocol: " << models.size() << " model(s) x " << goals.size()
+              << " goals on the " << config_.sim << " simulator\n";
+    std::vector<TestReport> reports(models.size());
+    const int threads = config_.training.threads > 0 ? config_.training.threads : HardwareThreads();
+    ParallelFor(static_cast<int>(models.size()), threads, [&](int m) {
+      PoseRegulationEnv env = MakeEnvironment(config_, robot_, sim_);
+      const std::string path = (dir_ / models[m].file).string();
+      ActorPolicy policy(ParsePolicyFile(ReadFile(path), path).actor);
+      reports[m] = RunTestProtocol(env, goals, policy.AsFunction(), classifier_, false);
+    });
+
+    std::ostringstream table;
+    table << "model,episode,level,reason,success_rate,success_at_0.1,success_at_0.2,"
+             "median_final_lin,median_final_ang,p95_final_lin,p95_final_ang\n";
+    std::size_t best = 0;
+    for (std::size_t m = 0; m < models.size(); ++m) {
+      const TestReport& r = reports[m];
+      table << models[m].file << "," << models[m].episode << "," << models[m].level << ","
+            << models[m].reason << "," << r.success_rate << "," << r.success_at_0_1 << ","
+            << r.success_at_0_2 << "," << r.median_final_lin << "," << r.median_final_ang << ","
+            << r.p95_final_lin << "," << r.p95_final_ang << "\n";
+      if (r.success_rate > reports[best].success_rate) best = m;
+      const std::string stem = fs::path(models[m].file).stem().string();
+      WriteFileAtomically((dir_ / "test" / (stem + ".csv")).string(),
+                          TestEpisodesCsv(r, classifier_));
+    }
+    WriteFileAtomically((dir_ / "tests.csv").string(), table.str());
+    // The best model: its file, and its test again with trajectories for the figures.
+    const std::string best_path = (dir_ / models[best].file).string();
+    WriteFileAtomically((dir_ / "best.model").string(), ReadFile(best_path));
+    PoseRegulationEnv env = MakeEnvironment(config_, robot_, sim_);
+    ActorPolicy policy(ParsePolicyFile(ReadFile(best_path), best_path).actor);
+    const TestReport best_report =
+        RunTestProtocol(env, goals, policy.AsFunction(), classifier_, true);
+    WriteFileAtomically((dir_ / "test" / "best.csv").string(),
+                        TestEpisodesCsv(best_report, classifier_));
+    WriteFileAtomically((dir_ / "test" / "best_trajectories.csv").string(),
+                        TrajectoriesCsv(best_report));
+    WriteFileAtomically((dir_ / "test" / "best_ccdf.csv").string(),
+                        CcdfCsv(best_report, classifier_));
+    WriteFileAtomically(
+        (dir_ / "summary.json").string(),
+        SummaryJson(best_report, "  \"best_model\": \"" + models[best].file +
+                                     "\",\n  \"episodes\": " + std::to_string(episode_) +
+                                     ",\n  \"env_steps\": " + std::to_string(env_steps_)));
+    for (std::size_t m = 0; m < models.size(); ++m) {
+      char line[200];
+      std::snprintf(line, sizeof line, "  %-34s %5.1f%%  (0.1: %5.1f%%, 0.2: %5.1f%%)%s\n",
+                    models[m].file.c_str(), 100 * reports[m].success_rate,
+                    100 * reports[m].success_at_0_1, 100 * reports[m].success_at_0_2,
+                    m == best ? "  <- best.model" : "");
+      progress_ << line;
+    }
+    return reports[best].success_rate;
+  }
+
+  TrainConfig config_;
+  RobotParams robot_;
+  TrainOptions options_;
+  std::ostream& progress_;
+  fs::path dir_;
+  SimKind sim_;
+  PoseRegulationEnv env_;
+  std::unique_ptr<Learner> learner_;
+  Rng goal_rng_, eval_rng_;
+  GoalGenerator generator_;
+  DifficultyEvaluator evaluator_;
+  ClassifierConfig classifier_;
+  std::vector<Pose2> test_goals_;
+  std::optional<CsvLog> episodes_log_, evaluations_log_, models_log_;
+  Eigen::VectorXd observation_;
+  int episode_{0};
+  int checkpoint_episode_{0};  // of the last checkpoint written or restored
+  std::int64_t env_steps_{0};
+  std::deque<bool> recent_;
+  bool interactive_{isatty(STDOUT_FILENO) != 0};
+};
+
+}  // namespace
+
+double Train(const TrainConfig& config, const RobotParams& robot, const TrainOptions& options,
+             std::ostream& progress) {
+  const ScopedSubnormalFlush flush;  // the same run from serl, a test or another program
+  std::string error;
+  if (!config.Validate(&error)) throw ConfigError("config: " + error);
+  TrainingRun run(config, robot, options, progress);
+  return run.Run();
+}
+
+}  // namespace serl

@@ -1,0 +1,184 @@
+// serl log and serl calibrate, and the files they read: logs, mismatch files, --fit.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+
+#include "serl/cli/command.h"
+#include "serl/figures/calibration_report.h"
+#include "serl/io/atomic_file.h"
+#include "serl/io/config_error.h"
+#include "serl/io/motion_log_file.h"
+#include "serl/io/plant_file.h"
+#include "serl/io/robot_file.h"
+#include "support/temp_paths.h"
+
+namespace serl {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string TempPath(const std::string& name) { return testing::TempPath(name).string(); }
+
+// A small valid log: 30 rows of the robot rolling forward at 0.5 m/s.
+MotionLog ForwardLog() {
+  MotionLog log;
+  for (int k = 0; k < 30; ++k) {
+    MotionSample s;
+    s.t_s = 0.05 * k;
+    s.pose = {0.025 * k, 0.0, 0.0};
+    for (std::size_t i = 0; i < kNumWheels; ++i) {
+      s.commanded[i] = {0.0, 5.0};
+      s.measured[i] = {0.0, 5.0};
+    }
+    log.samples.push_back(s);
+  }
+  return log;
+}
+
+// The text with `line` (1 = header) having cell `column` (0-based) replaced by `value`, or the
+// line dropped when `column` is negative.
+std::string Edited(const std::string& text, int line, int column, const std::string& value) {
+  std::istringstream in(text);
+  std::string out, current;
+  for (int number = 1; std::getline(in, current); ++number) {
+    if (number == line) {
+      if (column < 0) continue;
+      std::size_t begin = 0;
+      for (int c = 0; c < column; ++c) begin = current.find(',', begin) + 1;
+      current.replace(begin, current.find(',', begin) - begin, value);
+    }
+    out += current + "\n";
+  }
+  return out;
+}
+
+std::string LoadError(const std::string& text) {
+  const std::string path = TempPath("bad_log.csv");
+  WriteFileAtomically(path, text);
+  try {
+    LoadMotionLog(path);
+  } catch (const ConfigError& e) {
+    fs::remove(path);
+    return e.what();
+  }
+  fs::remove(path);
+  return "accepted";
+}
+
+}  // namespace
+
+TEST_CASE("calibration logs round-trip through their CSV", "[apps][calibration]") {
+  const std::string path = TempPath("log.csv");
+  WriteFileAtomically(path, MotionLogText(ForwardLog()));
+  const MotionLog log = LoadMotionLog(path);
+  REQUIRE(log.samples.size() == 30);
+  CHECK(log.source == path);
+  CHECK(log.samples[29].t_s == Approx(1.45));
+  CHECK(log.samples[29].pose.x_m == Approx(0.725));
+  CHECK(log.samples[3].measured[2].spin_rate_radps == 5.0);
+  fs::remove(path);
+}
+
+TEST_CASE("bad calibration logs are rejected naming file, line and column", "[apps][calibration]") {
+  const std::string good = MotionLogText(ForwardLog());
+  // Missing column: drop rr_spin_radps (the last) from the header and every row.
+  std::string missing;
+  {
+    std::istringstream in(good);
+    std::string line;
+    while (std::getline(in, line)) missing += line.substr(0, line.rfind(',')) + "\n";
+  }
+  CHECK_THAT(LoadError(missing), Catch::Contains("bad_log.csv:1: missing column 'rr_spin_radps'"));
+  CHECK_THAT(LoadError(Edited(good, 5, 1, "nan")),
+             Catch::Contains("bad_log.csv:5: x_m: expected a finite number, got 'nan'"));
+  CHECK_THAT(LoadError(Edited(good, 3, 1, "abc")),
+             Catch::Contains("bad_log.csv:3: x_m: expected a number, got 'abc'"));
+  CHECK_THAT(LoadError(Edited(good, 7, 0, "0.1")),
+             Catch::Contains("bad_log.csv:7: time_s 0.1 does not increase"));
+  std::string short_log = good;
+  for (int k = 0; k < 25; ++k) short_log = Edited(short_log, 2, -1, "");
+  CHECK_THAT(LoadError(short_log),
+             Catch::Contains("bad_log.csv: 5 rows") && Catch::Contains("at least 20"));
+}
+
+TEST_CASE("mismatch files override key by key and reject bad keys and values",
+          "[apps][calibration]") {
+  const std::string path = TempPath("mismatch.yaml");
+  WriteFileAtomically(path, "radius_scale: {fl: 0.95}\nsteer_offset_rad:\n  fr: 0.05\n");
+  const PlantOptions plant = LoadPlantFile(path);
+  CHECK(plant.radius_scale[0] == 0.95);
+  CHECK(plant.radius_scale[1] == 1.0);
+  CHECK(plant.steer_offset_rad[1] == 0.05);
+  CHECK(plant.drive_torque_scale[3] == 1.0);
+  WriteFileAtomically(path, "radius_scale: {fl: 0.95, fx: 1}\n");
+  CHECK_THROWS_WITH(LoadPlantFile(path),
+                    Catch::Contains("mismatch.yaml:1") && Catch::Contains("fx"));
+  WriteFileAtomically(path, "friction_scale: 1\nradius_scale:\n  rr: 5\n");
+  CHECK_THROWS_WITH(LoadPlantFile(path),
+                    Catch::Contains("mismatch.yaml:3") && Catch::Contains("radius_scale.rr"));
+  WriteFileAtomically(path, PlantFileText(plant));
+  CHECK(LoadPlantFile(path).radius_scale[0] == 0.95);
+  fs::remove(path);
+}
+
+TEST_CASE("the fit list names a subset of radius, position, steer_offset", "[apps][calibration]") {
+  const CalibrationFit fit = ParseCalibrationFit("radius,steer_offset");
+  CHECK(fit.radius);
+  CHECK_FALSE(fit.position);
+  CHECK(fit.steer_offset);
+  CHECK_THROWS_WITH(ParseCalibrationFit("radius,wheelbase"), Catch::Contains("'wheelbase'"));
+  CHECK_THROWS_WITH(ParseCalibrationFit(""), Catch::Contains("names no parameter"));
+}
+
+TEST_CASE(
+    "serl log then serl calibrate recover a mismatched kinematic robot, and the "
+    "calibrated file drives",
+    "[apps][calibration]") {
+  const fs::path dir = TempPath("calibrate");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string mismatch = (dir / "mismatch.yaml").string();
+  WriteFileAtomically(mismatch, "radius_scale: {fl: 0.95}\nsteer_offset_rad: {fr: 0.0524}\n");
+  const std::string log = (dir / "log.csv").string();
+  REQUIRE(RunLog({"--sim", "kinematic", "--mismatch", mismatch, "--excitation", "random",
+                  "--seconds", "120", "--seed", "3", "--out", log}) == 0);
+  const std::string out = (dir / "cal" / "calibrated.yaml").string();
+  REQUIRE(RunCalibrate({"--log", log, "--out", out, "--fit", "radius,steer_offset"}) == 0);
+  const RobotParams calibrated = LoadRobotFile(out);
+  CHECK(calibrated.name == "default_calibrated");
+  CHECK(calibrated.wheels[0].radius_m == Approx(0.095).margin(0.001));
+  CHECK(calibrated.wheels[1].steer_offset_rad == Approx(0.0524).margin(0.009));
+  CHECK(calibrated.wheels[2].radius_m == Approx(0.1).margin(0.001));
+  for (const char* file :
+       {"calibrated.report.txt", "calibrated.residuals.csv", "calibrated.residuals.png"})
+    CHECK(fs::file_size(dir / "cal" / file) > 100);
+  CHECK_THAT(ReadFile((dir / "cal" / "calibrated.report.txt").string()),
+             Catch::Contains("wheels.fl.radius_m") && Catch::Contains("residual RMS") &&
+                 Catch::Contains("Ceres Solver Report"));
+  // The calibrated robot file is a robot file: serl drive takes it.
+  CHECK(RunDrive({"--sim", "kinematic", "--twist", "0.3,0,0", "--seconds", "1", "--robot", out}) ==
+        0);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("serl calibrate warns about parameters a log does not excite, and refuses bad input",
+          "[apps][calibration]") {
+  const fs::path dir = TempPath("calibrate_weak");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // 20 s of the sweep: translations only, no turning.
+  const std::string log = (dir / "straight.csv").string();
+  REQUIRE(RunLog({"--sim", "kinematic", "--seconds", "20", "--out", log}) == 0);
+  const std::string out = (dir / "calibrated.yaml").string();
+  REQUIRE(RunCalibrate({"--log", log, "--out", out, "--fit", "position"}) == 0);
+  CHECK_THAT(ReadFile((dir / "calibrated.report.txt").string()),
+             Catch::Contains("warning: not excited by " + log) && Catch::Contains("wheels.rr.y_m"));
+  CHECK(RunCalibrate({"--log", (dir / "missing.csv").string(), "--out", out}) == 1);
+  CHECK(RunCalibrate({"--log", log, "--out", out, "--fit", "mass"}) == 1);
+  CHECK(RunCalibrate({"--out", out}) == 2);
+  CHECK(RunLog({"--excitation", "chirp", "--out", log}) == 1);
+  CHECK(RunLog({"--seconds", "-1", "--out", log}) == 1);
+  fs::remove_all(dir);
+}
+
+}  // namespace serl

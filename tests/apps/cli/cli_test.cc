@@ -1,0 +1,87 @@
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+
+#include "serl/cli/command.h"
+#include "serl/io/atomic_file.h"
+#include "support/temp_paths.h"
+
+namespace serl {
+namespace {
+
+std::string TempPath(const std::string& name) { return testing::TempPath(name).string(); }
+
+TEST_CASE("serl drive writes its trajectory as CSV", "[apps][cli]") {
+  const std::string csv = TempPath("drive.csv");
+  REQUIRE(RunDrive({"--sim", "kinematic", "--twist", "0.5,0,0", "--seconds", "1", "--csv", csv}) ==
+          0);
+  std::ifstream in(csv);
+  std::string header, first, line, last;
+  std::getline(in, header);
+  std::getline(in, first);
+  int rows = 1;
+  while (std::getline(in, line)) {
+    last = line;
+    ++rows;
+  }
+  CHECK(header.rfind("t,x,y,theta,", 0) == 0);
+  CHECK(rows == 21);  // t = 0 and 20 control periods
+  CHECK(first.rfind("0,0,0,0,", 0) == 0);
+  CHECK(last.rfind("1,0.5,0,0,", 0) == 0);  // 0.5 m/s for 1 s, straight
+  std::filesystem::remove(csv);
+}
+
+TEST_CASE("serl drive rejects bad arguments with a usage error", "[apps][cli]") {
+  CHECK(RunDrive({"--twist", "0.5,0"}) == 1);    // not three numbers
+  CHECK(RunDrive({"--sim", "kinematic"}) == 2);  // --twist is required
+  CHECK(RunDrive({"--twist", "0,0,1", "--sim", "mujoco"}) == 1);
+  CHECK(RunDrive({"--twist", "0,0,1", "--robot", "/nonexistent.yaml"}) == 1);
+  CHECK(RunDrive({"--twist", "0,0,1", "--bogus"}) == 2);
+  CHECK(RunDrive({"--twist", "0,0,1", "stray"}) == 2);      // a positional it does not take
+  CHECK(RunDrive({"--twist", "0,0,1", "--csv", ""}) == 1);  // an empty path
+  CHECK(RunGoals({"--seed", "1", "--count", "3", "--out", ""}) == 1);
+  CHECK(RunTrain({"--preset", "bl", "--out", ""}) == 1);
+  // Numbers out of their bounds: infinite, huge, zero.
+  CHECK(RunDrive({"--twist", "0,0,1", "--seconds", "inf"}) == 1);
+  CHECK(RunDrive({"--twist", "0,0,1", "--seconds", "1e9"}) == 1);
+  CHECK(RunGoals({"--seed", "1", "--count", "3", "--range", "inf", "--out",
+                  TempPath("inf_goals.csv")}) == 1);
+  CHECK_FALSE(std::filesystem::exists(TempPath("inf_goals.csv")));
+  CHECK(RunCheckEnv({"--sim", "kinematic", "--episodes", "0"}) == 1);
+  CHECK(RunLog({"--sim", "kinematic", "--seconds", "1e9", "--out", TempPath("huge_log.csv")}) == 1);
+  CHECK(RunDrive({"--help"}) == 0);
+}
+
+TEST_CASE("A directory where a file is expected, and a missing run, are said so", "[apps][cli]") {
+  const std::filesystem::path dir = testing::FreshTempDir("a_directory");
+  CHECK_THROWS_WITH(ReadFile(dir.string()), Catch::Contains("is a directory"));
+  CHECK(RunTrain({"--config", dir.string(), "--out", (dir / "run").string()}) == 1);
+  CHECK_FALSE(std::filesystem::exists(dir / "run"));
+  CHECK(RunDrive({"--twist", "0,0,1", "--robot", dir.string()}) == 1);
+  // serl plot on a directory that does not exist makes no figure directory.
+  CHECK(RunPlot({(dir / "missing").string()}) == 1);
+  CHECK_FALSE(std::filesystem::exists(dir / "missing"));
+  CHECK(RunPlot({dir.string(), "--out", (dir / "fig").string()}) == 1);  // holds no run
+  CHECK_FALSE(std::filesystem::exists(dir / "fig"));
+}
+
+TEST_CASE("serl check-env passes on the kinematic simulator", "[apps][cli]") {
+  CHECK(RunCheckEnv({"--sim", "kinematic", "--episodes", "1"}) == 0);
+  CHECK(RunCheckEnv({"--sim", "kinematic", "--wheel-reference", "both"}) == 1);
+}
+
+TEST_CASE("Atomic writes replace the whole file or nothing", "[apps][io]") {
+  const std::string path = TempPath("atomic.txt");
+  WriteFileAtomically(path, "first");
+  WriteFileAtomically(path, "second, longer");
+  CHECK(ReadFile(path) == "second, longer");
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::filesystem::temp_directory_path()))
+    CHECK(entry.path().filename().string().find("serl_test_atomic.txt.tmp") == std::string::npos);
+  CHECK_THROWS_WITH(WriteFileAtomically("/nonexistent/dir/x", "a"),
+                    Catch::Contains("/nonexistent/dir/x"));
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace serl

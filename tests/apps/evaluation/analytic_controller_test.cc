@@ -1,0 +1,95 @@
+// The analytic controller (eq. A1) on the test protocol, and residual RL's wrapper.
+#include <catch2/catch.hpp>
+#include <cstdio>
+
+#include "serl/evaluation/analytic_policy.h"
+#include "serl/evaluation/environment_factory.h"
+#include "serl/evaluation/gain_tuning.h"
+#include "serl/evaluation/test_protocol.h"
+#include "serl/io/gains_file.h"
+#include "serl/io/goal_file.h"
+#include "serl/io/train_config.h"
+
+namespace serl {
+namespace {
+
+std::vector<Pose2> Test200() {
+  return LoadGoalFile(std::string(SERL_TEST_DATA_DIR) + "/goals/test200.csv");
+}
+
+AnalyticGains ShippedGains() {
+  return LoadGainsFile(std::string(SERL_TEST_DATA_DIR) + "/controllers/analytic.yaml");
+}
+
+}  // namespace
+
+TEST_CASE("the analytic controller reaches at least 99% of test200 on both simulators",
+          "[apps][analytic]") {
+  const RobotParams robot;
+  const TrainConfig config;
+  for (SimKind sim : {SimKind::kKinematic, SimKind::kOde}) {
+    PoseRegulationEnv env = MakeEnvironment(config, robot, sim);
+    const TestReport report =
+        RunTestProtocol(env, Test200(), AnalyticPolicy(AnalyticController(robot, ShippedGains())),
+                        config.Classifier(), false);
+    std::printf("analytic on %s: %.1f%% of test200, median %.0f steps to the goal\n",
+                sim == SimKind::kOde ? "ode" : "kinematic", 100.0 * report.success_rate,
+                report.median_steps_success);
+    CHECK(report.success_rate >= 0.99);
+  }
+}
+
+TEST_CASE("a residual agent that outputs zero drives exactly like the analytic controller",
+          "[apps][analytic]") {
+  const RobotParams robot;
+  TrainConfig config;
+  config.analytic = ShippedGains();
+  const std::vector<Pose2> goals = {{1.0, 0.5, 1.0}, {-2.0, 1.0, -2.5}};
+  PoseRegulationEnv plain = MakeEnvironment(config, robot, SimKind::kOde);
+  const TestReport analytic =
+      RunTestProtocol(plain, goals, AnalyticPolicy(AnalyticController(robot, config.analytic)),
+                      config.Classifier(), true);
+  config.residual.enabled = true;
+  PoseRegulationEnv residual = MakeEnvironment(config, robot, SimKind::kOde);
+  const TestReport zero = RunTestProtocol(
+      residual, goals, [](const PoseRegulationEnv&, Action* a) { a->fill(0.0); },
+      config.Classifier(), true);
+  for (std::size_t g = 0; g < goals.size(); ++g) {
+    REQUIRE(zero.trajectories[g].size() == analytic.trajectories[g].size());
+    for (std::size_t k = 0; k < zero.trajectories[g].size(); ++k) {
+      REQUIRE(zero.trajectories[g][k].x_m == analytic.trajectories[g][k].x_m);
+      REQUIRE(zero.trajectories[g][k].theta_rad == analytic.trajectories[g][k].theta_rad);
+    }
+  }
+  CHECK(zero.success_rate == 1.0);
+  // A non-zero residual changes the motion.
+  const TestReport pushed = RunTestProtocol(
+      residual, goals, [](const PoseRegulationEnv&, Action* a) { a->fill(0.5); },
+      config.Classifier(), true);
+  CHECK(pushed.trajectories[0][5].x_m != analytic.trajectories[0][5].x_m);
+}
+
+TEST_CASE("tuning lowers the analytic controller's cost on a small goal set", "[apps][analytic]") {
+  const RobotParams robot;
+  const TrainConfig config;
+  PoseRegulationEnv env = MakeEnvironment(config, robot, SimKind::kKinematic);
+  const std::vector<Pose2> goals = {{1.5, -1.0, 2.0}, {-1.0, 2.0, -1.0}, {2.5, 0.5, 0.3}};
+  const AnalyticGains slow{0.3, 0.3};
+  const TuningResult result = TuneAnalyticGains(env, goals, config.Classifier(), slow, 12);
+  CHECK(result.evaluations <= 12);
+  CHECK(result.best_cost < 0.8 * result.start_cost);
+  // The reported cost is the cost of the reported gains.
+  const TestReport again =
+      RunTestProtocol(env, goals, AnalyticPolicy(AnalyticController(robot, result.gains)),
+                      config.Classifier(), false);
+  CHECK(TuningCost(again, config.env.control_dt_s) == Approx(result.best_cost));
+}
+
+TEST_CASE("the residual preset's base gains are the shipped tuned gains", "[apps][analytic]") {
+  const TrainConfig residual = LoadPreset("residual");
+  CHECK(residual.residual.enabled);
+  CHECK(residual.analytic.position_gain_per_s == ShippedGains().position_gain_per_s);
+  CHECK(residual.analytic.heading_gain_per_s == ShippedGains().heading_gain_per_s);
+}
+
+}  // namespace serl

@@ -1,0 +1,196 @@
+// serl compare and its scenarios.
+#include "serl/evaluation/comparison.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include "serl/agents/checkpoint.h"
+#include "serl/cli/command.h"
+#include "serl/dynamics/simulator_factory.h"
+#include "serl/evaluation/actor_policy.h"
+#include "serl/evaluation/environment_factory.h"
+#include "serl/evaluation/statistics.h"
+#include "serl/evaluation/test_protocol.h"
+#include "serl/io/atomic_file.h"
+#include "serl/io/csv_table.h"
+#include "serl/io/goal_file.h"
+#include "serl/io/train_config.h"
+
+namespace serl {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Drives every wheel forward at the same commanded speed for `seconds`; returns the true pose.
+Pose2 DriveStraight(Simulator& simulator, double spin_radps, double seconds) {
+  simulator.Reset(Pose2{}, 1);
+  WheelCommands forward;
+  for (WheelCommand& c : forward) c = {0.0, spin_radps};
+  simulator.Command(forward);
+  simulator.Advance(seconds);
+  return simulator.TruePose();
+}
+
+}  // namespace
+
+// The compare table's effort and steering-reversal columns rest on these two formulas: a
+// scripted policy whose commands are known gives them by hand.
+TEST_CASE("compare's effort and steering reversals match a hand-computed episode",
+          "[apps][compare]") {
+  TrainConfig config;
+  config.sim = "kinematic";
+  config.env.max_steps = 20;  // the far goal is never reached: 20 steps exactly
+  PoseRegulationEnv env = MakeEnvironment(config, RobotParams{}, SimKind::kKinematic);
+  // Every wheel at 40% of the wheel speed limit, its steering alternating +0.1, −0.1, ... rad.
+  int step = 0;
+  const PolicyFn wiggle = [&step](const PoseRegulationEnv&, Action* action) {
+    const double steer = step++ % 2 == 0 ? 0.1 : -0.1;
+    for (std::size_t i = 0; i < kNumWheels; ++i) {
+      (*action)[3 * i] = 0.4;
+      (*action)[3 * i + 1] = std::sin(steer);
+      (*action)[3 * i + 2] = std::cos(steer);
+    }
+  };
+  const ComparisonRow row =
+      MeasureController(env, {Pose2{3.0, 0.0, 0.0}}, wiggle, config.Classifier());
+  // Effort: mean over steps of Σ_i (commanded speed / v_max)² = 4 · 0.4².
+  CHECK(row.effort == Approx(4 * 0.16).epsilon(1e-12));
+  // Reversals: the first step moves each steer from 0 to +0.1 (no earlier direction); each of
+  // the 19 later steps turns it back the other way: 19 per wheel, 76 in the episode.
+  CHECK(row.reversals == 76.0);
+  CHECK(row.success_rate == 0.0);
+}
+
+TEST_CASE("summary.json stays valid JSON when a statistic is not finite", "[apps][eval]") {
+  TestReport report;
+  report.success_rate = 0.5;
+  report.median_final_lin = std::numeric_limits<double>::quiet_NaN();
+  report.p95_final_ang = std::numeric_limits<double>::infinity();
+  const std::string json = SummaryJson(report, "  \"episodes\": 3");
+  CHECK_THAT(json, Catch::Contains("\"median_final_lin\": null,") &&
+                       Catch::Contains("\"p95_final_ang\": null,") &&
+                       Catch::Contains("\"success_rate\": 0.5,"));
+  CHECK(json.find("nan") == std::string::npos);
+  CHECK(json.find("inf") == std::string::npos);
+}
+
+TEST_CASE("the mismatch scenario shrinks the front-left wheel and turns the front-right encoder",
+          "[apps][compare]") {
+  const RobotParams robot;
+  const RobotParams truth = TrueRobot(robot, ScenarioPlant(Scenario::kMismatch));
+  CHECK(truth.wheels[0].radius_m == Approx(0.095));
+  CHECK(truth.wheels[1].steer_offset_rad == Approx(3.0 * kPi / 180.0));
+  // The same straight command now curves: the small left wheel and the turned right one.
+  auto nominal = MakeSimulator(SimKind::kKinematic, robot);
+  auto mismatched = MakeSimulator(SimKind::kKinematic, robot, ScenarioPlant(Scenario::kMismatch));
+  const Pose2 a = DriveStraight(*nominal, 5.0, 2.0);
+  const Pose2 b = DriveStraight(*mismatched, 5.0, 2.0);
+  CHECK(a.theta_rad == Approx(0.0).margin(1e-9));
+  CHECK(std::abs(b.theta_rad) > 0.005);
+  CHECK(b.x_m < a.x_m);
+}
+
+TEST_CASE("the wheel-fault scenario kills the rear-left drive motor", "[apps][compare]") {
+  const RobotParams robot;
+  const PlantOptions fault = ScenarioPlant(Scenario::kWheelFault);
+  CHECK(fault.drive_torque_scale[2] == 0.0);
+  // On ODE, only the rear-left wheel asked to spin: with its motor dead nothing moves.
+  auto ode = MakeSimulator(SimKind::kOde, robot, fault);
+  ode->Reset(Pose2{}, 1);
+  WheelCommands only_rl{};
+  only_rl[2] = {0.0, 8.0};
+  ode->Command(only_rl);
+  ode->Advance(1.0);
+  CHECK(std::abs(ode->State().wheels[2].spin_rate_radps) < 0.5);
+  CHECK(std::hypot(ode->TruePose().x_m, ode->TruePose().y_m) < 0.01);
+}
+
+TEST_CASE("the noise scenario adds sensor noise of the stated size", "[apps][compare]") {
+  const PlantOptions noise = ScenarioPlant(Scenario::kNoise);
+  auto simulator = MakeSimulator(SimKind::kKinematic, RobotParams{}, noise);
+  simulator->Reset(Pose2{}, 3);
+  double sum_sq = 0.0;
+  const int samples = 400;
+  for (int k = 0; k < samples; ++k) {
+    simulator->Advance(0.05);
+    const double dx = simulator->State().pose.x_m - simulator->TruePose().x_m;
+    sum_sq += dx * dx;
+  }
+  CHECK(std::sqrt(sum_sq / samples) == Approx(noise.pose_noise_m).epsilon(0.15));
+  CHECK(ScenarioPlant(Scenario::kNominal).HasSensorNoise() == false);
+}
+
+TEST_CASE("serl compare on two controllers and two goals writes the table and every figure",
+          "[apps][compare]") {
+  const fs::path dir = fs::temp_directory_path() / "serl_test_compare";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // A tiny untrained actor with the provenance a trained one carries.
+  TrainConfig config;
+  config.sim = "kinematic";
+  PoseRegulationEnv env = MakeEnvironment(config, RobotParams{}, SimKind::kKinematic);
+  Mlp<float> actor({env.ObservationSize(), 8, kActionSize}, OutputActivation::kTanh);
+  Rng rng(1);
+  actor.InitPyTorchDefault(rng);
+  std::string provenance = "serl_policy:\n  preset: \"tiny\"\nconfig:\n";
+  std::istringstream lines(TrainConfigText(config));
+  for (std::string line; std::getline(lines, line);) provenance += "  " + line + "\n";
+  const std::string policy = (dir / "tiny.policy").string();
+  WriteFileAtomically(policy, PolicyFileBytes(actor, provenance));
+  const std::string goals = (dir / "goals.csv").string();
+  WriteFileAtomically(goals, "x,y,theta\n1.0,0.5,0.5\n-0.5,1.0,-1.0\n");
+  const std::string out = (dir / "cmp").string();
+  REQUIRE(RunCompare({"--controller", "analytic", "--controller", "tiny=" + policy, "--goals",
+                      goals, "--sim", "kinematic", "--scenario", "nominal", "--scenario",
+                      "wheel-fault", "--out", out, "--plot-goals", "2"}) == 0);
+  const CsvTable table = CsvTable::Read(out + "/table.csv");
+  REQUIRE(table.rows() == 4);
+  CHECK(table.Text(0, "controller") == "analytic");
+  CHECK(table.Text(1, "scenario") == "wheel-fault");
+  CHECK(table.Text(2, "controller") == "tiny");
+  CHECK(table.Number(0, "success_rate") == 1.0);
+  for (const char* column :
+       {"time_median_s", "time_p95_s", "path_mean_m", "final_lin_median_m", "final_lin_p95_m",
+        "final_ang_median_rad", "final_ang_p95_rad", "effort", "steering_reversals"})
+    CHECK(table.HasColumn(column));
+  for (const char* figure : {"ccdf.png", "trajectories.png", "success.png"})
+    CHECK(fs::file_size(fs::path(out) / figure) > 1000);
+  CHECK(RunCompare({"--controller", "analytic", "--scenario", "earthquake"}) == 1);
+  CHECK(RunCompare({"--controller", "ours"}) == 1);                          // no policy file
+  CHECK(RunCompare({"--controller", "x=" + goals, "--goals", goals}) == 1);  // not a policy
+  fs::remove_all(dir);
+}
+
+TEST_CASE("the shipped policy rebuilds its environment from its provenance and drives",
+          "[apps][compare]") {
+  const std::string path = std::string(SERL_TEST_DATA_DIR) + "/policies/ours.policy";
+  const Policy policy = ParsePolicyFile(ReadFile(path), path);
+  TrainConfig config;
+  ApplyTrainConfigSection(policy.provenance, path, "config", &config);
+  CHECK(config.preset == "ours");
+  CHECK(config.sim == "ode");
+  PoseRegulationEnv env = MakeEnvironment(config, RobotParams{}, SimKind::kOde);
+  CheckActorFits(policy.actor, env, path);
+  ActorPolicy actor(policy.actor);
+  std::vector<Pose2> goals = LoadGoalFile(std::string(SERL_TEST_DATA_DIR) + "/goals/test200.csv");
+  goals.resize(10);
+  const TestReport report =
+      RunTestProtocol(env, goals, actor.AsFunction(), config.Classifier(), false);
+  CHECK(report.success_rate >= 0.8);  // 92.5% on all 200 (data/policies/ours.yaml)
+}
+
+}  // namespace serl
+
+namespace serl {
+
+TEST_CASE("tables use one quantile: linear interpolation between order statistics",
+          "[apps][compare]") {
+  CHECK(Quantile({4.0, 1.0, 3.0, 2.0}, 0.5) == Approx(2.5));
+  CHECK(Quantile({4.0, 1.0, 3.0, 2.0}, 0.95) == Approx(3.85));
+  CHECK(Quantile({7.0}, 0.95) == 7.0);
+  CHECK(Quantile({}, 0.5) == 0.0);
+}
+
+}  // namespace serl

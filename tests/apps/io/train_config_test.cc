@@ -1,0 +1,123 @@
+#include "serl/io/train_config.h"
+
+#include <catch2/catch.hpp>
+
+#include "serl/io/config_error.h"
+#include "serl/io/goal_file.h"
+
+namespace serl {
+namespace {
+
+std::string ErrorOf(const std::string& text) {
+  TrainConfig config;
+  try {
+    ApplyTrainConfigText(text, "my.yaml", &config);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST_CASE("Every preset loads; ours is the built-in default", "[apps][config]") {
+  for (const char* name : {"ours", "bl", "bl_dm", "bl_epn", "paper", "residual", "ppo", "ppo_tools",
+                           "ssrl", "ssrl_tools"}) {
+    INFO(name);
+    const TrainConfig c = LoadPreset(name);
+    CHECK(c.preset == name);
+    std::string error;
+    CHECK(c.Validate(&error));
+  }
+  TrainConfig defaults;
+  TrainConfig ours = LoadPreset("ours");
+  ours.description = defaults.description;
+  CHECK(TrainConfigText(ours) == TrainConfigText(defaults));
+  CHECK_FALSE(LoadPreset("bl").goals.difficulty_manager);
+  CHECK(LoadPreset("bl").noise.kind == NoiseKind::kGaussian);
+  CHECK(LoadPreset("bl_dm").goals.difficulty_manager);
+  CHECK(LoadPreset("bl_epn").noise.kind == NoiseKind::kEpisodic);
+  CHECK(LoadPreset("paper").td3.policy_delay == 125);
+  CHECK(LoadPreset("ours").algorithm == Algorithm::kTd3);
+  for (const char* name : {"ppo", "ppo_tools"})
+    CHECK(LoadPreset(name).algorithm == Algorithm::kPpo);
+  for (const char* name : {"ssrl", "ssrl_tools"})
+    CHECK(LoadPreset(name).algorithm == Algorithm::kSsrl);
+  CHECK(LoadPreset("ppo").noise.kind == NoiseKind::kNone);
+  CHECK_FALSE(LoadPreset("ssrl").goals.difficulty_manager);
+  CHECK(LoadPreset("ppo_tools").goals.difficulty_manager);
+  CHECK(LoadPreset("ssrl_tools").noise.kind == NoiseKind::kEpisodic);
+  CHECK_THROWS_WITH(LoadPreset("nonesuch"),
+                    Catch::Contains("nonesuch.yaml") && Catch::Contains("cannot open"));
+}
+
+TEST_CASE("A config file overrides key by key and round-trips", "[apps][config]") {
+  TrainConfig c;
+  ApplyTrainConfigText("td3:\n  gamma: 0.9\nnoise:\n  kind: gaussian\n", "o.yaml", &c);
+  CHECK(c.td3.gamma == 0.9);
+  CHECK(c.td3.tau == 0.1);  // untouched
+  CHECK(c.noise.kind == NoiseKind::kGaussian);
+  c.description = "quotes \" and\nnewlines";
+  c.td3.actor_hidden = {64, 32, 16};
+  TrainConfig again;
+  ApplyTrainConfigText(TrainConfigText(c), "resolved.yaml", &again);
+  CHECK(TrainConfigText(again) == TrainConfigText(c));
+  CHECK(again.description == c.description);
+}
+
+TEST_CASE("Bad config keys and values name the file, the line and the key", "[apps][config]") {
+  CHECK_THAT(ErrorOf("td3:\n  gamma: 0.9\n  gama: 0.9\n"),
+             Catch::Contains("my.yaml:3: td3.gama: unknown key"));
+  CHECK_THAT(ErrorOf("replay:\n  alpha: 2\n"),
+             Catch::Contains("my.yaml:2: replay.alpha: expected a number in [0, 1], got 2"));
+  CHECK_THAT(ErrorOf("noise:\n  kind: pink\n"),
+             Catch::Contains("my.yaml:2: noise.kind") && Catch::Contains("gaussian, episodic"));
+  CHECK_THAT(ErrorOf("env:\n  max_steps: many\n"),
+             Catch::Contains("my.yaml:2: env.max_steps: expected an integer"));
+  CHECK_THAT(ErrorOf("td3:\n  actor_hidden: 512\n"),
+             Catch::Contains("td3.actor_hidden") && Catch::Contains("list of integers"));
+  CHECK_THAT(ErrorOf("sim: mujoco\n"), Catch::Contains("sim: expected ode or kinematic"));
+  CHECK_THAT(ErrorOf("curriculum:\n  window: 0\n"), Catch::Contains("curriculum.window"));
+  CHECK_THAT(ErrorOf("td3: 3\n"), Catch::Contains("td3: expected a mapping"));
+  CHECK_THAT(ErrorOf("algorithm: sac\n"),
+             Catch::Contains("my.yaml:1: algorithm") && Catch::Contains("td3, ppo, ssrl"));
+  CHECK_THAT(ErrorOf("algorithm: ppo\nnoise:\n  kind: gaussian\n"),
+             Catch::Contains("my.yaml") && Catch::Contains("noise.kind: PPO explores"));
+  CHECK_THAT(ErrorOf("ppo:\n  minibatch_size: 4096\n"),
+             Catch::Contains("my.yaml:2: ppo.minibatch_size"));
+  CHECK_THAT(ErrorOf("ssrl:\n  buffer_transitions: 0\n"),
+             Catch::Contains("my.yaml:2: ssrl.buffer_transitions"));
+  CHECK_THAT(ErrorOf("training:\n  threads: -1\n"), Catch::Contains("my.yaml:2: training.threads"));
+  CHECK_THAT(ErrorOf("seed: -1\n"),
+             Catch::Contains("my.yaml:1: seed: expected an integer in [0, 2^63), got -1"));
+  CHECK_THAT(ErrorOf("td3:\n  tau: 0\n"), Catch::Contains("my.yaml:2: td3.tau"));
+  CHECK_THAT(ErrorOf("plant:\n  pose_noise_m: 1e308\n"),
+             Catch::Contains("my.yaml:2: plant.pose_noise_m"));
+  CHECK_THAT(ErrorOf("noise:\n  sigma: 1e308\n"), Catch::Contains("my.yaml:2: noise.sigma"));
+}
+
+TEST_CASE("Goal files: the test set is reproducible and bad files name the line",
+          "[apps][config]") {
+  const std::vector<Pose2> test200 =
+      LoadGoalFile(std::string(SERL_TEST_DATA_DIR) + "/goals/test200.csv");
+  REQUIRE(test200.size() == 200);
+  const std::vector<Pose2> again = MakeTestGoals(200, 200);
+  for (std::size_t k = 0; k < 200; ++k) {
+    REQUIRE(test200[k].x_m == again[k].x_m);
+    REQUIRE(test200[k].theta_rad == again[k].theta_rad);
+    REQUIRE(std::abs(test200[k].x_m) <= 3.0);
+  }
+  CHECK(ParseGoalFile(GoalFileText(test200), "x").size() == 200);
+  CHECK_THROWS_WITH(ParseGoalFile("x,y\n1,2\n", "g.csv"),
+                    "g.csv:1: expected the header 'x,y,theta'");
+  CHECK_THROWS_WITH(ParseGoalFile("x,y,theta\n1,2,3\n1,nan,3\n", "g.csv"),
+                    Catch::StartsWith("g.csv:3: expected three finite numbers"));
+  CHECK_THROWS_WITH(ParseGoalFile("x,y,theta\n1,2\n", "g.csv"), Catch::StartsWith("g.csv:2:"));
+  CHECK_THROWS_WITH(ParseGoalFile("x,y,theta\n", "g.csv"), "g.csv: holds no goals");
+}
+
+TEST_CASE("errors in the plant section name the key", "[apps][config]") {
+  CHECK_THAT(ErrorOf("plant:\n  radius_scale: {fl: 9}\n"),
+             Catch::Contains("plant.radius_scale.fl"));
+}
+
+}  // namespace
+}  // namespace serl

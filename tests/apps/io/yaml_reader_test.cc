@@ -1,0 +1,77 @@
+#include "serl/io/yaml_reader.h"
+
+#include <catch2/catch.hpp>
+
+#include "serl/io/config_error.h"
+
+namespace serl {
+namespace {
+
+using Presence = YamlReader::Presence;
+
+TEST_CASE("YamlReader keeps defaults for absent optional keys", "[apps][config]") {
+  YamlReader yaml = YamlReader::FromString("a: 2.5\nflag: true\nsub:\n  n: 3\n", "c.yaml");
+  double a = 0, b = 7;
+  bool flag = false;
+  int n = 0;
+  yaml.Read("a", &a, Presence::kOptional);
+  yaml.Read("b", &b, Presence::kOptional);
+  yaml.Read("flag", &flag, Presence::kRequired);
+  YamlReader sub = yaml.Map("sub");
+  sub.Read("n", &n, Presence::kRequired);
+  sub.Finish();
+  yaml.Finish();
+  CHECK(a == 2.5);
+  CHECK(b == 7);
+  CHECK(flag);
+  CHECK(n == 3);
+}
+
+TEST_CASE("YamlReader rejects wrong types and leftovers with file, line and key",
+          "[apps][config]") {
+  YamlReader yaml = YamlReader::FromString("a: 1\nsub:\n  n: 2.5\n  typo: 1\n", "c.yaml");
+  double a = 0;
+  yaml.Read("a", &a, Presence::kRequired);
+  YamlReader sub = yaml.Map("sub");
+  int n = 0;
+  CHECK_THROWS_WITH(sub.Read("n", &n, Presence::kRequired),
+                    "c.yaml:3: sub.n: expected an integer, got '2.5'");
+  CHECK_THROWS_WITH(sub.Finish(), "c.yaml:4: sub.typo: unknown key");
+  CHECK_THROWS_WITH(YamlReader::FromString("- 1\n- 2\n", "list.yaml"),
+                    Catch::Contains("list.yaml") && Catch::Contains("mapping"));
+}
+
+TEST_CASE("YamlReader rejects a key or a section given twice, naming the repetition",
+          "[apps][config]") {
+  CHECK_THROWS_WITH(YamlReader::FromString("a: 1\nb: 2\na: 3\n", "c.yaml"),
+                    "c.yaml:3: a: appears twice in the same mapping");
+  CHECK_THROWS_WITH(YamlReader::FromString(
+                        "td3:\n  gamma: 0.9\nnoise:\n  sigma: 1\ntd3:\n  tau: 0.5\n", "c.yaml"),
+                    "c.yaml:5: td3: appears twice in the same mapping");
+  CHECK_THROWS_WITH(YamlReader::FromString("sub:\n  n: 1\n  n: 2\n", "c.yaml"),
+                    "c.yaml:3: sub.n: appears twice in the same mapping");
+  CHECK_NOTHROW(YamlReader::FromString("a: {n: 1}\nb: {n: 1}\n", "c.yaml"));  // other maps
+}
+
+TEST_CASE("YamlReader says what a wrong value was: empty, a mapping, a list, or cut short",
+          "[apps][config]") {
+  YamlReader yaml = YamlReader::FromString(
+      "empty:\nmap: {x: 1}\nlist: [1, 2]\nlong: " + std::string(5000, '7') + "x\n", "c.yaml");
+  double value = 0;
+  CHECK_THROWS_WITH(yaml.Read("empty", &value, Presence::kRequired),
+                    "c.yaml:1: empty: expected a number, got an empty value");
+  CHECK_THROWS_WITH(yaml.Read("map", &value, Presence::kRequired),
+                    "c.yaml:2: map: expected a number, got a mapping");
+  CHECK_THROWS_WITH(yaml.Read("list", &value, Presence::kRequired),
+                    "c.yaml:3: list: expected a number, got a list");
+  try {
+    yaml.Read("long", &value, Presence::kRequired);
+    FAIL("no error");
+  } catch (const ConfigError& e) {
+    CHECK(std::string(e.what()).size() < 200);
+    CHECK_THAT(e.what(), Catch::EndsWith("...'"));
+  }
+}
+
+}  // namespace
+}  // namespace serl

@@ -1,0 +1,278 @@
+// End-to-end: a short training writes every file of a run; a run killed mid-way and resumed
+// writes exactly what an uninterrupted run does; serl eval and serl plot work on the result.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+#include <thread>
+
+#include "serl/agents/checkpoint.h"
+#include "serl/cli/command.h"
+#include "serl/io/atomic_file.h"
+#include "serl/io/csv_table.h"
+#include "serl/training/time_split.h"
+#include "serl/training/trainer.h"
+#include "support/temp_paths.h"
+
+namespace serl {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path Scratch(const std::string& name) { return testing::FreshTempDir(name); }
+
+// A small, quick run on the kinematic simulator; the paper's network sizes keep episodes slow
+// enough that a kill lands mid-run. `extra` adds keys.
+fs::path SmallConfig(const fs::path& dir, const std::string& sim = "kinematic", int episodes = 12,
+                     const std::string& extra = "") {
+  WriteFileAtomically((dir / "goals.csv").string(),
+                      "x,y,theta\n0.5,0.2,0.3\n-0.4,0.6,-1.0\n1,1,2\n");
+  const std::string config = "sim: " + sim + "\n" +
+                             "seed: 7\n"
+                             "episodes: " +
+                             std::to_string(episodes) +
+                             "\n"
+                             "env:\n  max_steps: 150\n"
+                             "curriculum:\n  evaluation_goals: 4\n  window: 2\n  eta: 0.6\n"
+                             "training:\n  learning_starts: 100\n  checkpoint_every_episodes: 3\n"
+                             "  test_goals: " +
+                             (dir / "goals.csv").string() +
+                             "\n"
+                             "  save_every_episodes: 5\n" +
+                             extra;
+  WriteFileAtomically((dir / "small.yaml").string(), config);
+  return dir / "small.yaml";
+}
+
+int Run(const std::vector<std::string>& args) {
+  if (args[0] == "train") return RunTrain({args.begin() + 1, args.end()});
+  if (args[0] == "eval") return RunEval({args.begin() + 1, args.end()});
+  return RunPlot({args.begin() + 1, args.end()});
+}
+
+TEST_CASE("A short training writes every file of its run directory", "[apps][training]") {
+  const fs::path dir = Scratch("train");
+  const fs::path config = SmallConfig(dir);
+  const fs::path run = dir / "run";
+  REQUIRE(Run({"train", "--preset", "bl", "--config", config.string(), "--out", run.string()}) ==
+          0);
+  for (const char* file :
+       {"config.yaml", "robot.yaml", "run.yaml", "episodes.csv", "evaluations.csv", "models.csv",
+        "checkpoint.ckpt", "tests.csv", "best.model", "summary.json", "test/best.csv",
+        "test/best_trajectories.csv", "test/best_ccdf.csv"}) {
+    INFO(file);
+    CHECK(fs::exists(run / file));
+  }
+  const CsvTable episodes = CsvTable::Read((run / "episodes.csv").string());
+  CHECK(episodes.rows() == 12);
+  CHECK(episodes.Text(11, "episode") == "12");
+  for (const char* column : {"goal_x", "initial_lin", "label", "return", "final_lin", "steps",
+                             "level", "noise_scale", "learner_loss", "learner_statistic"})
+    CHECK(episodes.HasColumn(column));
+  // bl saves a model every save_every_episodes (5): after episodes 5 and 10.
+  const CsvTable models = CsvTable::Read((run / "models.csv").string());
+  REQUIRE(models.rows() >= 2);
+  CHECK(models.Text(0, "reason") == "every5");
+  CHECK(fs::exists(run / models.Text(0, "file")));
+  const std::string run_yaml = ReadFile((run / "run.yaml").string());
+  CHECK_THAT(run_yaml, Catch::Contains("seed: 7") && Catch::Contains("git_revision: "));
+  CHECK_THAT(ReadFile((run / "config.yaml").string()), Catch::Contains("preset: \"bl\""));
+
+  SECTION("serl eval runs a policy file and writes its summary") {
+    const fs::path out = dir / "eval";
+    REQUIRE(Run({"eval", "--policy", (run / "best.model").string(), "--goals",
+                 (dir / "goals.csv").string(), "--out", out.string()}) == 0);
+    const std::string summary = ReadFile((out / "summary.json").string());
+    for (const char* key : {"\"success_rate\"", "\"goals\": 3", "\"median_final_lin\"",
+                            "\"median_final_ang\"", "\"p95_final_lin\"", "\"p95_final_ang\""})
+      CHECK_THAT(summary, Catch::Contains(key));
+    CHECK(CsvTable::Read((out / "goals.csv").string()).rows() == 3);
+    CHECK(Run({"eval", "--policy", (run / "episodes.csv").string()}) == 1);  // not a policy
+  }
+  SECTION("serl plot renders every figure") {
+    const fs::path figures = dir / "figures";
+    REQUIRE(Run({"plot", run.string(), run.string(), "--out", figures.string()}) == 0);
+    for (const char* png : {"learning_curve.png", "fig4a_evaluations.png", "fig4b_test_success.png",
+                            "fig5_ccdf.png", "trajectories.png"}) {
+      INFO(png);
+      REQUIRE(fs::exists(figures / png));
+      CHECK(fs::file_size(figures / png) > 1000);
+    }
+  }
+}
+
+// Runs `config` whole into DIR/whole, and again as a process on two threads killed with SIGKILL
+// once past its first checkpoint, then resumed on one thread, into DIR/killed: both must write
+// the same files.
+void CheckKilledRunResumesIdentically(const fs::path& dir, const fs::path& config) {
+  const fs::path whole = dir / "whole", killed = dir / "killed";
+  REQUIRE(Run({"train", "--config", config.string(), "--out", whole.string()}) == 0);
+
+  std::fflush(stdout);  // the child must not inherit (and print again) buffered output
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    std::freopen("/dev/null", "w", stdout);
+    execl(SERL_BINARY, SERL_BINARY, "train", "--config", config.c_str(), "--out", killed.c_str(),
+          "--threads", "2", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  bool past_checkpoint = false;
+  while (!past_checkpoint && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (fs::exists(killed / "checkpoint.ckpt") && fs::exists(killed / "episodes.csv")) {
+      try {
+        past_checkpoint = CsvTable::Read((killed / "episodes.csv").string()).rows() >= 5;
+      } catch (const std::exception&) {
+        // A row being written right now: look again.
+      }
+    }
+  }
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  REQUIRE(past_checkpoint);
+  REQUIRE(WIFSIGNALED(status));  // killed, not finished
+  REQUIRE_FALSE(fs::exists(killed / "tests.csv"));
+
+  // Resumed on one thread: the thread count changes nothing.
+  REQUIRE(Run({"train", "--out", killed.string(), "--resume", "--threads", "1"}) == 0);
+  for (const char* file : {"episodes.csv", "evaluations.csv", "models.csv", "tests.csv",
+                           "summary.json", "best.model", "checkpoint.ckpt"}) {
+    INFO(file);
+    CHECK(ReadFile((killed / file).string()) == ReadFile((whole / file).string()));
+  }
+}
+
+TEST_CASE("A run directory that cannot be resumed exactly is refused and left untouched",
+          "[apps][training]") {
+  const fs::path dir = Scratch("refuse");
+  const fs::path config = SmallConfig(dir, "kinematic", 4);
+  const fs::path run = dir / "run";
+  // --resume on a directory that does not exist yet starts the run (the main job's first call).
+  REQUIRE(Run({"train", "--config", config.string(), "--out", run.string(), "--resume"}) == 0);
+  REQUIRE(fs::exists(run / "checkpoint.ckpt"));
+  CHECK(Run({"train", "--config", config.string(), "--out", run.string()}) == 1);  // no --resume
+  for (const char* lost : {"config.yaml", "checkpoint.ckpt", "evaluations.csv", "models.csv"}) {
+    INFO(lost);
+    const fs::path copy = dir / (std::string("without_") + lost);
+    fs::copy(run, copy, fs::copy_options::recursive);
+    fs::remove(copy / lost);
+    const std::string episodes = ReadFile((copy / "episodes.csv").string());
+    REQUIRE(episodes.size() > 100);
+    const auto files = std::distance(fs::recursive_directory_iterator(copy), {});
+    CHECK(Run({"train", "--out", copy.string(), "--resume"}) == 1);
+    CHECK(ReadFile((copy / "episodes.csv").string()) == episodes);
+    CHECK(std::distance(fs::recursive_directory_iterator(copy), {}) == files);
+  }
+}
+
+TEST_CASE("A diverging run stops before a NaN is written; its checkpoint stays good",
+          "[apps][training]") {
+  const fs::path dir = Scratch("diverge");
+  const fs::path config =
+      SmallConfig(dir, "kinematic", 12, "td3:\n  critic_lr: 1.0e30\n  actor_lr: 1.0e30\n");
+  const fs::path run = dir / "run";
+  CHECK(Run({"train", "--config", config.string(), "--out", run.string()}) == 1);
+  const std::string episodes = ReadFile((run / "episodes.csv").string());
+  CHECK(episodes.find("nan") == std::string::npos);
+  CHECK(episodes.find("inf") == std::string::npos);
+  CHECK(CsvTable::Read((run / "episodes.csv").string()).rows() < 12);
+  // The checkpoint restores, and the run resumes into the same divergence: an error again.
+  CHECK(Run({"train", "--out", run.string(), "--resume"}) == 1);
+  CHECK(ReadFile((run / "episodes.csv").string()) == episodes);
+}
+
+TEST_CASE("A checkpoint with a valid CRC but absurd counters is refused, the run untouched",
+          "[apps][training]") {
+  const fs::path dir = Scratch("absurd");
+  const fs::path run = dir / "run";
+  REQUIRE(Run({"train", "--config", SmallConfig(dir, "kinematic", 3).string(), "--out",
+               run.string()}) == 0);
+  const std::string good = ReadFile((run / "checkpoint.ckpt").string());
+  const std::string episodes = ReadFile((run / "episodes.csv").string());
+  // The trainer section starts with episode (int32), environment steps (int64), level (int32).
+  auto patched = [&](std::size_t offset, auto value, const std::string& tail) {
+    Sections sections = UnpackSections(good, "CKPT", "good");
+    std::string& trainer = sections["trainer"];
+    std::memcpy(trainer.data() + offset, &value, sizeof value);
+    trainer += tail;
+    return PackSections("CKPT", sections);
+  };
+  const std::pair<std::string, std::string> cases[] = {
+      {patched(0, std::int32_t{2147483647}, ""), "beyond 1e8"},
+      {patched(4, std::int64_t{1} << 62, ""), "environment steps in 3 episodes"},
+      {patched(12, std::int32_t{1000000000}, ""), "after 3 episodes"},
+      {patched(0, std::int32_t{3}, "xyz"), "trailing bytes"}};
+  for (const auto& [bytes, message] : cases) {
+    INFO(message);
+    WriteFileAtomically((run / "checkpoint.ckpt").string(), bytes);
+    CHECK(Run({"train", "--out", run.string(), "--resume", "--episodes", "5"}) == 1);
+    CHECK(ReadFile((run / "episodes.csv").string()) == episodes);
+    CHECK(ReadFile((run / "checkpoint.ckpt").string()) == bytes);
+  }
+}
+
+TEST_CASE("A missing test goal file is an error before the run directory exists",
+          "[apps][training]") {
+  const fs::path dir = Scratch("no_goals");
+  const fs::path config = SmallConfig(dir, "kinematic", 2);
+  fs::remove(dir / "goals.csv");
+  CHECK(Run({"train", "--config", config.string(), "--out", (dir / "run").string()}) == 1);
+  CHECK_FALSE(fs::exists(dir / "run"));
+}
+
+TEST_CASE("A timed run charges its wall time to the parts of the training loop",
+          "[apps][training]") {
+  const fs::path dir = Scratch("time_split");
+  TrainConfig config = LoadPreset("ours");
+  ApplyTrainConfigFile(SmallConfig(dir, "kinematic", 6).string(), &config);
+  TimeSplit split;
+  const auto start = std::chrono::steady_clock::now();
+  std::ostringstream progress;
+  const double best =
+      Train(config, RobotParams{}, {(dir / "run").string(), false, "test", &split}, progress);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  CHECK(best >= 0.0);
+  for (TimeSplit::Part part :
+       {TimeSplit::kEnvironment, TimeSplit::kActing, TimeSplit::kReplay, TimeSplit::kCritic,
+        TimeSplit::kActor, TimeSplit::kOptimizer, TimeSplit::kLogging, TimeSplit::kTestProtocol}) {
+    INFO(TimeSplit::Name(part));
+    CHECK(split.seconds(part) > 0.0);
+  }
+  CHECK(split.total_seconds() <= wall);
+  CHECK(split.total_seconds() > 0.8 * wall);  // the parts cover the run
+  CHECK_THAT(split.Percentages(), Catch::StartsWith("environment=") &&
+                                      Catch::Contains(" critic=") && Catch::EndsWith("%"));
+}
+
+TEST_CASE("A run killed at any moment resumes to the same results", "[apps][training][slow]") {
+  const fs::path dir = Scratch("resume");
+  CheckKilledRunResumesIdentically(dir, SmallConfig(dir));
+  CHECK(Run({"train", "--out", (dir / "killed").string(), "--resume", "--seed", "3"}) == 1);
+}
+
+// PPO with rollouts of 100 steps: checkpoints land mid-rollout. On ODE, so that episodes are
+// slow enough for the kill to land mid-run with these small networks.
+TEST_CASE("PPO and SSRL runs killed mid-way resume to the same results", "[apps][training][slow]") {
+  for (const char* algorithm : {"ppo", "ssrl"}) {
+    INFO(algorithm);
+    const fs::path dir = Scratch(std::string("resume_") + algorithm);
+    const std::string extra = std::string("algorithm: ") + algorithm +
+                              "\nnoise:\n  kind: episodic\n"
+                              "ppo:\n  rollout_steps: 100\n  minibatch_size: 20\n"
+                              "ssrl:\n  batch_size: 32\n";
+    CheckKilledRunResumesIdentically(dir, SmallConfig(dir, "ode", 40, extra));
+  }
+}
+
+}  // namespace
+}  // namespace serl
