@@ -3,4 +3,4 @@ serl_library(agents
           checkpoint.cc analytic_controller.cc ppo.cc ssrl.cc ppo_ssrl_checkpoint.cc
   # The learning core uses only Eigen; the analytic controller drives a robot through its
   # kinematic model.
-  PUBLIC_DEPS Eigen3::Eigen serl::kinematics Threads::Threads)
+  PUBLIC_DEPS serl::base Eigen3::Eigen serl::kinematics Threads::Threads)

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "serl/kinematics/enum_names.h"
-#include "serl/kinematics/validate.h"
+#include "serl/base/enum_names.h"
+#include "serl/base/validate.h"
 
 namespace serl {
 

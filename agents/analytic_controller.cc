@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "serl/base/validate.h"
 #include "serl/kinematics/ideal_reference.h"
 #include "serl/kinematics/steer_then_drive.h"
-#include "serl/kinematics/validate.h"
 
 namespace serl {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "serl/kinematics/validate.h"
+#include "serl/base/validate.h"
 
 namespace serl {
 

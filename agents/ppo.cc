@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "serl/kinematics/validate.h"
+#include "serl/base/validate.h"
 
 namespace serl {
 namespace {

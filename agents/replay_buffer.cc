@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "serl/kinematics/validate.h"
+#include "serl/base/validate.h"
 
 namespace serl {
 

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "serl/kinematics/validate.h"
+#include "serl/base/validate.h"
 
 namespace serl {
 

@@ -1,3 +1,3 @@
 serl_library(curriculum
   SOURCES episode_classifier.cc difficulty_evaluator.cc goal_generator.cc
-  PUBLIC_DEPS serl::kinematics Boost::headers)
+  PUBLIC_DEPS serl::base serl::kinematics Boost::headers)

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "serl/kinematics/enum_names.h"
-#include "serl/kinematics/validate.h"
+#include "serl/base/enum_names.h"
+#include "serl/base/validate.h"
 
 namespace serl {
 

@@ -2,8 +2,9 @@
 
 #include <algorithm>
 
-#include "serl/kinematics/enum_names.h"
-#include "serl/kinematics/validate.h"
+#include "serl/base/enum_names.h"
+#include "serl/base/validate.h"
+#include "serl/kinematics/normalized_distance.h"
 
 namespace serl {
 
@@ -23,12 +24,18 @@ bool ClassifierConfig::Validate(std::string* error) const {
          CheckInRange(error, "serious_failure_margin", serious_failure_margin, 0.0, 0.5);
 }
 
-double NormalizedFinalDistance(const EpisodeDistances& d, const ClassifierConfig& config) {
+NormalizedDistances NormalizedFinalDistances(const EpisodeDistances& d,
+                                             const ClassifierConfig& config) {
   const auto normalized = [](double final, double initial, double tolerance) {
-    return final < tolerance ? 0.0 : final / std::max(initial, tolerance);
+    return final < tolerance ? 0.0 : NormalizedDistance(final, initial, tolerance);
   };
-  return std::max(normalized(d.final_linear_m, d.initial_linear_m, config.success_distance_m),
-                  normalized(d.final_angular_rad, d.initial_angular_rad, config.success_angle_rad));
+  return {normalized(d.final_linear_m, d.initial_linear_m, config.success_distance_m),
+          normalized(d.final_angular_rad, d.initial_angular_rad, config.success_angle_rad)};
+}
+
+double NormalizedFinalDistance(const EpisodeDistances& d, const ClassifierConfig& config) {
+  const NormalizedDistances n = NormalizedFinalDistances(d, config);
+  return std::max(n.linear, n.angular);
 }
 
 EpisodeLabel Classify(const EpisodeDistances& d, const ClassifierConfig& config) {

@@ -4,9 +4,9 @@
 #include <boost/math/distributions/skew_normal.hpp>
 #include <cmath>
 
+#include "serl/base/uniform_random.h"
+#include "serl/base/validate.h"
 #include "serl/kinematics/angle.h"
-#include "serl/kinematics/uniform_random.h"
-#include "serl/kinematics/validate.h"
 
 namespace serl {
 bool GoalGeneratorConfig::Validate(std::string* error) const {

@@ -1,7 +1,7 @@
 #include "serl/dynamics/env_config.h"
 
-#include "serl/kinematics/enum_names.h"
-#include "serl/kinematics/validate.h"
+#include "serl/base/enum_names.h"
+#include "serl/base/validate.h"
 
 namespace serl {
 

@@ -6,11 +6,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "serl/base/enum_names.h"
+#include "serl/base/uniform_random.h"
 #include "serl/kinematics/angle.h"
-#include "serl/kinematics/enum_names.h"
 #include "serl/kinematics/ideal_reference.h"
 #include "serl/kinematics/steer_then_drive.h"
-#include "serl/kinematics/uniform_random.h"
 
 namespace serl {
 namespace {

@@ -12,8 +12,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "serl/base/validate.h"
 #include "serl/kinematics/angle.h"
-#include "serl/kinematics/validate.h"
 
 namespace serl {
 namespace {

@@ -1,7 +1,7 @@
 #include "serl/dynamics/plant_options.h"
 
+#include "serl/base/validate.h"
 #include "serl/kinematics/angle.h"
-#include "serl/kinematics/validate.h"
 
 namespace serl {
 

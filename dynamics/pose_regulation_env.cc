@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "serl/base/enum_names.h"
 #include "serl/kinematics/angle.h"
-#include "serl/kinematics/enum_names.h"
 #include "serl/kinematics/ideal_reference.h"
+#include "serl/kinematics/normalized_distance.h"
 
 namespace serl {
 namespace {
@@ -163,15 +164,14 @@ void PoseRegulationEnv::UpdateIdealAndObservation() {
   //   12      ideal yaw rate ω^i / ω_max
   //   13      measured yaw rate ω / ω_max
   //   14+2i,15+2i (paper_steer only) sin β_i, cos β_i of the encoder angle
-  // Normalizing by max(initial, tolerance) keeps goals that start on the robot finite.
   const SimState& state = simulator_->State();
   ideal_ = IdealTwist(state.pose, goal_, kinematics_, config_.ideal);
   const double v_max = kinematics_.robot().limits.wheel_speed_mps;
   const Pose2 X_RG = Between(state.pose, goal_);
   Eigen::VectorXd& o = observation_;
-  o[0] =
-      LinearDistance(state.pose, goal_) / std::max(initial_distance_m_, config_.success_distance_m);
-  o[1] = X_RG.theta_rad / std::max(initial_angle_rad_, config_.success_angle_rad);
+  o[0] = NormalizedDistance(LinearDistance(state.pose, goal_), initial_distance_m_,
+                            config_.success_distance_m);
+  o[1] = NormalizedDistance(X_RG.theta_rad, initial_angle_rad_, config_.success_angle_rad);
   o[2] = ideal_.vx_mps / v_max;
   o[3] = ideal_.vy_mps / v_max;
   for (std::size_t i = 0; i < kNumWheels; ++i) {

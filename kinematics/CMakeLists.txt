@@ -1,6 +1,12 @@
+# The base: header-only helpers every library uses (config validation, enum spellings, the
+# portable uniform draw), without the kinematic model.
+add_library(serl_base INTERFACE)
+add_library(serl::base ALIAS serl_base)
+target_include_directories(serl_base INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/base/include)
+
 serl_library(kinematics
-  SOURCES validate.cc robot_params.cc swerve_kinematics.cc ideal_reference.cc steer_then_drive.cc
-  PUBLIC_DEPS Eigen3::Eigen)
+  SOURCES robot_params.cc swerve_kinematics.cc ideal_reference.cc steer_then_drive.cc
+  PUBLIC_DEPS serl::base Eigen3::Eigen)
 
 # Calibration (eq. K7): the kinematic model fitted to logs with Ceres, NLopt for a global start.
 # A target of its own so that the libraries needing only the model do not pull in the solvers.

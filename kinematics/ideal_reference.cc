@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "serl/kinematics/validate.h"
+#include "serl/base/validate.h"
 
 namespace serl {
 

@@ -2,8 +2,8 @@
 
 #include <string>
 
+#include "serl/base/validate.h"
 #include "serl/kinematics/angle.h"
-#include "serl/kinematics/validate.h"
 
 namespace serl {
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "serl/base/validate.h"
 #include "serl/io/config_error.h"
-#include "serl/kinematics/validate.h"
 
 namespace serl {
 

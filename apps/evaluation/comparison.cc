@@ -4,9 +4,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "serl/base/enum_names.h"
 #include "serl/evaluation/statistics.h"
 #include "serl/kinematics/angle.h"
-#include "serl/kinematics/enum_names.h"
 
 namespace serl {
 namespace {

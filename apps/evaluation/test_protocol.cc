@@ -8,17 +8,6 @@
 #include "serl/evaluation/statistics.h"
 
 namespace serl {
-namespace {
-
-double NormalizedLinear(const EpisodeDistances& d, const ClassifierConfig& c) {
-  return d.final_linear_m / std::max(d.initial_linear_m, c.success_distance_m);
-}
-double NormalizedAngular(const EpisodeDistances& d, const ClassifierConfig& c) {
-  return d.final_angular_rad / std::max(d.initial_angular_rad, c.success_angle_rad);
-}
-
-}  // namespace
-
 TestReport RunTestProtocol(PoseRegulationEnv& env, const std::vector<Pose2>& goals,
                            const PolicyFn& policy, const ClassifierConfig& classifier,
                            bool record_trajectories) {
@@ -60,11 +49,11 @@ std::string TestEpisodesCsv(const TestReport& report, const ClassifierConfig& cl
          "norm_ang,label,success,steps,return,truncation\n";
   for (std::size_t k = 0; k < report.episodes.size(); ++k) {
     const EpisodeResult& r = report.episodes[k];
+    const NormalizedDistances normalized = NormalizedFinalDistances(r.distances, classifier);
     out << k << "," << r.goal.x_m << "," << r.goal.y_m << "," << r.goal.theta_rad << ","
         << r.distances.initial_linear_m << "," << r.distances.initial_angular_rad << ","
         << r.distances.final_linear_m << "," << r.distances.final_angular_rad << ","
-        << NormalizedLinear(r.distances, classifier) << ","
-        << NormalizedAngular(r.distances, classifier) << "," << ToString(r.label) << ","
+        << normalized.linear << "," << normalized.angular << "," << ToString(r.label) << ","
         << (r.label == EpisodeLabel::kSuccess ? 1 : 0) << "," << r.steps << "," << r.episode_return
         << "," << ToString(r.truncation) << "\n";
   }

@@ -19,10 +19,12 @@ std::vector<std::string> Split(const std::string& line) {
 
 }  // namespace
 
-CsvTable CsvTable::Read(const std::string& path) {
+CsvTable CsvTable::Read(const std::string& path) { return Parse(ReadFile(path), path); }
+
+CsvTable CsvTable::Parse(const std::string& text, const std::string& path) {
   CsvTable table;
   table.path_ = path;
-  std::istringstream in(ReadFile(path));
+  std::istringstream in(text);
   std::string line;
   if (!std::getline(in, line)) throw ConfigError(path + ": empty, expected a header row");
   const std::vector<std::string> header = Split(line);

@@ -5,10 +5,10 @@
 #include <random>
 #include <sstream>
 
+#include "serl/base/uniform_random.h"
 #include "serl/io/atomic_file.h"
 #include "serl/io/config_error.h"
 #include "serl/kinematics/angle.h"
-#include "serl/kinematics/uniform_random.h"
 
 namespace serl {
 

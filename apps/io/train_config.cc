@@ -2,13 +2,13 @@
 
 #include <limits>
 
+#include "serl/base/enum_names.h"
+#include "serl/base/validate.h"
 #include "serl/io/config_error.h"
 #include "serl/io/data_paths.h"
 #include "serl/io/gains_file.h"
 #include "serl/io/plant_file.h"
 #include "serl/io/yaml_config.h"
-#include "serl/kinematics/enum_names.h"
-#include "serl/kinematics/validate.h"
 
 namespace serl {
 namespace {

@@ -30,5 +30,16 @@ TEST_CASE("Classifier boundaries follow eq. (2)", "[curriculum]") {
   CHECK(ToString(EpisodeLabel::kSeriousFailure) == "SF");
 }
 
+TEST_CASE("Per-component normalized distances are those the label reads", "[curriculum]") {
+  const ClassifierConfig c;
+  const NormalizedDistances n = NormalizedFinalDistances(D(2.0, 0.01, 0.5, 0.048), c);
+  CHECK(n.linear == Approx(0.25));
+  CHECK(n.angular == 0.0);  // ended inside its tolerance
+  const NormalizedDistances far = NormalizedFinalDistances(D(0.02, 0.4, 0.06, 0.2), c);
+  CHECK(far.linear == Approx(0.06 / 0.05));  // floored at the tolerance
+  CHECK(far.angular == Approx(0.5));
+  CHECK(NormalizedFinalDistance(D(0.02, 0.4, 0.06, 0.2), c) == Approx(far.linear));
+}
+
 }  // namespace
 }  // namespace serl

@@ -76,6 +76,32 @@ TEST_CASE("summary.json stays valid JSON when a statistic is not finite", "[apps
   CHECK(json.find("inf") == std::string::npos);
 }
 
+TEST_CASE("the test CSV's normalized distances agree with its labels", "[apps][eval]") {
+  TestReport report;
+  const ClassifierConfig c;
+  // A heading that started 0.01 rad off and ended 0.048 rad off is done (inside 0.05 rad): a
+  // failure by its position, not a serious failure by its heading.
+  for (const EpisodeDistances& d :
+       {EpisodeDistances{1.0, 0.01, 0.5, 0.048}, EpisodeDistances{1.0, 0.2, 0.98, 0.1},
+        EpisodeDistances{1.0, 0.2, 0.01, 0.02}}) {
+    EpisodeResult r;
+    r.distances = d;
+    r.label = Classify(d, c);
+    report.episodes.push_back(r);
+  }
+  const CsvTable t = CsvTable::Parse(TestEpisodesCsv(report, c), "best.csv");
+  REQUIRE(t.rows() == 3);
+  for (std::size_t k = 0; k < t.rows(); ++k) {
+    const double worst = std::max(t.Number(k, "norm_lin"), t.Number(k, "norm_ang"));
+    const bool serious = t.Text(k, "label") == "SF";
+    CHECK(serious == (t.Text(k, "label") != "S" && worst >= 1.0 - c.serious_failure_margin));
+  }
+  CHECK(t.Number(0, "norm_ang") == 0.0);
+  CHECK(t.Text(0, "label") == "F");
+  CHECK(t.Text(1, "label") == "SF");
+  CHECK(t.Text(2, "label") == "S");
+}
+
 TEST_CASE("the mismatch scenario shrinks the front-left wheel and turns the front-right encoder",
           "[apps][compare]") {
   const RobotParams robot;

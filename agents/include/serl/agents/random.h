@@ -6,7 +6,7 @@
 #include <random>
 #include <string>
 
-#include "serl/kinematics/uniform_random.h"
+#include "serl/base/uniform_random.h"
 
 namespace serl {
 

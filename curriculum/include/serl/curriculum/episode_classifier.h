@@ -31,12 +31,18 @@ struct EpisodeDistances {
   double final_angular_rad{0.0};
 };
 
-// The ‖f(d)‖∞ of eq. (2): the larger of the final distances normalized by max(initial
-// distance, tolerance), where a distance that ended inside its tolerance counts 0. Normalizing
-// by at least the tolerance keeps goals that start (almost) on the robot finite; ignoring
-// satisfied distances keeps a heading that started at 0.01 rad and ended at 0.048 rad (inside
-// its 0.05 rad tolerance) from making a serious failure of an episode that only has the
-// position left to do.
+// f(d) of eq. (2), per component: the final distance normalized by max(initial distance,
+// tolerance) (NormalizedDistance), where a distance that ended inside its tolerance counts 0.
+// Ignoring satisfied distances keeps a heading that started at 0.01 rad and ended at 0.048 rad
+// (inside its 0.05 rad tolerance) from making a serious failure of an episode that only has
+// the position left to do.
+struct NormalizedDistances {
+  double linear{0.0};
+  double angular{0.0};
+};
+NormalizedDistances NormalizedFinalDistances(const EpisodeDistances& d,
+                                             const ClassifierConfig& config);
+// Its ‖·‖∞, the larger of the two.
 double NormalizedFinalDistance(const EpisodeDistances& d, const ClassifierConfig& config);
 
 EpisodeLabel Classify(const EpisodeDistances& d, const ClassifierConfig& config);

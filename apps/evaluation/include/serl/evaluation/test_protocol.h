@@ -25,8 +25,9 @@ TestReport RunTestProtocol(PoseRegulationEnv& env, const std::vector<Pose2>& goa
                            const PolicyFn& policy, const ClassifierConfig& classifier,
                            bool record_trajectories);
 
-// Per-goal CSV: goal, initial and final distances, normalized distances, label, success,
-// steps, return, truncation.
+// Per-goal CSV: goal, initial and final distances, the normalized final distances of eq. (2)
+// as the label reads them (NormalizedFinalDistances), label, success, steps, return,
+// truncation.
 std::string TestEpisodesCsv(const TestReport& report, const ClassifierConfig& classifier);
 // x,y,theta per step, with the goal index, for trajectory pages.
 std::string TrajectoriesCsv(const TestReport& report);

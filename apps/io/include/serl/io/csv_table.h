@@ -11,6 +11,8 @@ namespace serl {
 class CsvTable {
  public:
   static CsvTable Read(const std::string& path);
+  // The same from text, `path` naming it in errors.
+  static CsvTable Parse(const std::string& text, const std::string& path);
 
   std::size_t rows() const { return cells_.size(); }
   const std::string& path() const { return path_; }

@@ -1,12 +1,16 @@
-#include "serl/kinematics/validate.h"
+#pragma once
 
 #include <cmath>
 #include <sstream>
+#include <string>
+#include <string_view>
 
 namespace serl {
 
-bool ValidationFailure(std::string* error, std::string_view key, std::string_view expected,
-                       double value) {
+// Helpers for the Validate(std::string* error) methods of config structs: each returns true when
+// the value is acceptable, else writes "<key>: expected <what>, got <value>" to *error.
+inline bool ValidationFailure(std::string* error, std::string_view key, std::string_view expected,
+                              double value) {
   if (error != nullptr) {
     std::ostringstream out;
     out << key << ": expected " << expected << ", got " << value;
@@ -15,17 +19,18 @@ bool ValidationFailure(std::string* error, std::string_view key, std::string_vie
   return false;
 }
 
-bool CheckPositive(std::string* error, std::string_view key, double value) {
+inline bool CheckPositive(std::string* error, std::string_view key, double value) {
   if (std::isfinite(value) && value > 0.0) return true;
   return ValidationFailure(error, key, "a positive finite number", value);
 }
 
-bool CheckNonNegative(std::string* error, std::string_view key, double value) {
+inline bool CheckNonNegative(std::string* error, std::string_view key, double value) {
   if (std::isfinite(value) && value >= 0.0) return true;
   return ValidationFailure(error, key, "a finite number >= 0", value);
 }
 
-bool CheckInRange(std::string* error, std::string_view key, double value, double lo, double hi) {
+inline bool CheckInRange(std::string* error, std::string_view key, double value, double lo,
+                         double hi) {
   if (std::isfinite(value) && value >= lo && value <= hi) return true;
   std::ostringstream expected;
   expected << "a number in [" << lo << ", " << hi << "]";
