@@ -10,8 +10,8 @@
 
 #include "fit_problem.h"
 #include "global_start.h"
+#include "serl/base/validate.h"
 #include "serl/kinematics/angle.h"
-#include "serl/kinematics/validate.h"
 
 namespace serl {
 namespace {
@@ -217,17 +217,17 @@ bool CalibrationOptions::Validate(std::string* error) const {
          CheckInRange(error, "global_evaluations", global_evaluations, 1, 1e9);
 }
 
-CalibrationReport Calibrate(const RobotParams& start, const std::vector<MotionLog>& logs,
-                            const CalibrationOptions& options) {
-  std::string error;
-  if (!options.Validate(&error)) throw std::invalid_argument("calibration options: " + error);
-  const std::string sources = Sources(logs);
-  const ParameterVector theta0 = Pack(start);
+namespace {
+
+// The parameters `options.fit` chooses, after checking that the logs hold enough windows for
+// them.
+std::vector<int> ChosenParameters(const CalibrationOptions& options,
+                                  const std::vector<MotionWindow>& windows,
+                                  const std::string& sources) {
   std::vector<int> fitted;
   for (int k = 0; k < kNumParameters; ++k)
     if (Fitted(options.fit, k)) fitted.push_back(k);
   if (fitted.empty()) throw std::invalid_argument("calibration: no parameter chosen to fit");
-  const std::vector<MotionWindow> windows = calibration::CutWindows(logs, options.window_s);
   if (3 * windows.size() < 2 * fitted.size()) {
     char message[300];
     std::snprintf(message, sizeof message,
@@ -238,46 +238,75 @@ CalibrationReport Calibrate(const RobotParams& start, const std::vector<MotionLo
                   options.window_s * static_cast<double>((2 * fitted.size() + 2) / 3));
     throw std::invalid_argument(message);
   }
+  return fitted;
+}
 
-  CalibrationReport report;
-  ParameterVector theta = theta0;
-  const ParameterBounds bounds = FitBounds(theta0, options, false);
-  const ParameterVector prior_sigma = PriorSigma(theta0, options);
-  // The priors hold the start file's values, or with --global where the search landed (a
-  // start far from the file, which the file's priors would pull back).
-  ParameterVector prior_centre = theta0;
-  auto problem = [&](const std::vector<int>& free, double data_weight) {
+// One calibration's problem and estimate, carried through its steps (Fit, PruneUnexcited).
+// The Ceres problems point into θ and the prior centre, so a calibration does not move.
+struct Calibration {
+  Calibration(const std::vector<MotionWindow>& windows, const CalibrationOptions& options,
+              const ParameterVector& start)
+      : windows(windows),
+        options(options),
+        start(start),
+        theta(start),
+        prior_centre(start),
+        prior_sigma(PriorSigma(start, options)),
+        bounds(FitBounds(start, options, false)) {}
+  Calibration(const Calibration&) = delete;
+  Calibration& operator=(const Calibration&) = delete;
+
+  std::unique_ptr<FitProblem> Problem(const std::vector<int>& free, double data_weight) {
     return std::make_unique<FitProblem>(windows, options, free, bounds, &prior_centre, prior_sigma,
                                         data_weight, &theta);
-  };
-  if (options.global) {
+  }
+
+  const std::vector<MotionWindow>& windows;
+  const CalibrationOptions& options;
+  const ParameterVector start;
+  ParameterVector theta;
+  // The priors hold the start file's values, or with --global where the search landed (a
+  // start far from the file, which the file's priors would pull back).
+  ParameterVector prior_centre;
+  const ParameterVector prior_sigma;
+  const ParameterBounds bounds;
+  double data_weight{1.0};
+  ceres::Solver::Summary summary;
+  Posterior posterior;
+};
+
+// Fits `fitted`: optionally a global start, then a fit with unit weights, then again with the
+// data weighted by the inverse residual variance so that the priors and the covariance see
+// the logs' real noise level; the posterior of that weighted fit.
+void Fit(Calibration& c, const std::vector<int>& fitted, CalibrationReport* report) {
+  if (c.options.global) {
     // The search looks far from the file, so its priors are ten times wider: they no longer
     // hold the observable combinations back, but keep the unobservable ones (which the data
     // do not care about) from wandering over the whole box.
-    ParameterVector wide_sigma = prior_sigma;
+    ParameterVector wide_sigma = c.prior_sigma;
     for (double& sigma : wide_sigma) sigma *= kGlobalPriorWidening;
-    FitProblem search(windows, options, fitted, bounds, &theta0, wide_sigma, 1.0, &theta);
-    report.global_summary =
-        calibration::SearchGlobalStart(search, fitted, FitBounds(theta0, options, true),
-                                       options.global_evaluations, options.seed, &theta);
-    prior_centre = theta;
+    FitProblem search(c.windows, c.options, fitted, c.bounds, &c.start, wide_sigma, 1.0, &c.theta);
+    report->global_summary =
+        calibration::SearchGlobalStart(search, fitted, FitBounds(c.start, c.options, true),
+                                       c.options.global_evaluations, c.options.seed, &c.theta);
+    c.prior_centre = c.theta;
   }
-  // Fit with unit weights, then again with the data weighted by the inverse residual variance
-  // so that the priors and the covariance see the logs' real noise level.
-  problem(fitted, 1.0)->Solve(options.max_iterations);
-  const double weight = 1.0 / ResidualVariance(windows, options, theta, fitted.size());
-  std::unique_ptr<FitProblem> weighted = problem(fitted, weight);
-  ceres::Solver::Summary summary = weighted->Solve(options.max_iterations);
-  report.fitted_combinations = static_cast<int>(fitted.size());
-  Posterior posterior = PosteriorOf(*weighted, fitted, prior_sigma);
-  if (!posterior.computed) {
-    report.warnings.push_back("ceres::Covariance failed: no standard deviations");
-  }
-  report.determined_combinations = posterior.determined_combinations;
-  const std::vector<double> information = posterior.information;
+  c.Problem(fitted, 1.0)->Solve(c.options.max_iterations);
+  c.data_weight = 1.0 / ResidualVariance(c.windows, c.options, c.theta, fitted.size());
+  std::unique_ptr<FitProblem> weighted = c.Problem(fitted, c.data_weight);
+  c.summary = weighted->Solve(c.options.max_iterations);
+  c.posterior = PosteriorOf(*weighted, fitted, c.prior_sigma);
+  if (!c.posterior.computed)
+    report->warnings.push_back("ceres::Covariance failed: no standard deviations");
+  report->fitted_combinations = static_cast<int>(fitted.size());
+  report->determined_combinations = c.posterior.determined_combinations;
+}
 
-  // What the logs do not excite keeps its start value (it would only absorb noise and model
-  // error); the rest is fitted again without it.
+// What the logs do not excite keeps its start value (it would only absorb noise and model
+// error); the rest is fitted again without it. Returns the excited parameters.
+std::vector<int> PruneUnexcited(Calibration& c, const std::vector<int>& fitted,
+                                const std::vector<double>& information, const std::string& sources,
+                                CalibrationReport* report) {
   std::vector<int> excited;
   std::string weak;
   for (int k : fitted) {
@@ -285,37 +314,62 @@ CalibrationReport Calibrate(const RobotParams& start, const std::vector<MotionLo
       excited.push_back(k);
     } else {
       weak += (weak.empty() ? "" : ", ") + ParameterName(k);
-      theta[k] = prior_centre[k];
+      c.theta[k] = c.prior_centre[k];
     }
   }
-  if (!weak.empty()) {
-    report.warnings.push_back(
-        "not excited by " + sources + ": " + weak +
-        " (the logs remove less than half of their prior variance): kept at their start values. "
-        "Motion with consistent wheels shows 9 of the 16 combinations, README.md K7; "
-        "--excitation random shows all");
-    if (!excited.empty()) {
-      weighted = problem(excited, weight);
-      summary = weighted->Solve(options.max_iterations);
-      posterior = PosteriorOf(*weighted, excited, prior_sigma);
-    }
+  if (weak.empty()) return excited;
+  report->warnings.push_back(
+      "not excited by " + sources + ": " + weak +
+      " (the logs remove less than half of their prior variance): kept at their start values. "
+      "Motion with consistent wheels shows 9 of the 16 combinations, README.md K7; "
+      "--excitation random shows all");
+  if (!excited.empty()) {
+    std::unique_ptr<FitProblem> weighted = c.Problem(excited, c.data_weight);
+    c.summary = weighted->Solve(c.options.max_iterations);
+    c.posterior = PosteriorOf(*weighted, excited, c.prior_sigma);
   }
+  return excited;
+}
+
+// The report's parameters (start → calibrated ± 1σ: the posterior's for the excited, the
+// prior's for the others), the calibrated robot and the residuals before and after.
+void ReportResult(const Calibration& c, const RobotParams& start_robot,
+                  const std::vector<int>& fitted, const std::vector<int>& excited,
+                  const std::vector<double>& information, CalibrationReport* report) {
   std::vector<double> stddev(kNumParameters, 0.0);
   for (int k : fitted) {
     const bool is_excited = std::find(excited.begin(), excited.end(), k) != excited.end();
-    stddev[k] = is_excited ? posterior.stddev[k] : prior_sigma[k];
+    stddev[k] = is_excited ? c.posterior.stddev[k] : c.prior_sigma[k];
   }
-  report.calibrated = Unpack(start, theta);
-  const ParameterVector wrapped = Pack(report.calibrated);
+  report->calibrated = Unpack(start_robot, c.theta);
+  const ParameterVector wrapped = Pack(report->calibrated);
   for (int k = 0; k < kNumParameters; ++k) {
-    const bool is_fitted = Fitted(options.fit, k);
-    report.parameters.push_back({ParameterName(k), theta0[k], wrapped[k], stddev[k], information[k],
-                                 is_fitted, is_fitted && information[k] >= kExcitedInformation});
+    const bool is_fitted = Fitted(c.options.fit, k);
+    report->parameters.push_back({ParameterName(k), c.start[k], wrapped[k], stddev[k],
+                                  information[k], is_fitted,
+                                  is_fitted && information[k] >= kExcitedInformation});
   }
-  report.windows = WindowErrors(windows, options, theta0, theta);
-  report.before = Rms(report.windows, false);
-  report.after = Rms(report.windows, true);
-  report.solver_summary = summary.BriefReport();
+  report->windows = WindowErrors(c.windows, c.options, c.start, c.theta);
+  report->before = Rms(report->windows, false);
+  report->after = Rms(report->windows, true);
+  report->solver_summary = c.summary.BriefReport();
+}
+
+}  // namespace
+
+CalibrationReport Calibrate(const RobotParams& start, const std::vector<MotionLog>& logs,
+                            const CalibrationOptions& options) {
+  std::string error;
+  if (!options.Validate(&error)) throw std::invalid_argument("calibration options: " + error);
+  const std::string sources = Sources(logs);
+  const std::vector<MotionWindow> windows = calibration::CutWindows(logs, options.window_s);
+  const std::vector<int> fitted = ChosenParameters(options, windows, sources);
+  CalibrationReport report;
+  Calibration c(windows, options, Pack(start));
+  Fit(c, fitted, &report);
+  const std::vector<double> information = c.posterior.information;
+  const std::vector<int> excited = PruneUnexcited(c, fitted, information, sources, &report);
+  ReportResult(c, start, fitted, excited, information, &report);
   return report;
 }
 
