@@ -26,6 +26,7 @@
 #include "serl/io/robot_file.h"
 #include "serl/io/run_files.h"
 #include "serl/training/learner.h"
+#include "serl/training/model_tests.h"
 #include "serl/training/run_streams.h"
 #include "serl/training/time_split.h"
 
@@ -375,64 +376,30 @@ class TrainingRun {
 
   // ---- the test protocol on every saved model ----
 
-  struct ModelRow {
-    std::string episode, level, reason, file;
-  };
-
-  std::vector<ModelRow> SavedModels() const {
-    std::istringstream in(ReadFile((dir_ / "models.csv").string()));
-    std::vector<ModelRow> rows;
-    std::string line;
-    std::getline(in, line);  // header
-    while (std::getline(in, line)) {
-      std::istringstream fields(line);
-      ModelRow row;
-      std::getline(fields, row.episode, ',');
-      std::getline(fields, row.level, ',');
-      std::getline(fields, row.reason, ',');
-      std::getline(fields, row.file, ',');
-      rows.push_back(row);
-    }
-    return rows;
-  }
-
+  // The test protocol on every saved model (README "Training runs": tests.csv, test/, and the
+  // best as best.model with its trajectories, CCDF and summary.json).
   double TestModels() {
-    std::vector<ModelRow> models = SavedModels();
+    std::vector<SavedModel> models = ReadSavedModels(dir_);
     // A run that never saved a model (no passed evaluation) is still tested: its final actor.
     if (models.empty()) {
       SaveModel("final");
-      models = SavedModels();
+      models = ReadSavedModels(dir_);
     }
     const std::vector<Pose2>& goals = test_goals_;
     fs::create_directories(dir_ / "test");
     progress_ << "test protocol: " << models.size() << " model(s) x " << goals.size()
               << " goals on the " << config_.sim << " simulator\n";
-    std::vector<TestReport> reports(models.size());
     const int threads = config_.training.threads > 0 ? config_.training.threads : HardwareThreads();
-    ParallelFor(static_cast<int>(models.size()), threads, [&](int m) {
-      PoseRegulationEnv env = MakeEnvironment(config_, robot_, sim_);
-      const std::string path = (dir_ / models[m].file).string();
-      ActorPolicy policy(ParsePolicyFile(ReadFile(path), path).actor);
-      reports[m] = RunTestProtocol(env, goals, policy.AsFunction(), classifier_, false);
-    });
-
-    std::ostringstream table;
-    table << "model,episode,level,reason,success_rate,success_at_0.1,success_at_0.2,"
-             "median_final_lin,median_final_ang,p95_final_lin,p95_final_ang\n";
-    std::size_t best = 0;
+    const std::vector<TestReport> reports =
+        TestSavedModels(models, dir_, config_, robot_, sim_, goals, threads);
     for (std::size_t m = 0; m < models.size(); ++m) {
-      const TestReport& r = reports[m];
-      table << models[m].file << "," << models[m].episode << "," << models[m].level << ","
-            << models[m].reason << "," << r.success_rate << "," << r.success_at_0_1 << ","
-            << r.success_at_0_2 << "," << r.median_final_lin << "," << r.median_final_ang << ","
-            << r.p95_final_lin << "," << r.p95_final_ang << "\n";
-      if (r.success_rate > reports[best].success_rate) best = m;
       const std::string stem = fs::path(models[m].file).stem().string();
       WriteFileAtomically((dir_ / "test" / (stem + ".csv")).string(),
-                          TestEpisodesCsv(r, classifier_));
+                          TestEpisodesCsv(reports[m], classifier_));
     }
-    WriteFileAtomically((dir_ / "tests.csv").string(), table.str());
+    WriteFileAtomically((dir_ / "tests.csv").string(), TestsTableCsv(models, reports));
     // The best model: its file, and its test again with trajectories for the figures.
+    const std::size_t best = BestReport(reports);
     const std::string best_path = (dir_ / models[best].file).string();
     WriteFileAtomically((dir_ / "best.model").string(), ReadFile(best_path));
     PoseRegulationEnv env = MakeEnvironment(config_, robot_, sim_);
@@ -450,14 +417,7 @@ class TrainingRun {
         SummaryJson(best_report, "  \"best_model\": \"" + models[best].file +
                                      "\",\n  \"episodes\": " + std::to_string(episode_) +
                                      ",\n  \"env_steps\": " + std::to_string(env_steps_)));
-    for (std::size_t m = 0; m < models.size(); ++m) {
-      char line[200];
-      std::snprintf(line, sizeof line, "  %-34s %5.1f%%  (0.1: %5.1f%%, 0.2: %5.1f%%)%s\n",
-                    models[m].file.c_str(), 100 * reports[m].success_rate,
-                    100 * reports[m].success_at_0_1, 100 * reports[m].success_at_0_2,
-                    m == best ? "  <- best.model" : "");
-      progress_ << line;
-    }
+    progress_ << TestsTableText(models, reports);
     return reports[best].success_rate;
   }
 

@@ -1,0 +1,35 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "serl/evaluation/test_protocol.h"
+#include "serl/io/sim_kind.h"
+#include "serl/io/train_config.h"
+#include "serl/kinematics/robot_params.h"
+
+namespace serl {
+
+// A model a training run saved: a row of its models.csv.
+struct SavedModel {
+  std::string episode, level, reason, file;  // file relative to the run directory
+};
+std::vector<SavedModel> ReadSavedModels(const std::filesystem::path& run_dir);
+
+// The test protocol on every saved model, in the run's environment, `threads` models at a time.
+std::vector<TestReport> TestSavedModels(const std::vector<SavedModel>& models,
+                                        const std::filesystem::path& run_dir,
+                                        const TrainConfig& config, const RobotParams& robot,
+                                        SimKind sim, const std::vector<Pose2>& goals, int threads);
+
+// The index of the best report (highest success, the earliest of equals).
+std::size_t BestReport(const std::vector<TestReport>& reports);
+// tests.csv: a row per model with its success (also at the looser tolerances) and final distances.
+std::string TestsTableCsv(const std::vector<SavedModel>& models,
+                          const std::vector<TestReport>& reports);
+// The same for the console, a line per model, the best marked.
+std::string TestsTableText(const std::vector<SavedModel>& models,
+                           const std::vector<TestReport>& reports);
+
+}  // namespace serl
