@@ -14,10 +14,12 @@ endfunction()
 serl_test_suite(kinematics
   SOURCES kinematics/pose2_test.cc kinematics/swerve_kinematics_test.cc
           kinematics/ideal_reference_test.cc kinematics/calibration_test.cc
+          kinematics/steer_then_drive_test.cc
   DEPS serl::kinematics serl::kinematics_calibration serl::dynamics Ceres::ceres)
 serl_test_suite(dynamics
   SOURCES dynamics/ode_simulator_test.cc dynamics/ode_agreement_test.cc
           dynamics/kinematic_simulator_test.cc dynamics/pose_regulation_env_test.cc
+          dynamics/sensor_noise_test.cc dynamics/twist_drive_test.cc dynamics/excitation_test.cc
           support/allocation_counter.cc
   DEPS serl::dynamics Threads::Threads)
 serl_test_suite(agents

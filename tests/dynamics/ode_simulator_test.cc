@@ -157,8 +157,12 @@ TEST_CASE("ODE simulators step in parallel threads", "[dynamics][ode]") {
   ta.join();
   tb.join();
   drive(&alone);
-  CHECK(a.x_m == alone.x_m);
-  CHECK(b.y_m == alone.y_m);
+  // Bit for bit: the threads share nothing.
+  for (const Pose2& pose : {a, b}) {
+    CHECK(pose.x_m == alone.x_m);
+    CHECK(pose.y_m == alone.y_m);
+    CHECK(pose.theta_rad == alone.theta_rad);
+  }
 }
 
 // Robot files refuse such robots (RobotParams::Validate); built directly, they make ODE fail

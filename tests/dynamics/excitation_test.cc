@@ -1,0 +1,83 @@
+#include "serl/dynamics/excitation.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "serl/dynamics/kinematic_simulator.h"
+
+namespace serl {
+namespace {
+
+WheelStates AtRest() { return WheelStates{}; }
+
+TEST_CASE("Excitations are named as the log command spells them", "[dynamics][excitation]") {
+  for (Excitation e : {Excitation::kRandom, Excitation::kSweep}) {
+    Excitation parsed = e == Excitation::kRandom ? Excitation::kSweep : Excitation::kRandom;
+    REQUIRE(Parse(ToString(e), &parsed));
+    CHECK(parsed == e);
+  }
+  Excitation untouched = Excitation::kSweep;
+  CHECK_FALSE(Parse("chirp", &untouched));
+  CHECK(untouched == Excitation::kSweep);
+}
+
+TEST_CASE("The sweep keeps the wheels consistent; random disagrees, the same for a seed",
+          "[dynamics][excitation]") {
+  const RobotParams robot;
+  const SwerveKinematics kinematics(robot);
+  // Wheels that do what they are told (each period's measurement the last command): from
+  // rest the sweep steers, then speeds all wheels up by one shared fraction, so its commands
+  // always agree on one twist (eq. K3's residual 0); random's disagree once they drive.
+  auto worst_residual = [&](Excitation e) {
+    const ExcitationSchedule schedule(e, kinematics, 60.0, 1);
+    double worst = 0.0;
+    for (double t0 : {1.0, 10.0, 25.0, 40.0}) {
+      WheelStates measured = AtRest();
+      for (int k = 0; k < 40; ++k) {
+        const WheelCommands c = schedule.Commands(t0 + 0.05 * k, 0.05, measured);
+        for (std::size_t i = 0; i < kNumWheels; ++i)
+          measured[i] = {c[i].steer_rad, c[i].spin_rate_radps};
+        worst = std::max(worst, kinematics.ToBodyTwist(measured).residual_mps);
+      }
+    }
+    return worst;
+  };
+  CHECK(worst_residual(Excitation::kSweep) < 1e-9);
+  CHECK(worst_residual(Excitation::kRandom) > 0.05);
+  // The same seed, the same schedule; another seed, another one.
+  const ExcitationSchedule a(Excitation::kRandom, kinematics, 30.0, 1);
+  const ExcitationSchedule b(Excitation::kRandom, kinematics, 30.0, 1);
+  const ExcitationSchedule c(Excitation::kRandom, kinematics, 30.0, 2);
+  CHECK(a.Commands(5.0, 0.05, AtRest())[0].steer_rad ==
+        b.Commands(5.0, 0.05, AtRest())[0].steer_rad);
+  CHECK(a.Commands(5.0, 0.05, AtRest())[0].steer_rad !=
+        c.Commands(5.0, 0.05, AtRest())[0].steer_rad);
+}
+
+TEST_CASE("Excitation changes no wheel's speed by more than 1 m/s² and logs every period",
+          "[dynamics][excitation]") {
+  const RobotParams robot;
+  const SwerveKinematics kinematics(robot);
+  KinematicSimulator sim(robot);
+  const double dt = 0.05;
+  const MotionLog log = RecordMotionLog(
+      sim, ExcitationSchedule(Excitation::kSweep, kinematics, 20.0, 1), 20.0, dt, 0.005, 1);
+  REQUIRE(log.samples.size() == 401);
+  CHECK(log.samples[0].t_s == 0.0);
+  CHECK(log.samples[0].pose.x_m == 0.0);
+  double fastest = 0.0;
+  for (const MotionSample& s : log.samples) {
+    for (std::size_t i = 0; i < kNumWheels; ++i) {
+      const double change_mps =
+          std::abs(s.commanded[i].spin_rate_radps - s.measured[i].spin_rate_radps) *
+          robot.wheels[i].radius_m;
+      CHECK(change_mps <= 1.0 * dt + 1e-12);
+      fastest =
+          std::max(fastest, std::abs(s.measured[i].spin_rate_radps) * robot.wheels[i].radius_m);
+    }
+  }
+  CHECK(fastest > 0.5 * robot.limits.wheel_speed_mps);  // it does drive
+}
+
+}  // namespace
+}  // namespace serl
