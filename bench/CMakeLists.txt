@@ -21,4 +21,4 @@ target_link_libraries(calibration_bench PRIVATE serl::kinematics_calibration ser
 
 # Run: build/bench/policy_search_bench
 add_executable(policy_search_bench policy_search_bench.cc)
-target_link_libraries(policy_search_bench PRIVATE serl::agents serl_build_options)
+target_link_libraries(policy_search_bench PRIVATE serl::agents serl::dynamics serl_build_options)

@@ -1,4 +1,4 @@
-// The per-update cost of the Fig. 3 baselines at serl's sizes (observation 22, action 8) on
+// The per-update cost of the Fig. 3 baselines at serl's sizes (observation 22, action 12) on
 // one thread, one line per measurement for scripts:
 //   ppo_update rollout=2048 epochs=10 minibatch=64 seconds_per_update=S samples_per_s=N
 //   ppo_explore steps_per_s=N              (Explore + Record, normalizer included)
@@ -13,12 +13,14 @@
 #include "serl/agents/float_environment.h"
 #include "serl/agents/ppo.h"
 #include "serl/agents/ssrl.h"
+#include "serl/dynamics/pose_regulation_env.h"
 
 namespace serl {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr int kObs = 22, kAct = 8;
+// The paper_steer observation and the environment's action (speed, sin β, cos β per wheel).
+constexpr int kObs = 22, kAct = kActionSize;
 
 double Median(std::vector<double> x) {
   std::sort(x.begin(), x.end());
