@@ -40,7 +40,7 @@ MotionLog LoadMotionLog(const std::string& path) {
   for (const std::string& column : Columns()) {
     if (!table.HasColumn(column)) {
       throw ConfigError(path + ":1: missing column '" + column +
-                        "' (README.md \"Calibration logs\" lists the columns)");
+                        "' (docs/file-formats.md \"Calibration logs\" lists the columns)");
     }
   }
   if (table.rows() < static_cast<std::size_t>(kMinLogRows)) {

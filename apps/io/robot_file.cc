@@ -6,7 +6,7 @@
 namespace serl {
 namespace {
 
-// The one list of a robot file's keys (README.md "Robot files").
+// The one list of a robot file's keys (docs/file-formats.md "Robot files").
 void VisitRobot(ConfigVisitor& v, RobotParams* robot) {
   v.Field("name", &robot->name);
   v.Section("chassis", [&] {
@@ -53,7 +53,7 @@ RobotParams ParseRobotFile(const std::string& text, const std::string& name) {
 }
 
 std::string RobotFileText(const RobotParams& robot) {
-  return "# serl robot file: SI units, radians; body frame x forward, y left (README.md).\n" +
+  return "# serl robot file: SI units, radians; body frame x forward, y left (docs/file-formats.md).\n" +
          ConfigText(VisitRobot, robot);
 }
 

@@ -376,7 +376,7 @@ class TrainingRun {
 
   // ---- the test protocol on every saved model ----
 
-  // The test protocol on every saved model (README "Training runs": tests.csv, test/, and the
+  // The test protocol on every saved model (docs/commands.md "Training runs": tests.csv, test/, and the
   // best as best.model with its trajectories, CCDF and summary.json).
   double TestModels() {
     std::vector<SavedModel> models = ReadSavedModels(dir_);

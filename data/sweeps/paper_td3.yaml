@@ -1,5 +1,5 @@
 # The paper's Fig. 4-5 study on the ODE robot: its four TD3 agents x 3 seeds, 1000 episodes
-# each (README "The paper's study"). Run: serl sweep data/sweeps/paper_td3.yaml --out DIR
+# each (docs/results.md, "The paper's study over seeds"). Run: serl sweep data/sweeps/paper_td3.yaml --out DIR
 # [--jobs 2], or under mpirun; then serl plot DIR.
 seeds: [1, 2, 3]
 sim: ode

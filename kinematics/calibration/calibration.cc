@@ -321,7 +321,7 @@ std::vector<int> PruneUnexcited(Calibration& c, const std::vector<int>& fitted,
   report->warnings.push_back(
       "not excited by " + sources + ": " + weak +
       " (the logs remove less than half of their prior variance): kept at their start values. "
-      "Motion with consistent wheels shows 9 of the 16 combinations, README.md K7; "
+      "Motion with consistent wheels shows 9 of the 16 combinations, kinematics/README.md K7; "
       "--excitation random shows all");
   if (!excited.empty()) {
     std::unique_ptr<FitProblem> weighted = c.Problem(excited, c.data_weight);

@@ -8,7 +8,7 @@
 
 namespace serl {
 
-// Gains of the analytic pose controller (README.md "Analytic controller", eq. A1).
+// Gains of the analytic pose controller (docs/control.md, eq. A1).
 struct AnalyticGains {
   double position_gain_per_s{1.0};  // k_p: CoM speed asked per metre of position error
   double heading_gain_per_s{1.0};   // k_θ: yaw rate asked per radian of heading error

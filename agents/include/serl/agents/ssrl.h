@@ -12,7 +12,7 @@
 namespace serl {
 
 // The SSRL-style baseline (Zha et al. 2021, "Simplifying Deep Reinforcement Learning via
-// Self-Supervision", the paper's ref. [3]; README "SSRL"): no critic and no policy gradient.
+// Self-Supervision", the paper's ref. [3]; docs/algorithms.md "SSRL-style"): no critic and no policy gradient.
 // Defaults: that paper's continuous-control values.
 struct SsrlConfig {
   std::vector<int> hidden{64, 64};

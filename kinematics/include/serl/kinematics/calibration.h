@@ -26,7 +26,7 @@ struct CalibrationOptions {
   double huber_threshold{3.0};    // windows off by more than 3 units count linearly (slip, bumps)
   // Priors (1σ) on how far the true robot is from the start file. A symmetric 4WS4WD robot
   // driven with consistent wheels shows only 9 of the 16 wheel parameters' combinations in its
-  // motion (README.md, K7); the priors hold the other combinations at the start values, and a
+  // motion (kinematics/README.md, K7); the priors hold the other combinations at the start values, and a
   // parameter that the logs do not remove half of the prior variance of is not excited and
   // keeps its start value.
   double radius_prior{0.05};            // fraction of r_i

@@ -8,7 +8,7 @@
 
 namespace serl {
 
-// The robustness scenarios of serl compare (README.md "Comparing controllers"), as the
+// The robustness scenarios of serl compare (docs/control.md "Comparisons"), as the
 // simulated robot's differences from its robot file.
 enum class Scenario {
   kNominal,     // the robot is its file

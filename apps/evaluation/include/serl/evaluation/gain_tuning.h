@@ -8,7 +8,7 @@
 
 namespace serl {
 
-// The cost serl tune minimizes over a goal set (README.md "Analytic controller"): the mean
+// The cost serl tune minimizes over a goal set (docs/control.md): the mean
 // over goals of  t_end + 20·[not reached] + 10·(d_lin + d_ang)_final,  t_end the episode's
 // length in seconds (20 s when it times out). Seconds, so a miss costs like 20 s more.
 double TuningCost(const TestReport& report, double control_dt_s);

@@ -15,7 +15,7 @@ struct SweepRun {
   std::filesystem::path dir;  // OUT/<group>_s<seed>
 };
 
-// Sweep files (README.md "Sweeps"):
+// Sweep files (docs/sweeps.md):
 //   seeds: [1, 2, 3]          # default seeds of every group
 //   sim: ode                  # optional, passed to every run
 //   episodes: 1000            # optional cap

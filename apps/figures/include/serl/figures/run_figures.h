@@ -21,7 +21,7 @@ std::string EvaluationsFigure(
     const std::filesystem::path& data, const std::string& png);
 
 // The figures of `dirs` (training run directories; several compare agents) as PNG in `out`
-// (README "Figures"): learning_curve.png (success and return, moving average over `window`
+// (docs/commands.md "plot", docs/sweeps.md): learning_curve.png (success and return, moving average over `window`
 // episodes), fig4a_evaluations.png, fig4b_test_success.png (every saved model), fig5_ccdf.png
 // (the best models) and trajectories.png (the first run's best model on 16 test goals).
 void RenderRunFigures(const std::vector<std::filesystem::path>& dirs, const std::string& out,

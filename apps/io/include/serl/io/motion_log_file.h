@@ -6,7 +6,7 @@
 
 namespace serl {
 
-// Calibration logs (README.md "Calibration logs"): CSV with a header naming at least the
+// Calibration logs (docs/file-formats.md "Calibration logs"): CSV with a header naming at least the
 // columns time_s, x_m, y_m, theta_rad and, per wheel w in fl, fr, rl, rr, w_steer_cmd_rad,
 // w_spin_cmd_radps, w_steer_rad, w_spin_radps (other columns are ignored). Errors are
 // ConfigErrors naming the file, the line and the column: a missing column, a value that is not

@@ -7,7 +7,7 @@
 
 namespace serl {
 
-// How the simulated robot differs from its robot file (README.md "Mismatch files"): every key
+// How the simulated robot differs from its robot file (docs/file-formats.md "Mismatch files"): every key
 // optional, absent keys mean no mismatch.
 //   radius_scale: {fl: 0.95}        steer_offset_rad: {fr: 0.0524}
 //   drive_torque_scale: {rl: 0}     friction_scale: 1.0

@@ -6,7 +6,7 @@
 
 namespace serl {
 
-// Robot files (data/robots/*.yaml; format in README.md "Robot files"). Every key is required,
+// Robot files (data/robots/*.yaml; format in docs/file-formats.md "Robot files"). Every key is required,
 // none may be unknown, and the values must pass RobotParams::Validate. Errors are ConfigErrors
 // naming file, line and key.
 RobotParams LoadRobotFile(const std::string& path);

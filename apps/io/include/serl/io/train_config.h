@@ -58,7 +58,7 @@ struct PlantConfig {
   PlantOptions options;
 };
 
-// Residual RL (README.md "Residual RL"): the agent's action is added, times `scale`, to the
+// Residual RL (docs/control.md "Residual RL"): the agent's action is added, times `scale`, to the
 // analytic controller's (the config's `analytic` gains, the run's robot file).
 struct ResidualConfig {
   bool enabled{false};
@@ -67,7 +67,7 @@ struct ResidualConfig {
   bool Validate(std::string* error) const;
 };
 
-// The learning algorithm of a run (README "Algorithms"): the paper's TD3, or the baselines of
+// The learning algorithm of a run (docs/algorithms.md): the paper's TD3, or the baselines of
 // its Fig. 3. The Difficulty Manager and the noise apply to all three.
 enum class Algorithm { kTd3, kPpo, kSsrl };
 std::string_view ToString(Algorithm algorithm);

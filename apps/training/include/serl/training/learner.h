@@ -14,7 +14,7 @@
 
 namespace serl {
 
-// Per-episode means of what an algorithm learns by (README "Algorithms"), for episodes.csv:
+// Per-episode means of what an algorithm learns by (docs/algorithms.md), for episodes.csv:
 // td3: critic loss and Q1(s, π(s)); ppo: value loss and σ of the policy; ssrl: imitation
 // loss and the mean return label in its buffer. Zero when nothing was learned.
 struct LearnerDiagnostics {

@@ -20,7 +20,7 @@ struct TrainOptions {
   bool test_models{true};
 };
 
-// A training run in `run_dir` (README "Training runs" lists its files): trains config.episodes
+// A training run in `run_dir` (docs/commands.md "Training runs" lists its files): trains config.episodes
 // episodes, saving models, evaluations and checkpoints, then runs the test protocol on every
 // saved model and keeps the best as best.model. With resume, continues from the last
 // checkpoint with the run's own config.yaml and robot.yaml, exactly as if never interrupted.
