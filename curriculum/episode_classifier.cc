@@ -14,9 +14,38 @@ constexpr EnumNames<EpisodeLabel, 3> kLabelNames{{{EpisodeLabel::kSuccess, "S"},
                                                   {EpisodeLabel::kFailure, "F"},
                                                   {EpisodeLabel::kSeriousFailure, "SF"}}};
 
+constexpr EnumNames<SeriousFailureRule, 3> kRuleNames{
+    {{SeriousFailureRule::kWorstComponent, "worst_component"},
+     {SeriousFailureRule::kBothComponents, "both_components"},
+     {SeriousFailureRule::kFartherThanStart, "farther_than_start"}}};
+
+bool IsSeriousFailure(const EpisodeDistances& d, const ClassifierConfig& config) {
+  const double threshold = 1.0 - config.serious_failure_margin;
+  switch (config.serious_failure_rule) {
+    case SeriousFailureRule::kWorstComponent:
+      return NormalizedFinalDistance(d, config) >= threshold;
+    case SeriousFailureRule::kBothComponents: {
+      const NormalizedDistances n = NormalizedFinalDistances(d, config);
+      return std::min(n.linear, n.angular) >= threshold;
+    }
+    case SeriousFailureRule::kFartherThanStart: {
+      const double final = std::max(d.final_linear_m / config.success_distance_m,
+                                    d.final_angular_rad / config.success_angle_rad);
+      const double initial = std::max({d.initial_linear_m / config.success_distance_m,
+                                       d.initial_angular_rad / config.success_angle_rad, 1.0});
+      return final >= threshold * initial;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 std::string_view ToString(EpisodeLabel label) { return NameOf(kLabelNames, label); }
+std::string_view ToString(SeriousFailureRule rule) { return NameOf(kRuleNames, rule); }
+bool Parse(std::string_view name, SeriousFailureRule* rule) {
+  return ValueOf(kRuleNames, name, rule);
+}
 
 bool ClassifierConfig::Validate(std::string* error) const {
   return CheckPositive(error, "success_distance_m", success_distance_m) &&
@@ -44,8 +73,7 @@ EpisodeLabel Classify(const EpisodeDistances& d, const ClassifierConfig& config)
   if (d.final_linear_m < config.success_distance_m &&
       d.final_angular_rad < config.success_angle_rad)
     return EpisodeLabel::kSuccess;
-  if (NormalizedFinalDistance(d, config) >= 1.0 - config.serious_failure_margin)
-    return EpisodeLabel::kSeriousFailure;
+  if (IsSeriousFailure(d, config)) return EpisodeLabel::kSeriousFailure;
   return EpisodeLabel::kFailure;
 }
 

@@ -4,11 +4,24 @@
 #include <boost/math/distributions/skew_normal.hpp>
 #include <cmath>
 
+#include "serl/base/enum_names.h"
 #include "serl/base/uniform_random.h"
 #include "serl/base/validate.h"
 #include "serl/kinematics/angle.h"
 
 namespace serl {
+namespace {
+
+constexpr EnumNames<EvaluationGoals, 2> kEvaluationGoalNames{
+    {{EvaluationGoals::kUniform, "uniform"}, {EvaluationGoals::kLevelsReached, "levels_reached"}}};
+
+}  // namespace
+
+std::string_view ToString(EvaluationGoals goals) { return NameOf(kEvaluationGoalNames, goals); }
+bool Parse(std::string_view name, EvaluationGoals* goals) {
+  return ValueOf(kEvaluationGoalNames, name, goals);
+}
+
 bool GoalGeneratorConfig::Validate(std::string* error) const {
   return CheckPositive(error, "initial_distance_m", initial_distance_m) &&
          CheckNonNegative(error, "distance_step_m", distance_step_m) &&
@@ -65,6 +78,10 @@ Pose2 GoalGenerator::TrainingGoal(int level, std::mt19937_64& rng) const {
 }
 
 Pose2 GoalGenerator::EvaluationGoal(int level, std::mt19937_64& rng) const {
+  if (config_.difficulty_manager && config_.evaluation == EvaluationGoals::kLevelsReached) {
+    const int reached = std::min(level, static_cast<int>(UniformIn(rng, 0.0, level + 1.0)));
+    return TrainingGoal(reached, rng);
+  }
   const double max_distance =
       config_.difficulty_manager ? MeanDistance(level) : config_.max_goal_distance_m;
   const double max_angle = config_.difficulty_manager ? MeanAngle(level) : kPi;

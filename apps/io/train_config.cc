@@ -86,7 +86,8 @@ bool TrainConfig::Validate(std::string* error) const {
 }
 
 ClassifierConfig TrainConfig::Classifier() const {
-  return {env.success_distance_m, env.success_angle_rad, serious_failure_margin};
+  return {env.success_distance_m, env.success_angle_rad, serious_failure_margin,
+          serious_failure_rule};
 }
 
 void VisitTrainConfig(ConfigVisitor& v, TrainConfig* c) {
@@ -208,6 +209,9 @@ void VisitTrainConfig(ConfigVisitor& v, TrainConfig* c) {
     v.Field("pass_fraction", &e.pass_fraction);
     v.Field("clear_window_after_failure", &e.clear_window_after_failure);
     v.Field("serious_failure_margin", &c->serious_failure_margin);
+    EnumField(v, "serious_failure_rule", &c->serious_failure_rule,
+              "worst_component, both_components, farther_than_start");
+    EnumField(v, "evaluation_goal_distribution", &g.evaluation, "uniform, levels_reached");
   });
   v.Section("training", [&] {
     TrainingLoopConfig& l = c->training;

@@ -41,5 +41,36 @@ TEST_CASE("Per-component normalized distances are those the label reads", "[curr
   CHECK(NormalizedFinalDistance(D(0.02, 0.4, 0.06, 0.2), c) == Approx(far.linear));
 }
 
+TEST_CASE("The three readings of eq. (2)'s SF differ where the paper's words allow",
+          "[curriculum]") {
+  ClassifierConfig worst, both, farther;
+  both.serious_failure_rule = SeriousFailureRule::kBothComponents;
+  farther.serious_failure_rule = SeriousFailureRule::kFartherThanStart;
+  // The case of the evaluations: 2 m closed to 0.5 m, but a heading that started 0.02 rad off
+  // ended 0.06 rad off. Only the worst-component reading calls it serious.
+  const EpisodeDistances heading_drift = D(2.0, 0.02, 0.5, 0.06);
+  CHECK(Classify(heading_drift, worst) == EpisodeLabel::kSeriousFailure);
+  CHECK(Classify(heading_drift, both) == EpisodeLabel::kFailure);
+  CHECK(Classify(heading_drift, farther) == EpisodeLabel::kFailure);
+  // Both distances grew: serious in every reading.
+  for (const ClassifierConfig& c : {worst, both, farther})
+    CHECK(Classify(D(1.0, 0.5, 1.2, 0.6), c) == EpisodeLabel::kSeriousFailure);
+  // The pose as a whole (over the tolerances) ended farther than it started: the heading error
+  // grew from 0.3 to 1.0 rad (20 tolerances) while 0.5 m (10 tolerances) closed to 0.4 m.
+  const EpisodeDistances turned_away = D(0.5, 0.3, 0.4, 1.0);
+  CHECK(Classify(turned_away, farther) == EpisodeLabel::kSeriousFailure);
+  CHECK(Classify(turned_away, both) == EpisodeLabel::kFailure);
+  // ε applies to the whole: above 0.95 of the start's 40 tolerances is serious, under is not.
+  CHECK(Classify(D(2.0, 0.0, 1.91, 0.0), farther) == EpisodeLabel::kSeriousFailure);
+  CHECK(Classify(D(2.0, 0.0, 1.89, 0.0), farther) == EpisodeLabel::kFailure);
+  // A goal that starts inside the goal set counts from its tolerance, as in the others.
+  CHECK(Classify(D(0.01, 0.01, 0.06, 0.0), farther) == EpisodeLabel::kSeriousFailure);
+  SeriousFailureRule parsed;
+  CHECK(Parse("farther_than_start", &parsed));
+  CHECK(parsed == SeriousFailureRule::kFartherThanStart);
+  CHECK(ToString(SeriousFailureRule::kBothComponents) == "both_components");
+  CHECK_FALSE(Parse("any", &parsed));
+}
+
 }  // namespace
 }  // namespace serl

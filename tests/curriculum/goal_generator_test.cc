@@ -92,5 +92,38 @@ TEST_CASE("Without the Difficulty Manager goals cover the whole training range",
   CHECK(max_d <= 4.0);
 }
 
+TEST_CASE("Evaluation goals from the levels reached mix every level's training goals",
+          "[curriculum]") {
+  GoalGeneratorConfig config;
+  config.evaluation = EvaluationGoals::kLevelsReached;
+  const GoalGenerator generator(config);
+  std::mt19937_64 rng(5);
+  // At level 0 they are level 0's training goals, after the one draw that picks the level.
+  std::mt19937_64 same(9), other(9);
+  for (int k = 0; k < 50; ++k) {
+    const Pose2 a = generator.EvaluationGoal(0, same);
+    (void)other();
+    const Pose2 b = generator.TrainingGoal(0, other);
+    REQUIRE(a.x_m == b.x_m);
+    REQUIRE(a.theta_rad == b.theta_rad);
+  }
+  // At level 4 the mean distance is the mean of levels 0-4's means (0.6 ... 2.2 m: 1.4 m),
+  // not level 4's, and the far tail reaches past level 0's goals.
+  std::vector<double> distance;
+  for (int k = 0; k < 20000; ++k) {
+    const Pose2 g = generator.EvaluationGoal(4, rng);
+    distance.push_back(std::hypot(g.x_m, g.y_m));
+  }
+  const Moments m = Of(distance);
+  CHECK(m.mean == Approx(1.4).margin(0.05));
+  CHECK(m.max > 2.0);
+  CHECK(m.max <= config.max_goal_distance_m);
+  CHECK(ToString(EvaluationGoals::kLevelsReached) == "levels_reached");
+  EvaluationGoals parsed = EvaluationGoals::kLevelsReached;
+  CHECK(Parse("uniform", &parsed));
+  CHECK(parsed == EvaluationGoals::kUniform);
+  CHECK_FALSE(Parse("gaussian", &parsed));
+}
+
 }  // namespace
 }  // namespace serl

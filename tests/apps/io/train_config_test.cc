@@ -119,5 +119,20 @@ TEST_CASE("errors in the plant section name the key", "[apps][config]") {
              Catch::Contains("plant.radius_scale.fl"));
 }
 
+TEST_CASE("the SF reading and the evaluation goals are config keys", "[apps][config]") {
+  TrainConfig config;
+  ApplyTrainConfigText(
+      "curriculum:\n  serious_failure_rule: farther_than_start\n"
+      "  evaluation_goal_distribution: levels_reached\n",
+      "my.yaml", &config);
+  CHECK(config.Classifier().serious_failure_rule == SeriousFailureRule::kFartherThanStart);
+  CHECK(config.goals.evaluation == EvaluationGoals::kLevelsReached);
+  CHECK_THAT(ErrorOf("curriculum:\n  serious_failure_rule: any\n"),
+             Catch::Contains("my.yaml:2") && Catch::Contains("serious_failure_rule") &&
+                 Catch::Contains("worst_component, both_components, farther_than_start"));
+  CHECK_THAT(ErrorOf("curriculum:\n  evaluation_goal_distribution: 3\n"),
+             Catch::Contains("evaluation_goal_distribution"));
+}
+
 }  // namespace
 }  // namespace serl

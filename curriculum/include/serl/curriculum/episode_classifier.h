@@ -14,11 +14,24 @@ enum class EpisodeLabel {
 
 std::string_view ToString(EpisodeLabel label);  // "S", "F", "SF"
 
+// Readings of eq. (2)'s SF, "the final distances are greater than the initial ones"
+// (docs/paper.md "Readings"), with f(d) of NormalizedFinalDistances:
+enum class SeriousFailureRule {
+  kWorstComponent,  // ‖f(d)‖∞ ≥ 1 − ε: either distance ended no closer than it started
+  kBothComponents,  // both components of f(d) ≥ 1 − ε: both ended no closer
+  kFartherThanStart,  // ‖d_T / tol‖∞ ≥ (1 − ε) · max(‖d_0 / tol‖∞, 1): the pose as a whole
+                      // (each distance over its tolerance) ended no closer to the goal set
+};
+std::string_view ToString(SeriousFailureRule rule);
+// False if `name` is not one of the ToString values.
+bool Parse(std::string_view name, SeriousFailureRule* rule);
+
 struct ClassifierConfig {
   double success_distance_m{0.05};  // ε_lin, as the environment's
   double success_angle_rad{0.05};   // ε_ang
-  // ε of eq. (2): SF when the larger normalized final distance is ≥ 1 − ε.
+  // ε of eq. (2): the margin under "no closer than it started".
   double serious_failure_margin{0.05};
+  SeriousFailureRule serious_failure_rule{SeriousFailureRule::kWorstComponent};
 
   bool Validate(std::string* error) const;
 };

@@ -2,10 +2,21 @@
 
 #include <random>
 #include <string>
+#include <string_view>
 
 #include "serl/kinematics/pose2.h"
 
 namespace serl {
+
+// How the evaluation draws its goals, "uniformly in the range of distances reached so far"
+// (paper §III-A; docs/paper.md "Readings").
+enum class EvaluationGoals {
+  kUniform,        // distance uniform in [0, D_l], heading offset uniform in [−A_l, A_l]
+  kLevelsReached,  // a level k uniform in {0, …, l}, then a training goal of level k
+};
+std::string_view ToString(EvaluationGoals goals);
+// False if `name` is not one of the ToString values.
+bool Parse(std::string_view name, EvaluationGoals* goals);
 
 // The Goal Generator of paper §III-A with Table I's numbers.
 struct GoalGeneratorConfig {
@@ -19,6 +30,7 @@ struct GoalGeneratorConfig {
   // top, a left tail of easier ones), and their scale ω as a fraction of the level's mean.
   double skew_shape{-5.0};
   double spread_fraction{0.5};
+  EvaluationGoals evaluation{EvaluationGoals::kUniform};
 
   bool Validate(std::string* error) const;
 };
@@ -33,8 +45,8 @@ class GoalGenerator {
   explicit GoalGenerator(const GoalGeneratorConfig& config);
 
   Pose2 TrainingGoal(int level, std::mt19937_64& rng) const;
-  // A goal "uniformly in the range of distances reached so far": distance uniform in [0, D_l],
-  // heading offset uniform in [−A_l, A_l]; the whole range without the Difficulty Manager.
+  // An evaluation goal at level l as config.evaluation says; without the Difficulty Manager
+  // uniform over the whole training range.
   Pose2 EvaluationGoal(int level, std::mt19937_64& rng) const;
 
   double MeanDistance(int level) const;

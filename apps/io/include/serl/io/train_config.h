@@ -98,6 +98,7 @@ struct TrainConfig {
   GoalGeneratorConfig goals;
   EvaluatorConfig evaluator;
   double serious_failure_margin{0.05};  // ε of eq. (2)
+  SeriousFailureRule serious_failure_rule{SeriousFailureRule::kWorstComponent};
   TrainingLoopConfig training;
 
   bool Validate(std::string* error) const;
