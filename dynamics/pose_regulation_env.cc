@@ -37,6 +37,30 @@ PoseRegulationEnv::PoseRegulationEnv(std::unique_ptr<Simulator> simulator,
       max_yaw_rate_radps_(MaxYawRate(robot_file)),
       observation_(Eigen::VectorXd::Zero(ObservationSize())) {}
 
+std::vector<std::string> ObservationNames(ObservationLayout layout) {
+  std::vector<std::string> names = {"e_lin", "e_ang", "ideal_vx", "ideal_vy"};
+  for (std::string_view w : kWheelNames) {
+    names.push_back(std::string(w) + "_dvx");
+    names.push_back(std::string(w) + "_dvy");
+  }
+  names.push_back("ideal_omega");
+  names.push_back("omega");
+  if (layout == ObservationLayout::kPaperSteer) {
+    for (std::string_view w : kWheelNames) {
+      names.push_back(std::string(w) + "_sin_steer");
+      names.push_back(std::string(w) + "_cos_steer");
+    }
+  }
+  return names;
+}
+
+std::vector<std::string> ActionNames() {
+  std::vector<std::string> names;
+  for (std::string_view w : kWheelNames)
+    for (const char* part : {"_speed", "_sin", "_cos"}) names.push_back(std::string(w) + part);
+  return names;
+}
+
 int PoseRegulationEnv::ObservationSize() const {
   return config_.observation == ObservationLayout::kPaper
              ? kPaperObservationSize

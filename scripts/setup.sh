@@ -12,6 +12,7 @@ serl_packages=(
   libboost-dev libboost-program-options-dev libboost-math-dev
   catch2 libyaml-cpp-dev libbenchmark-dev gnuplot-nox
   libopenmpi-dev openmpi-bin
+  nodejs npm
 )
 
 serl_install_missing() {
@@ -27,10 +28,21 @@ serl_install_missing() {
   DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 }
 
+# ONNX Runtime for the check of exported ONNX models: npm's onnxruntime-node (its Linux binaries
+# ship inside the package; --ignore-scripts skips an extra download that is not needed).
+serl_install_onnxruntime() {
+  local dir="$SERL_ROOT/.deps/npm"
+  [ -f "$dir/node_modules/onnxruntime-node/package.json" ] && return 0
+  echo "serl: installing onnxruntime-node (npm) into $dir"
+  mkdir -p "$dir"
+  (cd "$dir" && npm install --ignore-scripts --no-audit --no-fund --silent onnxruntime-node@1)
+}
+
 serl_build() {
   cmake -S "$SERL_ROOT" -B "$SERL_BUILD" -DCMAKE_BUILD_TYPE=Release >/dev/null
   cmake --build "$SERL_BUILD" -j "$(nproc)"
 }
 
 serl_install_missing
+serl_install_onnxruntime
 serl_build

@@ -47,8 +47,23 @@ serl_test_suite(experiments
   SOURCES apps/experiments/sweep_test.cc
   DEPS serl::experiments serl::figures serl::io serl::cli)
 serl_test_suite(cli
-  SOURCES apps/cli/cli_test.cc apps/cli/calibration_cli_test.cc
+  SOURCES apps/cli/cli_test.cc apps/cli/calibration_cli_test.cc apps/cli/export_test.cc
   DEPS serl::cli serl::figures serl::io)
+# The export test compiles an exported header with this compiler and, where scripts/setup.sh
+# installed it, runs an exported ONNX model in ONNX Runtime (npm onnxruntime-node, Node).
+target_compile_definitions(cli_tests PRIVATE SERL_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
+                                             SERL_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+set(SERL_NODE_MODULES "${PROJECT_SOURCE_DIR}/.deps/npm/node_modules" CACHE PATH
+    "node_modules holding onnxruntime-node (scripts/setup.sh installs it there)")
+find_program(SERL_NODE_EXECUTABLE NAMES node nodejs)
+if(SERL_NODE_EXECUTABLE AND EXISTS "${SERL_NODE_MODULES}/onnxruntime-node/package.json")
+  target_compile_definitions(cli_tests PRIVATE
+    SERL_NODE_EXECUTABLE="${SERL_NODE_EXECUTABLE}"
+    SERL_ONNXRUNTIME_NODE_MODULES="${SERL_NODE_MODULES}")
+else()
+  message(WARNING "serl: no Node or onnxruntime-node in ${SERL_NODE_MODULES}: the ONNX Runtime "
+                  "check of exported models is not built (bash scripts/setup.sh installs both)")
+endif()
 # The resume test kills a real `serl train` process; the sweep test runs real ones.
 foreach(suite training experiments)
   target_compile_definitions(${suite}_tests PRIVATE SERL_BINARY="$<TARGET_FILE:serl>"

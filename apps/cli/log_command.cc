@@ -20,7 +20,8 @@ constexpr char kUsage[] =
     "                [--excitation sweep|random] [--seconds T] [--seed N] --out LOG.csv\n"
     "Drives the robot of the robot file, as the mismatch file alters it, from rest with\n"
     "exciting wheel commands computed from the robot file, and records the calibration log\n"
-    "(docs/file-formats.md \"Calibration logs\") at 20 Hz. sweep: consistent twists, gentle enough for a\n"
+    "(docs/file-formats.md \"Calibration logs\") at 20 Hz. sweep: consistent twists, gentle enough "
+    "for a\n"
     "real robot; random: wheels that disagree on purpose, which determines all 16 wheel\n"
     "parameters on the kinematic simulator (a real or ODE robot slips instead).";
 

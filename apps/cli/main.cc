@@ -29,6 +29,8 @@ constexpr Subcommand kSubcommands[] = {
     {"calibrate", serl::RunCalibrate,
      "fit the robot file's wheel parameters to logs (Ceres, NLopt)"},
     {"drive", serl::RunDrive, "drive the robot with a constant body twist through the IK"},
+    {"export", serl::RunExport, "write a policy as an ONNX model or a plain C++ header"},
+    {"act", serl::RunAct, "a policy's actions for rows of observations (batch inference)"},
     {"check-env", serl::RunCheckEnv, "check the pose-regulation environment (like check_env)"},
 };
 

@@ -1,5 +1,6 @@
 #include "serl/io/csv_table.h"
 
+#include <cmath>
 #include <sstream>
 
 #include "serl/io/atomic_file.h"
@@ -28,6 +29,7 @@ CsvTable CsvTable::Parse(const std::string& text, const std::string& path) {
   std::string line;
   if (!std::getline(in, line)) throw ConfigError(path + ": empty, expected a header row");
   const std::vector<std::string> header = Split(line);
+  table.header_ = header;
   for (std::size_t k = 0; k < header.size(); ++k) table.columns_[header[k]] = k;
   for (int number = 2; std::getline(in, line); ++number) {
     if (line.empty()) continue;
@@ -58,6 +60,13 @@ double CsvTable::Number(std::size_t row, const std::string& column) const {
   }
   throw ConfigError(path_ + ":" + std::to_string(Line(row)) + ": " + column +
                     ": expected a number, got '" + text + "'");
+}
+
+double CsvTable::FiniteNumber(std::size_t row, const std::string& column) const {
+  const double value = Number(row, column);
+  if (std::isfinite(value)) return value;
+  throw ConfigError(path_ + ":" + std::to_string(Line(row)) + ": " + column +
+                    ": expected a finite number, got '" + Text(row, column) + "'");
 }
 
 }  // namespace serl

@@ -53,7 +53,8 @@ RobotParams ParseRobotFile(const std::string& text, const std::string& name) {
 }
 
 std::string RobotFileText(const RobotParams& robot) {
-  return "# serl robot file: SI units, radians; body frame x forward, y left (docs/file-formats.md).\n" +
+  return "# serl robot file: SI units, radians; body frame x forward, y left "
+         "(docs/file-formats.md).\n" +
          ConfigText(VisitRobot, robot);
 }
 

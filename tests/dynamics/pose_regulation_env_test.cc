@@ -41,6 +41,24 @@ TEST_CASE("Observation has 14 values, or 22 with the steering angles", "[dynamic
   CHECK(PoseRegulationEnv::ActionSize() == 12);
 }
 
+TEST_CASE("The observation's and the action's names follow their layouts", "[dynamics][env]") {
+  const std::vector<std::string> paper = ObservationNames(ObservationLayout::kPaper);
+  const std::vector<std::string> steer = ObservationNames(ObservationLayout::kPaperSteer);
+  CHECK(paper.size() == 14);
+  REQUIRE(steer.size() == 22);
+  CHECK(std::equal(paper.begin(), paper.end(), steer.begin()));
+  CHECK(paper[0] == "e_lin");
+  CHECK(paper[4] == "fl_dvx");
+  CHECK(paper[13] == "omega");
+  CHECK(steer[14] == "fl_sin_steer");  // index 14 + 2i is wheel i's sin β
+  CHECK(steer[21] == "rr_cos_steer");
+  const std::vector<std::string> action = ActionNames();
+  REQUIRE(action.size() == static_cast<std::size_t>(kActionSize));
+  CHECK(action[0] == "fl_speed");
+  CHECK(action[4] == "fr_sin");  // index 3i + 1
+  CHECK(action[11] == "rr_cos");
+}
+
 TEST_CASE("Actions decode to steer atan2(sin, cos) and speed times the limit", "[dynamics][env]") {
   RobotParams robot;
   robot.wheels[1].steer_offset_rad = 0.1;  // the file's calibration is applied

@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "serl/dynamics/env_config.h"
 #include "serl/dynamics/simulator.h"
@@ -15,6 +16,13 @@ namespace serl {
 
 // Paper §II-D: per wheel (speed, sin β, cos β), each in [-1, 1]; index 3i + k for wheel i.
 inline constexpr int kActionSize = 12;
+
+// The names of the observation's values, in its order (UpdateIdealAndObservation fixes it):
+// e_lin, e_ang, ideal_vx, ideal_vy, <w>_dvx, <w>_dvy for each wheel, ideal_omega, omega, and
+// with paper_steer <w>_sin_steer, <w>_cos_steer for each wheel (<w> = fl, fr, rl, rr).
+std::vector<std::string> ObservationNames(ObservationLayout layout);
+// The action's 12 values, per wheel in order: <w>_speed, <w>_sin, <w>_cos.
+std::vector<std::string> ActionNames();
 using Action = std::array<double, kActionSize>;
 
 enum class Truncation { kNone, kTimeLimit, kUnhealthy };

@@ -20,5 +20,7 @@ int RunCalibrate(const CommandArgs& args);
 int RunTune(const CommandArgs& args);
 int RunCompare(const CommandArgs& args);
 int RunSweep(const CommandArgs& args);
+int RunExport(const CommandArgs& args);
+int RunAct(const CommandArgs& args);
 
 }  // namespace serl

@@ -20,10 +20,15 @@ class CsvTable {
   int Line(std::size_t row) const { return lines_.at(row); }
   const std::string& Text(std::size_t row, const std::string& column) const;
   double Number(std::size_t row, const std::string& column) const;
+  // The same, refusing NaN and infinities ("expected a finite number", naming line and column).
+  double FiniteNumber(std::size_t row, const std::string& column) const;
+  // The header's column names, in the file's order.
+  const std::vector<std::string>& header() const { return header_; }
   bool HasColumn(const std::string& column) const { return columns_.contains(column); }
 
  private:
   std::string path_;
+  std::vector<std::string> header_;
   std::map<std::string, std::size_t> columns_;
   std::vector<std::vector<std::string>> cells_;
   std::vector<int> lines_;

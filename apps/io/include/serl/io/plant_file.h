@@ -7,8 +7,8 @@
 
 namespace serl {
 
-// How the simulated robot differs from its robot file (docs/file-formats.md "Mismatch files"): every key
-// optional, absent keys mean no mismatch.
+// How the simulated robot differs from its robot file (docs/file-formats.md "Mismatch files"):
+// every key optional, absent keys mean no mismatch.
 //   radius_scale: {fl: 0.95}        steer_offset_rad: {fr: 0.0524}
 //   drive_torque_scale: {rl: 0}     friction_scale: 1.0
 //   pose_noise_m, pose_noise_rad, steer_noise_rad, spin_noise_radps: sensor noise (1σ)

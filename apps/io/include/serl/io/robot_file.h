@@ -6,9 +6,9 @@
 
 namespace serl {
 
-// Robot files (data/robots/*.yaml; format in docs/file-formats.md "Robot files"). Every key is required,
-// none may be unknown, and the values must pass RobotParams::Validate. Errors are ConfigErrors
-// naming file, line and key.
+// Robot files (data/robots/*.yaml; format in docs/file-formats.md "Robot files"). Every key is
+// required, none may be unknown, and the values must pass RobotParams::Validate. Errors are
+// ConfigErrors naming file, line and key.
 RobotParams LoadRobotFile(const std::string& path);
 RobotParams ParseRobotFile(const std::string& text, const std::string& name);
 

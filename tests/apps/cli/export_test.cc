@@ -1,0 +1,218 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "serl/agents/checkpoint.h"
+#include "serl/cli/command.h"
+#include "serl/dynamics/pose_regulation_env.h"
+#include "serl/io/atomic_file.h"
+#include "serl/io/csv_table.h"
+#include "serl/io/robot_file.h"
+#include "support/temp_paths.h"
+
+namespace serl {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kShippedPolicy = std::string(SERL_TEST_DATA_DIR) + "/policies/ours.policy";
+
+// `rows` observations uniform in the observation's clip range ±5, with the policy's header.
+Eigen::MatrixXf RandomObservations(int size, int rows, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<float> uniform(-5.0f, 5.0f);
+  Eigen::MatrixXf x(size, rows);
+  for (int r = 0; r < rows; ++r)
+    for (int j = 0; j < size; ++j) x(j, r) = uniform(rng);
+  return x;
+}
+
+std::string ObservationCsv(const std::vector<std::string>& names, const Eigen::MatrixXf& x) {
+  std::ostringstream csv;
+  csv << std::setprecision(9);
+  for (std::size_t j = 0; j < names.size(); ++j) csv << (j ? "," : "") << names[j];
+  csv << "\n";
+  for (Eigen::Index r = 0; r < x.cols(); ++r)
+    for (Eigen::Index j = 0; j < x.rows(); ++j) csv << x(j, r) << (j + 1 < x.rows() ? "," : "\n");
+  return csv.str();
+}
+
+// Rows of numbers (no header) from a CSV.
+std::vector<std::vector<double>> Rows(const std::string& path, bool has_header) {
+  std::ifstream in(path);
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  if (has_header) std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::istringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) row.push_back(std::stod(cell));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// max |Δ| between serl's actor on `x` and the first x.cols() rows of `rows`.
+double MaxDifference(const Mlp<float>& actor, const Eigen::MatrixXf& x,
+                     const std::vector<std::vector<double>>& rows) {
+  Mlp<float> copy = actor;
+  const Eigen::MatrixXf y = copy.Forward(x);
+  REQUIRE(rows.size() >= static_cast<std::size_t>(y.cols()));
+  double worst = 0.0;
+  for (Eigen::Index r = 0; r < y.cols(); ++r) {
+    REQUIRE(rows[r].size() == static_cast<std::size_t>(y.rows()));
+    for (Eigen::Index j = 0; j < y.rows(); ++j)
+      worst = std::max(worst, std::abs(rows[r][j] - static_cast<double>(y(j, r))));
+  }
+  return worst;
+}
+
+// A small policy file with a linear output reading the paper's 14 observations.
+std::string LinearPaperPolicy(const fs::path& dir) {
+  Mlp<float> actor({14, 16, kActionSize}, OutputActivation::kLinear);
+  Rng rng(3);
+  actor.InitPyTorchDefault(rng);
+  const std::string path = (dir / "linear.policy").string();
+  WriteFileAtomically(path, PolicyFileBytes(actor, "config:\n  env:\n    observation: paper\n"));
+  return path;
+}
+
+TEST_CASE("serl act writes serl's actions for every observation row", "[apps][export]") {
+  const fs::path dir = testing::FreshTempDir("act");
+  const Policy policy = ParsePolicyFile(ReadFile(kShippedPolicy), kShippedPolicy);
+  const Eigen::MatrixXf x = RandomObservations(policy.actor.inputs(), 1000, 1);
+  const std::string obs = (dir / "obs.csv").string(), out = (dir / "actions.csv").string();
+  WriteFileAtomically(obs, ObservationCsv(ObservationNames(ObservationLayout::kPaperSteer), x));
+  REQUIRE(RunAct({"--policy", kShippedPolicy, "--observations", obs, "--out", out}) == 0);
+  const CsvTable actions = CsvTable::Read(out);
+  CHECK(actions.header() == ActionNames());
+  CHECK(actions.header().front() == "fl_speed");
+  CHECK(MaxDifference(policy.actor, x, Rows(out, true)) <= 1e-6);
+}
+
+TEST_CASE("serl act names the file, line and column of what it cannot read", "[apps][export]") {
+  const fs::path dir = testing::FreshTempDir("act_errors");
+  const std::vector<std::string> names = ObservationNames(ObservationLayout::kPaperSteer);
+  const std::string good = ObservationCsv(names, RandomObservations(22, 2, 2));
+  const std::string header = good.substr(0, good.find('\n') + 1);
+  auto error_of = [&](const std::string& text) {
+    const std::string obs = (dir / "obs.csv").string(), out = (dir / "out.csv").string();
+    WriteFileAtomically(obs, text);
+    fs::remove(out);
+    const int code = RunAct({"--policy", kShippedPolicy, "--observations", obs, "--out", out});
+    CHECK(fs::exists(out) == (code == 0));  // nothing written unless all rows were read
+    return code;
+  };
+  // A row of 22 cells: its first cell, then 21 zeros (appended: GCC 12 bug 105329 warns on
+  // "literal" + string temporaries).
+  auto row = [](const char* first) {
+    std::string r = first;
+    for (int k = 1; k < 22; ++k) r += ",0";
+    return r;
+  };
+  CHECK(error_of(good) == 0);
+  CHECK(error_of("e_lin,e_ang\n0,0\n") == 1);        // another header
+  CHECK(error_of(header + "0,0,0\n") == 1);          // wrong width
+  CHECK(error_of(header + row("nan") + "\n") == 1);  // NaN
+  CHECK(error_of(header + row("x") + "\n") == 1);    // not a number
+  // The messages themselves, through the table the command reads with.
+  WriteFileAtomically((dir / "nan.csv").string(), header + row("0") + "\n" + row("nan"));
+  const CsvTable t = CsvTable::Read((dir / "nan.csv").string());
+  CHECK_THROWS_WITH(t.FiniteNumber(1, "e_lin"),
+                    Catch::Contains("nan.csv:3: e_lin: expected a finite number, got 'nan'"));
+  CHECK(RunAct({"--policy", kShippedPolicy}) == 1);  // neither --print-header nor files
+}
+
+TEST_CASE("serl export refuses a policy the environment cannot run, and unknown formats",
+          "[apps][export]") {
+  const fs::path dir = testing::FreshTempDir("export_errors");
+  Mlp<float> actor({22, 8, 10}, OutputActivation::kTanh);
+  const std::string odd = (dir / "odd.policy").string();
+  WriteFileAtomically(odd, PolicyFileBytes(actor, "config:\n  env:\n    observation: paper\n"));
+  const std::string out = (dir / "odd.onnx").string();
+  CHECK(RunExport({"--policy", odd, "--format", "onnx", "--out", out}) == 1);
+  CHECK_FALSE(fs::exists(out));
+  CHECK(RunExport({"--policy", kShippedPolicy, "--format", "tflite", "--out", out}) == 1);
+  CHECK(RunExport({"--policy", kShippedPolicy, "--out", out}) == 2);  // --format is required
+  CHECK_FALSE(fs::exists(out));
+}
+
+TEST_CASE("the exported C++ header compiles with -Werror and acts and decodes as serl does",
+          "[apps][export]") {
+  const fs::path dir = testing::FreshTempDir("export_cpp");
+  const std::string header = (dir / "policy.h").string();
+  REQUIRE(RunExport({"--policy", kShippedPolicy, "--format", "cpp", "--out", header}) == 0);
+  const std::string driver = (dir / "driver").string();
+  const std::string compile =
+      std::string(SERL_CXX_COMPILER) + " -std=c++17 -O1 -Wall -Wextra -Werror -include " + header +
+      " " + SERL_TEST_SOURCE_DIR + "/apps/cli/policy_header_actions.cc -o " + driver;
+  REQUIRE(std::system(compile.c_str()) == 0);
+  const Policy policy = ParsePolicyFile(ReadFile(kShippedPolicy), kShippedPolicy);
+  const Eigen::MatrixXf x = RandomObservations(policy.actor.inputs(), 1000, 4);
+  const std::string obs = (dir / "obs.csv").string(), out = (dir / "actions.csv").string();
+  WriteFileAtomically(obs, ObservationCsv(ObservationNames(ObservationLayout::kPaperSteer), x));
+  REQUIRE(std::system((driver + " < " + obs + " > " + out).c_str()) == 0);
+  const std::vector<std::vector<double>> rows = Rows(out, false);
+  REQUIRE(rows.size() == 1001);
+  CHECK(MaxDifference(policy.actor, x, rows) <= 1e-5);
+  // The driver's last row decodes a fixed action (policy_header_actions.cc) with the shipped
+  // robot file: r = 0.1 m, v_max = 1 m/s, no steering offsets.
+  const RobotParams robot = LoadRobotFile(std::string(SERL_TEST_DATA_DIR) + "/robots/default.yaml");
+  const std::vector<double>& decoded = rows.back();
+  const double r = robot.wheels[0].radius_m, v = robot.limits.wheel_speed_mps;
+  CHECK(decoded[0] == Approx(M_PI / 2 - robot.wheels[0].steer_offset_rad));
+  CHECK(decoded[1] == Approx(0.5 * v / r));
+  CHECK(decoded[3] == Approx(-v / robot.wheels[1].radius_m));
+  CHECK(decoded[4] == Approx(0.3));    // no direction given: the current steer is kept
+  CHECK(decoded[6] == Approx(-M_PI));  // atan2(0, -1) wrapped to [-π, π)
+}
+
+#ifdef SERL_ONNXRUNTIME_NODE_MODULES
+// Runs an ONNX file in ONNX Runtime through Node on `x`; returns its action rows.
+std::vector<std::vector<double>> RunInOnnxRuntime(const std::string& model,
+                                                  const std::vector<std::string>& names,
+                                                  const Eigen::MatrixXf& x, const fs::path& dir) {
+  const std::string obs = (dir / "obs.csv").string(), out = (dir / "ort.csv").string();
+  WriteFileAtomically(obs, ObservationCsv(names, x));
+  const std::string command = std::string("NODE_PATH=") + SERL_ONNXRUNTIME_NODE_MODULES + " " +
+                              SERL_NODE_EXECUTABLE + " " + SERL_TEST_SOURCE_DIR +
+                              "/apps/cli/onnx_runtime_actions.js " + model + " " + obs + " " + out;
+  REQUIRE(std::system(command.c_str()) == 0);
+  return Rows(out, false);
+}
+
+TEST_CASE("the exported ONNX model runs in ONNX Runtime as serl's actor does",
+          "[apps][export][onnxruntime]") {
+  const fs::path dir = testing::FreshTempDir("export_onnx");
+  const std::string model = (dir / "ours.onnx").string();
+  REQUIRE(RunExport({"--policy", kShippedPolicy, "--format", "onnx", "--out", model}) == 0);
+  const Policy policy = ParsePolicyFile(ReadFile(kShippedPolicy), kShippedPolicy);
+  const Eigen::MatrixXf x = RandomObservations(policy.actor.inputs(), 1000, 5);
+  CHECK(MaxDifference(policy.actor, x,
+                      RunInOnnxRuntime(model, ObservationNames(ObservationLayout::kPaperSteer), x,
+                                       dir)) <= 1e-5);
+  // A linear output and the paper's 14 observations: Gemm alone ends the graph.
+  const std::string linear = LinearPaperPolicy(dir);
+  const std::string linear_model = (dir / "linear.onnx").string();
+  REQUIRE(RunExport({"--policy", linear, "--format", "onnx", "--out", linear_model, "--robot",
+                     std::string(SERL_TEST_DATA_DIR) + "/robots/default.yaml"}) == 0);
+  const Policy small = ParsePolicyFile(ReadFile(linear), linear);
+  const Eigen::MatrixXf x14 = RandomObservations(14, 100, 6);
+  CHECK(MaxDifference(small.actor, x14,
+                      RunInOnnxRuntime(linear_model, ObservationNames(ObservationLayout::kPaper),
+                                       x14, dir)) <= 1e-5);
+  // The metadata carries the layouts, the robot file and the provenance.
+  const std::string bytes = ReadFile(model);
+  for (const char* text :
+       {"serl.observation", "e_lin,e_ang,ideal_vx", "serl.action", "fl_speed,fl_sin,fl_cos",
+        "serl.robot", "serl.provenance", "serl_policy:"})
+    CHECK(bytes.find(text) != std::string::npos);
+}
+#endif
+
+}  // namespace
+}  // namespace serl
