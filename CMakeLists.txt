@@ -9,6 +9,8 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The libraries go into the Python module too, a shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(SERL_NATIVE "Compile for the host's vector instructions (-march=native)" ON)
 option(SERL_BUILD_TESTS "Build the Catch2 test suite" ON)

@@ -13,6 +13,7 @@ serl_packages=(
   catch2 libyaml-cpp-dev libbenchmark-dev gnuplot-nox
   libopenmpi-dev openmpi-bin
   nodejs npm
+  python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest
 )
 
 serl_install_missing() {

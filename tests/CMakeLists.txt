@@ -70,3 +70,12 @@ foreach(suite training experiments)
                                                    SERL_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(${suite}_tests serl)
 endforeach()
+
+# The Python module, with Debian's pytest, as a CTest test.
+if(TARGET serl_python)
+  add_test(NAME python_module
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_module PROPERTIES LABELS "python"
+    ENVIRONMENT "PYTHONPATH=${SERL_PYTHON_DIR};SERL_TEST_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+endif()

@@ -1,0 +1,119 @@
+"""serl: pose regulation of a four-wheel-steering, four-wheel-driving robot.
+
+The environment speaks Gymnasium's API (a real ``gymnasium.spaces.Box`` and ``gymnasium.Env``
+where gymnasium is importable); policies, the analytic controller and the kinematics come from
+serl's C++ core (``serl._serl``). Errors carry serl's messages: bad files raise
+``serl.ConfigError`` (a ``ValueError``), bad actions ``ValueError``.
+"""
+
+import numpy as np
+
+from . import _serl
+from ._serl import ConfigError, to_body_twist, to_wheel_commands
+
+try:  # Gymnasium's own types where it is installed
+    import gymnasium as _gymnasium
+
+    _Base = _gymnasium.Env
+    _Box = _gymnasium.spaces.Box
+except ImportError:  # pragma: no cover - depends on the machine
+    _gymnasium = None
+    _Base = object
+
+    class _Box:
+        """The part of gymnasium.spaces.Box serl's spaces need: bounds, shape, dtype."""
+
+        def __init__(self, low, high, shape, dtype=np.float32):
+            self.dtype = np.dtype(dtype)
+            self.shape = tuple(shape)
+            self.low = np.full(self.shape, low, dtype=self.dtype)
+            self.high = np.full(self.shape, high, dtype=self.dtype)
+
+        def contains(self, x):
+            x = np.asarray(x)
+            return x.shape == self.shape and bool(np.all(x >= self.low) and np.all(x <= self.high))
+
+        def sample(self):
+            return np.random.uniform(self.low, self.high).astype(self.dtype)
+
+        def __repr__(self):
+            return f"Box({self.low.min()}, {self.high.max()}, {self.shape}, {self.dtype})"
+
+
+ACTION_SIZE = 12
+
+
+class PoseRegulationEnv(_Base):
+    """The pose-regulation task: from (0, 0, 0) to a goal pose, 8 motors driven by 12 values.
+
+    sim: "ode" or "kinematic"; robot: a robot file (default data/robots/default.yaml);
+    config: a training config file over the ``ours`` preset (its ``env``, ``plant``,
+    ``residual`` sections decide the environment). ``reset(seed=s)`` seeds the goals and the
+    episode (the same seed and actions give the same trajectory); ``options={"goal": (x, y,
+    theta)}`` fixes the goal, otherwise it is drawn uniformly (no Difficulty Manager).
+    """
+
+    metadata = {"render_modes": []}
+
+    def __init__(self, sim="ode", robot=None, config=None):
+        self._env = _serl.Env(sim, robot or "", config or "")
+        clip = self._env.observation_clip
+        self.observation_space = _Box(-clip, clip, (self._env.observation_size,), np.float32)
+        self.action_space = _Box(-1.0, 1.0, (ACTION_SIZE,), np.float32)
+        self.max_episode_steps = self._env.max_steps
+
+    def reset(self, seed=None, options=None):
+        goal = None
+        if options is not None and "goal" in options:
+            goal = tuple(float(v) for v in options["goal"])
+            if len(goal) != 3:
+                raise ValueError("options['goal']: expected (x, y, theta)")
+        return self._env.reset(seed=seed, goal=goal)
+
+    def step(self, action):
+        action = np.asarray(action, dtype=np.float64)
+        if action.shape != (ACTION_SIZE,):
+            raise ValueError(f"action: expected shape ({ACTION_SIZE},), got {action.shape}")
+        return self._env.step(action)
+
+    @property
+    def true_pose(self):
+        """The simulated robot's true pose (x, y, theta) (observations use the measured one)."""
+        return self._env.true_pose
+
+
+class Policy:
+    """A policy file's actor: act(obs) for one observation (obs,) or a batch (N, obs)."""
+
+    def __init__(self, path):
+        self._policy = _serl.Policy(str(path))
+
+    def act(self, observation):
+        return self._policy.act(np.asarray(observation, dtype=np.float32))
+
+    @property
+    def provenance(self):
+        return self._policy.provenance
+
+
+class AnalyticController:
+    """The tuned analytic controller (eq. A1); gains default to data/controllers/analytic.yaml.
+
+    act(env) returns the action that makes ``env`` send the controller's commands.
+    """
+
+    def __init__(self, robot=None, gains=None):
+        self._controller = _serl.AnalyticController(robot or "", gains or "")
+
+    def act(self, env):
+        return self._controller.act(env._env)
+
+
+__all__ = [
+    "AnalyticController",
+    "ConfigError",
+    "Policy",
+    "PoseRegulationEnv",
+    "to_body_twist",
+    "to_wheel_commands",
+]

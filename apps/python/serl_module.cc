@@ -1,0 +1,217 @@
+// The C++ side of the Python module `serl` (apps/python/serl/__init__.py is the Python side,
+// which adds the Gymnasium API on top): the environment, policies, the analytic controller and
+// the kinematics, with serl's errors as Python exceptions carrying the C++ message.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <optional>
+#include <random>
+#include <tuple>
+
+#include "serl/agents/analytic_controller.h"
+#include "serl/agents/checkpoint.h"
+#include "serl/curriculum/goal_generator.h"
+#include "serl/evaluation/environment_factory.h"
+#include "serl/io/atomic_file.h"
+#include "serl/io/config_error.h"
+#include "serl/io/data_paths.h"
+#include "serl/io/gains_file.h"
+#include "serl/io/robot_file.h"
+#include "serl/io/sim_kind.h"
+#include "serl/io/train_config.h"
+
+namespace py = pybind11;
+
+namespace serl {
+namespace {
+
+using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
+using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+RobotParams RobotOrDefault(const std::string& path) {
+  return LoadRobotFile(path.empty() ? DataPath("robots/default.yaml") : path);
+}
+
+FloatArray ToArray(const Eigen::VectorXd& v) {
+  FloatArray out(v.size());
+  float* p = out.mutable_data();
+  for (Eigen::Index k = 0; k < v.size(); ++k) p[k] = static_cast<float>(v[k]);
+  return out;
+}
+
+// The environment of a training config (default: the `ours` preset) on either simulator, the
+// robot file believed by the controller (default data/robots/default.yaml). Goals without an
+// explicit one are the config's uniform, Difficulty-Manager-free goals.
+class Env {
+ public:
+  Env(const std::string& sim, const std::string& robot, const std::string& config_path)
+      : config_(LoadPreset("ours")),
+        robot_(RobotOrDefault(robot)),
+        env_(Make(sim, config_path)),
+        rng_(std::random_device{}()) {}
+
+  py::tuple Reset(std::optional<std::uint64_t> seed,
+                  std::optional<std::tuple<double, double, double>> goal) {
+    if (seed) rng_.seed(*seed);
+    Pose2 X_WG;
+    if (goal) {
+      X_WG = {std::get<0>(*goal), std::get<1>(*goal), std::get<2>(*goal)};
+      if (!std::isfinite(X_WG.x_m) || !std::isfinite(X_WG.y_m) || !std::isfinite(X_WG.theta_rad))
+        throw py::value_error("goal: expected three finite numbers (x m, y m, theta rad)");
+    } else {
+      GoalGeneratorConfig uniform = config_.goals;
+      uniform.difficulty_manager = false;
+      X_WG = GoalGenerator(uniform).TrainingGoal(0, rng_);
+    }
+    const std::uint64_t episode_seed = rng_();
+    const FloatArray obs = ToArray(env_.Reset(X_WG, episode_seed));
+    py::dict info;
+    info["goal"] = py::make_tuple(X_WG.x_m, X_WG.y_m, X_WG.theta_rad);
+    return py::make_tuple(obs, info);
+  }
+
+  py::tuple Step(const DoubleArray& action) {
+    if (action.ndim() != 1 || action.shape(0) != kActionSize)
+      throw py::value_error("action: expected shape (12,), got " + Shape(action));
+    Action a;
+    for (int k = 0; k < kActionSize; ++k) {
+      a[k] = action.data()[k];
+      if (!std::isfinite(a[k]))
+        throw py::value_error("action[" + std::to_string(k) + "]: expected a finite number");
+    }
+    const StepResult& r = env_.Step(a);
+    py::dict info;
+    info["distance_m"] = r.distance_m;
+    info["angle_rad"] = r.angle_rad;
+    info["truncation"] = std::string(ToString(r.truncation));
+    info["truncation_reason"] = r.truncation_reason;
+    return py::make_tuple(ToArray(env_.Observation()), r.reward, r.terminated, r.truncated, info);
+  }
+
+  int observation_size() const { return env_.ObservationSize(); }
+  double observation_clip() const { return env_.config().observation_clip; }
+  int max_steps() const { return env_.config().max_steps; }
+  std::tuple<double, double, double> true_pose() const {
+    const Pose2 p = env_.simulator().TruePose();
+    return {p.x_m, p.y_m, p.theta_rad};
+  }
+  const PoseRegulationEnv& env() const { return env_; }
+
+  static std::string Shape(const DoubleArray& a) {
+    std::string s = "(";
+    for (py::ssize_t d = 0; d < a.ndim(); ++d) s += (d ? ", " : "") + std::to_string(a.shape(d));
+    return s + (a.ndim() == 1 ? ",)" : ")");
+  }
+
+ private:
+  PoseRegulationEnv Make(const std::string& sim, const std::string& config_path) {
+    if (!config_path.empty()) ApplyTrainConfigFile(config_path, &config_);
+    return MakeEnvironment(config_, robot_, ParseSimKind(sim));
+  }
+
+  TrainConfig config_;
+  RobotParams robot_;
+  PoseRegulationEnv env_;
+  std::mt19937_64 rng_;
+};
+
+// A policy file's actor: act(obs) for one observation (obs,) or a batch (N, obs).
+class PolicyActor {
+ public:
+  explicit PolicyActor(const std::string& path) : policy_(ParsePolicyFile(ReadFile(path), path)) {}
+
+  FloatArray Act(const FloatArray& obs) {
+    const int n_in = policy_.actor.inputs(), n_out = policy_.actor.outputs();
+    const bool single = obs.ndim() == 1;
+    if (!(single || obs.ndim() == 2) || obs.shape(obs.ndim() - 1) != n_in)
+      throw py::value_error("observation: expected shape (" + std::to_string(n_in) + ",) or (N, " +
+                            std::to_string(n_in) + ")");
+    const py::ssize_t rows = single ? 1 : obs.shape(0);
+    const Eigen::Map<const Eigen::MatrixXf> x(obs.data(), n_in, rows);
+    if (!x.allFinite()) throw py::value_error("observation: expected finite numbers");
+    const Eigen::MatrixXf y = policy_.actor.Forward(x);
+    FloatArray out = single ? FloatArray(n_out) : FloatArray({rows, py::ssize_t{n_out}});
+    Eigen::Map<Eigen::MatrixXf>(out.mutable_data(), n_out, rows) = y;
+    return out;
+  }
+  int observation_size() const { return policy_.actor.inputs(); }
+  const std::string& provenance() const { return policy_.provenance; }
+
+ private:
+  Policy policy_;
+};
+
+class Analytic {
+ public:
+  Analytic(const std::string& robot, const std::string& gains)
+      : controller_(RobotOrDefault(robot),
+                    LoadGainsFile(gains.empty() ? DataPath("controllers/analytic.yaml") : gains)) {}
+
+  // The action that makes `env` send the controller's commands (from the measured state).
+  FloatArray Act(const Env& env) const {
+    const PoseRegulationEnv& e = env.env();
+    const SimState& measured = e.simulator().State();
+    const Action a = e.EncodeAction(controller_.Command(measured.pose, e.goal(), measured.wheels));
+    FloatArray out(kActionSize);
+    for (int k = 0; k < kActionSize; ++k) out.mutable_data()[k] = static_cast<float>(a[k]);
+    return out;
+  }
+
+ private:
+  AnalyticController controller_;
+};
+
+}  // namespace
+}  // namespace serl
+
+PYBIND11_MODULE(_serl, m) {
+  using namespace serl;
+  m.doc() = "serl: pose regulation of a 4WS4WD robot (C++ core)";
+  py::register_exception<ConfigError>(m, "ConfigError", PyExc_ValueError);
+  py::class_<Env>(m, "Env")
+      .def(py::init<const std::string&, const std::string&, const std::string&>(), py::arg("sim"),
+           py::arg("robot"), py::arg("config"))
+      .def("reset", &Env::Reset, py::arg("seed") = py::none(), py::arg("goal") = py::none())
+      .def("step", &Env::Step, py::arg("action"))
+      .def_property_readonly("observation_size", &Env::observation_size)
+      .def_property_readonly("observation_clip", &Env::observation_clip)
+      .def_property_readonly("max_steps", &Env::max_steps)
+      .def_property_readonly("true_pose", &Env::true_pose);
+  py::class_<PolicyActor>(m, "Policy")
+      .def(py::init<const std::string&>(), py::arg("path"))
+      .def("act", &PolicyActor::Act, py::arg("observation"))
+      .def_property_readonly("observation_size", &PolicyActor::observation_size)
+      .def_property_readonly("provenance", &PolicyActor::provenance);
+  py::class_<Analytic>(m, "AnalyticController")
+      .def(py::init<const std::string&, const std::string&>(), py::arg("robot") = "",
+           py::arg("gains") = "")
+      .def("act", &Analytic::Act, py::arg("env"));
+  m.def(
+      "to_wheel_commands",
+      [](std::tuple<double, double, double> twist, const std::string& robot) {
+        const SwerveKinematics k(RobotOrDefault(robot));
+        const WheelCommands c = k.ToWheelCommands(
+            {std::get<0>(twist), std::get<1>(twist), std::get<2>(twist)}, {0.0, 0.0, 0.0, 0.0});
+        std::vector<std::tuple<double, double>> out;
+        for (const WheelCommand& w : c) out.emplace_back(w.steer_rad, w.spin_rate_radps);
+        return out;
+      },
+      py::arg("twist"), py::arg("robot") = "",
+      "eq. (K2): per wheel (steer rad, spin rad/s) for a body twist (vx m/s, vy m/s, omega rad/s)");
+  m.def(
+      "to_body_twist",
+      [](const std::vector<std::tuple<double, double>>& wheels, const std::string& robot) {
+        if (wheels.size() != kNumWheels)
+          throw py::value_error("wheels: expected 4 (steer rad, spin rad/s) pairs");
+        const SwerveKinematics k(RobotOrDefault(robot));
+        WheelStates states;
+        for (std::size_t i = 0; i < kNumWheels; ++i)
+          states[i] = {std::get<0>(wheels[i]), std::get<1>(wheels[i])};
+        const Twist2 t = k.ToBodyTwist(states).twist;
+        return std::make_tuple(t.vx_mps, t.vy_mps, t.omega_radps);
+      },
+      py::arg("wheels"), py::arg("robot") = "",
+      "eq. (K3): the least-squares body twist (vx, vy, omega) of four wheels' (steer, spin)");
+}

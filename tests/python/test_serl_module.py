@@ -1,0 +1,128 @@
+"""The Python module against its promises: Gymnasium's API, seeding, termination, truncation,
+errors as exceptions with serl's messages. Run by CTest (tests/CMakeLists.txt)."""
+
+import os
+
+import numpy as np
+import pytest
+
+import serl
+
+DATA = os.environ["SERL_TEST_DATA_DIR"]
+POLICY = os.path.join(DATA, "policies", "ours.policy")
+
+
+def make(**kw):
+    return serl.PoseRegulationEnv(sim="kinematic", **kw)
+
+
+def test_spaces_and_shapes_are_gymnasiums():
+    env = make()
+    assert env.observation_space.shape == (22,)
+    assert env.observation_space.dtype == np.float32
+    assert env.action_space.shape == (12,)
+    assert float(env.action_space.low.min()) == -1.0 and float(env.action_space.high.max()) == 1.0
+    obs, info = env.reset(seed=1)
+    assert obs.dtype == np.float32 and obs.shape == (22,)
+    assert env.observation_space.contains(obs)
+    assert len(info["goal"]) == 3
+    obs, reward, terminated, truncated, info = env.step(np.zeros(12))
+    assert obs.shape == (22,) and obs.dtype == np.float32
+    assert isinstance(reward, float) and reward < 0.0
+    assert terminated is False and truncated is False
+    assert {"distance_m", "angle_rad", "truncation"} <= set(info)
+
+
+def test_same_seed_same_trajectory_other_seed_other_goal():
+    rng = np.random.default_rng(0)
+    actions = rng.uniform(-1, 1, size=(30, 12))
+
+    def run(seed):
+        env = make()
+        obs, info = env.reset(seed=seed)
+        out = [obs]
+        for a in actions:
+            out.append(env.step(a)[0])
+        return info["goal"], np.stack(out)
+
+    goal_a, traj_a = run(7)
+    goal_b, traj_b = run(7)
+    goal_c, _ = run(8)
+    assert goal_a == goal_b
+    assert np.array_equal(traj_a, traj_b)
+    assert goal_a != goal_c
+    # reset() without a seed continues the seeded stream: a new goal, reproducibly.
+    env1, env2 = make(), make()
+    env1.reset(seed=3)
+    env2.reset(seed=3)
+    assert env1.reset()[1]["goal"] == env2.reset()[1]["goal"]
+
+
+def test_the_analytic_controller_drives_to_a_given_goal_and_terminates():
+    env = make()
+    controller = serl.AnalyticController()
+    obs, info = env.reset(seed=2, options={"goal": (1.0, -0.5, 0.7)})
+    assert info["goal"] == (1.0, -0.5, 0.7)
+    for step in range(env.max_episode_steps):
+        obs, reward, terminated, truncated, info = env.step(controller.act(env))
+        if terminated or truncated:
+            break
+    assert terminated and not truncated
+    assert info["distance_m"] < 0.05 and info["angle_rad"] < 0.05
+    x, y, theta = env.true_pose
+    assert abs(x - 1.0) < 0.06 and abs(y + 0.5) < 0.06 and abs(theta - 0.7) < 0.06
+
+
+def test_episodes_are_truncated_at_the_step_limit():
+    env = make()
+    env.reset(seed=4, options={"goal": (3.0, 0.0, 0.0)})
+    for step in range(env.max_episode_steps):
+        _, _, terminated, truncated, info = env.step(np.zeros(12))  # never moves
+        assert not terminated
+        if truncated:
+            break
+    assert truncated and step + 1 == env.max_episode_steps
+    assert info["truncation"] == "time_limit"
+
+
+def test_policy_acts_on_one_observation_or_a_batch():
+    policy = serl.Policy(POLICY)
+    env = make()
+    obs, _ = env.reset(seed=5)
+    one = policy.act(obs)
+    assert one.shape == (12,) and one.dtype == np.float32
+    batch = policy.act(np.stack([obs, obs, obs]))
+    assert batch.shape == (3, 12)
+    assert np.allclose(batch[1], one, atol=1e-5)  # a batch runs another product kernel
+    assert np.all(np.abs(one) <= 1.0)  # tanh output
+    assert "serl_policy:" in policy.provenance
+
+
+def test_kinematics_round_trip():
+    wheels = serl.to_wheel_commands((0.3, 0.2, 0.4))
+    assert len(wheels) == 4
+    vx, vy, w = serl.to_body_twist(wheels)
+    assert (vx, vy, w) == pytest.approx((0.3, 0.2, 0.4), abs=1e-9)
+
+
+def test_errors_are_exceptions_with_serls_message(tmp_path):
+    with pytest.raises(serl.ConfigError, match="nonexistent.yaml: cannot open"):
+        make(robot="/nonexistent.yaml")
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("name: x\nchassis: {length_m: -1}\n")
+    with pytest.raises(ValueError, match="bad.yaml"):
+        make(robot=str(bad))
+    env = make()
+    env.reset(seed=1)
+    with pytest.raises(ValueError, match=r"expected shape \(12,\)"):
+        env.step(np.zeros(8))
+    action = np.zeros(12)
+    action[3] = np.nan
+    with pytest.raises(ValueError, match=r"action\[3\]: expected a finite number"):
+        env.step(action)
+    with pytest.raises(ValueError, match="goal"):
+        env.reset(options={"goal": (1.0, float("inf"), 0.0)})
+    with pytest.raises(serl.ConfigError, match="expected 'ode' or 'kinematic'"):
+        serl.PoseRegulationEnv(sim="mujoco")
+    with pytest.raises(ValueError, match="observation"):
+        serl.Policy(POLICY).act(np.zeros(5))
