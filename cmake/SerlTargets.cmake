@@ -1,10 +1,18 @@
 # Compile options for serl's own targets only (dependencies keep theirs).
 add_library(serl_build_options INTERFACE)
 target_compile_options(serl_build_options INTERFACE -Wall -Wextra)
-# Eigen puts its matrix-product blocking buffers on the stack below this size and on the heap
-# above; at the paper's layer sizes they reach a few hundred KiB, so raise the limit to keep the
-# MLP hot loop allocation-free (tests/agents/mlp_test.cc counts). Same value in every target.
-target_compile_definitions(serl_build_options INTERFACE EIGEN_STACK_ALLOCATION_LIMIT=2097152)
+# How serl configures Eigen, part of its ABI: every target that includes serl's headers must
+# see the same values, so serl::base carries them to serl's libraries and to the projects that
+# use its installed package (a program built with other values corrupts the heap).
+# Eigen puts its matrix-product blocking buffers on the stack below EIGEN_STACK_ALLOCATION_LIMIT
+# and on the heap above; at the paper's layer sizes they reach a few hundred KiB, so the limit is
+# raised to keep the MLP hot loop allocation-free (tests/agents/mlp_test.cc counts). Alignment
+# is fixed at 64 bytes (AVX-512's, the default where -march=native has it) so that code built
+# for another instruction set lays Eigen's objects out alike.
+add_library(serl_eigen_abi INTERFACE)
+set_target_properties(serl_eigen_abi PROPERTIES EXPORT_NAME eigen_abi)
+target_compile_definitions(serl_eigen_abi INTERFACE EIGEN_STACK_ALLOCATION_LIMIT=2097152
+                                                    EIGEN_MAX_ALIGN_BYTES=64)
 if(SERL_NATIVE)
   target_compile_options(serl_build_options INTERFACE -march=native)
   # GCC 12.2 misreads its own avx512fintrin.h when Eigen is inlined with AVX-512: the
@@ -23,7 +31,10 @@ function(serl_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(serl_${name} ${ARG_SOURCES})
   add_library(serl::${name} ALIAS serl_${name})
-  target_include_directories(serl_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  # serl::<name> in an installed package too (cmake/serlConfig.cmake).
+  set_target_properties(serl_${name} PROPERTIES EXPORT_NAME ${name})
+  target_include_directories(serl_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
   target_link_libraries(serl_${name} PUBLIC ${ARG_PUBLIC_DEPS}
                         PRIVATE serl_build_options ${ARG_PRIVATE_DEPS})
 endfunction()

@@ -2,7 +2,10 @@
 # portable uniform draw), without the kinematic model.
 add_library(serl_base INTERFACE)
 add_library(serl::base ALIAS serl_base)
-target_include_directories(serl_base INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/base/include)
+set_target_properties(serl_base PROPERTIES EXPORT_NAME base)
+target_link_libraries(serl_base INTERFACE serl_eigen_abi)
+target_include_directories(serl_base INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/base/include> $<INSTALL_INTERFACE:include>)
 
 serl_library(kinematics
   SOURCES robot_params.cc swerve_kinematics.cc ideal_reference.cc steer_then_drive.cc

@@ -79,3 +79,11 @@ if(TARGET serl_python)
   set_tests_properties(python_module PROPERTIES LABELS "python"
     ENVIRONMENT "PYTHONPATH=${SERL_PYTHON_DIR};SERL_TEST_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
 endif()
+
+# The installed package, used by another project (tests/install/consumer).
+add_test(NAME install_package
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DWORK=${PROJECT_BINARY_DIR}/install_test
+                 -DPOLICY=${PROJECT_SOURCE_DIR}/data/policies/ours.policy
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake)
+set_tests_properties(install_package PROPERTIES LABELS "install")
