@@ -65,6 +65,9 @@ int RunEval(const CommandArgs& args) {
     std::printf("  %-28s %8.3f\n", "p95 final angular (rad)", report.p95_final_ang);
     std::printf("  %-28s %8.2f\n", "median time to goal (s)",
                 report.median_steps_success * config.env.control_dt_s);
+    std::printf("  %-28s %8.3f\n", "effort", report.mean_effort);
+    std::printf("  %-28s %8.1f\n", "steering reversals/episode",
+                report.steering_reversals_per_episode);
     if (!out.empty()) {
       std::filesystem::create_directories(out);
       WriteFileAtomically(out + "/summary.json",

@@ -5,8 +5,8 @@
 #include <cstdio>
 
 #include "serl/base/enum_names.h"
+#include "serl/evaluation/control_smoothness.h"
 #include "serl/evaluation/statistics.h"
-#include "serl/kinematics/angle.h"
 
 namespace serl {
 namespace {
@@ -15,9 +15,6 @@ constexpr EnumNames<Scenario, 4> kScenarioNames{{{Scenario::kNominal, "nominal"}
                                                  {Scenario::kMismatch, "mismatch"},
                                                  {Scenario::kWheelFault, "wheel-fault"},
                                                  {Scenario::kNoise, "noise"}}};
-
-// A steering reversal: the commanded steer moving one way by more than this, then the other.
-constexpr double kReversalStep_rad = 0.01;
 
 }  // namespace
 
@@ -52,30 +49,18 @@ ComparisonRow MeasureController(PoseRegulationEnv& env, const std::vector<Pose2>
                                 const PolicyFn& policy, const ClassifierConfig& classifier) {
   ComparisonRow row;
   row.goals = static_cast<int>(goals.size());
-  const RobotParams& robot = env.kinematics().robot();
-  const double v_max = robot.limits.wheel_speed_mps;
+  SmoothnessMeter smoothness(env.kinematics().robot());
   std::vector<double> times;
-  double path_sum = 0.0, effort_sum = 0.0, reversal_sum = 0.0;
-  long steps_total = 0;
+  double path_sum = 0.0;
   int successes = 0;
   for (std::size_t g = 0; g < goals.size(); ++g) {
     std::vector<Pose2> trajectory;
-    std::array<double, kNumWheels> last_steer{}, last_change{};
+    smoothness.StartEpisode();
     auto measure_step = [&](const PoseRegulationEnv& e) {
       const Pose2& before = trajectory[trajectory.size() - 2];
       path_sum +=
           std::hypot(trajectory.back().x_m - before.x_m, trajectory.back().y_m - before.y_m);
-      ++steps_total;
-      for (std::size_t i = 0; i < kNumWheels; ++i) {
-        const WheelCommand& c = e.applied_commands()[i];
-        effort_sum += std::pow(c.spin_rate_radps * robot.wheels[i].radius_m / v_max, 2);
-        const double change = WrapAngle(c.steer_rad - last_steer[i]);
-        if (std::abs(change) > kReversalStep_rad) {
-          if (change * last_change[i] < 0.0) reversal_sum += 1.0;
-          last_change[i] = change;
-          last_steer[i] = c.steer_rad;
-        }
-      }
+      smoothness.Step(e.applied_commands());
     };
     const EpisodeResult result =
         RunEpisode(env, goals[g], g, policy, classifier, &trajectory, measure_step);
@@ -96,8 +81,8 @@ ComparisonRow MeasureController(PoseRegulationEnv& env, const std::vector<Pose2>
   row.lin_p95_m = Quantile(row.final_lin_m, 0.95);
   row.ang_median_rad = Quantile(row.final_ang_rad, 0.5);
   row.ang_p95_rad = Quantile(row.final_ang_rad, 0.95);
-  row.effort = steps_total > 0 ? effort_sum / static_cast<double>(steps_total) : 0.0;
-  row.reversals = reversal_sum / n;
+  row.effort = smoothness.mean_effort();
+  row.reversals = smoothness.reversals_per_episode();
   return row;
 }
 

@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "serl/evaluation/control_smoothness.h"
 #include "serl/evaluation/statistics.h"
 
 namespace serl {
@@ -14,10 +15,15 @@ TestReport RunTestProtocol(PoseRegulationEnv& env, const std::vector<Pose2>& goa
   TestReport report;
   std::vector<double> lin, ang, steps;
   int successes = 0, loose1 = 0, loose2 = 0;
+  SmoothnessMeter smoothness(env.kinematics().robot());
+  const StepObserver measure = [&](const PoseRegulationEnv& e) {
+    smoothness.Step(e.applied_commands());
+  };
   for (std::size_t k = 0; k < goals.size(); ++k) {
     std::vector<Pose2> trajectory;
+    smoothness.StartEpisode();
     const EpisodeResult r = RunEpisode(env, goals[k], k, policy, classifier,
-                                       record_trajectories ? &trajectory : nullptr);
+                                       record_trajectories ? &trajectory : nullptr, measure);
     report.episodes.push_back(r);
     if (record_trajectories) report.trajectories.push_back(std::move(trajectory));
     lin.push_back(r.distances.final_linear_m);
@@ -39,6 +45,8 @@ TestReport RunTestProtocol(PoseRegulationEnv& env, const std::vector<Pose2>& goa
   report.p95_final_lin = Quantile(lin, 0.95);
   report.p95_final_ang = Quantile(ang, 0.95);
   report.median_steps_success = Quantile(steps, 0.5);
+  report.mean_effort = smoothness.mean_effort();
+  report.steering_reversals_per_episode = smoothness.reversals_per_episode();
   return report;
 }
 
@@ -111,7 +119,10 @@ std::string SummaryJson(const TestReport& report, const std::string& extra_field
       << "  \"median_final_ang\": " << JsonNumber(report.median_final_ang) << ",\n"
       << "  \"p95_final_lin\": " << JsonNumber(report.p95_final_lin) << ",\n"
       << "  \"p95_final_ang\": " << JsonNumber(report.p95_final_ang) << ",\n"
-      << "  \"median_steps_to_goal\": " << JsonNumber(report.median_steps_success);
+      << "  \"median_steps_to_goal\": " << JsonNumber(report.median_steps_success) << ",\n"
+      << "  \"mean_effort\": " << JsonNumber(report.mean_effort) << ",\n"
+      << "  \"steering_reversals_per_episode\": "
+      << JsonNumber(report.steering_reversals_per_episode);
   if (!extra_fields.empty()) out << ",\n" << extra_fields;
   out << "\n}\n";
   return out.str();

@@ -376,8 +376,8 @@ class TrainingRun {
 
   // ---- the test protocol on every saved model ----
 
-  // The test protocol on every saved model (docs/commands.md "Training runs": tests.csv, test/, and the
-  // best as best.model with its trajectories, CCDF and summary.json).
+  // The test protocol on every saved model (docs/commands.md "Training runs": tests.csv, test/, and
+  // the best as best.model with its trajectories, CCDF and summary.json).
   double TestModels() {
     std::vector<SavedModel> models = ReadSavedModels(dir_);
     // A run that never saved a model (no passed evaluation) is still tested: its final actor.

@@ -61,6 +61,16 @@ TEST_CASE("compare's effort and steering reversals match a hand-computed episode
   // the 19 later steps turns it back the other way: 19 per wheel, 76 in the episode.
   CHECK(row.reversals == 76.0);
   CHECK(row.success_rate == 0.0);
+  // The test protocol (serl eval, a run's tests) reports the same, per episode.
+  step = 0;
+  const TestReport report =
+      RunTestProtocol(env, {Pose2{3.0, 0.0, 0.0}, Pose2{3.0, 1.0, 0.0}}, wiggle,
+                      config.Classifier(), false);
+  CHECK(report.mean_effort == Approx(4 * 0.16).epsilon(1e-12));
+  // The second episode starts from a zero steer history again (and at step 20, +0.1): 76 too.
+  CHECK(report.steering_reversals_per_episode == 76.0);
+  CHECK_THAT(SummaryJson(report, ""), Catch::Contains("\"steering_reversals_per_episode\": ") &&
+                                          Catch::Contains("\"mean_effort\": 0.64"));
 }
 
 TEST_CASE("summary.json stays valid JSON when a statistic is not finite", "[apps][eval]") {

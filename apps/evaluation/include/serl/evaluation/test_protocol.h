@@ -18,6 +18,9 @@ struct TestReport {
   double median_final_lin{0.0}, median_final_ang{0.0};
   double p95_final_lin{0.0}, p95_final_ang{0.0};
   double median_steps_success{0.0};
+  // What the controller asked of its motors, as serl compare measures it (SmoothnessMeter).
+  double mean_effort{0.0};
+  double steering_reversals_per_episode{0.0};
 };
 
 // Runs `policy` from (0, 0, 0) to every goal; the episode seed of goal k is k.

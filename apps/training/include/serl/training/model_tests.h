@@ -25,7 +25,8 @@ std::vector<TestReport> TestSavedModels(const std::vector<SavedModel>& models,
 
 // The index of the best report (highest success, the earliest of equals).
 std::size_t BestReport(const std::vector<TestReport>& reports);
-// tests.csv: a row per model with its success (also at the looser tolerances) and final distances.
+// tests.csv: a row per model with its success (also at the looser tolerances), final distances,
+// effort and steering reversals.
 std::string TestsTableCsv(const std::vector<SavedModel>& models,
                           const std::vector<TestReport>& reports);
 // The same for the console, a line per model, the best marked.

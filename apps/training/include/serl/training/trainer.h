@@ -20,9 +20,9 @@ struct TrainOptions {
   bool test_models{true};
 };
 
-// A training run in `run_dir` (docs/commands.md "Training runs" lists its files): trains config.episodes
-// episodes, saving models, evaluations and checkpoints, then runs the test protocol on every
-// saved model and keeps the best as best.model. With resume, continues from the last
+// A training run in `run_dir` (docs/commands.md "Training runs" lists its files): trains
+// config.episodes episodes, saving models, evaluations and checkpoints, then runs the test protocol
+// on every saved model and keeps the best as best.model. With resume, continues from the last
 // checkpoint with the run's own config.yaml and robot.yaml, exactly as if never interrupted.
 // Progress goes to `progress`. Returns the best model's test success rate.
 double Train(const TrainConfig& config, const RobotParams& robot, const TrainOptions& options,
