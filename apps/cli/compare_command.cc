@@ -142,7 +142,7 @@ int RunCompare(const CommandArgs& args) {
     WriteFileAtomically((fs::path(out) / "table.csv").string(), ComparisonTableCsv(rows));
     WriteFileAtomically((fs::path(out) / "table.txt").string(), text);
     RenderWithGnuplot((fs::path(out) / "figures.gp").string(),
-                      ComparisonFigures(rows, names, scenario_names, goals, plot_goals, out),
+                      ComparisonFigures(rows, names, scenario_names, goals, plot_goals, robot, out),
                       (fs::path(out) / "gnuplot.log").string());
     std::printf("figures: %s/ccdf.png, trajectories.png, success.png\n", out.c_str());
     return 0;
