@@ -37,7 +37,7 @@ PoseRegulationEnv::PoseRegulationEnv(std::unique_ptr<Simulator> simulator,
       max_yaw_rate_radps_(MaxYawRate(robot_file)),
       observation_(Eigen::VectorXd::Zero(ObservationSize())) {}
 
-std::vector<std::string> ObservationNames(ObservationLayout layout) {
+std::vector<std::string> ObservationNames(ObservationLayout layout, bool previous_action) {
   std::vector<std::string> names = {"e_lin", "e_ang", "ideal_vx", "ideal_vy"};
   for (std::string_view w : kWheelNames) {
     names.push_back(std::string(w) + "_dvx");
@@ -51,6 +51,8 @@ std::vector<std::string> ObservationNames(ObservationLayout layout) {
       names.push_back(std::string(w) + "_cos_steer");
     }
   }
+  if (previous_action)
+    for (const std::string& a : ActionNames()) names.push_back("prev_" + a);
   return names;
 }
 
@@ -62,15 +64,17 @@ std::vector<std::string> ActionNames() {
 }
 
 int PoseRegulationEnv::ObservationSize() const {
-  return config_.observation == ObservationLayout::kPaper
-             ? kPaperObservationSize
-             : kPaperObservationSize + kSteerObservationSize;
+  const int layout = config_.observation == ObservationLayout::kPaper
+                         ? kPaperObservationSize
+                         : kPaperObservationSize + kSteerObservationSize;
+  return layout + (config_.previous_action ? kActionSize : 0);
 }
 
 const Eigen::VectorXd& PoseRegulationEnv::Reset(const Pose2& X_WG, std::uint64_t seed) {
   goal_ = X_WG;
   steps_ = 0;
   applied_ = WheelCommands{};
+  previous_action_ = Action{};
   simulator_->Reset(Pose2{}, seed);
   const Pose2& X_WR = simulator_->State().pose;
   initial_distance_m_ = LinearDistance(X_WR, goal_);
@@ -130,6 +134,7 @@ const StepResult& PoseRegulationEnv::Step(const Action& action) {
   simulator_->Command(applied_);
   simulator_->Advance(config_.control_dt_s);
   ++steps_;
+  for (int j = 0; j < kActionSize; ++j) previous_action_[j] = std::clamp(action[j], -1.0, 1.0);
 
   const Pose2& X_WR = simulator_->State().pose;
   result_.distance_m = LinearDistance(X_WR, goal_);
@@ -188,6 +193,7 @@ void PoseRegulationEnv::UpdateIdealAndObservation() {
   //   12      ideal yaw rate ω^i / ω_max
   //   13      measured yaw rate ω / ω_max
   //   14+2i,15+2i (paper_steer only) sin β_i, cos β_i of the encoder angle
+  //   then, with previous_action, the previous step's action (clipped to [−1, 1])
   const SimState& state = simulator_->State();
   ideal_ = IdealTwist(state.pose, goal_, kinematics_, config_.ideal);
   const double v_max = kinematics_.robot().limits.wheel_speed_mps;
@@ -211,6 +217,10 @@ void PoseRegulationEnv::UpdateIdealAndObservation() {
       o[kPaperObservationSize + 2 * i] = std::sin(state.wheels[i].steer_rad);
       o[kPaperObservationSize + 2 * i + 1] = std::cos(state.wheels[i].steer_rad);
     }
+  }
+  if (config_.previous_action) {
+    const int first = static_cast<int>(o.size()) - kActionSize;
+    for (int j = 0; j < kActionSize; ++j) o[first + j] = previous_action_[j];
   }
   o = o.cwiseMax(-config_.observation_clip).cwiseMin(config_.observation_clip);
 }

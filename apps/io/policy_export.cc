@@ -131,10 +131,11 @@ PolicyExport DescribePolicy(const Policy& policy, const std::string& policy_path
                             const RobotParams& robot, const std::string& robot_text) {
   TrainConfig config;
   ApplyTrainConfigSection(policy.provenance, policy_path + " (provenance)", "config", &config);
-  PolicyExport e{policy.actor,  ObservationNames(config.env.observation),
-                 ActionNames(), robot,
-                 robot_text,    policy.provenance,
-                 policy_path};
+  PolicyExport e{
+      policy.actor,  ObservationNames(config.env.observation, config.env.previous_action),
+      ActionNames(), robot,
+      robot_text,    policy.provenance,
+      policy_path};
   if (policy.actor.inputs() != static_cast<int>(e.observation_names.size()) ||
       policy.actor.outputs() != kActionSize) {
     throw ConfigError(policy_path + ": the actor reads " + std::to_string(policy.actor.inputs()) +

@@ -108,6 +108,7 @@ void VisitTrainConfig(ConfigVisitor& v, TrainConfig* c) {
     EnumField(v, "wheel_reference", &e.wheel_reference, "com, ik");
     EnumField(v, "observation", &e.observation, "paper, paper_steer");
     v.Field("observation_clip", &e.observation_clip);
+    v.Field("previous_action", &e.previous_action);
     v.Section("reward", [&] {
       v.Field("linear", &e.reward.linear);
       v.Field("angular", &e.reward.angular);

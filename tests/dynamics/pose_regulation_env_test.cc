@@ -41,9 +41,37 @@ TEST_CASE("Observation has 14 values, or 22 with the steering angles", "[dynamic
   CHECK(PoseRegulationEnv::ActionSize() == 12);
 }
 
+TEST_CASE("previous_action appends the last step's clipped action, zeros after a reset",
+          "[dynamics][env]") {
+  EnvConfig config;
+  config.previous_action = true;
+  PoseRegulationEnv env = KinematicEnv(config);
+  const Eigen::VectorXd o0 = env.Reset(Pose2{1, 1, 1}, 0);
+  REQUIRE(o0.size() == 14 + 12);
+  CHECK(o0.tail(12).isZero());
+  Action a{};
+  for (int j = 0; j < kActionSize; ++j) a[j] = 0.1 * j - 0.5;
+  a[11] = 3.0;  // clipped to 1
+  const Eigen::VectorXd o1 = env.Step(a).truncated ? Eigen::VectorXd() : env.Observation();
+  REQUIRE(o1.size() == 26);
+  for (int j = 0; j < 11; ++j) CHECK(o1[14 + j] == Approx(0.1 * j - 0.5).margin(1e-12));
+  CHECK(o1[25] == 1.0);
+  // The other 14 values are those of the environment without it.
+  EnvConfig plain;
+  PoseRegulationEnv reference = KinematicEnv(plain);
+  reference.Reset(Pose2{1, 1, 1}, 0);
+  reference.Step(a);
+  CHECK(o1.head(14) == reference.Observation());
+  CHECK(env.Reset(Pose2{1, 1, 1}, 0).tail(12).isZero());
+  CHECK(ObservationNames(ObservationLayout::kPaper, /*previous_action=*/true).size() == 26);
+  CHECK(ObservationNames(ObservationLayout::kPaper, true)[14] == "prev_fl_speed");
+}
+
 TEST_CASE("The observation's and the action's names follow their layouts", "[dynamics][env]") {
-  const std::vector<std::string> paper = ObservationNames(ObservationLayout::kPaper);
-  const std::vector<std::string> steer = ObservationNames(ObservationLayout::kPaperSteer);
+  const std::vector<std::string> paper =
+      ObservationNames(ObservationLayout::kPaper, /*previous_action=*/false);
+  const std::vector<std::string> steer =
+      ObservationNames(ObservationLayout::kPaperSteer, /*previous_action=*/false);
   CHECK(paper.size() == 14);
   REQUIRE(steer.size() == 22);
   CHECK(std::equal(paper.begin(), paper.end(), steer.begin()));

@@ -86,7 +86,9 @@ TEST_CASE("serl act writes serl's actions for every observation row", "[apps][ex
   const Policy policy = ParsePolicyFile(ReadFile(kShippedPolicy), kShippedPolicy);
   const Eigen::MatrixXf x = RandomObservations(policy.actor.inputs(), 1000, 1);
   const std::string obs = (dir / "obs.csv").string(), out = (dir / "actions.csv").string();
-  WriteFileAtomically(obs, ObservationCsv(ObservationNames(ObservationLayout::kPaperSteer), x));
+  WriteFileAtomically(
+      obs, ObservationCsv(
+               ObservationNames(ObservationLayout::kPaperSteer, /*previous_action=*/false), x));
   REQUIRE(RunAct({"--policy", kShippedPolicy, "--observations", obs, "--out", out}) == 0);
   const CsvTable actions = CsvTable::Read(out);
   CHECK(actions.header() == ActionNames());
@@ -96,7 +98,8 @@ TEST_CASE("serl act writes serl's actions for every observation row", "[apps][ex
 
 TEST_CASE("serl act names the file, line and column of what it cannot read", "[apps][export]") {
   const fs::path dir = testing::FreshTempDir("act_errors");
-  const std::vector<std::string> names = ObservationNames(ObservationLayout::kPaperSteer);
+  const std::vector<std::string> names =
+      ObservationNames(ObservationLayout::kPaperSteer, /*previous_action=*/false);
   const std::string good = ObservationCsv(names, RandomObservations(22, 2, 2));
   const std::string header = good.substr(0, good.find('\n') + 1);
   auto error_of = [&](const std::string& text) {
@@ -154,7 +157,9 @@ TEST_CASE("the exported C++ header compiles with -Werror and acts and decodes as
   const Policy policy = ParsePolicyFile(ReadFile(kShippedPolicy), kShippedPolicy);
   const Eigen::MatrixXf x = RandomObservations(policy.actor.inputs(), 1000, 4);
   const std::string obs = (dir / "obs.csv").string(), out = (dir / "actions.csv").string();
-  WriteFileAtomically(obs, ObservationCsv(ObservationNames(ObservationLayout::kPaperSteer), x));
+  WriteFileAtomically(
+      obs, ObservationCsv(
+               ObservationNames(ObservationLayout::kPaperSteer, /*previous_action=*/false), x));
   REQUIRE(std::system((driver + " < " + obs + " > " + out).c_str()) == 0);
   const std::vector<std::vector<double>> rows = Rows(out, false);
   REQUIRE(rows.size() == 1001);
@@ -192,9 +197,11 @@ TEST_CASE("the exported ONNX model runs in ONNX Runtime as serl's actor does",
   REQUIRE(RunExport({"--policy", kShippedPolicy, "--format", "onnx", "--out", model}) == 0);
   const Policy policy = ParsePolicyFile(ReadFile(kShippedPolicy), kShippedPolicy);
   const Eigen::MatrixXf x = RandomObservations(policy.actor.inputs(), 1000, 5);
-  CHECK(MaxDifference(policy.actor, x,
-                      RunInOnnxRuntime(model, ObservationNames(ObservationLayout::kPaperSteer), x,
-                                       dir)) <= 1e-5);
+  CHECK(MaxDifference(
+            policy.actor, x,
+            RunInOnnxRuntime(
+                model, ObservationNames(ObservationLayout::kPaperSteer, /*previous_action=*/false),
+                x, dir)) <= 1e-5);
   // A linear output and the paper's 14 observations: Gemm alone ends the graph.
   const std::string linear = LinearPaperPolicy(dir);
   const std::string linear_model = (dir / "linear.onnx").string();
@@ -202,9 +209,11 @@ TEST_CASE("the exported ONNX model runs in ONNX Runtime as serl's actor does",
                      std::string(SERL_TEST_DATA_DIR) + "/robots/default.yaml"}) == 0);
   const Policy small = ParsePolicyFile(ReadFile(linear), linear);
   const Eigen::MatrixXf x14 = RandomObservations(14, 100, 6);
-  CHECK(MaxDifference(small.actor, x14,
-                      RunInOnnxRuntime(linear_model, ObservationNames(ObservationLayout::kPaper),
-                                       x14, dir)) <= 1e-5);
+  CHECK(MaxDifference(
+            small.actor, x14,
+            RunInOnnxRuntime(linear_model,
+                             ObservationNames(ObservationLayout::kPaper, /*previous_action=*/false),
+                             x14, dir)) <= 1e-5);
   // The metadata carries the layouts, the robot file and the provenance.
   const std::string bytes = ReadFile(model);
   for (const char* text :

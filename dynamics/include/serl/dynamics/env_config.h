@@ -34,6 +34,9 @@ struct EnvConfig {
   IdealReferenceConfig ideal;
   // Observations are clipped to ±this (normalized errors can exceed 1 when the robot runs away).
   double observation_clip{5.0};
+  // Appends the previous step's action (12 values, zeros after a reset) to the observation: a
+  // memory of what the motors were told, which the paper's observation lacks.
+  bool previous_action{false};
 
   bool Validate(std::string* error) const;
 };

@@ -15,7 +15,8 @@ namespace serl {
 enum class Excitation {
   // Random twists, each wheel's contact velocity then disturbed by up to 40% of v_max in a
   // random direction, held 2–4 s, from a seed. The wheels disagree on purpose: motion with
-  // consistent wheels shows only 9 of the 16 wheel parameters' combinations (kinematics/README.md K7).
+  // consistent wheels shows only 9 of the 16 wheel parameters' combinations (kinematics/README.md
+  // K7).
   // A real robot slips while its wheels disagree; use it in simulation or with care.
   kRandom,
   // A fixed cycle of consistent twists (eq. K2): translations in 8 directions, rotations both

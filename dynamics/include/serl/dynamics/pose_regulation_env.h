@@ -19,8 +19,9 @@ inline constexpr int kActionSize = 12;
 
 // The names of the observation's values, in its order (UpdateIdealAndObservation fixes it):
 // e_lin, e_ang, ideal_vx, ideal_vy, <w>_dvx, <w>_dvy for each wheel, ideal_omega, omega, and
-// with paper_steer <w>_sin_steer, <w>_cos_steer for each wheel (<w> = fl, fr, rl, rr).
-std::vector<std::string> ObservationNames(ObservationLayout layout);
+// with paper_steer <w>_sin_steer, <w>_cos_steer for each wheel (<w> = fl, fr, rl, rr), and with
+// previous_action prev_<action name> for each of the action's values.
+std::vector<std::string> ObservationNames(ObservationLayout layout, bool previous_action);
 // The action's 12 values, per wheel in order: <w>_speed, <w>_sin, <w>_cos.
 std::vector<std::string> ActionNames();
 using Action = std::array<double, kActionSize>;
@@ -88,6 +89,7 @@ class PoseRegulationEnv {
   std::unique_ptr<Simulator> simulator_;
   SwerveKinematics kinematics_;
   BaseController base_;
+  Action previous_action_{};  // the last Step's action (EnvConfig::previous_action)
   double residual_scale_{1.0};
   WheelCommands applied_{};
   EnvConfig config_;
