@@ -10,7 +10,8 @@ EpisodeDistances D(double lin0, double ang0, double lin, double ang) {
 }
 
 TEST_CASE("Classifier boundaries follow eq. (2)", "[curriculum]") {
-  const ClassifierConfig c;  // ε_lin = ε_ang = 0.05, ε = 0.05
+  ClassifierConfig c;  // ε_lin = ε_ang = 0.05, ε = 0.05; the ∞-norm reading
+  c.serious_failure_rule = SeriousFailureRule::kWorstComponent;
   // S: both distances under their tolerances, however far the goal was.
   CHECK(Classify(D(2.0, 1.0, 0.049, 0.049), c) == EpisodeLabel::kSuccess);
   CHECK(Classify(D(2.0, 1.0, 0.05, 0.01), c) == EpisodeLabel::kFailure);  // at ε_lin: not inside
@@ -30,6 +31,10 @@ TEST_CASE("Classifier boundaries follow eq. (2)", "[curriculum]") {
   CHECK(ToString(EpisodeLabel::kSeriousFailure) == "SF");
 }
 
+TEST_CASE("The default SF reading is both_components", "[curriculum]") {
+  CHECK(ClassifierConfig{}.serious_failure_rule == SeriousFailureRule::kBothComponents);
+}
+
 TEST_CASE("Per-component normalized distances are those the label reads", "[curriculum]") {
   const ClassifierConfig c;
   const NormalizedDistances n = NormalizedFinalDistances(D(2.0, 0.01, 0.5, 0.048), c);
@@ -44,6 +49,7 @@ TEST_CASE("Per-component normalized distances are those the label reads", "[curr
 TEST_CASE("The three readings of eq. (2)'s SF differ where the paper's words allow",
           "[curriculum]") {
   ClassifierConfig worst, both, farther;
+  worst.serious_failure_rule = SeriousFailureRule::kWorstComponent;
   both.serious_failure_rule = SeriousFailureRule::kBothComponents;
   farther.serious_failure_rule = SeriousFailureRule::kFartherThanStart;
   // The case of the evaluations: 2 m closed to 0.5 m, but a heading that started 0.02 rad off

@@ -88,7 +88,8 @@ TEST_CASE("summary.json stays valid JSON when a statistic is not finite", "[apps
 
 TEST_CASE("the test CSV's normalized distances agree with its labels", "[apps][eval]") {
   TestReport report;
-  const ClassifierConfig c;
+  ClassifierConfig c;  // the ∞-norm reading, where the larger component decides
+  c.serious_failure_rule = SeriousFailureRule::kWorstComponent;
   // A heading that started 0.01 rad off and ended 0.048 rad off is done (inside 0.05 rad): a
   // failure by its position, not a serious failure by its heading.
   for (const EpisodeDistances& d :

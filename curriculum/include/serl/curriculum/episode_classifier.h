@@ -15,7 +15,8 @@ enum class EpisodeLabel {
 std::string_view ToString(EpisodeLabel label);  // "S", "F", "SF"
 
 // Readings of eq. (2)'s SF, "the final distances are greater than the initial ones"
-// (docs/paper.md "Readings"), with f(d) of NormalizedFinalDistances:
+// (docs/paper.md "Readings": both_components, the words' reading, is the default; measured
+// there against the others), with f(d) of NormalizedFinalDistances:
 enum class SeriousFailureRule {
   kWorstComponent,  // ‖f(d)‖∞ ≥ 1 − ε: either distance ended no closer than it started
   kBothComponents,  // both components of f(d) ≥ 1 − ε: both ended no closer
@@ -31,7 +32,7 @@ struct ClassifierConfig {
   double success_angle_rad{0.05};   // ε_ang
   // ε of eq. (2): the margin under "no closer than it started".
   double serious_failure_margin{0.05};
-  SeriousFailureRule serious_failure_rule{SeriousFailureRule::kWorstComponent};
+  SeriousFailureRule serious_failure_rule{SeriousFailureRule::kBothComponents};
 
   bool Validate(std::string* error) const;
 };

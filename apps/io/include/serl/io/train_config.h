@@ -98,7 +98,7 @@ struct TrainConfig {
   GoalGeneratorConfig goals;
   EvaluatorConfig evaluator;
   double serious_failure_margin{0.05};  // ε of eq. (2)
-  SeriousFailureRule serious_failure_rule{SeriousFailureRule::kWorstComponent};
+  SeriousFailureRule serious_failure_rule{SeriousFailureRule::kBothComponents};
   TrainingLoopConfig training;
 
   bool Validate(std::string* error) const;
