@@ -14,7 +14,9 @@ PoseRegulationEnv MakeEnvironment(const TrainConfig& config, const RobotParams& 
   PoseRegulationEnv env(MakeSimulator(sim, plant_robot, config.plant.options, config.ode), robot,
                         config.env);
   if (config.residual.enabled) {
-    env.SetBaseController(AnalyticBase(AnalyticController(robot, config.analytic)),
+    // Residual RL: every action is added, times the scale, to the analytic controller's.
+    env.SetBaseController([base = AnalyticController(robot, config.analytic)](
+                              const PoseRegulationEnv& e) { return AnalyticCommands(base, e); },
                           config.residual.scale);
   }
   return env;

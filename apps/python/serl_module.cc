@@ -13,6 +13,7 @@
 #include "serl/agents/analytic_controller.h"
 #include "serl/agents/checkpoint.h"
 #include "serl/curriculum/goal_generator.h"
+#include "serl/evaluation/analytic_policy.h"
 #include "serl/evaluation/environment_factory.h"
 #include "serl/io/atomic_file.h"
 #include "serl/io/config_error.h"
@@ -152,8 +153,7 @@ class Analytic {
   // The action that makes `env` send the controller's commands (from the measured state).
   FloatArray Act(const Env& env) const {
     const PoseRegulationEnv& e = env.env();
-    const SimState& measured = e.simulator().State();
-    const Action a = e.EncodeAction(controller_.Command(measured.pose, e.goal(), measured.wheels));
+    const Action a = e.EncodeAction(AnalyticCommands(controller_, e));
     FloatArray out(kActionSize);
     for (int k = 0; k < kActionSize; ++k) out.mutable_data()[k] = static_cast<float>(a[k]);
     return out;

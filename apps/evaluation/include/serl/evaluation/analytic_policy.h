@@ -5,10 +5,11 @@
 
 namespace serl {
 
-// The analytic controller as a PolicyFn: it reads the measured pose and wheels and the goal.
-PolicyFn AnalyticPolicy(const AnalyticController& controller);
+// The analytic controller's motor commands in `env`: from the measured pose and wheels, toward
+// the environment's goal.
+WheelCommands AnalyticCommands(const AnalyticController& controller, const PoseRegulationEnv& env);
 
-// The same as the base controller of a residual environment.
-PoseRegulationEnv::BaseController AnalyticBase(const AnalyticController& controller);
+// The analytic controller as a PolicyFn: the action that makes the environment send them.
+PolicyFn AnalyticPolicy(const AnalyticController& controller);
 
 }  // namespace serl
