@@ -12,14 +12,20 @@ serl_packages=(
   libboost-dev libboost-program-options-dev libboost-math-dev
   catch2 libyaml-cpp-dev libbenchmark-dev gnuplot-nox
   libopenmpi-dev openmpi-bin
-  nodejs npm
   python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest
 )
+
+# Commands that another distribution of them may already provide (e.g. a Node.js that brings
+# its own npm): the package is installed only when the command is missing.
+declare -A serl_commands=([node]=nodejs [npm]=npm)
 
 serl_install_missing() {
   local missing=()
   for p in "${serl_packages[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  for c in "${!serl_commands[@]}"; do
+    command -v "$c" >/dev/null || missing+=("${serl_commands[$c]}")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
   echo "serl: installing ${missing[*]}"
