@@ -1,14 +1,23 @@
 # One Catch2 executable per library folder; every TEST_CASE is its own CTest test, labelled with
-# the folder, and those tagged [slow] also with "slow" (ctest -L kinematics, ctest -LE slow).
+# the folder, and in suites marked HAS_SLOW those tagged [slow] with "<folder>_slow" (ctest -L
+# kinematics, ctest -LE slow). (Discovering "[slow]" in a suite without any makes Catch2's
+# CMake module warn that the executable has no tests.)
 function(serl_test_suite name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "HAS_SLOW" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name}_tests ${ARG_SOURCES})
   target_include_directories(${name}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name}_tests PRIVATE ${ARG_DEPS} Catch2::Catch2WithMain serl_build_options)
   target_compile_definitions(${name}_tests PRIVATE
     SERL_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-  catch_discover_tests(${name}_tests TEST_SPEC "~[slow]" PROPERTIES LABELS "${name}")
-  catch_discover_tests(${name}_tests TEST_SPEC "[slow]" PROPERTIES LABELS "${name};slow")
+  if(ARG_HAS_SLOW)
+    catch_discover_tests(${name}_tests TEST_SPEC "~[slow]" PROPERTIES LABELS "${name}")
+    # One label "<folder>_slow" (Catch2's generated set_tests_properties splits a list of
+    # labels into stray arguments); ctest's -L and -LE take regular expressions, so both
+    # "-L <folder>" and "-LE slow" match it.
+    catch_discover_tests(${name}_tests TEST_SPEC "[slow]" PROPERTIES LABELS "${name}_slow")
+  else()
+    catch_discover_tests(${name}_tests PROPERTIES LABELS "${name}")
+  endif()
 endfunction()
 
 serl_test_suite(kinematics
@@ -40,7 +49,7 @@ serl_test_suite(evaluation
   SOURCES apps/evaluation/analytic_controller_test.cc apps/evaluation/comparison_test.cc
           apps/evaluation/environment_factory_test.cc apps/evaluation/statistics_test.cc
   DEPS serl::evaluation serl::cli)
-serl_test_suite(training
+serl_test_suite(training HAS_SLOW
   SOURCES apps/training/training_test.cc
   DEPS serl::training serl::cli)
 serl_test_suite(experiments
