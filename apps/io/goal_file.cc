@@ -12,6 +12,19 @@
 
 namespace serl {
 
+std::string GoalProblem(const Pose2& goal) {
+  std::ostringstream problem;
+  if (!std::isfinite(goal.x_m) || !std::isfinite(goal.y_m) || !std::isfinite(goal.theta_rad))
+    problem << "expected finite numbers x, y, theta";
+  else if (std::abs(goal.x_m) > kMaxGoalDistance_m || std::abs(goal.y_m) > kMaxGoalDistance_m)
+    problem << "the goal (" << goal.x_m << ", " << goal.y_m << ") m is more than "
+            << kMaxGoalDistance_m << " m from the start";
+  else if (std::abs(goal.theta_rad) > kMaxGoalHeading_rad)
+    problem << "the heading " << goal.theta_rad << " rad is outside +-" << kMaxGoalHeading_rad
+            << " rad (radians, not degrees)";
+  return problem.str();
+}
+
 std::vector<Pose2> ParseGoalFile(const std::string& text, const std::string& name) {
   std::istringstream in(text);
   std::string line;
@@ -30,6 +43,8 @@ std::vector<Pose2> ParseGoalFile(const std::string& text, const std::string& nam
       throw ConfigError(name + ":" + std::to_string(number) +
                         ": expected three finite numbers x,y,theta, got '" + line + "'");
     }
+    if (const std::string problem = GoalProblem(g); !problem.empty())
+      throw ConfigError(name + ":" + std::to_string(number) + ": " + problem);
     g.theta_rad = WrapAngle(g.theta_rad);
     goals.push_back(g);
   }

@@ -19,6 +19,7 @@
 #include "serl/io/config_error.h"
 #include "serl/io/data_paths.h"
 #include "serl/io/gains_file.h"
+#include "serl/io/goal_file.h"
 #include "serl/io/robot_file.h"
 #include "serl/io/sim_kind.h"
 #include "serl/io/train_config.h"
@@ -59,8 +60,8 @@ class Env {
     Pose2 X_WG;
     if (goal) {
       X_WG = {std::get<0>(*goal), std::get<1>(*goal), std::get<2>(*goal)};
-      if (!std::isfinite(X_WG.x_m) || !std::isfinite(X_WG.y_m) || !std::isfinite(X_WG.theta_rad))
-        throw py::value_error("goal: expected three finite numbers (x m, y m, theta rad)");
+      if (const std::string problem = GoalProblem(X_WG); !problem.empty())
+        throw py::value_error("goal: " + problem);
     } else {
       GoalGeneratorConfig uniform = config_.goals;
       uniform.difficulty_manager = false;

@@ -122,6 +122,8 @@ def test_errors_are_exceptions_with_serls_message(tmp_path):
         env.step(action)
     with pytest.raises(ValueError, match="goal"):
         env.reset(options={"goal": (1.0, float("inf"), 0.0)})
+    with pytest.raises(ValueError, match="more than 1000 m"):
+        env.reset(options={"goal": (1e6, 0.0, 0.0)})
     with pytest.raises(serl.ConfigError, match="expected 'ode' or 'kinematic'"):
         serl.PoseRegulationEnv(sim="mujoco")
     with pytest.raises(ValueError, match="observation"):

@@ -112,6 +112,14 @@ TEST_CASE("Goal files: the test set is reproducible and bad files name the line"
                     Catch::StartsWith("g.csv:3: expected three finite numbers"));
   CHECK_THROWS_WITH(ParseGoalFile("x,y,theta\n1,2\n", "g.csv"), Catch::StartsWith("g.csv:2:"));
   CHECK_THROWS_WITH(ParseGoalFile("x,y,theta\n", "g.csv"), "g.csv: holds no goals");
+  // Implausible goals: a million metres away, a heading of 1e300 rad or in degrees.
+  CHECK_THROWS_WITH(ParseGoalFile("x,y,theta\n1e6,0,0\n", "g.csv"),
+                    Catch::StartsWith("g.csv:2: the goal (1e+06, 0) m is more than 1000 m"));
+  CHECK_THROWS_WITH(ParseGoalFile("x,y,theta\n1,2,0\n1,2,1e300\n", "g.csv"),
+                    Catch::StartsWith("g.csv:3: the heading 1e+300 rad is outside +-100 rad"));
+  CHECK_THROWS_WITH(ParseGoalFile("x,y,theta\n1,2,180\n", "g.csv"),
+                    Catch::Contains("(radians, not degrees)"));
+  CHECK(ParseGoalFile("x,y,theta\n999,-999,-99\n", "g.csv").size() == 1);
 }
 
 TEST_CASE("errors in the plant section name the key", "[apps][config]") {
