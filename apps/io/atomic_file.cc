@@ -51,9 +51,16 @@ std::string ReadFile(const std::string& path) {
     throw std::runtime_error(path + ": is a directory, where a file was expected");
   std::ifstream in(path, std::ios::binary);
   if (!in) Throw(path, "cannot open");
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
+  std::string text;
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxInputBytes)
+      throw std::runtime_error(path + ": larger than " + std::to_string(kMaxInputBytes >> 20) +
+                               " MiB, more than any file serl reads (is it the right file?)");
+  }
+  if (in.bad()) Throw(path, "cannot read");
+  return text;
 }
 
 }  // namespace serl

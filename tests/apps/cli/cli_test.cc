@@ -11,6 +11,15 @@ namespace {
 
 std::string TempPath(const std::string& name) { return testing::TempPath(name).string(); }
 
+TEST_CASE("an endless input file is refused, not read into memory", "[apps][cli]") {
+  // /dev/zero never ends: every loader reads through ReadFile, which stops at kMaxInputBytes.
+  CHECK_THROWS_WITH(ReadFile("/dev/zero"), Catch::Contains("/dev/zero: larger than 256 MiB"));
+  CHECK(RunEval({"--policy", "/dev/zero"}) == 1);
+  CHECK(RunTrain({"--preset", "ours", "--config", "/dev/zero", "--out", TempPath("zero_run")}) ==
+        1);
+  CHECK_FALSE(std::filesystem::exists(TempPath("zero_run")));
+}
+
 TEST_CASE("serl drive writes its trajectory as CSV", "[apps][cli]") {
   const std::string csv = TempPath("drive.csv");
   REQUIRE(RunDrive({"--sim", "kinematic", "--twist", "0.5,0,0", "--seconds", "1", "--csv", csv}) ==

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -10,7 +11,12 @@ namespace serl {
 // std::runtime_error naming the file on failure.
 void WriteFileAtomically(const std::string& path, std::string_view contents);
 
-// The whole file; throws std::runtime_error naming it if it cannot be read.
+// Every file serl reads is far smaller than this (a checkpoint with a full replay buffer is
+// ~12 MB); a larger one (or /dev/zero) is refused before it fills the memory.
+inline constexpr std::size_t kMaxInputBytes = std::size_t{256} << 20;
+
+// The whole file; throws std::runtime_error naming it if it cannot be read or is larger than
+// kMaxInputBytes.
 std::string ReadFile(const std::string& path);
 
 }  // namespace serl
