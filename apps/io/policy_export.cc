@@ -131,6 +131,11 @@ PolicyExport DescribePolicy(const Policy& policy, const std::string& policy_path
                             const RobotParams& robot, const std::string& robot_text) {
   TrainConfig config;
   ApplyTrainConfigSection(policy.provenance, policy_path + " (provenance)", "config", &config);
+  if (config.residual.enabled) {
+    throw ConfigError(policy_path +
+                      ": a residual policy (residual.enabled) acts as the analytic controller's "
+                      "action plus its actor's; export and act run the actor alone");
+  }
   PolicyExport e{
       policy.actor,  ObservationNames(config.env.observation, config.env.previous_action),
       ActionNames(), robot,

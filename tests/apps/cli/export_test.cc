@@ -140,6 +140,13 @@ TEST_CASE("serl export refuses a policy the environment cannot run, and unknown 
   CHECK(RunExport({"--policy", odd, "--format", "onnx", "--out", out}) == 1);
   CHECK_FALSE(fs::exists(out));
   CHECK(RunExport({"--policy", kShippedPolicy, "--format", "tflite", "--out", out}) == 1);
+  // A residual policy acts on top of the analytic controller, which the export does not hold.
+  Mlp<float> residual_actor({22, 8, kActionSize}, OutputActivation::kTanh);
+  const std::string residual = (dir / "residual.policy").string();
+  WriteFileAtomically(residual, PolicyFileBytes(residual_actor,
+                                                "config:\n  env:\n    observation: paper_steer\n"
+                                                "  residual:\n    enabled: true\n"));
+  CHECK(RunExport({"--policy", residual, "--format", "onnx", "--out", out}) == 1);
   CHECK(RunExport({"--policy", kShippedPolicy, "--out", out}) == 2);  // --format is required
   CHECK_FALSE(fs::exists(out));
 }

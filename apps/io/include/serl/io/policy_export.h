@@ -22,7 +22,8 @@ struct PolicyExport {
 };
 
 // Reads the policy's training config from its provenance and checks that the actor reads
-// that config's observation and writes the environment's 12 action values; ConfigError
+// that config's observation and writes the environment's 12 action values, and that the
+// policy is not a residual one (whose action the actor alone does not give); ConfigError
 // naming `policy_path` otherwise.
 PolicyExport DescribePolicy(const Policy& policy, const std::string& policy_path,
                             const RobotParams& robot, const std::string& robot_text);
