@@ -23,12 +23,6 @@ constexpr char kUsage[] =
     "in the policy's order, as --print-header prints it) and writes one row of 12 action\n"
     "values per observation row (header fl_speed,fl_sin,fl_cos,...).";
 
-std::string CsvLine(const std::vector<std::string>& names) {
-  std::string line;
-  for (const std::string& n : names) line += (line.empty() ? "" : ",") + n;
-  return line + "\n";
-}
-
 }  // namespace
 
 int RunAct(const CommandArgs& args) {
@@ -43,19 +37,19 @@ int RunAct(const CommandArgs& args) {
     po::variables_map values;
     if (!ParseCommandLine(args, options, kUsage, &values)) return 0;
     const Policy policy = ParsePolicyFile(ReadFile(policy_path), policy_path);
-    const PolicyExport p = DescribePolicy(policy, policy_path, RobotParams{}, "");
+    const PolicyExport p = DescribePolicy(
+        policy, policy_path, PolicyTrainConfig(policy, policy_path), RobotParams{}, "");
     if (print_header) {
-      std::cout << CsvLine(p.observation_names);
+      std::cout << CsvRow(p.observation_names) << "\n";
       return 0;
     }
     if (observations_path.empty() || out.empty())
       throw ConfigError("give --observations and --out, or --print-header");
     const CsvTable table = CsvTable::Read(observations_path);
     if (table.header() != p.observation_names) {
-      throw ConfigError(
-          observations_path + ":1: expected the header '" +
-          CsvLine(p.observation_names).substr(0, CsvLine(p.observation_names).size() - 1) +
-          "' (serl act --policy " + policy_path + " --print-header)");
+      throw ConfigError(observations_path + ":1: expected the header '" +
+                        CsvRow(p.observation_names) + "' (serl act --policy " + policy_path +
+                        " --print-header)");
     }
     Eigen::MatrixXf batch(p.actor.inputs(), static_cast<Eigen::Index>(table.rows()));
     for (std::size_t r = 0; r < table.rows(); ++r)
@@ -65,7 +59,7 @@ int RunAct(const CommandArgs& args) {
     Mlp<float> actor = p.actor;
     const auto actions = actor.Forward(batch);
     std::ostringstream text;
-    text << std::setprecision(9) << CsvLine(p.action_names);
+    text << std::setprecision(9) << CsvRow(p.action_names) << "\n";
     for (Eigen::Index r = 0; r < actions.cols(); ++r)
       for (int j = 0; j < actor.outputs(); ++j)
         text << actions(j, r) << (j + 1 < actor.outputs() ? "," : "\n");

@@ -60,7 +60,7 @@ Contender ParseContender(const std::string& spec, const RobotParams& robot) {
     throw ConfigError("--controller: expected analytic, analytic=GAINS or NAME=POLICY, got '" +
                       spec + "'");
   c.learned = ParsePolicyFile(ReadFile(file), file);
-  ApplyTrainConfigSection(c.learned->provenance, file + " (provenance)", "config", &c.config);
+  c.config = PolicyTrainConfig(*c.learned, file);
   return c;
 }
 

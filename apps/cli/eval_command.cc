@@ -41,8 +41,7 @@ int RunEval(const CommandArgs& args) {
     if (!ParseCommandLine(args, options, kUsage, &values)) return 0;
 
     const Policy policy = ParsePolicyFile(ReadFile(policy_path), policy_path);
-    TrainConfig config;
-    ApplyTrainConfigSection(policy.provenance, policy_path + " (provenance)", "config", &config);
+    TrainConfig config = PolicyTrainConfig(policy, policy_path);
     if (values.count("sim")) config.sim = sim;
     const RobotParams robot =
         LoadRobotFile(values.count("robot") ? robot_path : ResolveDataPath(config.robot));

@@ -38,13 +38,10 @@ int RunExport(const CommandArgs& args) {
     if (format != "onnx" && format != "cpp")
       throw ConfigError("--format: expected onnx or cpp, got '" + format + "'");
     const Policy policy = ParsePolicyFile(ReadFile(policy_path), policy_path);
-    if (robot_path.empty()) {
-      TrainConfig config;
-      ApplyTrainConfigSection(policy.provenance, policy_path + " (provenance)", "config", &config);
-      robot_path = ResolveDataPath(config.robot);
-    }
-    const PolicyExport exported =
-        DescribePolicy(policy, policy_path, LoadRobotFile(robot_path), ReadFile(robot_path));
+    const TrainConfig config = PolicyTrainConfig(policy, policy_path);
+    if (robot_path.empty()) robot_path = ResolveDataPath(config.robot);
+    const PolicyExport exported = DescribePolicy(policy, policy_path, config,
+                                                 LoadRobotFile(robot_path), ReadFile(robot_path));
     WriteFileAtomically(out, format == "onnx" ? OnnxModelBytes(exported) : CppHeaderText(exported));
     std::printf("%s: %s (%d observations -> %d actions)\n", format.c_str(), out.c_str(),
                 exported.actor.inputs(), exported.actor.outputs());

@@ -20,6 +20,12 @@ std::vector<std::string> Split(const std::string& line) {
 
 }  // namespace
 
+std::string CsvRow(const std::vector<std::string>& cells) {
+  std::string row;
+  for (const std::string& cell : cells) row += (row.empty() ? "" : ",") + cell;
+  return row;
+}
+
 CsvTable CsvTable::Read(const std::string& path) { return Parse(ReadFile(path), path); }
 
 CsvTable CsvTable::Parse(const std::string& text, const std::string& path) {

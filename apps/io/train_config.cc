@@ -242,6 +242,12 @@ void ApplyTrainConfigSection(const std::string& text, const std::string& name,
   Apply(document.Map(key), config);
 }
 
+TrainConfig PolicyTrainConfig(const Policy& policy, const std::string& policy_path) {
+  TrainConfig config;
+  ApplyTrainConfigSection(policy.provenance, policy_path + " (provenance)", "config", &config);
+  return config;
+}
+
 TrainConfig LoadPreset(const std::string& name) {
   TrainConfig config;
   const std::string path = DataPath("configs/" + name + ".yaml");

@@ -52,6 +52,7 @@ class Env {
       : config_(LoadPreset("ours")),
         robot_(RobotOrDefault(robot)),
         env_(Make(sim, config_path)),
+        uniform_goals_(UniformGoals(config_)),
         rng_(std::random_device{}()) {}
 
   py::tuple Reset(std::optional<std::uint64_t> seed,
@@ -63,9 +64,7 @@ class Env {
       if (const std::string problem = GoalProblem(X_WG); !problem.empty())
         throw py::value_error("goal: " + problem);
     } else {
-      GoalGeneratorConfig uniform = config_.goals;
-      uniform.difficulty_manager = false;
-      X_WG = GoalGenerator(uniform).TrainingGoal(0, rng_);
+      X_WG = uniform_goals_.TrainingGoal(0, rng_);
     }
     const std::uint64_t episode_seed = rng_();
     const FloatArray obs = ToArray(env_.Reset(X_WG, episode_seed));
@@ -108,6 +107,11 @@ class Env {
   }
 
  private:
+  static GoalGenerator UniformGoals(const TrainConfig& config) {
+    GoalGeneratorConfig uniform = config.goals;
+    uniform.difficulty_manager = false;
+    return GoalGenerator(uniform);
+  }
   PoseRegulationEnv Make(const std::string& sim, const std::string& config_path) {
     if (!config_path.empty()) ApplyTrainConfigFile(config_path, &config_);
     return MakeEnvironment(config_, robot_, ParseSimKind(sim));
@@ -116,6 +120,7 @@ class Env {
   TrainConfig config_;
   RobotParams robot_;
   PoseRegulationEnv env_;
+  GoalGenerator uniform_goals_;  // the config's goals without the Difficulty Manager
   std::mt19937_64 rng_;
 };
 

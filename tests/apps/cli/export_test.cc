@@ -34,8 +34,7 @@ Eigen::MatrixXf RandomObservations(int size, int rows, std::uint64_t seed) {
 std::string ObservationCsv(const std::vector<std::string>& names, const Eigen::MatrixXf& x) {
   std::ostringstream csv;
   csv << std::setprecision(9);
-  for (std::size_t j = 0; j < names.size(); ++j) csv << (j ? "," : "") << names[j];
-  csv << "\n";
+  csv << CsvRow(names) << "\n";
   for (Eigen::Index r = 0; r < x.cols(); ++r)
     for (Eigen::Index j = 0; j < x.rows(); ++j) csv << x(j, r) << (j + 1 < x.rows() ? "," : "\n");
   return csv.str();

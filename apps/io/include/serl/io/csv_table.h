@@ -6,6 +6,9 @@
 
 namespace serl {
 
+// Cells joined by commas, without a line end: a header or a row of a CSV file.
+std::string CsvRow(const std::vector<std::string>& cells);
+
 // A CSV file with a header row, read whole: cells as text, looked up by column name. Errors
 // (missing file or column, a row of the wrong width) name the file and the line.
 class CsvTable {

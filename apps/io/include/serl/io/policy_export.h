@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "serl/agents/checkpoint.h"
+#include "serl/io/train_config.h"
 #include "serl/kinematics/robot_params.h"
 
 namespace serl {
@@ -21,12 +22,13 @@ struct PolicyExport {
   std::string source;      // the policy file's path
 };
 
-// Reads the policy's training config from its provenance and checks that the actor reads
+// Checks, against the policy's training config (PolicyTrainConfig), that the actor reads
 // that config's observation and writes the environment's 12 action values, and that the
 // policy is not a residual one (whose action the actor alone does not give); ConfigError
 // naming `policy_path` otherwise.
 PolicyExport DescribePolicy(const Policy& policy, const std::string& policy_path,
-                            const RobotParams& robot, const std::string& robot_text);
+                            const TrainConfig& config, const RobotParams& robot,
+                            const std::string& robot_text);
 
 // An ONNX model (IR 8, opset 13) of the actor: input "observation" [N, obs] float32, output
 // "action" [N, 12] float32, nodes Gemm, Relu and Tanh only; the layouts, the decoding, the

@@ -5,6 +5,7 @@
 
 #include "serl/agents/action_noise.h"
 #include "serl/agents/analytic_controller.h"
+#include "serl/agents/checkpoint.h"
 #include "serl/agents/ppo.h"
 #include "serl/agents/replay_buffer.h"
 #include "serl/agents/ssrl.h"
@@ -116,6 +117,10 @@ void ApplyTrainConfigText(const std::string& text, const std::string& name, Trai
 // Applies the mapping under `key` of a YAML document (e.g. a policy's provenance).
 void ApplyTrainConfigSection(const std::string& text, const std::string& name,
                              const std::string& key, TrainConfig* config);
+
+// The training config a policy file records in its provenance ("config" section), on top of
+// the defaults; errors name `policy_path` (provenance).
+TrainConfig PolicyTrainConfig(const Policy& policy, const std::string& policy_path);
 
 // The preset data/configs/<name>.yaml on top of the defaults.
 TrainConfig LoadPreset(const std::string& name);
