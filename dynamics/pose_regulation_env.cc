@@ -76,9 +76,9 @@ const Eigen::VectorXd& PoseRegulationEnv::Reset(const Pose2& X_WG, std::uint64_t
   applied_ = WheelCommands{};
   previous_action_ = Action{};
   simulator_->Reset(Pose2{}, seed);
-  const Pose2& X_WR = simulator_->State().pose;
-  initial_distance_m_ = LinearDistance(X_WR, goal_);
-  initial_angle_rad_ = AngularDistance(X_WR, goal_);
+  start_ = simulator_->State().pose;
+  initial_distance_m_ = LinearDistance(start_, goal_);
+  initial_angle_rad_ = AngularDistance(start_, goal_);
   result_ = StepResult{};
   result_.distance_m = initial_distance_m_;
   result_.angle_rad = initial_angle_rad_;
@@ -139,9 +139,8 @@ const StepResult& PoseRegulationEnv::Step(const Action& action) {
   const Pose2& X_WR = simulator_->State().pose;
   result_.distance_m = LinearDistance(X_WR, goal_);
   result_.angle_rad = AngularDistance(X_WR, goal_);
-  result_.reward = Reward(ideal_before, result_.distance_m, result_.angle_rad);
-  result_.terminated = result_.distance_m < config_.success_distance_m &&
-                       result_.angle_rad < config_.success_angle_rad;
+  result_.reward = Reward(ideal_before, simulator_->State(), result_.distance_m, result_.angle_rad);
+  result_.terminated = InGoalSet(result_.distance_m, result_.angle_rad);
   result_.truncation = Truncation::kNone;
   result_.truncation_reason.clear();
   if (!simulator_->Healthy()) {
@@ -168,10 +167,21 @@ Eigen::Vector2d PoseRegulationEnv::WheelReferenceVelocity(const Twist2& ideal,
              : kinematics_.ContactVelocity(ideal, wheel);
 }
 
-double PoseRegulationEnv::Reward(const Twist2& ideal_before, double distance_m,
-                                 double angle_rad) const {
+RelabeledStep PoseRegulationEnv::Relabel(const EnvSnapshot& before, const EnvSnapshot& after,
+                                         const Pose2& goal, Eigen::VectorXd* observation,
+                                         Eigen::VectorXd* next_observation) const {
+  const Twist2 ideal_before =
+      ObservationFor(before.state, before.previous_action, goal, observation);
+  ObservationFor(after.state, after.previous_action, goal, next_observation);
+  const double distance_m = LinearDistance(after.state.pose, goal);
+  const double angle_rad = AngularDistance(after.state.pose, goal);
+  return {Reward(ideal_before, after.state, distance_m, angle_rad),
+          InGoalSet(distance_m, angle_rad)};
+}
+
+double PoseRegulationEnv::Reward(const Twist2& ideal_before, const SimState& state,
+                                 double distance_m, double angle_rad) const {
   // Eq. (1): r = −d_lin − d_ang − Σ_i ‖u_i − V_i^ref‖² − |ω − ω^i|, each term weighted.
-  const SimState& state = simulator_->State();
   double wheel_error = 0.0;
   for (std::size_t i = 0; i < kNumWheels; ++i) {
     wheel_error +=
@@ -185,6 +195,11 @@ double PoseRegulationEnv::Reward(const Twist2& ideal_before, double distance_m,
 }
 
 void PoseRegulationEnv::UpdateIdealAndObservation() {
+  ideal_ = ObservationFor(simulator_->State(), previous_action_, goal_, &observation_);
+}
+
+Twist2 PoseRegulationEnv::ObservationFor(const SimState& state, const Action& previous,
+                                         const Pose2& goal, Eigen::VectorXd* observation) const {
   // The single place that fixes the observation's index order (paper §II-D):
   //   0 e_l   linear error / max(initial, ε_lin)
   //   1 e_a   signed heading error / max(initial, ε_ang)
@@ -194,23 +209,23 @@ void PoseRegulationEnv::UpdateIdealAndObservation() {
   //   13      measured yaw rate ω / ω_max
   //   14+2i,15+2i (paper_steer only) sin β_i, cos β_i of the encoder angle
   //   then, with previous_action, the previous step's action (clipped to [−1, 1])
-  const SimState& state = simulator_->State();
-  ideal_ = IdealTwist(state.pose, goal_, kinematics_, config_.ideal);
+  const Twist2 ideal = IdealTwist(state.pose, goal, kinematics_, config_.ideal);
   const double v_max = kinematics_.robot().limits.wheel_speed_mps;
-  const Pose2 X_RG = Between(state.pose, goal_);
-  Eigen::VectorXd& o = observation_;
-  o[0] = NormalizedDistance(LinearDistance(state.pose, goal_), initial_distance_m_,
+  const Pose2 X_RG = Between(state.pose, goal);
+  Eigen::VectorXd& o = *observation;
+  o[0] = NormalizedDistance(LinearDistance(state.pose, goal), LinearDistance(start_, goal),
                             config_.success_distance_m);
-  o[1] = NormalizedDistance(X_RG.theta_rad, initial_angle_rad_, config_.success_angle_rad);
-  o[2] = ideal_.vx_mps / v_max;
-  o[3] = ideal_.vy_mps / v_max;
+  o[1] =
+      NormalizedDistance(X_RG.theta_rad, AngularDistance(start_, goal), config_.success_angle_rad);
+  o[2] = ideal.vx_mps / v_max;
+  o[3] = ideal.vy_mps / v_max;
   for (std::size_t i = 0; i < kNumWheels; ++i) {
     const Eigen::Vector2d error =
-        kinematics_.ContactVelocity(state.wheels[i], i) - WheelReferenceVelocity(ideal_, i);
+        kinematics_.ContactVelocity(state.wheels[i], i) - WheelReferenceVelocity(ideal, i);
     o[4 + 2 * i] = error.x() / v_max;
     o[5 + 2 * i] = error.y() / v_max;
   }
-  o[12] = ideal_.omega_radps / max_yaw_rate_radps_;
+  o[12] = ideal.omega_radps / max_yaw_rate_radps_;
   o[13] = state.twist.omega_radps / max_yaw_rate_radps_;
   if (config_.observation == ObservationLayout::kPaperSteer) {
     for (std::size_t i = 0; i < kNumWheels; ++i) {
@@ -220,9 +235,10 @@ void PoseRegulationEnv::UpdateIdealAndObservation() {
   }
   if (config_.previous_action) {
     const int first = static_cast<int>(o.size()) - kActionSize;
-    for (int j = 0; j < kActionSize; ++j) o[first + j] = previous_action_[j];
+    for (int j = 0; j < kActionSize; ++j) o[first + j] = previous[j];
   }
   o = o.cwiseMax(-config_.observation_clip).cwiseMin(config_.observation_clip);
+  return ideal;
 }
 
 }  // namespace serl

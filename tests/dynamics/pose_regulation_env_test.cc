@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "serl/base/uniform_random.h"
 #include "serl/dynamics/env_checker.h"
 #include "serl/dynamics/kinematic_simulator.h"
 #include "serl/dynamics/ode_simulator.h"
@@ -301,4 +302,64 @@ TEST_CASE("EncodeAction is DecodeAction's inverse, flips and steering offsets in
   }
 }
 
+}  // namespace serl
+
+namespace serl {
+namespace {
+
+// Goal relabeling's contract: Relabel(before, after, goal) is what the env returns when the
+// same step is taken toward `goal` (the goal does not change the robot's motion, so a second
+// env driven by the same actions from the same seed is in the same states).
+TEST_CASE("A relabeled step equals the step taken toward that goal", "[dynamics][env][ode]") {
+  const bool ode = GENERATE(false, true);
+  EnvConfig config;
+  config.observation = ObservationLayout::kPaperSteer;
+  config.previous_action = GENERATE(false, true);
+  PlantOptions noisy;
+  noisy.pose_noise_m = 0.003;
+  noisy.spin_noise_radps = 0.02;
+  const RobotParams robot;
+  auto make = [&] {
+    return PoseRegulationEnv(MakeSimulator(ode ? SimKind::kOde : SimKind::kKinematic, robot, noisy),
+                             robot, config);
+  };
+  PoseRegulationEnv recorded = make(), replayed = make();
+  std::mt19937_64 rng(ode ? 41 : 42);
+  std::vector<Action> actions(30);
+  for (Action& a : actions)
+    for (double& x : a) x = 2.0 * Uniform01(rng) - 1.0;
+  recorded.Reset(Pose2{3.0, -2.0, 2.5}, 7);
+  std::vector<EnvSnapshot> snapshots{recorded.Snapshot()};
+  for (const Action& a : actions) {
+    recorded.Step(a);
+    snapshots.push_back(recorded.Snapshot());
+  }
+  // Random goals, and poses the robot reached (those terminate where they were reached).
+  std::vector<Pose2> goals;
+  for (int g = 0; g < 4; ++g)
+    goals.push_back({4 * Uniform01(rng) - 2, 4 * Uniform01(rng) - 2, 6 * Uniform01(rng) - 3});
+  goals.push_back(snapshots[12].state.pose);
+  goals.push_back(snapshots[30].state.pose);
+  Eigen::VectorXd obs(recorded.ObservationSize()), next(recorded.ObservationSize());
+  for (const Pose2& goal : goals) {
+    const Eigen::VectorXd first = replayed.Reset(goal, 7);
+    bool ended = false;
+    for (std::size_t t = 0; t < actions.size() && !ended; ++t) {
+      const Eigen::VectorXd before = replayed.Observation();
+      const StepResult& step = replayed.Step(actions[t]);
+      const RelabeledStep r = recorded.Relabel(snapshots[t], snapshots[t + 1], goal, &obs, &next);
+      INFO((ode ? "ode" : "kinematic") << ", goal (" << goal.x_m << ", " << goal.y_m << ", "
+                                       << goal.theta_rad << "), step " << t);
+      REQUIRE((obs.array() == before.array()).all());
+      REQUIRE((next.array() == replayed.Observation().array()).all());
+      CHECK(r.reward == step.reward);
+      CHECK(r.terminated == step.terminated);
+      ended = step.terminated;
+    }
+    CHECK(ended ==
+          (goal.x_m == snapshots[12].state.pose.x_m || goal.x_m == snapshots[30].state.pose.x_m));
+  }
+}
+
+}  // namespace
 }  // namespace serl

@@ -39,6 +39,20 @@ struct StepResult {
   double angle_rad{0.0};          // d_ang after the step
 };
 
+// What the observation and eq. (1) read of the robot, apart from the goal: the measured state
+// and the previous action. With the episode's start pose this is enough to compute both for any
+// other goal (goal relabeling, docs/algorithms.md "Goal relabeling").
+struct EnvSnapshot {
+  SimState state;
+  Action previous_action{};
+};
+
+// A step recomputed toward another goal: what Step would have returned for it.
+struct RelabeledStep {
+  double reward{0.0};
+  bool terminated{false};
+};
+
 // The pose-regulation task of paper §II on any Simulator: the robot starts at (0, 0, 0) and must
 // reach a goal pose. Reset and Step reuse preallocated storage and do not allocate.
 class PoseRegulationEnv {
@@ -53,6 +67,17 @@ class PoseRegulationEnv {
   const Eigen::VectorXd& Reset(const Pose2& X_WG, std::uint64_t seed);
   const StepResult& Step(const Action& action);
   const Eigen::VectorXd& Observation() const { return observation_; }
+
+  // The state the next step starts from, and the (measured) pose the episode started at.
+  EnvSnapshot Snapshot() const { return {simulator_->State(), previous_action_}; }
+  const Pose2& start_pose() const { return start_; }
+  // The step from `before` to `after` (both of the current episode, the one since the last
+  // Reset) as if the goal had been `goal`: its observations, eq. (1)'s reward and whether it ended
+  // in the goal set, by the same functions Reset and Step use. `observation` and `next_observation`
+  // must have ObservationSize() rows. Not for residual control: the base's share of the action
+  // depended on the goal.
+  RelabeledStep Relabel(const EnvSnapshot& before, const EnvSnapshot& after, const Pose2& goal,
+                        Eigen::VectorXd* observation, Eigen::VectorXd* next_observation) const;
 
   // The wheel commands an action means: steer = atan2(sin, cos) less the file's offset (a zero
   // (sin, cos) keeps the current steer), spin = speed · v_max / r_i, actions clipped to [-1, 1].
@@ -80,9 +105,18 @@ class PoseRegulationEnv {
 
  private:
   void UpdateIdealAndObservation();
-  // Eq. (1) for the step just taken: ideal of the state the action was chosen in, measured
-  // wheel and yaw velocities of the state it produced.
-  double Reward(const Twist2& ideal_before, double distance_m, double angle_rad) const;
+  // The observation of `state` (with the previous action) toward `goal` in the current
+  // episode (its normalizers are the start pose's distances to `goal`); returns the ideal twist
+  // it holds.
+  Twist2 ObservationFor(const SimState& state, const Action& previous, const Pose2& goal,
+                        Eigen::VectorXd* observation) const;
+  // Eq. (1) for a step: ideal of the state the action was chosen in, measured wheel and yaw
+  // velocities of the state it produced, its distances to the goal.
+  double Reward(const Twist2& ideal_before, const SimState& after, double distance_m,
+                double angle_rad) const;
+  bool InGoalSet(double distance_m, double angle_rad) const {
+    return distance_m < config_.success_distance_m && angle_rad < config_.success_angle_rad;
+  }
   // Wheel i's reference velocity for the ideal twist (WheelReference).
   Eigen::Vector2d WheelReferenceVelocity(const Twist2& ideal, std::size_t wheel) const;
 
@@ -95,6 +129,7 @@ class PoseRegulationEnv {
   EnvConfig config_;
   double max_yaw_rate_radps_;
   Pose2 goal_;
+  Pose2 start_;
   int steps_{0};
   double initial_distance_m_{0.0};
   double initial_angle_rad_{0.0};
