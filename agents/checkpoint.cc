@@ -83,6 +83,7 @@ void SaveReplay(const ReplayBuffer<S>& replay, Sections* sections) {
   w.PutMatrix(flags(s.terminated));
   w.PutMatrix(flags(s.truncated));
   w.PutMatrix(Eigen::Map<const Eigen::VectorXd>(s.tree_leaves.data(), s.tree_leaves.size()));
+  w.PutMatrix(flags(s.horizons));
   (*sections)["replay"] = w.bytes();
 }
 
@@ -103,6 +104,13 @@ void RestoreReplay(const Sections& sections, const std::string& name, ReplayBuff
   const auto terminated = r.GetMatrix<std::uint8_t>("terminated flags");
   const auto truncated = r.GetMatrix<std::uint8_t>("truncated flags");
   const auto leaves = r.GetMatrix<double>("priorities");
+  // Checkpoints from before n-step returns end here: every transition one step.
+  if (r.AtEnd()) {
+    s.horizons.assign(static_cast<std::size_t>(terminated.size()), 1);
+  } else {
+    const auto horizons = r.GetMatrix<std::uint8_t>("horizons");
+    s.horizons.assign(horizons.data(), horizons.data() + horizons.size());
+  }
   if (!r.AtEnd()) r.Fail("trailing bytes");
   s.terminated.assign(terminated.data(), terminated.data() + terminated.size());
   s.truncated.assign(truncated.data(), truncated.data() + truncated.size());

@@ -24,6 +24,7 @@ void TransitionBatch<S>::Resize(int obs_dim, int act_dim, int batch) {
   reward.resize(batch);
   next_observation.resize(obs_dim, batch);
   terminated.resize(batch);
+  horizon.resize(batch);
   weight.resize(batch);
   indices.resize(batch);
 }
@@ -38,6 +39,7 @@ ReplayBuffer<S>::ReplayBuffer(int obs_dim, int act_dim, const ReplayConfig& conf
       next_observations_(obs_dim, config.capacity),
       terminated_(config.capacity),
       truncated_(config.capacity),
+      horizons_(config.capacity),
       rng_(seed) {
   if (config.prioritized) tree_.emplace(config.capacity);
 }
@@ -85,6 +87,7 @@ void ReplayBuffer<S>::Sample(int batch_size, TransitionBatch<S>* batch) {
     batch->reward[k] = rewards_[i];
     batch->next_observation.col(k) = next_observations_.col(i);
     batch->terminated[k] = terminated_[i];
+    batch->horizon[k] = horizons_[i];
     batch->weight[k] = static_cast<S>(weight);
   }
 }
@@ -113,6 +116,7 @@ typename ReplayBuffer<S>::State ReplayBuffer<S>::Save() const {
   s.rewards = rewards_.head(size_);
   s.terminated.assign(terminated_.data(), terminated_.data() + size_);
   s.truncated.assign(truncated_.data(), truncated_.data() + size_);
+  s.horizons.assign(horizons_.data(), horizons_.data() + size_);
   if (tree_) {
     for (std::int64_t i = 0; i < size_; ++i) s.tree_leaves.push_back(tree_->Get(i));
   }
@@ -132,7 +136,8 @@ bool ReplayBuffer<S>::Restore(const State& s, std::string* error) {
       s.observations.cols() != s.size || s.actions.cols() != s.size ||
       s.next_observations.cols() != s.size || s.rewards.size() != s.size ||
       static_cast<std::int64_t>(s.terminated.size()) != s.size ||
-      static_cast<std::int64_t>(s.truncated.size()) != s.size)
+      static_cast<std::int64_t>(s.truncated.size()) != s.size ||
+      static_cast<std::int64_t>(s.horizons.size()) != s.size)
     return fail("replay buffer: stored transitions do not match observation " +
                 std::to_string(obs_dim()) + " / action " + std::to_string(act_dim()));
   if (tree_.has_value() && static_cast<std::int64_t>(s.tree_leaves.size()) != s.size)
@@ -141,6 +146,8 @@ bool ReplayBuffer<S>::Restore(const State& s, std::string* error) {
                 " transitions");
   if (!tree_.has_value() && !s.tree_leaves.empty())
     return fail("replay buffer: the file is prioritized, the config uniform");
+  for (std::uint8_t h : s.horizons)
+    if (h < 1) return fail("replay buffer: a transition spans 0 steps");
   for (double leaf : s.tree_leaves)
     if (!(leaf > 0.0) || !std::isfinite(leaf))
       return fail("replay buffer: a priority is not positive");
@@ -159,6 +166,7 @@ bool ReplayBuffer<S>::Restore(const State& s, std::string* error) {
   for (std::int64_t i = 0; i < size_; ++i) {
     terminated_[i] = s.terminated[i];
     truncated_[i] = s.truncated[i];
+    horizons_[i] = s.horizons[i];
   }
   if (tree_) {
     tree_.emplace(config_.capacity);

@@ -16,6 +16,7 @@ bool Td3Config::Validate(std::string* error) const {
          CheckPositive(error, "tau", tau) && CheckInRange(error, "tau", tau, 0.0, 1.0) &&
          CheckInRange(error, "batch_size", batch_size, 1, 1 << 16) &&
          CheckInRange(error, "policy_delay", policy_delay, 1, 1 << 20) &&
+         CheckInRange(error, "n_step", n_step, 1, 100) &&
          CheckNonNegative(error, "target_noise", target_noise) &&
          CheckNonNegative(error, "target_noise_clip", target_noise_clip);
 }
@@ -36,6 +37,9 @@ Td3<S>::Td3(int obs_dim, int act_dim, const Td3Config& config, std::uint64_t see
       critic1_adam_(critic1_.parameter_count(), config.critic_optimizer),
       critic2_adam_(critic1_.parameter_count(), config.critic_optimizer),
       lanes_(std::make_unique<LanePool>(threads)) {
+  gamma_powers_[0] = S(1);
+  for (std::size_t n = 1; n < gamma_powers_.size(); ++n)
+    gamma_powers_[n] = static_cast<S>(std::pow(config.gamma, static_cast<double>(n)));
   actor_.InitPyTorchDefault(rng_);
   if (config_.actor_zero_last_layer) {
     const int last = static_cast<int>(actor_.sizes().size()) - 2;
@@ -69,8 +73,11 @@ const typename Td3<S>::Vector& Td3<S>::ComputeTargets(const TransitionBatch<S>& 
   lanes_->Run([&](int k) { critic_target(k).Forward(critic_input_); });
   targets_ = critic1_target_.Output().row(0).transpose();
   targets_ = targets_.cwiseMin(critic2_target_.Output().row(0).transpose());
+  // y = r + γⁿ (1 − terminated) min Q', n the transition's horizon (1 unless n-step returns).
+  if (discounts_.size() < b) discounts_.resize(b);
+  for (Eigen::Index k = 0; k < b; ++k) discounts_[k] = gamma_powers_[batch.horizon[k]];
   targets_ = batch.reward.array() +
-             S(config_.gamma) * (S(1) - batch.terminated.array()) * targets_.array();
+             discounts_.head(b).array() * (S(1) - batch.terminated.array()) * targets_.array();
   return targets_;
 }
 

@@ -50,7 +50,8 @@ serl_test_suite(evaluation
           apps/evaluation/environment_factory_test.cc apps/evaluation/statistics_test.cc
   DEPS serl::evaluation serl::cli)
 serl_test_suite(training HAS_SLOW
-  SOURCES apps/training/training_test.cc
+  SOURCES apps/training/training_test.cc apps/training/goal_relabeling_test.cc
+          support/allocation_counter.cc
   DEPS serl::training serl::cli)
 serl_test_suite(experiments
   SOURCES apps/experiments/sweep_test.cc

@@ -33,7 +33,20 @@ void Apply(YamlReader reader, TrainConfig* config) {
 constexpr EnumNames<Algorithm, 3> kAlgorithmNames{
     {{Algorithm::kTd3, "td3"}, {Algorithm::kPpo, "ppo"}, {Algorithm::kSsrl, "ssrl"}}};
 
+constexpr EnumNames<RelabelStrategy, 3> kRelabelNames{{{RelabelStrategy::kNone, "none"},
+                                                       {RelabelStrategy::kFuture, "future"},
+                                                       {RelabelStrategy::kFinal, "final"}}};
+
 }  // namespace
+
+std::string_view ToString(RelabelStrategy strategy) { return NameOf(kRelabelNames, strategy); }
+bool Parse(std::string_view name, RelabelStrategy* strategy) {
+  return ValueOf(kRelabelNames, name, strategy);
+}
+
+bool RelabelConfig::Validate(std::string* error) const {
+  return CheckInRange(error, "ratio", ratio, 1, 64);
+}
 
 std::string_view ToString(Algorithm algorithm) { return NameOf(kAlgorithmNames, algorithm); }
 bool Parse(std::string_view name, Algorithm* algorithm) {
@@ -67,6 +80,15 @@ bool TrainConfig::Validate(std::string* error) const {
           "(the episodic noise shifts the policy's mean)";
     return false;
   }
+  if (relabel.strategy != RelabelStrategy::kNone &&
+      (algorithm != Algorithm::kTd3 || residual.enabled)) {
+    if (error != nullptr)
+      *error =
+          "relabel.strategy: goal relabeling needs an off-policy learner that sees the whole "
+          "action (algorithm td3, residual.enabled false): a residual's action depended on the "
+          "goal through its base";
+    return false;
+  }
   // The YAML and the command line read a seed as a signed integer; a negative one would
   // wrap to 2^64 − n and be recorded so.
   if (seed > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) {
@@ -80,8 +102,8 @@ bool TrainConfig::Validate(std::string* error) const {
          ValidateSub(error, "residual", residual) && ValidateSub(error, "ode", ode) &&
          ValidateSub(error, "td3", td3) && ValidateSub(error, "ppo", ppo) &&
          ValidateSub(error, "ssrl", ssrl) && ValidateSub(error, "replay", replay) &&
-         ValidateSub(error, "noise", noise) && ValidateSub(error, "curriculum", goals) &&
-         ValidateSub(error, "curriculum", evaluator) &&
+         ValidateSub(error, "relabel", relabel) && ValidateSub(error, "noise", noise) &&
+         ValidateSub(error, "curriculum", goals) && ValidateSub(error, "curriculum", evaluator) &&
          ValidateSub(error, "curriculum", Classifier()) && ValidateSub(error, "training", training);
 }
 
@@ -150,6 +172,7 @@ void VisitTrainConfig(ConfigVisitor& v, TrainConfig* c) {
     v.Field("policy_delay", &t.policy_delay);
     v.Field("target_noise", &t.target_noise);
     v.Field("target_noise_clip", &t.target_noise_clip);
+    v.Field("n_step", &t.n_step);
     v.Field("actor_zero_last_layer", &t.actor_zero_last_layer);
   });
   v.Section("ppo", [&] {
@@ -185,6 +208,10 @@ void VisitTrainConfig(ConfigVisitor& v, TrainConfig* c) {
     v.Field("beta", &r.beta);
     v.Field("beta_anneal_samples", &r.beta_anneal_samples);
     v.Field("priority_epsilon", &r.priority_epsilon);
+  });
+  v.Section("relabel", [&] {
+    EnumField(v, "strategy", &c->relabel.strategy, "none, future, final");
+    v.Field("ratio", &c->relabel.ratio);
   });
   v.Section("noise", [&] {
     NoiseConfig& n = c->noise;

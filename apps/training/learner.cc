@@ -27,10 +27,11 @@ void Learner::Restore(const Sections& sections, const std::string& name) {
   RestoreRng(sections, name, "explore", &explore_);
 }
 
-std::unique_ptr<Learner> MakeLearner(const TrainConfig& config, int obs_dim) {
+std::unique_ptr<Learner> MakeLearner(const TrainConfig& config, const PoseRegulationEnv& env) {
+  const int obs_dim = env.ObservationSize();
   switch (config.algorithm) {
     case Algorithm::kTd3:
-      return MakeTd3Learner(config, obs_dim);
+      return MakeTd3Learner(config, env);
     case Algorithm::kPpo:
       return MakePpoLearner(config, obs_dim);
     case Algorithm::kSsrl:

@@ -1,10 +1,16 @@
 // TD3 in the training loop: uniform random actions for the first random_steps, then the actor
-// plus the exploration noise; every train_every_steps steps, gradient_steps updates on replay.
+// plus the exploration noise; each step into the replay (as an n-step transition when
+// td3.n_step > 1), an episode's relabeled steps after it (relabel); every train_every_steps
+// steps, gradient_steps updates on replay.
 #include <algorithm>
+#include <optional>
+#include <stdexcept>
 
+#include "serl/agents/n_step_returns.h"
 #include "serl/agents/replay_buffer.h"
 #include "serl/agents/td3.h"
 #include "serl/evaluation/episode_runner.h"
+#include "serl/training/goal_relabeling.h"
 #include "serl/training/learner.h"
 #include "serl/training/run_streams.h"
 
@@ -13,13 +19,18 @@ namespace {
 
 class Td3Learner final : public Learner {
  public:
-  Td3Learner(const TrainConfig& config, int obs_dim)
+  Td3Learner(const TrainConfig& config, const PoseRegulationEnv& env)
       : Learner(config.noise, StreamSeed(config.seed, kExploreStream)),
         loop_(config.training),
-        td3_(obs_dim, kActionSize, config.td3, StreamSeed(config.seed, kAgentStream),
+        td3_(env.ObservationSize(), kActionSize, config.td3, StreamSeed(config.seed, kAgentStream),
              ResolveThreads(config.training.threads)),
-        replay_(obs_dim, kActionSize, config.replay, StreamSeed(config.seed, kReplayStream)),
-        input_(obs_dim) {}
+        replay_(env.ObservationSize(), kActionSize, config.replay,
+                StreamSeed(config.seed, kReplayStream)),
+        n_step_(env.ObservationSize(), kActionSize, config.td3.n_step, config.td3.gamma),
+        input_(env.ObservationSize()) {
+    if (config.relabel.strategy != RelabelStrategy::kNone)
+      relabeler_.emplace(config.relabel, env, StreamSeed(config.seed, kRelabelStream));
+  }
 
   void Explore(const Eigen::VectorXd& obs, std::int64_t env_steps, Action* action) override {
     if (env_steps < loop_.random_steps) {
@@ -35,8 +46,12 @@ class Td3Learner final : public Learner {
 
   void Learn(const Eigen::VectorXd& obs, const Action& action, const StepResult& step,
              const Eigen::VectorXd& next_obs, std::int64_t env_steps) override {
-    replay_.Add(obs, Eigen::Map<const Eigen::Matrix<double, kActionSize, 1>>(action.data()),
-                static_cast<float>(step.reward), next_obs, step.terminated, step.truncated);
+    n_step_.Add(obs, Eigen::Map<const Eigen::Matrix<double, kActionSize, 1>>(action.data()),
+                step.reward, next_obs, step.terminated, step.truncated, &replay_);
+    if (relabeler_) {
+      relabeler_->RecordStep(action, step);
+      if (step.terminated || step.truncated) relabeler_->AddRelabeled(&replay_);
+    }
     if (replay_.size() < loop_.learning_starts || env_steps % loop_.train_every_steps != 0) return;
     for (int k = 0; k < loop_.gradient_steps; ++k) {
       replay_.Sample(td3_.config().batch_size, &batch_);
@@ -64,18 +79,28 @@ class Td3Learner final : public Learner {
   const Mlp<float>& Actor() override { return td3_.actor(); }
 
  private:
+  void OnEpisodeStart() override {
+    if (relabeler_) relabeler_->StartEpisode();
+  }
   void SaveAgent(Sections* sections) override {
+    // Checkpoints are taken between episodes, when no step waits for its n-step return.
+    if (n_step_.pending() != 0)
+      throw std::logic_error("TD3 checkpoint in the middle of an episode");
     SaveTd3(td3_, sections);
     SaveReplay(replay_, sections);
+    if (relabeler_) SaveRng("relabel", relabeler_->rng(), sections);
   }
   void RestoreAgent(const Sections& sections, const std::string& name) override {
     RestoreTd3(sections, name, &td3_);
     RestoreReplay(sections, name, &replay_);
+    if (relabeler_) RestoreRng(sections, name, "relabel", &relabeler_->rng());
   }
 
   TrainingLoopConfig loop_;
   Td3<float> td3_;
   ReplayBuffer<float> replay_;
+  NStepReturns<float> n_step_;
+  std::optional<GoalRelabeler> relabeler_;
   TransitionBatch<float> batch_;
   Eigen::VectorXf input_;
   double critic_loss_sum_{0.0}, actor_q_sum_{0.0};
@@ -84,8 +109,8 @@ class Td3Learner final : public Learner {
 
 }  // namespace
 
-std::unique_ptr<Learner> MakeTd3Learner(const TrainConfig& config, int obs_dim) {
-  return std::make_unique<Td3Learner>(config, obs_dim);
+std::unique_ptr<Learner> MakeTd3Learner(const TrainConfig& config, const PoseRegulationEnv& env) {
+  return std::make_unique<Td3Learner>(config, env);
 }
 
 }  // namespace serl

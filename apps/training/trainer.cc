@@ -68,7 +68,7 @@ class TrainingRun {
         dir_(options.run_dir),
         sim_(ParseSimKind(config.sim)),
         env_(MakeEnvironment(config, robot, sim_)),
-        learner_(MakeLearner(config, env_.ObservationSize())),
+        learner_(MakeLearner(config, env_)),
         goal_rng_(StreamSeed(config.seed, kGoalStream)),
         eval_rng_(StreamSeed(config.seed, kEvalStream)),
         generator_(config.goals),

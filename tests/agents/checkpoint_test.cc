@@ -36,7 +36,7 @@ struct Learner {
       for (float& x : s) x = static_cast<float>(2 * Uniform01(explore) - 1);
       noise.Sample(explore, eps);
       const Eigen::Vector3f a = (td3.Act(s) + eps.cast<float>()).cwiseMax(-1).cwiseMin(1);
-      replay.Add(s, a, -s.norm(), (0.9f * s).eval(), k % 13 == 0, false);
+      replay.Add(s, a, -s.norm(), (0.9f * s).eval(), k % 13 == 0, false, 1 + k % 3);
       replay.Sample(8, &batch);
       td3.Update(batch);
       replay.UpdatePriorities(batch.indices, td3.td_errors());
@@ -89,6 +89,24 @@ TEST_CASE("A checkpoint restores bit-identical outputs and continues training id
   CHECK(resumed.noise.scale() == original.noise.scale());
   CHECK(resumed.replay.size() == original.replay.size());
   CHECK(resumed.Save() == original.Save());
+}
+
+TEST_CASE("A replay section from before n-step returns restores with one-step horizons",
+          "[agents][checkpoint]") {
+  ReplayBuffer<float> replay(2, 1, ReplayConfig{}, 1);
+  for (int k = 0; k < 5; ++k)
+    replay.Add(Eigen::Vector2f(k, 1), Eigen::Matrix<float, 1, 1>(k), -1.0f,
+               Eigen::Vector2f(k + 1, 1), false, false, 3);
+  Sections sections;
+  SaveReplay(replay, &sections);
+  // The old layout: everything up to the priorities, without the horizons matrix after them.
+  sections["replay"].resize(sections["replay"].size() - (16 + 5));
+  ReplayBuffer<float> restored(2, 1, ReplayConfig{}, 2);
+  RestoreReplay(sections, "old.ckpt", &restored);
+  CHECK(restored.size() == 5);
+  const auto state = restored.Save();
+  CHECK(state.horizons == std::vector<std::uint8_t>(5, 1));
+  CHECK(state.observations == replay.Save().observations);
 }
 
 TEST_CASE("Truncated and corrupt checkpoints are rejected, never crash", "[agents][checkpoint]") {

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "serl/agents/n_step_returns.h"
 #include "support/allocation_counter.h"
 
 namespace serl {
@@ -167,6 +168,84 @@ TEST_CASE("Replay config validation names the bad key", "[agents][replay]") {
   config.alpha = 1.5;
   CHECK_FALSE(config.Validate(&error));
   CHECK(error.find("alpha") == 0);
+}
+
+}  // namespace
+}  // namespace serl
+
+namespace serl {
+namespace {
+
+// The stored transitions in insertion order (a uniform buffer that never wrapped), read back
+// through a full checkpoint state.
+ReplayBuffer<double>::State Stored(const ReplayBuffer<double>& buffer) { return buffer.Save(); }
+
+TEST_CASE("n-step returns: discounted sums, cut at termination, bootstrapped at truncation",
+          "[agents][replay][n_step]") {
+  ReplayConfig uniform;
+  uniform.prioritized = false;
+  uniform.capacity = 100;
+  ReplayBuffer<double> buffer(2, 1, uniform, 1);
+  NStepReturns<double> n_step(2, 1, 3, 0.5);
+  // Episode 1: rewards 1, 2, 4, 8, terminated at its 4th step (observation k, next k + 1).
+  auto step = [&](int k, double reward, bool terminated, bool truncated) {
+    const Eigen::Vector2d obs(k, 0), next(k + 1, 0);
+    const Eigen::Matrix<double, 1, 1> act(k);
+    n_step.Add(obs, act, reward, next, terminated, truncated, &buffer);
+  };
+  step(0, 1, false, false);
+  step(1, 2, false, false);
+  CHECK(buffer.size() == 0);  // waiting for the third step
+  CHECK(n_step.pending() == 2);
+  step(2, 4, false, false);
+  step(3, 8, true, false);
+  CHECK(n_step.pending() == 0);
+  // Episode 2: rewards 1, 1, cut by the time limit at its 2nd step.
+  step(10, 1, false, false);
+  step(11, 1, false, true);
+  const auto s = Stored(buffer);
+  REQUIRE(s.size == 6);
+  // By hand: R_t = Σ_k 0.5^k r_{t+k} over at most 3 steps; next = s_{t+m}.
+  const double returns[] = {
+      1 + 0.5 * 2 + 0.25 * 4, 2 + 0.5 * 4 + 0.25 * 8, 4 + 0.5 * 8, 8, 1 + 0.5 * 1, 1};
+  const int next[] = {3, 4, 4, 4, 12, 12};
+  const int horizons[] = {3, 3, 2, 1, 2, 1};
+  const int observed[] = {0, 1, 2, 3, 10, 11};
+  const bool terminated[] = {false, true, true, true, false, false};
+  const bool truncated[] = {false, false, false, false, true, true};
+  for (int i = 0; i < 6; ++i) {
+    INFO("transition " << i);
+    CHECK(s.observations(0, i) == observed[i]);
+    CHECK(s.rewards[i] == Approx(returns[i]).epsilon(1e-15));
+    CHECK(s.next_observations(0, i) == next[i]);
+    CHECK(s.horizons[i] == horizons[i]);
+    CHECK(static_cast<bool>(s.terminated[i]) == terminated[i]);
+    CHECK(static_cast<bool>(s.truncated[i]) == truncated[i]);
+  }
+  // A sample hands each transition's horizon to the learner.
+  TransitionBatch<double> batch;
+  buffer.Sample(64, &batch);
+  for (int k = 0; k < batch.size(); ++k) CHECK(batch.horizon[k] == horizons[batch.indices[k]]);
+}
+
+TEST_CASE("One-step returns pass every step on unchanged", "[agents][replay][n_step]") {
+  ReplayConfig uniform;
+  uniform.prioritized = false;
+  ReplayBuffer<double> a(2, 1, uniform, 1), b(2, 1, uniform, 1);
+  NStepReturns<double> one(2, 1, 1, 0.9);
+  for (int k = 0; k < 7; ++k) {
+    const Eigen::Vector2d obs(k, -k), next(k + 1, -k - 1);
+    const Eigen::Matrix<double, 1, 1> act(k);
+    one.Add(obs, act, -0.3 * k, next, k == 4, k == 6, &a);
+    b.Add(obs, act, -0.3 * k, next, k == 4, k == 6);
+    CHECK(one.pending() == 0);
+  }
+  const auto x = a.Save(), y = b.Save();
+  CHECK(x.observations == y.observations);
+  CHECK(x.rewards == y.rewards);
+  CHECK(x.next_observations == y.next_observations);
+  CHECK(x.terminated == y.terminated);
+  CHECK(x.horizons == y.horizons);
 }
 
 }  // namespace

@@ -34,6 +34,7 @@ TransitionBatch<double> RandomBatch(int obs, int act, int batch, Rng& rng) {
   fill(b.next_observation, -1, 1);
   fill(b.weight, 0.2, 1);
   for (int k = 0; k < batch; ++k) b.terminated[k] = k % 3 == 0 ? 1.0 : 0.0;
+  b.horizon.setOnes();
   return b;
 }
 
@@ -80,6 +81,22 @@ TEST_CASE("TD3 target: termination stops the bootstrap, truncation does not", "[
   const double q1 = td3.critic_target(0).Forward(input)(0, 0);
   const double q2 = td3.critic_target(1).Forward(input)(0, 0);
   CHECK(y[1] == Approx(batch.reward[1] + 0.95 * std::min(q1, q2)).epsilon(1e-12));
+}
+
+TEST_CASE("TD3 target of an n-step transition bootstraps with gamma^n", "[agents][td3]") {
+  Td3Config config = Small();
+  config.target_noise = 0.0;
+  config.gamma = 0.9;
+  Td3<double> td3(4, 3, config, 5);
+  Rng rng(6);
+  TransitionBatch<double> batch = RandomBatch(4, 3, 3, rng);
+  for (int k = 1; k < 3; ++k) batch.next_observation.col(k) = batch.next_observation.col(0);
+  batch.terminated.setZero();
+  batch.horizon << 1, 3, 7;
+  const Eigen::VectorXd y = td3.ComputeTargets(batch);
+  const Eigen::VectorXd q = (y - batch.reward).array() / Eigen::Array3d(0.9, 0.729, 0.4782969);
+  CHECK(q[1] == Approx(q[0]).epsilon(1e-12));
+  CHECK(q[2] == Approx(q[0]).epsilon(1e-12));
 }
 
 TEST_CASE("TD3 target smoothing noise is clipped and the action stays in bounds", "[agents][td3]") {

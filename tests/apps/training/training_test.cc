@@ -260,6 +260,14 @@ TEST_CASE("A run killed at any moment resumes to the same results", "[apps][trai
   CHECK(Run({"train", "--out", (dir / "killed").string(), "--resume", "--seed", "3"}) == 1);
 }
 
+TEST_CASE("A TD3 run with goal relabeling and n-step returns resumes to the same results",
+          "[apps][training][slow]") {
+  const fs::path dir = Scratch("resume_relabel");
+  CheckKilledRunResumesIdentically(
+      dir, SmallConfig(dir, "kinematic", 12,
+                       "td3:\n  n_step: 3\nrelabel:\n  strategy: future\n  ratio: 2\n"));
+}
+
 // PPO with rollouts of 100 steps: checkpoints land mid-rollout. On ODE, so that episodes are
 // slow enough for the kill to land mid-run with these small networks.
 TEST_CASE("PPO and SSRL runs killed mid-way resume to the same results", "[apps][training][slow]") {

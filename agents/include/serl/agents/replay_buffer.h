@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -28,11 +29,14 @@ template <typename S>
 struct TransitionBatch {
   using Matrix = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
   using Vector = Eigen::Matrix<S, Eigen::Dynamic, 1>;
-  Matrix observation;                 // obs_dim × B
-  Matrix action;                      // act_dim × B
-  Vector reward;                      // B
-  Matrix next_observation;            // obs_dim × B
-  Vector terminated;                  // B, 1 where the episode ended in the goal set (no bootstrap)
+  Matrix observation;       // obs_dim × B
+  Matrix action;            // act_dim × B
+  Vector reward;            // B
+  Matrix next_observation;  // obs_dim × B
+  Vector terminated;        // B, 1 where the episode ended in the goal set (no bootstrap)
+  // B, the steps n between observation and next_observation (reward is their discounted
+  // sum): the target bootstraps with γⁿ.
+  Eigen::Matrix<std::uint8_t, Eigen::Dynamic, 1> horizon;
   Vector weight;                      // B, importance-sampling weights (1 for uniform replay)
   std::vector<std::int64_t> indices;  // where each column came from, for UpdatePriorities
 
@@ -53,10 +57,13 @@ class ReplayBuffer {
 
   ReplayBuffer(int obs_dim, int act_dim, const ReplayConfig& config, std::uint64_t seed);
 
-  // `truncated` is kept for bookkeeping; only `terminated` stops the bootstrap.
+  // `truncated` is kept for bookkeeping; only `terminated` stops the bootstrap. `horizon`: the
+  // steps from observation to next_observation (n-step returns), 1 to kMaxHorizon.
+  static constexpr int kMaxHorizon = 255;
   template <typename O, typename A, typename N>
   void Add(const Eigen::MatrixBase<O>& observation, const Eigen::MatrixBase<A>& action, S reward,
-           const Eigen::MatrixBase<N>& next_observation, bool terminated, bool truncated);
+           const Eigen::MatrixBase<N>& next_observation, bool terminated, bool truncated,
+           int horizon = 1);
 
   // Fills `batch` (resized to B once) with B transitions; requires size() > 0.
   void Sample(int batch_size, TransitionBatch<S>* batch);
@@ -89,6 +96,7 @@ class ReplayBuffer {
   Matrix next_observations_;
   Eigen::Matrix<std::uint8_t, Eigen::Dynamic, 1> terminated_;
   Eigen::Matrix<std::uint8_t, Eigen::Dynamic, 1> truncated_;
+  Eigen::Matrix<std::uint8_t, Eigen::Dynamic, 1> horizons_;
   std::int64_t next_{0};
   std::int64_t size_{0};
   std::optional<SumTree> tree_;  // holds p_i^α when prioritized
@@ -106,7 +114,7 @@ struct ReplayBuffer<S>::State {
   std::string rng;
   Matrix observations, actions, next_observations;  // first `size` columns
   Vector rewards;
-  std::vector<std::uint8_t> terminated, truncated;
+  std::vector<std::uint8_t> terminated, truncated, horizons;
   std::vector<double> tree_leaves;  // p_i^α per stored transition (prioritized only)
 };
 
@@ -120,13 +128,14 @@ template <typename O, typename A, typename N>
 void ReplayBuffer<S>::Add(const Eigen::MatrixBase<O>& observation,
                           const Eigen::MatrixBase<A>& action, S reward,
                           const Eigen::MatrixBase<N>& next_observation, bool terminated,
-                          bool truncated) {
+                          bool truncated, int horizon) {
   observations_.col(next_) = observation.template cast<S>();
   actions_.col(next_) = action.template cast<S>();
   rewards_[next_] = reward;
   next_observations_.col(next_) = next_observation.template cast<S>();
   terminated_[next_] = terminated ? 1 : 0;
   truncated_[next_] = truncated ? 1 : 0;
+  horizons_[next_] = static_cast<std::uint8_t>(std::clamp(horizon, 1, kMaxHorizon));
   if (tree_) SetPriority(next_, max_priority_);
   next_ = (next_ + 1) % config_.capacity;
   size_ = std::min(size_ + 1, config_.capacity);

@@ -28,6 +28,9 @@ struct Td3Config {
   // this (policy_delay = 125) or the period of training in environment steps; the training
   // loop has the other key. TD3's own default is 2.
   int policy_delay{2};
+  // n-step returns (Sutton & Barto §7.1): the training loop stores Σ_{k<n} γ^k r_{t+k} with
+  // s_{t+n}, and the target bootstraps with γⁿ. 1: TD3's one-step target.
+  int n_step{1};
   double target_noise{0.2};       // σ of target policy smoothing (TD3 paper)
   double target_noise_clip{0.5};  // its clip (TD3 paper)
   // The actor's last layer starts at zero, so that its first actions are 0: for residual RL,
@@ -80,7 +83,8 @@ class Td3 {
   const Vector& td_errors() const { return td_errors_; }
 
   // The pieces of Update, public so that tests can check them against finite differences.
-  // y = r + γ (1 − terminated) min_k Q'_k(s', clip(π'(s') + clip(ε, −c, c), −1, 1)).
+  // y = r + γⁿ (1 − terminated) min_k Q'_k(s', clip(π'(s') + clip(ε, −c, c), −1, 1)), n the
+  // column's horizon.
   const Vector& ComputeTargets(const TransitionBatch<S>& batch);
   // L = (1/B) Σ_i w_i [(Q1_i − y_i)² + (Q2_i − y_i)²]; adds dL/dθ to both critics'
   // gradients (zero after every Update).
@@ -148,6 +152,8 @@ class Td3 {
   Matrix critic_input_;  // [s; a], (obs + act) × B
   Matrix next_action_;
   Vector targets_;
+  Vector discounts_;  // γⁿ per column
+  std::array<S, ReplayBuffer<S>::kMaxHorizon + 1> gamma_powers_{};
   Vector td_errors_;
   std::array<Matrix, 2> grad_q_;   // 1 × B per critic
   std::array<Vector, 2> half_td_;  // |δ_k| / 2 per critic

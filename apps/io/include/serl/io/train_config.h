@@ -68,6 +68,21 @@ struct ResidualConfig {
   bool Validate(std::string* error) const;
 };
 
+// Goal relabeling (Andrychowicz et al. 2017, HER; docs/algorithms.md "Goal relabeling"): at an
+// episode's end, each of its steps is stored again toward goals the robot reached in that
+// episode: `ratio` goals, each the pose after a random later step (future), or the one pose it
+// ended at (final, one copy). TD3 only, and not with residual control.
+enum class RelabelStrategy { kNone, kFuture, kFinal };
+std::string_view ToString(RelabelStrategy strategy);
+bool Parse(std::string_view name, RelabelStrategy* strategy);
+
+struct RelabelConfig {
+  RelabelStrategy strategy{RelabelStrategy::kNone};
+  int ratio{4};  // HER's k, for future
+
+  bool Validate(std::string* error) const;
+};
+
 // The learning algorithm of a run (docs/algorithms.md): the paper's TD3, or the baselines of
 // its Fig. 3. The Difficulty Manager and the noise apply to all three.
 enum class Algorithm { kTd3, kPpo, kSsrl };
@@ -95,6 +110,7 @@ struct TrainConfig {
   PpoConfig ppo;
   SsrlConfig ssrl;
   ReplayConfig replay;
+  RelabelConfig relabel;
   NoiseConfig noise;
   GoalGeneratorConfig goals;
   EvaluatorConfig evaluator;

@@ -78,10 +78,11 @@ class Learner {
   std::int64_t diagnostics_{0};
 };
 
-// The learner of config.algorithm; seeds from the run's seed.
-std::unique_ptr<Learner> MakeLearner(const TrainConfig& config, int obs_dim);
+// The learner of config.algorithm for `env` (which it may read, e.g. for goal relabeling, and
+// must outlive it); seeds from the run's seed.
+std::unique_ptr<Learner> MakeLearner(const TrainConfig& config, const PoseRegulationEnv& env);
 
-std::unique_ptr<Learner> MakeTd3Learner(const TrainConfig& config, int obs_dim);
+std::unique_ptr<Learner> MakeTd3Learner(const TrainConfig& config, const PoseRegulationEnv& env);
 std::unique_ptr<Learner> MakePpoLearner(const TrainConfig& config, int obs_dim);
 std::unique_ptr<Learner> MakeSsrlLearner(const TrainConfig& config, int obs_dim);
 

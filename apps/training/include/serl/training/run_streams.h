@@ -10,7 +10,8 @@ enum Stream : std::uint64_t {
   kReplayStream,
   kExploreStream,
   kGoalStream,
-  kEvalStream
+  kEvalStream,
+  kRelabelStream
 };
 
 // The seed of one stream, from the run's seed (SplitMix64 of seed and stream number), so that
