@@ -11,7 +11,7 @@ serl_packages=(
   libeigen3-dev libceres-dev libnlopt-cxx-dev libode-dev
   libboost-dev libboost-program-options-dev libboost-math-dev
   catch2 libyaml-cpp-dev libbenchmark-dev gnuplot-nox
-  libopenmpi-dev openmpi-bin
+  libopenmpi-dev openmpi-bin slurm-wlm munge
   python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest
 )
 

@@ -90,6 +90,12 @@ if(TARGET serl_python)
     ENVIRONMENT "PYTHONPATH=${SERL_PYTHON_DIR};SERL_TEST_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
 endif()
 
+# A 2-task sweep under srun --mpi=pmix on a one-node Slurm cluster the test starts and stops
+# (tests/slurm/srun_sweep.sh; skipped unless root, since slurmd must be).
+add_test(NAME slurm_srun_sweep
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/srun_sweep.sh $<TARGET_FILE:serl>)
+set_tests_properties(slurm_srun_sweep PROPERTIES LABELS "slurm" SKIP_RETURN_CODE 77 TIMEOUT 300)
+
 # The installed package, used by another project (tests/install/consumer).
 add_test(NAME install_package
          COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
