@@ -30,6 +30,7 @@ MovingAverages TrainingCurve(const fs::path& run, int window) {
       returns.pop_front();
     }
     curve.episode.push_back(t.Number(k, "episode"));
+    curve.env_steps.push_back(t.Number(k, "env_steps"));
     curve.success.push_back(sum_s / success.size());
     curve.ret.push_back(sum_r / returns.size());
   }
@@ -71,12 +72,13 @@ namespace {
 
 std::string Name(const fs::path& run) { return run.filename().string(); }
 
-// "episode success return" lines of the run's moving averages.
+// "episode success return env_steps" lines of the run's moving averages.
 std::string LearningCurveData(const fs::path& run, int window) {
   const MovingAverages curve = TrainingCurve(run, window);
   std::ostringstream out;
   for (std::size_t k = 0; k < curve.episode.size(); ++k)
-    out << curve.episode[k] << " " << curve.success[k] << " " << curve.ret[k] << "\n";
+    out << curve.episode[k] << " " << curve.success[k] << " " << curve.ret[k] << " "
+        << curve.env_steps[k] << "\n";
   return out.str();
 }
 
@@ -88,11 +90,12 @@ void RenderRunFigures(const std::vector<fs::path>& dirs, const std::string& out,
   fs::create_directories(data);
 
   std::ostringstream gp;
-  gp << "set terminal pngcairo size 1200,800 font ',11' noenhanced\nset grid\nset key outside "
-        "right\n";
-  // Learning curve: success and return, one line per run.
+  const std::string terminal = "set terminal pngcairo size 1200,800 font ',11' noenhanced\n";
+  gp << terminal << "set grid\nset key outside right\n";
+  // Learning curve: success and return against episodes, success against environment steps,
+  // one line per run.
   {
-    std::ostringstream success, returns;
+    std::ostringstream success, returns, by_steps;
     for (std::size_t r = 0; r < dirs.size(); ++r) {
       const std::string file = (data / (Name(dirs[r]) + "_curve.dat")).string();
       WriteFileAtomically(file, LearningCurveData(dirs[r], window));
@@ -100,14 +103,21 @@ void RenderRunFigures(const std::vector<fs::path>& dirs, const std::string& out,
               << GnuplotQuoted(Name(dirs[r]));
       returns << (r ? ", " : "plot ") << GnuplotQuoted(file) << " using 1:3 with lines lw 2 title "
               << GnuplotQuoted(Name(dirs[r]));
+      by_steps << (r ? ", " : "plot ") << GnuplotQuoted(file)
+               << " using ($4/1000):2 with lines lw 2 title " << GnuplotQuoted(Name(dirs[r]));
     }
-    gp << "set output " << GnuplotQuoted(out + "/learning_curve.png") << "\n"
-       << "set multiplot layout 2,1 title 'Training (moving average over " << window
+    gp << "set terminal pngcairo size 1200,1100 font ',11' noenhanced\n"
+       << "set output " << GnuplotQuoted(out + "/learning_curve.png") << "\n"
+       << "set multiplot layout 3,1 title 'Training (moving average over " << window
        << " episodes)'\n"
-       << "set ylabel 'success (%)'\nset yrange [0:100]\n"
+       << "set ylabel 'success (%)'\nset yrange [0:100]\nset xlabel 'episode'\n"
        << success.str() << "\n"
-       << "set ylabel 'return'\nset yrange [*:*]\nset xlabel 'episode'\n"
-       << returns.str() << "\nunset multiplot\nunset xlabel\n";
+       << "set ylabel 'return'\nset yrange [*:*]\n"
+       << returns.str() << "\n"
+       << "set ylabel 'success (%)'\nset yrange [0:100]\n"
+       << "set xlabel 'environment steps (thousands; 1000 steps = 50 s of robot time)'\n"
+       << by_steps.str() << "\nunset multiplot\nunset xlabel\nset yrange [*:*]\n"
+       << terminal;
   }
   // Fig. 4a: evaluations per agent.
   {

@@ -109,38 +109,80 @@ std::string Fig3(const std::vector<SweepMember>& members, const fs::path& data, 
   return any ? gp.str() : "";
 }
 
-// Fig. 4b over seeds: the test success of the best model saved up to each episode.
+// A saved model's test success (%), and when it was saved: episode and environment steps.
+struct TestedModel {
+  double episode, env_steps, success;
+};
+
+std::vector<TestedModel> TestedModels(const SweepMember& run) {
+  const fs::path tests = run.dir / "tests.csv";
+  if (!fs::exists(tests)) return {};
+  const CsvTable t = CsvTable::Read(tests.string());
+  const MovingAverages curve = TrainingCurve(run.dir, 1);  // episode k's steps at index k − 1
+  std::vector<TestedModel> models;
+  for (std::size_t k = 0; k < t.rows(); ++k) {
+    const double episode = t.Number(k, "episode");
+    const auto index = static_cast<std::size_t>(std::max(1.0, episode)) - 1;
+    const double steps = index < curve.env_steps.size() ? curve.env_steps[index] : 0.0;
+    models.push_back({episode, steps, 100 * t.Number(k, "success_rate")});
+  }
+  return models;
+}
+
+// Fig. 4b over seeds: the test success of the best model saved up to each episode (left) and
+// up to each number of environment steps (right, on the grid of the seeds' common range).
 std::string Fig4b(const std::vector<SweepMember>& members, const fs::path& data,
                   const std::string& png) {
   const std::vector<Group> groups = Groups(members, IsTd3);
-  std::ostringstream plot;
+  std::ostringstream by_episode, by_steps;
   for (std::size_t g = 0; g < groups.size(); ++g) {
-    std::vector<std::vector<std::pair<double, double>>> seeds;
+    std::vector<std::vector<TestedModel>> tested;
+    double last_steps = INFINITY;  // the shortest seed's steps
     for (const SweepMember* run : groups[g].runs) {
-      const fs::path tests = run->dir / "tests.csv";
-      if (!fs::exists(tests)) continue;
-      const CsvTable t = CsvTable::Read(tests.string());
-      std::vector<std::pair<double, double>> s;
-      for (int e = 0; e <= run->config.episodes; e += 10) {
-        double best = 0.0;  // no model saved yet
-        for (std::size_t k = 0; k < t.rows(); ++k)
-          if (t.Number(k, "episode") <= e) best = std::max(best, 100 * t.Number(k, "success_rate"));
-        s.emplace_back(e, best);
-      }
-      seeds.push_back(std::move(s));
+      std::vector<TestedModel> models = TestedModels(*run);
+      if (models.empty()) continue;
+      const MovingAverages curve = TrainingCurve(run->dir, 1);
+      last_steps = std::min(last_steps, curve.env_steps.empty() ? 0.0 : curve.env_steps.back());
+      tested.push_back(std::move(models));
     }
-    if (seeds.empty()) continue;
-    const std::string file = (data / (groups[g].name + "_best_test_band.dat")).string();
-    WriteFileAtomically(file, BandData(seeds));
-    plot << (plot.tellp() > 0 ? ", " : "plot ")
-         << BandPlot(file, Title(groups[g]), static_cast<int>(g));
+    if (tested.empty()) continue;
+    auto best_until = [](const std::vector<TestedModel>& models, double TestedModel::*axis,
+                         double x) {
+      double best = 0.0;  // no model saved yet
+      for (const TestedModel& m : models)
+        if (m.*axis <= x) best = std::max(best, m.success);
+      return best;
+    };
+    std::vector<std::vector<std::pair<double, double>>> episodes, steps;
+    const int max_episodes = groups[g].runs.front()->config.episodes;
+    const double step_grid = std::max(1.0, last_steps / 100.0);
+    for (const std::vector<TestedModel>& models : tested) {
+      std::vector<std::pair<double, double>> e, s;
+      for (int x = 0; x <= max_episodes; x += 10)
+        e.emplace_back(x, best_until(models, &TestedModel::episode, x));
+      for (double x = 0; x <= last_steps; x += step_grid)
+        s.emplace_back(x / 1000.0, best_until(models, &TestedModel::env_steps, x));
+      episodes.push_back(std::move(e));
+      steps.push_back(std::move(s));
+    }
+    const std::string name = groups[g].name;
+    const std::string episode_file = (data / (name + "_best_test_band.dat")).string();
+    const std::string steps_file = (data / (name + "_best_test_steps_band.dat")).string();
+    WriteFileAtomically(episode_file, BandData(episodes));
+    WriteFileAtomically(steps_file, BandData(steps));
+    by_episode << (by_episode.tellp() > 0 ? ", " : "plot ")
+               << BandPlot(episode_file, Title(groups[g]), static_cast<int>(g));
+    by_steps << (by_steps.tellp() > 0 ? ", " : "plot ")
+             << BandPlot(steps_file, Title(groups[g]), static_cast<int>(g));
   }
-  if (plot.tellp() == 0) return "";
+  if (by_episode.tellp() == 0) return "";
   return "set output " + GnuplotQuoted(png) +
-         "\nset title 'Test success of the best model saved so far, mean and min-max band over "
-         "seeds (Fig. 4b)'\nset xlabel 'episode'\nset ylabel 'test200 success (%)'\n"
-         "set yrange [0:100]\nset key outside right\n" +
-         plot.str() + "\nset yrange [*:*]\nunset title\n";
+         "\nset multiplot layout 1,2 title 'Test success of the best model saved so far, mean "
+         "and min-max band over seeds (Fig. 4b)'\nset ylabel 'test200 success (%)'\n"
+         "set yrange [0:100]\nset key inside right bottom\nset xlabel 'episode'\n" +
+         by_episode.str() +
+         "\nset xlabel 'environment steps (thousands; 1000 steps = 50 s of robot time)'\n" +
+         by_steps.str() + "\nunset multiplot\nset key outside right\nset yrange [*:*]\n";
 }
 
 // Fig. 5 over seeds: CCDFs of the best models' final distances, every seed's goals pooled.

@@ -80,6 +80,26 @@ TEST_CASE(
     REQUIRE(fs::exists(dir / "figures" / png));
     CHECK(fs::file_size(dir / "figures" / png) > 1000);
   }
+  // Fig. 4b against environment steps too: a band per group on a grid in thousands of steps
+  // that ends within the shortest seed's steps.
+  const std::string steps_band =
+      ReadFile((dir / "figures/data/ours_best_test_steps_band.dat").string());
+  std::istringstream rows(steps_band);
+  double x = 0, mean = 0, lo = 0, hi = 0, last_x = -1;
+  int points = 0;
+  while (rows >> x >> mean >> lo >> hi) {
+    CHECK(x > last_x);
+    CHECK((lo <= mean && mean <= hi && hi <= 100));
+    last_x = x;
+    ++points;
+  }
+  CHECK(points > 10);
+  double fewest_steps = INFINITY;
+  for (const char* run : {"ours_s1", "ours_s2"}) {
+    const CsvTable episodes = CsvTable::Read((out / run / "episodes.csv").string());
+    fewest_steps = std::min(fewest_steps, episodes.Number(episodes.rows() - 1, "env_steps"));
+  }
+  CHECK(last_x * 1000 <= fewest_steps);
   // Sweep and run directories do not mix.
   CHECK(RunPlot({out.string(), (out / "bl_s1").string(), "--out", (dir / "f2").string()}) != 0);
   fs::remove_all(dir);

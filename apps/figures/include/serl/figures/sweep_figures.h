@@ -26,12 +26,12 @@ bool IsSweepDirectory(const std::filesystem::path& dir);
 // (in the order first seen) and seed; throws ConfigError when there is none.
 std::vector<SweepMember> FindSweepMembers(const std::vector<std::filesystem::path>& sweeps);
 
-// The paper's figures over seeds, as PNG in `out` (docs/commands.md "plot", docs/sweeps.md): fig3_algorithms.png
-// (training success and return vs episode, mean and min–max band over seeds, without and with
-// the tools, every algorithm), fig4a_evaluations.png (every evaluation of every TD3 run),
-// fig4b_test_success.png (test success of the best model saved so far, mean and band per TD3
-// group), fig5_ccdf.png (CCDFs of the final distances of the best models, seeds pooled, per
-// TD3 group). Returns the file names written.
+// The paper's figures over seeds, as PNG in `out` (docs/commands.md "plot", docs/sweeps.md):
+// fig3_algorithms.png (training success and return vs episode, mean and min–max band over seeds,
+// without and with the tools, every algorithm), fig4a_evaluations.png (every evaluation of every
+// TD3 run), fig4b_test_success.png (test success of the best model saved so far, mean and band per
+// TD3 group), fig5_ccdf.png (CCDFs of the final distances of the best models, seeds pooled, per TD3
+// group). Returns the file names written.
 std::vector<std::string> RenderSweepFigures(const std::vector<SweepMember>& members,
                                             const std::filesystem::path& out, int window);
 
