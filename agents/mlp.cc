@@ -8,8 +8,8 @@
 namespace serl {
 
 template <typename S>
-Mlp<S>::Mlp(std::vector<int> sizes, OutputActivation output)
-    : sizes_(std::move(sizes)), output_(output) {
+Mlp<S>::Mlp(std::vector<int> sizes, OutputActivation output, HiddenNorm norm)
+    : sizes_(std::move(sizes)), output_(output), norm_(norm) {
   if (sizes_.size() < 2) throw std::invalid_argument("Mlp: needs at least input and output sizes");
   Eigen::Index offset = 0;
   for (int l = 0; l < layers(); ++l) {
@@ -21,11 +21,23 @@ Mlp<S>::Mlp(std::vector<int> sizes, OutputActivation output)
     offset += align(static_cast<Eigen::Index>(sizes_[l]) * sizes_[l + 1]);
     bias_offset_.push_back(offset);
     offset += align(sizes_[l + 1]);
+    gain_offset_.push_back(offset);
+    shift_offset_.push_back(offset);
+    if (Normalizes(l)) {
+      offset += align(sizes_[l + 1]);
+      shift_offset_.back() = offset;
+      offset += align(sizes_[l + 1]);
+    }
   }
   params_ = Vector::Zero(offset);
   grads_ = Vector::Zero(offset);
   activations_.resize(sizes_.size());
   deltas_.resize(sizes_.size());
+  normalized_.resize(sizes_.size());
+  norm_deltas_.resize(sizes_.size());
+  inverse_std_.resize(sizes_.size());
+  for (int l = 0; l < layers(); ++l)
+    if (Normalizes(l)) NormGain(l).setOnes();
 }
 
 template <typename S>
@@ -37,6 +49,10 @@ void Mlp<S>::InitPyTorchDefault(Rng& rng) {
     for (Eigen::Index k = 0; k < W.size(); ++k) W.data()[k] = draw();
     auto b = Bias(l);
     for (Eigen::Index k = 0; k < b.size(); ++k) b[k] = draw();
+    if (Normalizes(l)) {
+      NormGain(l).setOnes();
+      NormShift(l).setZero();
+    }
   }
 }
 
@@ -56,12 +72,27 @@ Eigen::Map<typename Mlp<S>::Vector> Mlp<S>::Bias(int layer) {
 }
 
 template <typename S>
+Eigen::Map<typename Mlp<S>::Vector> Mlp<S>::NormGain(int layer) {
+  return Eigen::Map<Vector>(params_.data() + gain_offset_[layer], sizes_[layer + 1]);
+}
+
+template <typename S>
+Eigen::Map<typename Mlp<S>::Vector> Mlp<S>::NormShift(int layer) {
+  return Eigen::Map<Vector>(params_.data() + shift_offset_[layer], sizes_[layer + 1]);
+}
+
+template <typename S>
 void Mlp<S>::PrepareBatch(Eigen::Index batch) {
   batch_ = batch;
   if (activations_[0].cols() >= batch) return;
   for (std::size_t l = 0; l < sizes_.size(); ++l) {
     activations_[l].resize(sizes_[l], batch);
     deltas_[l].resize(sizes_[l], batch);
+    if (l > 0 && Normalizes(static_cast<int>(l) - 1)) {
+      normalized_[l].resize(sizes_[l], batch);
+      norm_deltas_[l].resize(sizes_[l], batch);
+      inverse_std_[l].resize(batch);
+    }
   }
 }
 
@@ -73,7 +104,9 @@ void Mlp<S>::ForwardLayerRows(int layer, int lane) {
   z.noalias() =
       Weight(layer).middleRows(rows.begin, rows.size()) * activations_[layer].leftCols(batch_);
   z.colwise() += Bias(layer).segment(rows.begin, rows.size());
-  if (layer + 1 < layers()) {
+  if (Normalizes(layer)) {
+    // NormalizeLayer applies the ReLU after the normalization.
+  } else if (layer + 1 < layers()) {
     z = z.cwiseMax(S(0));
   } else if (output_ == OutputActivation::kTanh) {
     z = z.array().tanh();
@@ -92,6 +125,44 @@ void Mlp<S>::BackpropagateLayerRows(int layer, int lane) {
   if (layer > 0) {
     const auto a_in = activations_[layer].leftCols(batch_).middleRows(rows.begin, rows.size());
     delta_in = (a_in.array() > S(0)).select(delta_in.array(), S(0)).matrix();
+  }
+}
+
+template <typename S>
+void Mlp<S>::NormalizeLayer(int layer) {
+  const Eigen::Index out = layer + 1;
+  auto z = activations_[out].leftCols(batch_);
+  auto x_hat = normalized_[out].leftCols(batch_);
+  const S n = static_cast<S>(sizes_[out]);
+  for (Eigen::Index c = 0; c < batch_; ++c) {
+    const S mean = z.col(c).sum() / n;
+    x_hat.col(c) = z.col(c).array() - mean;
+    const S variance = x_hat.col(c).squaredNorm() / n;
+    const S inverse_std = S(1) / std::sqrt(variance + S(kNormEpsilon));
+    x_hat.col(c) *= inverse_std;
+    inverse_std_[out][c] = inverse_std;
+  }
+  const auto g = NormGain(layer).array();
+  const auto s = NormShift(layer).array();
+  z = ((x_hat.array().colwise() * g).colwise() + s).cwiseMax(S(0)).matrix();
+}
+
+template <typename S>
+void Mlp<S>::BackpropagateNorm(int layer) {
+  // With u = g ⊙ ẑ + s and ẑ = (z − μ)/σ over the n units of a sample:
+  // δẑ = g ⊙ δu, δz = (δẑ − mean(δẑ) − ẑ mean(δẑ ⊙ ẑ)) / σ.
+  const Eigen::Index out = layer + 1;
+  auto delta = deltas_[out].leftCols(batch_);
+  norm_deltas_[out].leftCols(batch_) = delta;  // δu, for dL/dg and dL/ds
+  const auto x_hat = normalized_[out].leftCols(batch_);
+  delta = (delta.array().colwise() * NormGain(layer).array()).matrix();
+  const S n = static_cast<S>(sizes_[out]);
+  for (Eigen::Index c = 0; c < batch_; ++c) {
+    const S mean_delta = delta.col(c).sum() / n;
+    const S mean_projection = delta.col(c).dot(x_hat.col(c)) / n;
+    delta.col(c) =
+        inverse_std_[out][c] *
+        (delta.col(c).array() - mean_delta - x_hat.col(c).array() * mean_projection).matrix();
   }
 }
 
@@ -122,8 +193,18 @@ void Mlp<S>::AccumulateParameterGradients(int lane) {
           .middleCols(columns.begin, columns.size())
           .noalias() += delta * inputs.transpose();
     }
-    if (with_bias)
+    if (with_bias) {
       Eigen::Map<Vector>(grads_.data() + bias_offset_[l], rows) += delta.rowwise().sum();
+      if (Normalizes(l)) {  // dL/dg = Σ_batch δu ⊙ ẑ, dL/ds = Σ_batch δu
+        const auto delta_u = norm_deltas_[l + 1].leftCols(batch_);
+        Eigen::Map<Vector>(grads_.data() + gain_offset_[l], rows) +=
+            (delta_u.array() * normalized_[l + 1].leftCols(batch_).array())
+                .matrix()
+                .rowwise()
+                .sum();
+        Eigen::Map<Vector>(grads_.data() + shift_offset_[l], rows) += delta_u.rowwise().sum();
+      }
+    }
   }
 }
 

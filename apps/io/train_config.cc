@@ -173,6 +173,7 @@ void VisitTrainConfig(ConfigVisitor& v, TrainConfig* c) {
     v.Field("target_noise", &t.target_noise);
     v.Field("target_noise_clip", &t.target_noise_clip);
     v.Field("n_step", &t.n_step);
+    v.Field("critic_layer_norm", &t.critic_layer_norm);
     v.Field("actor_zero_last_layer", &t.actor_zero_last_layer);
   });
   v.Section("ppo", [&] {

@@ -19,9 +19,14 @@ Eigen::MatrixXd RandomMatrix(int rows, int cols, Rng& rng) {
 
 TEST_CASE("MLP backward agrees with central finite differences", "[agents][mlp]") {
   const OutputActivation output = GENERATE(OutputActivation::kLinear, OutputActivation::kTanh);
+  const HiddenNorm norm = GENERATE(HiddenNorm::kNone, HiddenNorm::kLayerNorm);
   Rng rng(1);
-  Mlp<double> net({5, 16, 9, 3}, output);
+  Mlp<double> net({5, 16, 9, 3}, output, norm);
   net.InitPyTorchDefault(rng);
+  for (int l = 0; l < 2 && norm == HiddenNorm::kLayerNorm; ++l) {  // away from g = 1, s = 0
+    for (double& g : net.NormGain(l)) g = 0.5 + Uniform01(rng);
+    for (double& s : net.NormShift(l)) s = 0.4 * Uniform01(rng) - 0.2;
+  }
   Eigen::MatrixXd x = RandomMatrix(5, 7, rng);
   const Eigen::MatrixXd c = RandomMatrix(3, 7, rng);  // L = Σ c ⊙ y, so dL/dy = c
   auto loss = [&] { return (net.Forward(x).array() * c.array()).sum(); };
@@ -36,6 +41,28 @@ TEST_CASE("MLP backward agrees with central finite differences", "[agents][mlp]"
     return loss();
   };
   CHECK(RelativeError(grad_x.reshaped(), NumericalGradient(x_flat, loss_of_x)) < 1e-5);
+}
+
+TEST_CASE("A layer-normalized MLP ignores the scale and offset of a layer's affine map",
+          "[agents][mlp]") {
+  Rng rng(4);
+  Mlp<double> net({4, 12, 8, 2}, OutputActivation::kLinear, HiddenNorm::kLayerNorm);
+  net.InitPyTorchDefault(rng);
+  CHECK(net.parameter_count() >
+        Mlp<double>({4, 12, 8, 2}, OutputActivation::kLinear).parameter_count());
+  const Eigen::MatrixXd x = RandomMatrix(4, 5, rng);
+  const Eigen::MatrixXd y = net.Forward(x);
+  // z → 3 z + 2 (one offset for all units): (z − μ)/σ is unchanged, up to LayerNorm's ε.
+  net.Weight(0) *= 3.0;
+  net.Bias(0) = 3.0 * net.Bias(0).array() + 2.0;
+  CHECK((net.Forward(x) - y).cwiseAbs().maxCoeff() < 1e-4);
+  // Without the normalization the output moves.
+  Mlp<double> plain({4, 12, 8, 2}, OutputActivation::kLinear);
+  Rng same(4);
+  plain.InitPyTorchDefault(same);
+  const Eigen::MatrixXd before = plain.Forward(x);
+  plain.Weight(0) *= 3.0;
+  CHECK((plain.Forward(x) - before).cwiseAbs().maxCoeff() > 1e-2);
 }
 
 TEST_CASE("MLP forward computes ReLU layers and the output activation", "[agents][mlp]") {

@@ -40,7 +40,9 @@ TransitionBatch<double> RandomBatch(int obs, int act, int batch, Rng& rng) {
 
 TEST_CASE("TD3 critic loss gradient agrees with finite differences", "[agents][td3]") {
   Rng rng(1);
-  Td3<double> td3(4, 3, Small(), 2);
+  Td3Config config = Small();
+  config.critic_layer_norm = GENERATE(false, true);
+  Td3<double> td3(4, 3, config, 2);
   const TransitionBatch<double> batch = RandomBatch(4, 3, 9, rng);
   const Eigen::VectorXd y = td3.ComputeTargets(batch);  // held fixed, as a stop-gradient
   for (int k = 0; k < 2; ++k) {
@@ -56,7 +58,9 @@ TEST_CASE("TD3 critic loss gradient agrees with finite differences", "[agents][t
 
 TEST_CASE("TD3 actor loss gradient agrees with finite differences", "[agents][td3]") {
   Rng rng(3);
-  Td3<double> td3(4, 3, Small(), 4);
+  Td3Config config = Small();
+  config.critic_layer_norm = GENERATE(false, true);  // dQ/da through a normalized critic
+  Td3<double> td3(4, 3, config, 4);
   const TransitionBatch<double> batch = RandomBatch(4, 3, 9, rng);
   td3.ActorLoss(batch.observation);
   const Eigen::VectorXd analytic = td3.actor().gradients();
@@ -149,7 +153,9 @@ TEST_CASE("TD3 updates the actor and the targets every policy_delay critic updat
 }
 
 TEST_CASE("TD3 update does not allocate after its first call (paper sizes)", "[agents][td3]") {
-  Td3<float> td3(14, 12, Td3Config{}, 11);
+  Td3Config config;
+  config.critic_layer_norm = GENERATE(false, true);
+  Td3<float> td3(14, 12, config, 11);
   ReplayBuffer<float> replay(14, 12, ReplayConfig{}, 12);
   const Eigen::VectorXf obs = Eigen::VectorXf::Constant(14, 0.1f), act = Eigen::VectorXf::Zero(12);
   for (int k = 0; k < 64; ++k) replay.Add(obs, act, -1.0f, obs, k % 7 == 0, false);
@@ -170,7 +176,9 @@ TEST_CASE("TD3 update does not allocate after its first call (paper sizes)", "[a
 TEST_CASE("TD3 updates on two threads are the bits of one thread (paper sizes)",
           "[agents][td3][lanes]") {
   const int batch = GENERATE(32, 5);
-  Td3<float> one(22, 12, Td3Config{}, 11, 1), two(22, 12, Td3Config{}, 11, 2);
+  Td3Config config;
+  config.critic_layer_norm = GENERATE(false, true);
+  Td3<float> one(22, 12, config, 11, 1), two(22, 12, config, 11, 2);
   REQUIRE(two.threads() == 2);
   ReplayBuffer<float> replay(22, 12, ReplayConfig{}, 12);
   Rng rng(13);

@@ -11,11 +11,16 @@
 namespace serl {
 
 enum class OutputActivation { kLinear, kTanh };
+// What a hidden layer does between its affine map and its ReLU: nothing, or layer
+// normalization (Ba et al. 2016) with a learned gain and shift per unit.
+enum class HiddenNorm { kNone, kLayerNorm };
 
-// A fully connected network: ReLU hidden layers, linear or tanh output. A batch is a matrix
+// A fully connected network: ReLU hidden layers (optionally layer-normalized), linear or tanh
+// output. A batch is a matrix
 // with one sample per column (column-major, so each sample is contiguous).
 //
-// All parameters live in one contiguous vector (layer by layer: W_l column-major, then b_l), so
+// All parameters live in one contiguous vector (layer by layer: W_l column-major, then b_l, then
+// with layer normalization the gain g_l and shift s_l of each hidden layer), so
 // Adam and Polyak averaging are single vector operations. Forward/Backward keep workspaces for
 // the largest batch seen and do not allocate once it has been seen.
 template <typename S>
@@ -29,15 +34,23 @@ class Mlp {
   using Columns = Eigen::Block<Matrix, Eigen::Dynamic, Eigen::Dynamic, true>;
 
   // sizes = {inputs, hidden..., outputs}, at least two entries.
-  Mlp(std::vector<int> sizes, OutputActivation output);
+  Mlp(std::vector<int> sizes, OutputActivation output, HiddenNorm norm = HiddenNorm::kNone);
 
-  // PyTorch's nn.Linear default: W and b uniform in ±1/√fan_in.
+  // PyTorch's nn.Linear default: W and b uniform in ±1/√fan_in; layer norms start at g = 1,
+  // s = 0 (nn.LayerNorm's).
   void InitPyTorchDefault(Rng& rng);
 
   int inputs() const { return sizes_.front(); }
   int outputs() const { return sizes_.back(); }
   const std::vector<int>& sizes() const { return sizes_; }
   OutputActivation output_activation() const { return output_; }
+  HiddenNorm hidden_norm() const { return norm_; }
+  // Whether layer `layer`'s output is normalized: then, in the pieces below, NormalizeLayer
+  // follows its ForwardLayerRows, and BackpropagateNorm follows the BackpropagateLayerRows that
+  // produced its δ (that of layer + 1).
+  bool Normalizes(int layer) const {
+    return norm_ == HiddenNorm::kLayerNorm && layer + 1 < layers();
+  }
   Eigen::Index parameter_count() const { return params_.size(); }
 
   Vector& parameters() { return params_; }
@@ -64,10 +77,11 @@ class Mlp {
   // Forward and Backward in pieces that the two lanes of a LanePool run at once, each on its
   // share of a layer's rows (so each lane reads only its share of the weights: at small
   // batches, reading and packing the weights is what a product costs) and, for the weight
-  // gradients, of their columns. Each piece computes exactly the bits of the whole call. In order: SetInput (it alone may allocate), then
-  // ForwardLayerRows(l, lane) for l = 0, 1, ... with both lanes of a layer done before the
-  // next; SetOutputGradient, then BackpropagateLayerRows(l, lane) from the top layer down to 1
-  // (to 0 for dL/dx); AccumulateParameterGradients(lane) once the deltas are complete.
+  // gradients, of their columns. Each piece computes exactly the bits of the whole call. In order:
+  // SetInput (it alone may allocate), then ForwardLayerRows(l, lane) for l = 0, 1, ... with both
+  // lanes of a layer done before the next; SetOutputGradient, then BackpropagateLayerRows(l, lane)
+  // from the top layer down to 1 (to 0 for dL/dx); AccumulateParameterGradients(lane) once the
+  // deltas are complete.
   template <typename Derived>
   void SetInput(const Eigen::MatrixBase<Derived>& x);
   void ForwardLayerRows(int layer, int lane);
@@ -75,6 +89,11 @@ class Mlp {
   void SetOutputGradient(const Eigen::MatrixBase<Derived>& grad_y);
   // δ of layer `layer`'s inputs (W_lᵀ δ_{l+1}, masked by ReLU' below the input layer).
   void BackpropagateLayerRows(int layer, int lane);
+  // Layer normalization needs every unit of a sample: these run whole, on one thread.
+  // z ← (z − mean z) / √(var z + ε) per sample, then ReLU(g ⊙ ẑ + s).
+  void NormalizeLayer(int layer);
+  // From δ of ReLU(g ⊙ ẑ + s)'s argument to δ of z (the layer-norm backward pass).
+  void BackpropagateNorm(int layer);
   void AccumulateParameterGradients(int lane);
   // The `lane` of the pieces above that means "every row" (what Forward and Backward use).
   static constexpr int kAllRows = -1;
@@ -86,6 +105,9 @@ class Mlp {
   MatrixMap Weight(int layer);
   ConstMatrixMap Weight(int layer) const;
   Eigen::Map<Vector> Bias(int layer);
+  Eigen::Map<Vector> NormGain(int layer);  // layers with Normalizes(layer) only
+  Eigen::Map<Vector> NormShift(int layer);
+  static constexpr double kNormEpsilon = 1e-5;  // nn.LayerNorm's
 
  private:
   // Lane `lane`'s rows of a layer of n units, split at a multiple of the matrix kernel's row
@@ -99,13 +121,18 @@ class Mlp {
 
   std::vector<int> sizes_;
   OutputActivation output_;
+  HiddenNorm norm_;
   std::vector<Eigen::Index> weight_offset_;  // per layer, into params_
   std::vector<Eigen::Index> bias_offset_;
+  std::vector<Eigen::Index> gain_offset_, shift_offset_;  // per normalized layer
   Vector params_;
   Vector grads_;
   // activations_[0] is the input copy, activations_[l] the output of layer l (post-activation).
   std::vector<Matrix> activations_;
   std::vector<Matrix> deltas_;  // dL/d(pre-activation) of each layer, then dL/dx in deltas_[0]
+  // Normalized layers, indexed as activations_: ẑ, δ of g ⊙ ẑ + s, and 1/σ per sample.
+  std::vector<Matrix> normalized_, norm_deltas_;
+  std::vector<Vector> inverse_std_;
   Eigen::Index batch_{0};
 };
 

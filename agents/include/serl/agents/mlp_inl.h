@@ -8,7 +8,10 @@ template <typename S>
 template <typename Derived>
 typename Mlp<S>::Columns Mlp<S>::Forward(const Eigen::MatrixBase<Derived>& x) {
   SetInput(x);
-  for (int l = 0; l < layers(); ++l) ForwardLayerRows(l, kAllRows);
+  for (int l = 0; l < layers(); ++l) {
+    ForwardLayerRows(l, kAllRows);
+    if (Normalizes(l)) NormalizeLayer(l);
+  }
   return Output();
 }
 
@@ -24,7 +27,10 @@ template <typename Derived>
 typename Mlp<S>::Columns Mlp<S>::Backward(const Eigen::MatrixBase<Derived>& grad_y, Want want) {
   SetOutputGradient(grad_y);
   const int lowest = want == Want::kParameters ? 1 : 0;
-  for (int l = layers() - 1; l >= lowest; --l) BackpropagateLayerRows(l, kAllRows);
+  for (int l = layers() - 1; l >= lowest; --l) {
+    BackpropagateLayerRows(l, kAllRows);
+    if (l > 0 && Normalizes(l - 1)) BackpropagateNorm(l - 1);
+  }
   if (want != Want::kInput) AccumulateParameterGradients(kAllRows);
   return InputGradient();
 }

@@ -12,8 +12,8 @@
 namespace serl {
 
 // The SSRL-style baseline (Zha et al. 2021, "Simplifying Deep Reinforcement Learning via
-// Self-Supervision", the paper's ref. [3]; docs/algorithms.md "SSRL-style"): no critic and no policy gradient.
-// Defaults: that paper's continuous-control values.
+// Self-Supervision", the paper's ref. [3]; docs/algorithms.md "SSRL-style"): no critic and no
+// policy gradient. Defaults: that paper's continuous-control values.
 struct SsrlConfig {
   std::vector<int> hidden{64, 64};
   AdamConfig optimizer{2.5e-4};

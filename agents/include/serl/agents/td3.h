@@ -33,6 +33,9 @@ struct Td3Config {
   int n_step{1};
   double target_noise{0.2};       // σ of target policy smoothing (TD3 paper)
   double target_noise_clip{0.5};  // its clip (TD3 paper)
+  // Layer normalization in the critics' hidden layers (as DroQ, Hiraoka et al. 2021): what keeps
+  // a critic stable when it is updated several times per environment step.
+  bool critic_layer_norm{false};
   // The actor's last layer starts at zero, so that its first actions are 0: for residual RL,
   // where 0 means "exactly the base controller" (Johannink et al. 2019).
   bool actor_zero_last_layer{false};
@@ -128,6 +131,7 @@ class Td3 {
       } else {
         net.ForwardLayerRows(l, Mlp<S>::kAllRows);
       }
+      if (net.Normalizes(l)) net.NormalizeLayer(l);
     }
   }
   void RunBackward(Mlp<S>& net, int lowest) {
@@ -137,6 +141,7 @@ class Td3 {
       } else {
         net.BackpropagateLayerRows(l, Mlp<S>::kAllRows);
       }
+      if (l > 0 && net.Normalizes(l - 1)) net.BackpropagateNorm(l - 1);
     }
   }
 
