@@ -18,7 +18,11 @@ bool Td3Config::Validate(std::string* error) const {
          CheckInRange(error, "policy_delay", policy_delay, 1, 1 << 20) &&
          CheckInRange(error, "n_step", n_step, 1, 100) &&
          CheckNonNegative(error, "target_noise", target_noise) &&
-         CheckNonNegative(error, "target_noise_clip", target_noise_clip);
+         CheckNonNegative(error, "target_noise_clip", target_noise_clip) &&
+         CheckInRange(error, "caps_temporal_weight", caps_temporal_weight, 0.0, 1e6) &&
+         CheckInRange(error, "caps_spatial_weight", caps_spatial_weight, 0.0, 1e6) &&
+         CheckPositive(error, "caps_spatial_sigma", caps_spatial_sigma) &&
+         CheckInRange(error, "caps_spatial_sigma", caps_spatial_sigma, 0.0, 10.0);
 }
 
 template <typename S>
@@ -122,7 +126,9 @@ Td3UpdateStats Td3<S>::Update(const TransitionBatch<S>& batch, UpdatePhases* pha
   });
   lap(UpdatePhases::kOptimizer);
   if (actor_update) {
-    stats.actor_loss = ActorLoss(batch.observation);
+    if (config_.caps_spatial_weight > 0.0) DrawSpatialNoise(batch.size());
+    stats.actor_loss = ActorLoss(batch);
+    stats.actor_q = last_actor_q_;
     lap(UpdatePhases::kActor);
     actor_adam_.BeginStep();
     const PolyakTarget<S> target{&actor_target_.parameters(), config_.tau};
@@ -133,6 +139,62 @@ Td3UpdateStats Td3<S>::Update(const TransitionBatch<S>& batch, UpdatePhases* pha
     stats.actor_updated = true;
   }
   return stats;
+}
+
+template <typename S>
+void Td3<S>::DrawSpatialNoise(Eigen::Index batch) {
+  spatial_noise_.resize(obs_dim_, batch);
+  for (Eigen::Index k = 0; k < spatial_noise_.size(); ++k)
+    spatial_noise_.data()[k] = static_cast<S>(config_.caps_spatial_sigma * StandardNormal(rng_));
+}
+
+template <typename S>
+double Td3<S>::ActorLoss(const TransitionBatch<S>& batch) {
+  const Eigen::Index b = batch.size();
+  const bool caps = config_.UsesCaps();
+  critic_input_.resize(obs_dim_ + act_dim_, b);  // no-op when the size is unchanged
+  actor_grad_q_.setConstant(1, b, S(-1.0 / static_cast<double>(b)));
+  if (caps) {
+    if (spatial_noise_.cols() != b) spatial_noise_.setZero(obs_dim_, b);  // λ_S = 0
+    actor_input_.resize(obs_dim_, 3 * b);
+    actor_input_.leftCols(b) = batch.observation;
+    actor_input_.middleCols(b, b) = batch.next_observation;
+    actor_input_.rightCols(b) = batch.observation + spatial_noise_;
+    actor_.SetInput(actor_input_);
+  } else {
+    actor_.SetInput(batch.observation);
+  }
+  RunForward(actor_);
+  critic_input_.topRows(obs_dim_) = batch.observation;
+  critic_input_.bottomRows(act_dim_) = actor_.Output().leftCols(b);
+  critic1_.SetInput(critic_input_);
+  RunForward(critic1_);
+  // The critic is only differentiated with respect to its input (dQ/da), never updated here.
+  critic1_.SetOutputGradient(actor_grad_q_);
+  RunBackward(critic1_, 0);
+  last_actor_q_ = static_cast<double>(critic1_.Output().sum()) / static_cast<double>(b);
+  double loss = -last_actor_q_;
+  if (!caps) {
+    actor_.SetOutputGradient(critic1_.InputGradient().bottomRows(act_dim_));
+  } else {
+    const auto actions = actor_.Output();
+    temporal_gap_ = actions.leftCols(b) - actions.middleCols(b, b);
+    spatial_gap_ = actions.leftCols(b) - actions.rightCols(b);
+    const double per_sample = 1.0 / static_cast<double>(b);
+    loss += per_sample * (config_.caps_temporal_weight * temporal_gap_.squaredNorm() +
+                          config_.caps_spatial_weight * spatial_gap_.squaredNorm());
+    const S wt = static_cast<S>(2.0 * config_.caps_temporal_weight * per_sample);
+    const S ws = static_cast<S>(2.0 * config_.caps_spatial_weight * per_sample);
+    actor_output_grad_.resize(act_dim_, 3 * b);
+    actor_output_grad_.leftCols(b) =
+        critic1_.InputGradient().bottomRows(act_dim_) + wt * temporal_gap_ + ws * spatial_gap_;
+    actor_output_grad_.middleCols(b, b) = -wt * temporal_gap_;
+    actor_output_grad_.rightCols(b) = -ws * spatial_gap_;
+    actor_.SetOutputGradient(actor_output_grad_);
+  }
+  RunBackward(actor_, 1);
+  lanes_->Run([&](int lane) { actor_.AccumulateParameterGradients(lane); });
+  return loss;
 }
 
 template class Td3<float>;

@@ -174,6 +174,9 @@ void VisitTrainConfig(ConfigVisitor& v, TrainConfig* c) {
     v.Field("target_noise_clip", &t.target_noise_clip);
     v.Field("n_step", &t.n_step);
     v.Field("critic_layer_norm", &t.critic_layer_norm);
+    v.Field("caps_temporal_weight", &t.caps_temporal_weight);
+    v.Field("caps_spatial_weight", &t.caps_spatial_weight);
+    v.Field("caps_spatial_sigma", &t.caps_spatial_sigma);
     v.Field("actor_zero_last_layer", &t.actor_zero_last_layer);
   });
   v.Section("ppo", [&] {

@@ -62,7 +62,7 @@ class Td3Learner final : public Learner {
       critic_loss_sum_ += stats.critic_loss;
       ++critic_updates_;
       if (stats.actor_updated) {
-        actor_q_sum_ -= stats.actor_loss;  // the actor loss is −mean Q1(s, π(s))
+        actor_q_sum_ += stats.actor_q;
         ++actor_updates_;
       }
     }

@@ -62,11 +62,40 @@ TEST_CASE("TD3 actor loss gradient agrees with finite differences", "[agents][td
   config.critic_layer_norm = GENERATE(false, true);  // dQ/da through a normalized critic
   Td3<double> td3(4, 3, config, 4);
   const TransitionBatch<double> batch = RandomBatch(4, 3, 9, rng);
-  td3.ActorLoss(batch.observation);
+  td3.ActorLoss(batch);
   const Eigen::VectorXd analytic = td3.actor().gradients();
   const Eigen::VectorXd numeric =
-      NumericalGradient(td3.actor().parameters(), [&] { return td3.ActorLoss(batch.observation); });
+      NumericalGradient(td3.actor().parameters(), [&] { return td3.ActorLoss(batch); });
   CHECK(RelativeError(analytic, numeric) < 1e-5);
+}
+
+TEST_CASE("TD3 actor loss with the CAPS terms agrees with finite differences", "[agents][td3]") {
+  Rng rng(3);
+  Td3Config config = Small();
+  config.caps_temporal_weight = GENERATE(0.0, 0.7);
+  config.caps_spatial_weight = GENERATE(0.0, 2.0);
+  config.caps_spatial_sigma = 0.3;
+  Td3<double> td3(4, 3, config, 4);
+  const TransitionBatch<double> batch = RandomBatch(4, 3, 9, rng);
+  td3.DrawSpatialNoise(batch.size());  // held fixed over the finite differences
+  const double loss = td3.ActorLoss(batch);
+  const Eigen::VectorXd analytic = td3.actor().gradients();
+  const Eigen::VectorXd numeric =
+      NumericalGradient(td3.actor().parameters(), [&] { return td3.ActorLoss(batch); });
+  CHECK(RelativeError(analytic, numeric) < 1e-5);
+  // The terms by hand: −mean Q1 plus the weighted mean squared action gaps (the spatial
+  // neighbours are s + ε, ε drawn with σ_s, so they are not s).
+  const Eigen::MatrixXd a = td3.actor().Forward(batch.observation);
+  const Eigen::MatrixXd a_next = td3.actor().Forward(batch.next_observation);
+  Eigen::MatrixXd critic_input(7, 9);
+  critic_input << batch.observation, a;
+  const double q = td3.critic(0).Forward(critic_input).mean();
+  const double temporal = (a - a_next).colwise().squaredNorm().mean();
+  CHECK(td3.last_actor_q() == Approx(q).epsilon(1e-12));
+  if (config.caps_spatial_weight == 0.0)
+    CHECK(loss == Approx(-q + config.caps_temporal_weight * temporal).epsilon(1e-12));
+  else
+    CHECK(loss > -q + config.caps_temporal_weight * temporal);
 }
 
 TEST_CASE("TD3 target: termination stops the bootstrap, truncation does not", "[agents][td3]") {
@@ -154,7 +183,8 @@ TEST_CASE("TD3 updates the actor and the targets every policy_delay critic updat
 
 TEST_CASE("TD3 update does not allocate after its first call (paper sizes)", "[agents][td3]") {
   Td3Config config;
-  config.critic_layer_norm = GENERATE(false, true);
+  config.critic_layer_norm = GENERATE(false, true);  // and with it the CAPS terms
+  config.caps_temporal_weight = config.caps_spatial_weight = config.critic_layer_norm ? 0.5 : 0.0;
   Td3<float> td3(14, 12, config, 11);
   ReplayBuffer<float> replay(14, 12, ReplayConfig{}, 12);
   const Eigen::VectorXf obs = Eigen::VectorXf::Constant(14, 0.1f), act = Eigen::VectorXf::Zero(12);
@@ -177,7 +207,8 @@ TEST_CASE("TD3 updates on two threads are the bits of one thread (paper sizes)",
           "[agents][td3][lanes]") {
   const int batch = GENERATE(32, 5);
   Td3Config config;
-  config.critic_layer_norm = GENERATE(false, true);
+  config.critic_layer_norm = GENERATE(false, true);  // and with it the CAPS terms
+  config.caps_temporal_weight = config.caps_spatial_weight = config.critic_layer_norm ? 0.5 : 0.0;
   Td3<float> one(22, 12, config, 11, 1), two(22, 12, config, 11, 2);
   REQUIRE(two.threads() == 2);
   ReplayBuffer<float> replay(22, 12, ReplayConfig{}, 12);

@@ -39,8 +39,15 @@ struct Td3Config {
   // The actor's last layer starts at zero, so that its first actions are 0: for residual RL,
   // where 0 means "exactly the base controller" (Johannink et al. 2019).
   bool actor_zero_last_layer{false};
+  // CAPS (Mysore et al. 2021) in the actor loss: λ_T ‖π(s) − π(s')‖² (temporal: s' the replay's
+  // next observation) and λ_S ‖π(s) − π(s + ε)‖², ε ~ N(0, σ_s²) per observation value
+  // (spatial), each averaged over the batch. 0: the paper's actor loss.
+  double caps_temporal_weight{0.0};
+  double caps_spatial_weight{0.0};
+  double caps_spatial_sigma{0.05};
 
   bool Validate(std::string* error) const;
+  bool UsesCaps() const { return caps_temporal_weight > 0.0 || caps_spatial_weight > 0.0; }
 };
 
 // Where an update's time goes, for the training benchmark: a phase ends at each Lap.
@@ -54,6 +61,7 @@ class UpdatePhases {
 struct Td3UpdateStats {
   double critic_loss{0.0};
   double actor_loss{0.0};  // of the last actor update
+  double actor_q{0.0};     // its mean Q1(s, π(s))
   bool actor_updated{false};
 };
 
@@ -92,10 +100,15 @@ class Td3 {
   // L = (1/B) Σ_i w_i [(Q1_i − y_i)² + (Q2_i − y_i)²]; adds dL/dθ to both critics'
   // gradients (zero after every Update).
   double CriticLoss(const TransitionBatch<S>& batch, const Vector& targets);
-  // L = −(1/B) Σ_i Q1(s_i, π(s_i)); adds dL/dθ to the actor's gradients (zero after every
-  // Update); the critics' stay as they are.
-  template <typename Derived>
-  double ActorLoss(const Eigen::MatrixBase<Derived>& observations);
+  // L = −(1/B) Σ_i Q1(s_i, π(s_i)) + λ_T (1/B) Σ_i ‖π(s_i) − π(s'_i)‖²
+  //     + λ_S (1/B) Σ_i ‖π(s_i) − π(s_i + ε_i)‖²   (CAPS terms when their weights are set; ε the
+  // last DrawSpatialNoise's); adds dL/dθ to the actor's gradients (zero after every Update);
+  // the critics' stay as they are. The actor runs once on [s, s', s + ε] side by side.
+  double ActorLoss(const TransitionBatch<S>& batch);
+  // ε ~ N(0, σ_s²) for each observation value of a batch of `batch`, for the next ActorLoss.
+  void DrawSpatialNoise(Eigen::Index batch);
+  // Mean Q1(s, π(s)) of the last ActorLoss.
+  double last_actor_q() const { return last_actor_q_; }
 
   const Td3Config& config() const { return config_; }
   int obs_dim() const { return obs_dim_; }
@@ -164,30 +177,12 @@ class Td3 {
   std::array<Vector, 2> half_td_;  // |δ_k| / 2 per critic
   std::array<double, 2> critic_loss_{};
   Matrix actor_grad_q_;  // 1 × B
+  // CAPS workspaces: the actor's input [s, s', s + ε], ε, π(s) − π(s'), π(s) − π(s + ε), dL/dπ.
+  Matrix actor_input_, spatial_noise_, temporal_gap_, spatial_gap_, actor_output_grad_;
+  double last_actor_q_{0.0};
 };
 
 extern template class Td3<float>;
 extern template class Td3<double>;
-
-template <typename S>
-template <typename Derived>
-double Td3<S>::ActorLoss(const Eigen::MatrixBase<Derived>& observations) {
-  const Eigen::Index batch = observations.cols();
-  critic_input_.resize(obs_dim_ + act_dim_, batch);  // no-op when the size is unchanged
-  actor_grad_q_.setConstant(1, batch, S(-1.0 / static_cast<double>(batch)));
-  actor_.SetInput(observations);
-  RunForward(actor_);
-  critic_input_.topRows(obs_dim_) = observations;
-  critic_input_.bottomRows(act_dim_) = actor_.Output();
-  critic1_.SetInput(critic_input_);
-  RunForward(critic1_);
-  // The critic is only differentiated with respect to its input (dQ/da), never updated here.
-  critic1_.SetOutputGradient(actor_grad_q_);
-  RunBackward(critic1_, 0);
-  actor_.SetOutputGradient(critic1_.InputGradient().bottomRows(act_dim_));
-  RunBackward(actor_, 1);
-  lanes_->Run([&](int lane) { actor_.AccumulateParameterGradients(lane); });
-  return -static_cast<double>(critic1_.Output().sum()) / static_cast<double>(batch);
-}
 
 }  // namespace serl
