@@ -42,8 +42,9 @@ int RunTrain(const CommandArgs& args) {
     po::options_description options("options");
     options.add_options()("preset", po::value(&preset)->default_value("ours"),
                           "data/configs/<preset>.yaml: ours, bl, bl_dm, bl_epn, paper, residual, "
-                          "ppo, ppo_tools, ssrl, ssrl_tools")(
-        "config", po::value(&config_file), "YAML file overriding the preset key by key")(
+                          "ppo, ppo_tools, ssrl, ssrl_tools, ours_plus")(
+        "config", po::value(&config_file),
+        "YAML file overriding the preset key by key (a path, or under data/)")(
         "robot", po::value(&robot_path), "robot file (default: the config's, robots/default.yaml)")(
         "sim", po::value(&sim), "simulator: ode or kinematic (default: the config's)")(
         "seed", po::value(&seed), "run seed (default: the config's)")(
@@ -69,7 +70,7 @@ int RunTrain(const CommandArgs& args) {
       robot = LoadRunRobot(out);
     } else {
       config = LoadPreset(preset);
-      if (!config_file.empty()) ApplyTrainConfigFile(config_file, &config);
+      if (!config_file.empty()) ApplyTrainConfigFile(ResolveDataPath(config_file), &config);
       if (values.count("sim")) config.sim = sim;
       if (values.count("seed")) config.seed = seed;
       if (values.count("robot")) config.robot = robot_path;

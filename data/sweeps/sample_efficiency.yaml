@@ -1,0 +1,11 @@
+# The sample-efficiency study (docs/results.md "Sample efficiency"): ours, ours_plus and an
+# ablation leaving each of ours_plus's pieces out, 5 seeds each, 200 episodes, ODE.
+# Run: serl sweep data/sweeps/sample_efficiency.yaml --out DIR [--jobs 2]; then serl plot DIR.
+seeds: [1, 2, 3, 4, 5]
+sim: ode
+episodes: 200
+runs:
+  ours: {preset: ours}
+  ours_plus: {preset: ours_plus}
+  ours_plus_no_relabel: {preset: ours_plus, config: sweeps/sample_efficiency/no_relabel.yaml}
+  ours_plus_one_update: {preset: ours_plus, config: sweeps/sample_efficiency/one_update.yaml}
