@@ -33,11 +33,17 @@ CsvTable CsvTable::Parse(const std::string& text, const std::string& path) {
   table.path_ = path;
   std::istringstream in(text);
   std::string line;
-  if (!std::getline(in, line)) throw ConfigError(path + ": empty, expected a header row");
+  // Lines end in \n or \r\n (files exported on Windows): the \r is not part of the last cell.
+  auto next_line = [&in, &line] {
+    if (!std::getline(in, line)) return false;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    return true;
+  };
+  if (!next_line()) throw ConfigError(path + ": empty, expected a header row");
   const std::vector<std::string> header = Split(line);
   table.header_ = header;
   for (std::size_t k = 0; k < header.size(); ++k) table.columns_[header[k]] = k;
-  for (int number = 2; std::getline(in, line); ++number) {
+  for (int number = 2; next_line(); ++number) {
     if (line.empty()) continue;
     std::vector<std::string> cells = Split(line);
     if (cells.size() != header.size()) {

@@ -24,11 +24,22 @@ std::vector<std::string> Columns() {
   return columns;
 }
 
-double Finite(const CsvTable& table, std::size_t row, const std::string& column) {
+// Largest plausible magnitudes of a log's values: beyond them a cell is a unit or export error
+// (and 1e300 would turn the fit's cost into inf), not a robot's motion.
+constexpr double kMaxTime_s = 1e9;
+constexpr double kMaxPosition_m = 1e5;
+constexpr double kMaxAngle_rad = 1e5;       // unwrapped headings and steering angles
+constexpr double kMaxSpinRate_radps = 1e4;  // ~95 000 rpm
+
+double Finite(const CsvTable& table, std::size_t row, const std::string& column, double limit,
+              const char* unit) {
   const double value = table.Number(row, column);
-  if (!std::isfinite(value)) {
+  if (!std::isfinite(value) || std::abs(value) > limit) {
+    char bound[64];
+    std::snprintf(bound, sizeof bound, "%g %s", limit, unit);
     throw ConfigError(table.path() + ":" + std::to_string(table.Line(row)) + ": " + column +
-                      ": expected a finite number, got '" + table.Text(row, column) + "'");
+                      ": expected a finite number of magnitude at most " + bound + ", got '" +
+                      table.Text(row, column) + "'");
   }
   return value;
 }
@@ -52,7 +63,7 @@ MotionLog LoadMotionLog(const std::string& path) {
   log.samples.reserve(table.rows());
   for (std::size_t row = 0; row < table.rows(); ++row) {
     MotionSample s;
-    s.t_s = Finite(table, row, "time_s");
+    s.t_s = Finite(table, row, "time_s", kMaxTime_s, "s");
     if (row > 0 && !(s.t_s > log.samples.back().t_s)) {
       char message[160];
       std::snprintf(message, sizeof message,
@@ -60,13 +71,16 @@ MotionLog LoadMotionLog(const std::string& path) {
                     s.t_s, log.samples.back().t_s);
       throw ConfigError(path + message);
     }
-    s.pose = {Finite(table, row, "x_m"), Finite(table, row, "y_m"),
-              Finite(table, row, "theta_rad")};
+    s.pose = {Finite(table, row, "x_m", kMaxPosition_m, "m"),
+              Finite(table, row, "y_m", kMaxPosition_m, "m"),
+              Finite(table, row, "theta_rad", kMaxAngle_rad, "rad")};
     for (std::size_t i = 0; i < kNumWheels; ++i) {
-      s.commanded[i] = {Finite(table, row, WheelColumn(i, "steer_cmd_rad")),
-                        Finite(table, row, WheelColumn(i, "spin_cmd_radps"))};
-      s.measured[i] = {Finite(table, row, WheelColumn(i, "steer_rad")),
-                       Finite(table, row, WheelColumn(i, "spin_radps"))};
+      s.commanded[i] = {
+          Finite(table, row, WheelColumn(i, "steer_cmd_rad"), kMaxAngle_rad, "rad"),
+          Finite(table, row, WheelColumn(i, "spin_cmd_radps"), kMaxSpinRate_radps, "rad/s")};
+      s.measured[i] = {
+          Finite(table, row, WheelColumn(i, "steer_rad"), kMaxAngle_rad, "rad"),
+          Finite(table, row, WheelColumn(i, "spin_radps"), kMaxSpinRate_radps, "rad/s")};
     }
     log.samples.push_back(s);
   }

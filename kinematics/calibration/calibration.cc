@@ -241,6 +241,24 @@ std::vector<int> ChosenParameters(const CalibrationOptions& options,
   return fitted;
 }
 
+// A log in which the robot stands still says nothing about its wheels: refused, naming it.
+void RequireMotion(const std::vector<MotionWindow>& windows, const std::string& sources) {
+  constexpr double kLeast = 0.01;  // m and rad over all windows together
+  double moved_m = 0.0, turned_rad = 0.0;
+  for (const MotionWindow& w : windows) {
+    moved_m += std::hypot(w.measured_delta.x_m, w.measured_delta.y_m);
+    turned_rad += std::abs(w.measured_delta.theta_rad);
+  }
+  if (moved_m < kLeast && turned_rad < kLeast) {
+    char message[200];
+    std::snprintf(message, sizeof message,
+                  ": the robot never moves (%.3g m and %.3g rad over all windows); nothing to "
+                  "calibrate from",
+                  moved_m, turned_rad);
+    throw std::invalid_argument(sources + message);
+  }
+}
+
 // One calibration's problem and estimate, carried through its steps (Fit, PruneUnexcited).
 // The Ceres problems point into θ and the prior centre, so a calibration does not move.
 struct Calibration {
@@ -364,9 +382,18 @@ CalibrationReport Calibrate(const RobotParams& start, const std::vector<MotionLo
   const std::string sources = Sources(logs);
   const std::vector<MotionWindow> windows = calibration::CutWindows(logs, options.window_s);
   const std::vector<int> fitted = ChosenParameters(options, windows, sources);
+  RequireMotion(windows, sources);
   CalibrationReport report;
   Calibration c(windows, options, Pack(start));
   Fit(c, fitted, &report);
+  // A cost that is not finite (a log of absurd values that still parsed) makes Ceres report
+  // convergence on nothing; no calibrated file may come of it.
+  const bool finite_theta =
+      std::all_of(c.theta.begin(), c.theta.end(), [](double x) { return std::isfinite(x); });
+  if (!std::isfinite(c.summary.final_cost) || !finite_theta)
+    throw std::invalid_argument(sources +
+                                ": the fit's cost is not finite (a value in the log is "
+                                "absurd?); nothing calibrated");
   const std::vector<double> information = c.posterior.information;
   const std::vector<int> excited = PruneUnexcited(c, fitted, information, sources, &report);
   ReportResult(c, start, fitted, excited, information, &report);

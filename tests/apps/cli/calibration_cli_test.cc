@@ -79,6 +79,19 @@ TEST_CASE("calibration logs round-trip through their CSV", "[apps][calibration]"
   fs::remove(path);
 }
 
+TEST_CASE("a calibration log exported with Windows line ends reads as the same log",
+          "[apps][calibration]") {
+  const std::string text = MotionLogText(ForwardLog());
+  std::string crlf;
+  for (char c : text) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  const std::string path = TempPath("crlf_log.csv");
+  WriteFileAtomically(path, crlf);
+  const MotionLog log = LoadMotionLog(path);
+  fs::remove(path);
+  REQUIRE(log.samples.size() == 30);
+  CHECK(MotionLogText(log) == text);
+}
+
 TEST_CASE("bad calibration logs are rejected naming file, line and column", "[apps][calibration]") {
   const std::string good = MotionLogText(ForwardLog());
   // Missing column: drop rr_spin_radps (the last) from the header and every row.
@@ -90,7 +103,15 @@ TEST_CASE("bad calibration logs are rejected naming file, line and column", "[ap
   }
   CHECK_THAT(LoadError(missing), Catch::Contains("bad_log.csv:1: missing column 'rr_spin_radps'"));
   CHECK_THAT(LoadError(Edited(good, 5, 1, "nan")),
-             Catch::Contains("bad_log.csv:5: x_m: expected a finite number, got 'nan'"));
+             Catch::Contains("bad_log.csv:5: x_m: expected a finite number") &&
+                 Catch::Contains("got 'nan'"));
+  // Finite but absurd: 1e300 m would make the fit's cost inf; a spin of 1e6 rad/s is no motor.
+  CHECK_THAT(LoadError(Edited(good, 4, 2, "1e300")),
+             Catch::Contains("bad_log.csv:4: y_m: expected a finite number of magnitude at most "
+                             "100000 m, got '1e300'"));
+  CHECK_THAT(LoadError(Edited(good, 6, 7, "-1e6")),
+             Catch::Contains("bad_log.csv:6: fl_spin_radps") && Catch::Contains("10000 rad/s"));
+  CHECK_THAT(LoadError(Edited(good, 8, 0, "1e12")), Catch::Contains("bad_log.csv:8: time_s"));
   CHECK_THAT(LoadError(Edited(good, 3, 1, "abc")),
              Catch::Contains("bad_log.csv:3: x_m: expected a number, got 'abc'"));
   CHECK_THAT(LoadError(Edited(good, 7, 0, "0.1")),
@@ -174,6 +195,22 @@ TEST_CASE("serl calibrate warns about parameters a log does not excite, and refu
   CHECK_THAT(ReadFile((dir / "calibrated.report.txt").string()),
              Catch::Contains("warning: not excited by " + log) && Catch::Contains("wheels.rr.y_m"));
   CHECK(RunCalibrate({"--log", (dir / "missing.csv").string(), "--out", out}) == 1);
+  // A robot that never moves: refused, and no calibrated file written.
+  MotionLog still = ForwardLog();
+  for (int k = 30; k < 400; ++k) {
+    MotionSample s = still.samples.back();
+    s.t_s = 0.05 * k;
+    still.samples.push_back(s);
+  }
+  for (MotionSample& s : still.samples) {
+    s.pose = {1.0, 2.0, 0.5};
+    for (std::size_t i = 0; i < kNumWheels; ++i) s.measured[i].spin_rate_radps = 0.0;
+  }
+  const std::string still_log = (dir / "still.csv").string();
+  WriteFileAtomically(still_log, MotionLogText(still));
+  const std::string still_out = (dir / "still_calibrated.yaml").string();
+  CHECK(RunCalibrate({"--log", still_log, "--out", still_out}) == 1);
+  CHECK_FALSE(fs::exists(still_out));
   CHECK(RunCalibrate({"--log", log, "--out", out, "--fit", "mass"}) == 1);
   CHECK(RunCalibrate({"--out", out}) == 2);
   CHECK(RunLog({"--excitation", "chirp", "--out", log}) == 1);
