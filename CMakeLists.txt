@@ -15,6 +15,8 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 option(SERL_NATIVE "Compile for the host's vector instructions (-march=native)" ON)
 option(SERL_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(SERL_BUILD_BENCH "Build the timing programs in bench/" ON)
+option(SERL_SANITIZE "Build serl with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SERL_FUZZ "Link the fuzz harnesses with libFuzzer (clang; implies SERL_SANITIZE)" OFF)
 
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

@@ -25,6 +25,22 @@ if(SERL_NATIVE)
   endif()
 endif()
 
+# The sanitizer and fuzz builds (CMakePresets.json "sanitize" and "fuzz"): serl's own code
+# instrumented, a finding stops the program (no recovery), frames kept for the reports.
+if(SERL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SERL_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  set(SERL_SANITIZE ON)
+  target_compile_options(serl_build_options INTERFACE -fsanitize=fuzzer-no-link)
+endif()
+if(SERL_SANITIZE)
+  set(serl_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  target_compile_options(serl_build_options INTERFACE ${serl_sanitizers})
+  target_link_options(serl_build_options INTERFACE ${serl_sanitizers})
+endif()
+
 # serl_library(NAME folder SOURCES ... DEPS ...): one library per top-level folder, public
 # headers under <folder>/include/serl/<folder>/, alias serl::<folder>.
 function(serl_library name)

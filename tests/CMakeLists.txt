@@ -96,6 +96,9 @@ add_test(NAME slurm_srun_sweep
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/srun_sweep.sh $<TARGET_FILE:serl>)
 set_tests_properties(slurm_srun_sweep PROPERTIES LABELS "slurm" SKIP_RETURN_CODE 77 TIMEOUT 300)
 
+# Fuzz harnesses of every loader: bounded runs under CTest (tests/fuzz/CMakeLists.txt).
+add_subdirectory(fuzz)
+
 # The installed package, used by another project (tests/install/consumer).
 add_test(NAME install_package
          COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}

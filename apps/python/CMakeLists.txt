@@ -3,6 +3,11 @@
 set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module is built for")
 find_package(Python3 COMPONENTS Interpreter Development)
 find_package(pybind11 CONFIG)
+if(SERL_SANITIZE)
+  # An instrumented module cannot load into Debian's uninstrumented interpreter.
+  message(STATUS "serl: sanitizer build: the Python module is not built")
+  return()
+endif()
 if(NOT Python3_FOUND OR NOT pybind11_FOUND)
   message(WARNING "serl: no pybind11 or Python headers: the Python module is not built "
                   "(bash scripts/setup.sh installs pybind11-dev python3-dev)")

@@ -1,0 +1,1 @@
+friction_scale: 0.8
