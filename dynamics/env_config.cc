@@ -19,7 +19,9 @@ bool EnvConfig::Validate(std::string* error) const {
          CheckNonNegative(error, "reward.angular", reward.angular) &&
          CheckNonNegative(error, "reward.wheel_velocity", reward.wheel_velocity) &&
          CheckNonNegative(error, "reward.yaw_rate", reward.yaw_rate) &&
-         CheckInRange(error, "observation_clip", observation_clip, 1.0, 1e3);
+         CheckInRange(error, "observation_clip", observation_clip, 1.0, 1e3) &&
+         CheckPositive(error, "pose_filter_gain", pose_filter_gain) &&
+         CheckInRange(error, "pose_filter_gain", pose_filter_gain, 0.0, 1.0);
 }
 
 namespace {
@@ -29,8 +31,15 @@ constexpr EnumNames<WheelReference, 2> kWheelReferenceNames{
 constexpr EnumNames<ObservationLayout, 2> kObservationNames{
     {{ObservationLayout::kPaper, "paper"}, {ObservationLayout::kPaperSteer, "paper_steer"}}};
 
+constexpr EnumNames<PoseEstimate, 2> kPoseEstimateNames{
+    {{PoseEstimate::kMeasured, "measured"}, {PoseEstimate::kFiltered, "filtered"}}};
+
 }  // namespace
 
+std::string_view ToString(PoseEstimate estimate) { return NameOf(kPoseEstimateNames, estimate); }
+bool Parse(std::string_view name, PoseEstimate* estimate) {
+  return ValueOf(kPoseEstimateNames, name, estimate);
+}
 std::string_view ToString(WheelReference reference) {
   return NameOf(kWheelReferenceNames, reference);
 }

@@ -35,7 +35,20 @@ PoseRegulationEnv::PoseRegulationEnv(std::unique_ptr<Simulator> simulator,
       kinematics_(robot_file),
       config_(config),
       max_yaw_rate_radps_(MaxYawRate(robot_file)),
-      observation_(Eigen::VectorXd::Zero(ObservationSize())) {}
+      observation_(Eigen::VectorXd::Zero(ObservationSize())) {
+  if (config_.pose_estimate == PoseEstimate::kFiltered)
+    pose_filter_.emplace(kinematics_, config_.pose_filter_gain);
+}
+
+void PoseRegulationEnv::Sense(bool reset) {
+  sensed_ = simulator_->State();
+  if (!pose_filter_) return;
+  if (reset) {
+    pose_filter_->Reset(sensed_.pose, sensed_.wheels);
+  } else {
+    sensed_.pose = pose_filter_->Update(sensed_.pose, sensed_.wheels, config_.control_dt_s);
+  }
+}
 
 std::vector<std::string> ObservationNames(ObservationLayout layout, bool previous_action) {
   std::vector<std::string> names = {"e_lin", "e_ang", "ideal_vx", "ideal_vy"};
@@ -76,7 +89,8 @@ const Eigen::VectorXd& PoseRegulationEnv::Reset(const Pose2& X_WG, std::uint64_t
   applied_ = WheelCommands{};
   previous_action_ = Action{};
   simulator_->Reset(Pose2{}, seed);
-  start_ = simulator_->State().pose;
+  Sense(true);
+  start_ = sensed_.pose;
   initial_distance_m_ = LinearDistance(start_, goal_);
   initial_angle_rad_ = AngularDistance(start_, goal_);
   result_ = StepResult{};
@@ -88,7 +102,7 @@ const Eigen::VectorXd& PoseRegulationEnv::Reset(const Pose2& X_WG, std::uint64_t
 
 WheelCommands PoseRegulationEnv::DecodeAction(const Action& action) const {
   const RobotParams& robot = kinematics_.robot();
-  const WheelStates& wheels = simulator_->State().wheels;
+  const WheelStates& wheels = sensed_.wheels;
   WheelCommands commands;
   for (std::size_t i = 0; i < kNumWheels; ++i) {
     const double speed = std::clamp(action[3 * i], -1.0, 1.0) * robot.limits.wheel_speed_mps;
@@ -136,10 +150,11 @@ const StepResult& PoseRegulationEnv::Step(const Action& action) {
   ++steps_;
   for (int j = 0; j < kActionSize; ++j) previous_action_[j] = std::clamp(action[j], -1.0, 1.0);
 
-  const Pose2& X_WR = simulator_->State().pose;
+  Sense(false);
+  const Pose2& X_WR = sensed_.pose;
   result_.distance_m = LinearDistance(X_WR, goal_);
   result_.angle_rad = AngularDistance(X_WR, goal_);
-  result_.reward = Reward(ideal_before, simulator_->State(), result_.distance_m, result_.angle_rad);
+  result_.reward = Reward(ideal_before, sensed_, result_.distance_m, result_.angle_rad);
   result_.terminated = InGoalSet(result_.distance_m, result_.angle_rad);
   result_.truncation = Truncation::kNone;
   result_.truncation_reason.clear();
@@ -195,7 +210,7 @@ double PoseRegulationEnv::Reward(const Twist2& ideal_before, const SimState& sta
 }
 
 void PoseRegulationEnv::UpdateIdealAndObservation() {
-  ideal_ = ObservationFor(simulator_->State(), previous_action_, goal_, &observation_);
+  ideal_ = ObservationFor(sensed_, previous_action_, goal_, &observation_);
 }
 
 Twist2 PoseRegulationEnv::ObservationFor(const SimState& state, const Action& previous,

@@ -3,8 +3,8 @@
 namespace serl {
 
 WheelCommands AnalyticCommands(const AnalyticController& controller, const PoseRegulationEnv& env) {
-  const SimState& measured = env.simulator().State();
-  return controller.Command(measured.pose, env.goal(), measured.wheels);
+  const SimState& sensed = env.sensed_state();
+  return controller.Command(sensed.pose, env.goal(), sensed.wheels);
 }
 
 PolicyFn AnalyticPolicy(const AnalyticController& controller) {

@@ -131,6 +131,8 @@ void VisitTrainConfig(ConfigVisitor& v, TrainConfig* c) {
     EnumField(v, "observation", &e.observation, "paper, paper_steer");
     v.Field("observation_clip", &e.observation_clip);
     v.Field("previous_action", &e.previous_action);
+    EnumField(v, "pose_estimate", &e.pose_estimate, "measured, filtered");
+    v.Field("pose_filter_gain", &e.pose_filter_gain);
     v.Section("reward", [&] {
       v.Field("linear", &e.reward.linear);
       v.Field("angular", &e.reward.angular);

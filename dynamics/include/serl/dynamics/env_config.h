@@ -23,6 +23,10 @@ struct RewardWeights {
   double yaw_rate{1.0};        // e^{ω^i}
 };
 
+// The pose the controllers see (policy observation, reward, goal test, analytic and residual
+// base): the pose sensor's, or the PoseFilter's fusion of it with wheel odometry (K8).
+enum class PoseEstimate { kMeasured, kFiltered };
+
 struct EnvConfig {
   double control_dt_s{0.05};        // 20 Hz
   int max_steps{400};               // 20 s at 20 Hz, then truncated
@@ -37,12 +41,16 @@ struct EnvConfig {
   // Appends the previous step's action (12 values, zeros after a reset) to the observation: a
   // memory of what the motors were told, which the paper's observation lacks.
   bool previous_action{false};
+  PoseEstimate pose_estimate{PoseEstimate::kMeasured};
+  double pose_filter_gain{0.2};  // g of (K8), in (0, 1]
 
   bool Validate(std::string* error) const;
 };
 
 std::string_view ToString(WheelReference reference);
 std::string_view ToString(ObservationLayout layout);
+std::string_view ToString(PoseEstimate estimate);
+bool Parse(std::string_view name, PoseEstimate* estimate);
 // False if `name` is not one of the ToString values.
 bool Parse(std::string_view name, WheelReference* reference);
 bool Parse(std::string_view name, ObservationLayout* layout);

@@ -5,11 +5,13 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "serl/dynamics/env_config.h"
 #include "serl/dynamics/simulator.h"
+#include "serl/kinematics/pose_filter.h"
 #include "serl/kinematics/swerve_kinematics.h"
 
 namespace serl {
@@ -68,8 +70,12 @@ class PoseRegulationEnv {
   const StepResult& Step(const Action& action);
   const Eigen::VectorXd& Observation() const { return observation_; }
 
-  // The state the next step starts from, and the (measured) pose the episode started at.
-  EnvSnapshot Snapshot() const { return {simulator_->State(), previous_action_}; }
+  // What the controllers see of the robot (policy observation, reward, goal test, the
+  // analytic controller): the sensors' state, its pose the PoseFilter's estimate when
+  // env.pose_estimate is filtered.
+  const SimState& sensed_state() const { return sensed_; }
+  // The state the next step starts from, and the (sensed) pose the episode started at.
+  EnvSnapshot Snapshot() const { return {sensed_, previous_action_}; }
   const Pose2& start_pose() const { return start_; }
   // The step from `before` to `after` (both of the current episode, the one since the last
   // Reset) as if the goal had been `goal`: its observations, eq. (1)'s reward and whether it ended
@@ -105,6 +111,8 @@ class PoseRegulationEnv {
 
  private:
   void UpdateIdealAndObservation();
+  // sensed_ from the simulator's sensors (and the pose filter), after a reset or a step.
+  void Sense(bool reset);
   // The observation of `state` (with the previous action) toward `goal` in the current
   // episode (its normalizers are the start pose's distances to `goal`); returns the ideal twist
   // it holds.
@@ -130,6 +138,8 @@ class PoseRegulationEnv {
   double max_yaw_rate_radps_;
   Pose2 goal_;
   Pose2 start_;
+  std::optional<PoseFilter> pose_filter_;
+  SimState sensed_;
   int steps_{0};
   double initial_distance_m_{0.0};
   double initial_angle_rad_{0.0};
