@@ -102,7 +102,10 @@ std::string Fig3(const std::vector<SweepMember>& members, const fs::path& data, 
          << "'\nset xlabel 'episode'\nset ylabel '"
          << (quantity == 0 ? "training success (%)" : "return") << "'\n"
          << (quantity == 0 ? "set yrange [0:100]\n" : "set yrange [*:*]\n")
-         << (plot.tellp() > 0 ? plot.str() : "plot NaN notitle") << "\n";
+         << (plot.tellp() > 0 ? plot.str()
+                              : "set label 1 'no runs of this kind' at graph 0.5, graph 0.5 "
+                                "center\nplot [0:1][0:1] NaN notitle\nunset label 1")
+         << "\n";
     }
   }
   gp << "unset multiplot\nset yrange [*:*]\nunset title\n";
@@ -130,19 +133,20 @@ std::vector<TestedModel> TestedModels(const SweepMember& run) {
 }
 
 // Fig. 4b over seeds: the test success of the best model saved up to each episode (left) and
-// up to each number of environment steps (right, on the grid of the seeds' common range).
+// up to each number of environment steps (right; a seed that took fewer steps than the others
+// keeps its best to the end of the axis: its run had ended).
 std::string Fig4b(const std::vector<SweepMember>& members, const fs::path& data,
                   const std::string& png) {
   const std::vector<Group> groups = Groups(members, IsTd3);
   std::ostringstream by_episode, by_steps;
   for (std::size_t g = 0; g < groups.size(); ++g) {
     std::vector<std::vector<TestedModel>> tested;
-    double last_steps = INFINITY;  // the shortest seed's steps
+    double last_steps = 0.0;  // the longest seed's steps
     for (const SweepMember* run : groups[g].runs) {
       std::vector<TestedModel> models = TestedModels(*run);
       if (models.empty()) continue;
       const MovingAverages curve = TrainingCurve(run->dir, 1);
-      last_steps = std::min(last_steps, curve.env_steps.empty() ? 0.0 : curve.env_steps.back());
+      last_steps = std::max(last_steps, curve.env_steps.empty() ? 0.0 : curve.env_steps.back());
       tested.push_back(std::move(models));
     }
     if (tested.empty()) continue;
@@ -155,13 +159,14 @@ std::string Fig4b(const std::vector<SweepMember>& members, const fs::path& data,
     };
     std::vector<std::vector<std::pair<double, double>>> episodes, steps;
     const int max_episodes = groups[g].runs.front()->config.episodes;
-    const double step_grid = std::max(1.0, last_steps / 100.0);
     for (const std::vector<TestedModel>& models : tested) {
       std::vector<std::pair<double, double>> e, s;
       for (int x = 0; x <= max_episodes; x += 10)
         e.emplace_back(x, best_until(models, &TestedModel::episode, x));
-      for (double x = 0; x <= last_steps; x += step_grid)
+      for (int k = 0; k <= 100; ++k) {  // 101 points, the last exactly at the longest seed's end
+        const double x = last_steps * k / 100.0;
         s.emplace_back(x / 1000.0, best_until(models, &TestedModel::env_steps, x));
+      }
       episodes.push_back(std::move(e));
       steps.push_back(std::move(s));
     }
@@ -179,7 +184,7 @@ std::string Fig4b(const std::vector<SweepMember>& members, const fs::path& data,
   return "set output " + GnuplotQuoted(png) +
          "\nset multiplot layout 1,2 title 'Test success of the best model saved so far, mean "
          "and min-max band over seeds (Fig. 4b)'\nset ylabel 'test200 success (%)'\n"
-         "set yrange [0:100]\nset key inside right bottom\nset xlabel 'episode'\n" +
+         "set yrange [0:100]\nset key inside left top\nset xlabel 'episode'\n" +
          by_episode.str() +
          "\nset xlabel 'environment steps (thousands; 1000 steps = 50 s of robot time)'\n" +
          by_steps.str() + "\nunset multiplot\nset key outside right\nset yrange [*:*]\n";

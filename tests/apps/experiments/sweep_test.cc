@@ -81,7 +81,7 @@ TEST_CASE(
     CHECK(fs::file_size(dir / "figures" / png) > 1000);
   }
   // Fig. 4b against environment steps too: a band per group on a grid in thousands of steps
-  // that ends within the shortest seed's steps.
+  // that ends within the longest seed's steps.
   const std::string steps_band =
       ReadFile((dir / "figures/data/ours_best_test_steps_band.dat").string());
   std::istringstream rows(steps_band);
@@ -94,12 +94,18 @@ TEST_CASE(
     ++points;
   }
   CHECK(points > 10);
-  double fewest_steps = INFINITY;
+  double most_steps = 0;
   for (const char* run : {"ours_s1", "ours_s2"}) {
     const CsvTable episodes = CsvTable::Read((out / run / "episodes.csv").string());
-    fewest_steps = std::min(fewest_steps, episodes.Number(episodes.rows() - 1, "env_steps"));
+    most_steps = std::max(most_steps, episodes.Number(episodes.rows() - 1, "env_steps"));
   }
-  CHECK(last_x * 1000 <= fewest_steps);
+  CHECK(last_x * 1000 <= most_steps);
+  CHECK(last_x * 1000 > 0.95 * most_steps);
+  // A sweep of runs with the tools only (the sample-efficiency study's kind): the panels
+  // without any say so, and gnuplot draws the rest.
+  const std::vector<SweepMember> with_tools(members.begin() + 2, members.end());
+  REQUIRE(RenderSweepFigures(with_tools, dir / "tools_only", 50).size() == 4);
+  CHECK(fs::file_size(dir / "tools_only" / "fig3_algorithms.png") > 1000);
   // Sweep and run directories do not mix.
   CHECK(RunPlot({out.string(), (out / "bl_s1").string(), "--out", (dir / "f2").string()}) != 0);
   fs::remove_all(dir);
