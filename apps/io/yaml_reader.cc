@@ -21,7 +21,17 @@ void RejectRepeatedKeys(const YAML::Node& node, const std::string& name,
   if (!node.IsMap()) return;
   std::set<std::string> seen;
   for (const auto& entry : node) {
-    const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "(a non-scalar key)";
+    // YAML allows any node as a key ("? [a, b]: 1"); serl's keys are names.
+    if (!entry.first.IsScalar()) {
+      throw ConfigError(name + ":" + std::to_string(LineOf(entry.first)) + ": " +
+                        (prefix.empty() ? std::string("a key")
+                                        : prefix.substr(0, prefix.size() - 1) + ": a key") +
+                        " must be a plain name, not " +
+                        (entry.first.IsMap()        ? "a mapping"
+                         : entry.first.IsSequence() ? "a list"
+                                                    : "empty"));
+    }
+    const std::string key = entry.first.Scalar();
     if (!seen.insert(key).second) {
       throw ConfigError(name + ":" + std::to_string(LineOf(entry.first)) + ": " + prefix + key +
                         ": appears twice in the same mapping");

@@ -1,6 +1,4 @@
 // Calibration logs: every accepted value is finite.
-#include <unistd.h>
-
 #include <cmath>
 
 #include "fuzz_support.h"

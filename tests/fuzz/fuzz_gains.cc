@@ -1,6 +1,4 @@
 // Analytic controller gain files.
-#include <unistd.h>
-
 #include "fuzz_support.h"
 #include "serl/io/gains_file.h"
 

@@ -1,6 +1,4 @@
 // Goal files: every accepted goal is plausible (GoalProblem says nothing).
-#include <unistd.h>
-
 #include "fuzz_support.h"
 #include "serl/io/goal_file.h"
 

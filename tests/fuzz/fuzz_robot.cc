@@ -1,7 +1,5 @@
 // Robot files: parsed and validated, and an accepted one must simulate on ODE without an
 // abort (ODE faults become an unhealthy simulator).
-#include <unistd.h>
-
 #include "fuzz_support.h"
 #include "serl/dynamics/ode_simulator.h"
 #include "serl/io/robot_file.h"
@@ -13,7 +11,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     OdeSimulator sim(robot, PlantOptions{});
     sim.Reset(Pose2{}, 1);
     WheelCommands drive;
-    for (WheelCommand& c : drive) c = {0.3, robot.limits.wheel_speed_mps / robot.wheels[0].radius_m};
+    for (WheelCommand& c : drive)
+      c = {0.3, robot.limits.wheel_speed_mps / robot.wheels[0].radius_m};
     sim.Command(drive);
     for (int k = 0; k < 5 && sim.Healthy(); ++k) sim.Advance(0.05);
   });

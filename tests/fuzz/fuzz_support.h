@@ -3,6 +3,8 @@
 // What every fuzz harness shares: an input is either accepted or refused with one of serl's
 // own errors (ConfigError for text files, CheckpointError for binary ones), which name the file
 // and the problem. Any other exception, a crash, a sanitizer report or a hang is a finding.
+#include <unistd.h>
+
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -38,15 +40,24 @@ int Expect(F&& load) {
   return 0;
 }
 
+// A directory of this process's own, removed when it exits.
+struct ScratchDirectory {
+  ScratchDirectory()
+      : path(std::filesystem::temp_directory_path() /
+             ("serl_fuzz_" + std::to_string(static_cast<long>(getpid())))) {
+    std::filesystem::create_directories(path);
+  }
+  ~ScratchDirectory() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path, ignored);
+  }
+  std::filesystem::path path;
+};
+
 // For the loaders that read a path: the input as a file of this process's own.
 inline std::string AsFile(std::string_view bytes, const std::string& name) {
-  static const std::filesystem::path dir = [] {
-    std::filesystem::path d = std::filesystem::temp_directory_path() /
-                              ("serl_fuzz_" + std::to_string(static_cast<long>(getpid())));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  const std::string path = (dir / name).string();
+  static const ScratchDirectory dir;
+  const std::string path = (dir.path / name).string();
   WriteFileAtomically(path, std::string(bytes));
   return path;
 }

@@ -1,6 +1,4 @@
 // Training configs: applied key by key over the ours preset, then validated whole.
-#include <unistd.h>
-
 #include "fuzz_support.h"
 #include "serl/io/train_config.h"
 

@@ -20,9 +20,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 namespace {
 
 const char* const kDictionary[] = {
-    "1e308", "-1e308", "1e-300", "-1", "0", "nan", "inf", "-inf", "2147483647", "18446744073709551615",
-    "1e300", "\n", ":", ",", "[", "]", "{", "}", "- ", "../", "/", "\"", "#", "  ", "\r\n", "\t",
-    "0x7f", "true", "~", "&a", "*a"};
+    "1e308", "-1e308", "1e-300", "-1",         "0",
+    "nan",   "inf",    "-inf",   "2147483647", "18446744073709551615",
+    "1e300", "\n",     ":",      ",",          "[",
+    "]",     "{",      "}",      "- ",         "../",
+    "/",     "\"",     "#",      "  ",         "\r\n",
+    "\t",    "0x7f",   "true",   "~",          "&a",
+    "*a"};
 
 std::string Mutant(const std::vector<std::string>& inputs, std::mt19937_64& rng) {
   auto pick = [&rng](std::size_t n) { return static_cast<std::size_t>(rng() % (n ? n : 1)); };

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "serl/io/config_error.h"
+#include "serl/io/train_config.h"
 
 namespace serl {
 namespace {
@@ -51,6 +52,17 @@ TEST_CASE("YamlReader rejects a key or a section given twice, naming the repetit
   CHECK_THROWS_WITH(YamlReader::FromString("sub:\n  n: 1\n  n: 2\n", "c.yaml"),
                     "c.yaml:3: sub.n: appears twice in the same mapping");
   CHECK_NOTHROW(YamlReader::FromString("a: {n: 1}\nb: {n: 1}\n", "c.yaml"));  // other maps
+}
+
+TEST_CASE("YamlReader refuses keys that are not names (found by fuzz_train_config)",
+          "[apps][config]") {
+  CHECK_THROWS_WITH(YamlReader::FromString("a: 1\n? [x, y]\n: 2\n", "c.yaml"),
+                    "c.yaml:2: a key must be a plain name, not a list");
+  CHECK_THROWS_WITH(YamlReader::FromString("td3:\n  ? {a: 1}\n  : 2\n", "c.yaml"),
+                    "c.yaml:2: td3: a key must be a plain name, not a mapping");
+  TrainConfig config;
+  CHECK_THROWS_AS(ApplyTrainConfigText("td3:\n  actor_lr: 0.1\n? critic_lr\n", "c.yaml", &config),
+                  ConfigError);
 }
 
 TEST_CASE("YamlReader says what a wrong value was: empty, a mapping, a list, or cut short",
