@@ -5,16 +5,16 @@
 namespace serl {
 
 PoseFilter::PoseFilter(const SwerveKinematics& kinematics, double gain)
-    : kinematics_(&kinematics), gain_(gain) {}
+    : kinematics_(kinematics), gain_(gain) {}
 
 void PoseFilter::Reset(const Pose2& measured, const WheelStates& wheels) {
   estimate_ = measured;
-  last_twist_ = kinematics_->ToBodyTwist(wheels).twist;
+  last_twist_ = kinematics_.ToBodyTwist(wheels).twist;
 }
 
 const Pose2& PoseFilter::Update(const Pose2& measured, const WheelStates& wheels, double dt_s) {
   // Prediction (K3, K5): the step's mean encoder twist, held over the step.
-  const Twist2 twist = kinematics_->ToBodyTwist(wheels).twist;
+  const Twist2 twist = kinematics_.ToBodyTwist(wheels).twist;
   const Twist2 mean{0.5 * (last_twist_.vx_mps + twist.vx_mps),
                     0.5 * (last_twist_.vy_mps + twist.vy_mps),
                     0.5 * (last_twist_.omega_radps + twist.omega_radps)};

@@ -259,11 +259,13 @@ namespace serl {
 namespace {
 
 TEST_CASE("An environment step allocates nothing on either simulator", "[dynamics][env][ode]") {
+  EnvConfig config;
+  config.pose_estimate = GENERATE(PoseEstimate::kMeasured, PoseEstimate::kFiltered);
   for (const bool ode : {false, true}) {
     const RobotParams robot;
     std::unique_ptr<Simulator> sim =
         MakeSimulator(ode ? SimKind::kOde : SimKind::kKinematic, robot);
-    PoseRegulationEnv env(std::move(sim), robot, EnvConfig{});
+    PoseRegulationEnv env(std::move(sim), robot, config);
     env.Reset(Pose2{2.0, -1.0, 1.0}, 3);
     Action a;
     for (int k = 0; k < 12; ++k) a[k] = std::sin(1.3 * k);

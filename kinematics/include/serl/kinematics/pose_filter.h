@@ -15,7 +15,7 @@ namespace serl {
 // g = 1 is the raw measurement; a smaller g trusts odometry more: for white measurement noise
 // the estimate's noise is √(g / (2 − g)) of the measurement's (a first-order low-pass), and
 // odometry's drift (wheel slip, a wrong radius) is corrected with a time constant of about
-// dt / g. Holds no allocation.
+// dt / g. Allocates nothing after construction.
 class PoseFilter {
  public:
   PoseFilter(const SwerveKinematics& kinematics, double gain);
@@ -28,7 +28,7 @@ class PoseFilter {
   double gain() const { return gain_; }
 
  private:
-  const SwerveKinematics* kinematics_;
+  SwerveKinematics kinematics_;  // a copy: the filter may outlive or move apart from its owner's
   double gain_;
   Pose2 estimate_;
   Twist2 last_twist_;
