@@ -40,6 +40,13 @@ PoseRegulationEnv::PoseRegulationEnv(std::unique_ptr<Simulator> simulator,
     pose_filter_.emplace(kinematics_, config_.pose_filter_gain);
 }
 
+bool PoseRegulationEnv::SensedFinite() const {
+  double sum = sensed_.pose.x_m + sensed_.pose.y_m + sensed_.pose.theta_rad + sensed_.twist.vx_mps +
+               sensed_.twist.vy_mps + sensed_.twist.omega_radps;
+  for (const WheelState& w : sensed_.wheels) sum += w.steer_rad + w.spin_rate_radps;
+  return std::isfinite(sum);
+}
+
 void PoseRegulationEnv::Sense(bool reset) {
   sensed_ = simulator_->State();
   if (!pose_filter_) return;
@@ -158,9 +165,12 @@ const StepResult& PoseRegulationEnv::Step(const Action& action) {
   result_.terminated = InGoalSet(result_.distance_m, result_.angle_rad);
   result_.truncation = Truncation::kNone;
   result_.truncation_reason.clear();
-  if (!simulator_->Healthy()) {
+  if (!simulator_->Healthy() || !SensedFinite()) {
     result_.truncation = Truncation::kUnhealthy;
-    result_.truncation_reason = simulator_->UnhealthyReason();
+    // A simulator that calls a non-finite state healthy is unhealthy all the same.
+    result_.truncation_reason = simulator_->Healthy()
+                                    ? std::string("the simulator reported non-finite readings")
+                                    : simulator_->UnhealthyReason();
     result_.terminated = false;
     result_.reward = 0.0;  // the state is meaningless; do not feed NaN to the learner
   } else if (!result_.terminated && steps_ >= config_.max_steps) {

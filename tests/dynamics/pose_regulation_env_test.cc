@@ -1,6 +1,7 @@
 #include "serl/dynamics/pose_regulation_env.h"
 
 #include <catch2/catch.hpp>
+#include <limits>
 
 #include "serl/base/uniform_random.h"
 #include "serl/dynamics/env_checker.h"
@@ -361,6 +362,63 @@ TEST_CASE("A relabeled step equals the step taken toward that goal", "[dynamics]
     CHECK(ended ==
           (goal.x_m == snapshots[12].state.pose.x_m || goal.x_m == snapshots[30].state.pose.x_m));
   }
+}
+
+}  // namespace
+}  // namespace serl
+
+namespace serl {
+namespace {
+
+// Fault injection: a simulator whose readings turn NaN mid-episode while it still calls itself
+// healthy (a broken driver, a bad sensor message).
+class NanAfter final : public Simulator {
+ public:
+  NanAfter(const RobotParams& robot, int healthy_steps)
+      : inner_(robot), healthy_steps_(healthy_steps) {}
+  void Reset(const Pose2& start, std::uint64_t seed) override {
+    inner_.Reset(start, seed);
+    steps_ = 0;
+    state_ = inner_.State();
+  }
+  void Command(const WheelCommands& commands) override { inner_.Command(commands); }
+  void Advance(double dt_s) override {
+    inner_.Advance(dt_s);
+    state_ = inner_.State();
+    if (++steps_ > healthy_steps_) state_.pose.x_m = std::numeric_limits<double>::quiet_NaN();
+  }
+  const SimState& State() const override { return state_; }
+  Pose2 TruePose() const override { return inner_.TruePose(); }
+  bool Healthy() const override { return true; }
+  std::string UnhealthyReason() const override { return ""; }
+
+ private:
+  KinematicSimulator inner_;
+  int healthy_steps_;
+  int steps_{0};
+  SimState state_;
+};
+
+TEST_CASE("A simulator whose readings turn NaN mid-episode ends it unhealthy, no NaN passed on",
+          "[dynamics][env]") {
+  const RobotParams robot;
+  EnvConfig config;
+  config.pose_estimate = GENERATE(PoseEstimate::kMeasured, PoseEstimate::kFiltered);
+  PoseRegulationEnv env(std::make_unique<NanAfter>(robot, 7), robot, config);
+  env.Reset(Pose2{1.0, 0.5, 0.2}, 3);
+  const Action a = Uniform(0.5, 0.3);
+  StepResult last;
+  int steps = 0;
+  do {
+    last = env.Step(a);
+    ++steps;
+    REQUIRE(std::isfinite(last.reward));
+    REQUIRE(env.Observation().allFinite());
+  } while (!last.truncated && !last.terminated);
+  CHECK(steps == 8);
+  CHECK(last.truncation == Truncation::kUnhealthy);
+  CHECK_THAT(last.truncation_reason, Catch::Contains("non-finite"));
+  CHECK(last.reward == 0.0);
 }
 
 }  // namespace

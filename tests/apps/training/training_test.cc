@@ -1,6 +1,7 @@
 // End-to-end: a short training writes every file of a run; a run killed mid-way and resumed
 // writes exactly what an uninterrupted run does; serl eval and serl plot work on the result.
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -148,6 +149,60 @@ void CheckKilledRunResumesIdentically(const fs::path& dir, const fs::path& confi
                            "summary.json", "best.model", "checkpoint.ckpt"}) {
     INFO(file);
     CHECK(ReadFile((killed / file).string()) == ReadFile((whole / file).string()));
+  }
+}
+
+// Fault injection: a disk that fills up while a checkpoint is written. Once the run is past
+// its first checkpoint (episode 0), its file-size limit is lowered (prlimit; SIGXFSZ ignored, so
+// writes fail with EFBIG) to admit that checkpoint but not the next, larger one (episode 3, with
+// a fuller replay buffer): the run must stop with an error naming the file, the last good
+// checkpoint must survive byte for byte, and a resume with room again must write what an
+// uninterrupted run writes.
+TEST_CASE("A disk that fails mid-checkpoint loses nothing: the previous checkpoint survives",
+          "[apps][training][slow]") {
+  const fs::path dir = Scratch("disk_full");
+  const fs::path config = SmallConfig(dir, "kinematic", 9);
+  const fs::path whole = dir / "whole", run = dir / "run";
+  REQUIRE(Run({"train", "--config", config.string(), "--out", whole.string()}) == 0);
+
+  std::fflush(stdout);
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    std::freopen((dir / "child.log").c_str(), "w", stdout);
+    std::freopen((dir / "child.log").c_str(), "a", stderr);
+    signal(SIGXFSZ, SIG_IGN);
+    execl(SERL_BINARY, SERL_BINARY, "train", "--config", config.c_str(), "--out", run.c_str(),
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  std::string good;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (good.empty() && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    if (!fs::exists(run / "config.yaml")) continue;  // written after the first checkpoint
+    const std::string checkpoint = ReadFile((run / "checkpoint.ckpt").string());
+    const rlim_t limit = checkpoint.size() + 32 * 1024;
+    const rlimit fsize{limit, limit};
+    REQUIRE(prlimit(child, RLIMIT_FSIZE, &fsize, nullptr) == 0);
+    good = checkpoint;
+  }
+  int status = 0;
+  waitpid(child, &status, 0);
+  const std::string log = ReadFile((dir / "child.log").string());
+  INFO(log);
+  REQUIRE_FALSE(good.empty());
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 1);  // an error, not a crash
+  CHECK_THAT(log, Catch::Contains("checkpoint.ckpt"));
+  CHECK(ReadFile((run / "checkpoint.ckpt").string()) == good);
+  for (const auto& entry : fs::directory_iterator(run))  // no temporary file left behind
+    CHECK(entry.path().string().find(".tmp") == std::string::npos);
+  // Room again: the run finishes with the bits of the uninterrupted one.
+  REQUIRE(Run({"train", "--out", run.string(), "--resume"}) == 0);
+  for (const char* file : {"episodes.csv", "evaluations.csv", "checkpoint.ckpt", "tests.csv"}) {
+    INFO(file);
+    CHECK(ReadFile((run / file).string()) == ReadFile((whole / file).string()));
   }
 }
 

@@ -113,6 +113,7 @@ class PoseRegulationEnv {
   void UpdateIdealAndObservation();
   // sensed_ from the simulator's sensors (and the pose filter), after a reset or a step.
   void Sense(bool reset);
+  bool SensedFinite() const;
   // The observation of `state` (with the previous action) toward `goal` in the current
   // episode (its normalizers are the start pose's distances to `goal`); returns the ideal twist
   // it holds.
