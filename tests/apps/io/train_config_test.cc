@@ -143,4 +143,18 @@ TEST_CASE("the SF reading and the evaluation goals are config keys", "[apps][con
 }
 
 }  // namespace
+TEST_CASE("Goal relabeling and n-step keys are validated", "[apps][config]") {
+  CHECK(ErrorOf("relabel:\n  strategy: future\n  ratio: 8\ntd3:\n  n_step: 3\n") == "no error");
+  CHECK_THAT(ErrorOf("relabel:\n  strategy: sometimes\n"),
+             Catch::Contains("my.yaml:2") && Catch::Contains("relabel.strategy") &&
+                 Catch::Contains("none, future, final"));
+  CHECK_THAT(ErrorOf("relabel:\n  ratio: 0\n"), Catch::Contains("relabel.ratio"));
+  CHECK_THAT(ErrorOf("td3:\n  n_step: 0\n"), Catch::Contains("td3.n_step"));
+  CHECK_THAT(ErrorOf("td3:\n  n_step: 101\n"), Catch::Contains("td3.n_step"));
+  CHECK_THAT(ErrorOf("relabel:\n  strategy: final\nresidual:\n  enabled: true\n"),
+             Catch::Contains("relabel.strategy") && Catch::Contains("residual"));
+  CHECK_THAT(ErrorOf("relabel:\n  strategy: future\nalgorithm: ppo\nnoise:\n  kind: none\n"),
+             Catch::Contains("relabel.strategy") && Catch::Contains("td3"));
+}
+
 }  // namespace serl

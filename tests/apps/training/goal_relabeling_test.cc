@@ -3,7 +3,6 @@
 #include <catch2/catch.hpp>
 
 #include "serl/dynamics/simulator_factory.h"
-#include "serl/io/config_error.h"
 #include "serl/io/train_config.h"
 #include "support/allocation_counter.h"
 
@@ -113,29 +112,6 @@ TEST_CASE("Relabeling an episode allocates nothing", "[apps][training][relabel]"
   DriveEpisode(env, relabeler);
   relabeler.AddRelabeled(&replay);
   CHECK(counter.count() == 0);
-}
-
-TEST_CASE("Goal relabeling and n-step keys are validated", "[apps][training][relabel]") {
-  auto error_of = [](const std::string& yaml) {
-    TrainConfig config = LoadPreset("ours");
-    try {
-      ApplyTrainConfigText(yaml, "test.yaml", &config);
-    } catch (const ConfigError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  CHECK(error_of("relabel:\n  strategy: future\n  ratio: 8\ntd3:\n  n_step: 3\n") == "no error");
-  CHECK_THAT(error_of("relabel:\n  strategy: sometimes\n"),
-             Catch::Contains("test.yaml:2") && Catch::Contains("relabel.strategy") &&
-                 Catch::Contains("none, future, final"));
-  CHECK_THAT(error_of("relabel:\n  ratio: 0\n"), Catch::Contains("relabel.ratio"));
-  CHECK_THAT(error_of("td3:\n  n_step: 0\n"), Catch::Contains("td3.n_step"));
-  CHECK_THAT(error_of("td3:\n  n_step: 101\n"), Catch::Contains("td3.n_step"));
-  CHECK_THAT(error_of("relabel:\n  strategy: final\nresidual:\n  enabled: true\n"),
-             Catch::Contains("relabel.strategy") && Catch::Contains("residual"));
-  CHECK_THAT(error_of("relabel:\n  strategy: future\nalgorithm: ppo\nnoise:\n  kind: none\n"),
-             Catch::Contains("relabel.strategy") && Catch::Contains("td3"));
 }
 
 }  // namespace
