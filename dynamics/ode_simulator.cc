@@ -11,6 +11,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "serl/base/validate.h"
 #include "serl/kinematics/angle.h"
@@ -262,9 +263,20 @@ OdeSimulator::~OdeSimulator() {
 }
 
 void OdeSimulator::AbandonFaultedWorld() {
-  // Deliberately leaked: destroying them runs ODE's checks on the interrupted step, which fail.
-  static_cast<void>(world_.release());
-  static_cast<void>(context_.release());
+  // Kept for the life of the process, never destroyed: destroying them runs ODE's checks on
+  // the interrupted step, which fail. Held from a static, so that a leak checker sees them as
+  // reachable; a lock, since simulators on several threads may fault at once.
+  struct Abandoned {
+    std::mutex lock;
+    std::vector<std::unique_ptr<World>> worlds;
+    std::vector<std::unique_ptr<Context>> contexts;
+  };
+  static Abandoned* const abandoned = new Abandoned;
+  {
+    const std::lock_guard<std::mutex> hold(abandoned->lock);
+    abandoned->worlds.push_back(std::move(world_));
+    abandoned->contexts.push_back(std::move(context_));
+  }
   context_ = std::make_unique<Context>();
   faulted_ = false;
 }

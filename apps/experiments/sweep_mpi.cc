@@ -9,6 +9,7 @@
 #include <sstream>
 #include <thread>
 
+#include "serl/base/sanitizers.h"
 #include "serl/experiments/sweep.h"
 #include "sweep_scheduler.h"
 
@@ -147,7 +148,10 @@ bool StartedByMpiLauncher() {
 
 int RunSweepMpi(const std::vector<SweepRun>& runs, const fs::path& out,
                 const std::string& serl_binary, std::ostream& progress, bool* is_root) {
-  MPI_Init(nullptr, nullptr);
+  {
+    const LeakCheckPause pause;  // OpenMPI keeps what it allocates here until the process ends
+    MPI_Init(nullptr, nullptr);
+  }
   int rank = 0, ranks = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
@@ -165,7 +169,10 @@ int RunSweepMpi(const std::vector<SweepRun>& runs, const fs::path& out,
     progress << "serl sweep: rank " << rank << ": " << e.what() << "\n" << std::flush;
     MPI_Abort(MPI_COMM_WORLD, 2);
   }
-  MPI_Finalize();
+  {
+    const LeakCheckPause pause;
+    MPI_Finalize();
+  }
   return failures;
 }
 

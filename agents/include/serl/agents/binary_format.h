@@ -81,7 +81,8 @@ class ByteReader {
            std::to_string(cols));
     Need(rows * cols * sizeof(T), what);
     Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> m(rows, cols);
-    std::memcpy(m.data(), bytes_.data() + pos_, rows * cols * sizeof(T));
+    // An empty matrix has no storage: memcpy to its null data() would be undefined.
+    if (m.size() > 0) std::memcpy(m.data(), bytes_.data() + pos_, rows * cols * sizeof(T));
     pos_ += rows * cols * sizeof(T);
     return m;
   }
