@@ -16,10 +16,11 @@ namespace {
 namespace po = boost::program_options;
 
 constexpr char kUsage[] =
-    "usage: serl log [--sim ode|kinematic] [--robot FILE] [--mismatch FILE]\n"
+    "usage: serl log [--sim ode|kinematic] [--robot FILE] [--plant-robot FILE] [--mismatch FILE]\n"
     "                [--excitation sweep|random] [--seconds T] [--seed N] --out LOG.csv\n"
-    "Drives the robot of the robot file, as the mismatch file alters it, from rest with\n"
-    "exciting wheel commands computed from the robot file, and records the calibration log\n"
+    "Drives the robot of the robot file (or of --plant-robot, the simulated robot's own file),\n"
+    "as the mismatch file alters it, from rest with exciting wheel commands computed from the\n"
+    "robot file, and records the calibration log\n"
     "(docs/file-formats.md \"Calibration logs\") at 20 Hz. sweep: consistent twists, gentle enough "
     "for a\n"
     "real robot; random: wheels that disagree on purpose, which determines all 16 wheel\n"
@@ -29,7 +30,7 @@ constexpr char kUsage[] =
 
 int RunLog(const CommandArgs& args) {
   return RunGuarded("log", [&] {
-    std::string sim_name, robot_path, mismatch_path, excitation_name, out;
+    std::string sim_name, robot_path, plant_robot_path, mismatch_path, excitation_name, out;
     double seconds = 120.0;
     std::uint64_t seed = 1;
     po::options_description options("options");
@@ -37,7 +38,10 @@ int RunLog(const CommandArgs& args) {
                           "simulator: ode or kinematic")(
         "robot", po::value(&robot_path)->default_value(DataPath("robots/default.yaml")),
         "robot file the commands are computed from")(
-        "mismatch", po::value(&mismatch_path), "mismatch file: how the simulated robot differs")(
+        "plant-robot", po::value(&plant_robot_path),
+        "the simulated robot's own file (default: --robot); e.g. the truth, with --robot a "
+        "calibrated file")("mismatch", po::value(&mismatch_path),
+                           "mismatch file: how the simulated robot differs")(
         "excitation", po::value(&excitation_name)->default_value("sweep"), "sweep or random")(
         "seconds", po::value(&seconds)->default_value(120.0), "log length (s)")(
         "seed", po::value(&seed)->default_value(1), "seed of the excitation and sensor noise")(
@@ -50,11 +54,13 @@ int RunLog(const CommandArgs& args) {
     RequireOptionInRange("seconds", seconds, 1.0, 86400.0);
 
     const RobotParams robot = LoadRobotFile(robot_path);
+    const RobotParams plant_robot =
+        plant_robot_path.empty() ? robot : LoadRobotFile(plant_robot_path);
     const PlantOptions plant =
         mismatch_path.empty() ? PlantOptions{} : LoadPlantFile(mismatch_path);
     const OdeConfig ode;
     const std::unique_ptr<Simulator> simulator =
-        MakeSimulator(ParseSimKind(sim_name), robot, plant, ode);
+        MakeSimulator(ParseSimKind(sim_name), plant_robot, plant, ode);
     const SwerveKinematics kinematics(robot);
     constexpr double kControlDt_s = 0.05;
     const MotionLog log =
@@ -63,8 +69,9 @@ int RunLog(const CommandArgs& args) {
     WriteFileAtomically(out, MotionLogText(log));
     std::printf("%s: %zu rows, %.1f s on the %s robot (%s%s%s), %s excitation, seed %llu\n",
                 out.c_str(), log.samples.size(), log.samples.back().t_s, sim_name.c_str(),
-                robot_path.c_str(), mismatch_path.empty() ? "" : " + ", mismatch_path.c_str(),
-                excitation_name.c_str(), static_cast<unsigned long long>(seed));
+                (plant_robot_path.empty() ? robot_path : plant_robot_path).c_str(),
+                mismatch_path.empty() ? "" : " + ", mismatch_path.c_str(), excitation_name.c_str(),
+                static_cast<unsigned long long>(seed));
     return 0;
   });
 }
