@@ -1,10 +1,11 @@
 // Wall time of serl's calibration (eq. K7) on logs of a given length, one line per case:
-//   calibrate log=ode-sweep seconds=120 mode=local fit_s=N windows=M
+//   calibrate log=ode-sweep seconds=120 residual=both mode=local fit_s=N windows=M
 // Logs: the ODE robot with a smaller front-left wheel and a turned front-right encoder, driven
 // by the sweep; and the kinematic simulator of a perturbed robot driven by the random excitation.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 #include "serl/agents/float_environment.h"
 #include "serl/dynamics/excitation.h"
@@ -26,15 +27,19 @@ MotionLog Record(SimKind kind, const PlantOptions& plant, Excitation excitation,
   return log;
 }
 
-void Time(const char* name, const MotionLog& log, double seconds, bool global) {
+void Time(const char* name, const MotionLog& log, double seconds, CalibrationResidual residual,
+          bool global) {
   CalibrationOptions options;
+  options.residual = residual;
   options.global = global;
   const auto start = Clock::now();
   const CalibrationReport report = Calibrate(RobotParams{}, {log}, options);
   const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-  std::printf("calibrate log=%s seconds=%.0f mode=%s fit_s=%.3f windows=%zu rms_mm=%.2f->%.2f\n",
-              name, seconds, global ? "global" : "local", elapsed, report.windows.size(),
-              1e3 * report.before.position_m, 1e3 * report.after.position_m);
+  std::printf(
+      "calibrate log=%s seconds=%.0f residual=%s mode=%s fit_s=%.3f windows=%zu "
+      "rms_mm=%.2f->%.2f\n",
+      name, seconds, std::string(ToString(residual)).c_str(), global ? "global" : "local", elapsed,
+      report.windows.size(), 1e3 * report.before.position_m, 1e3 * report.after.position_m);
 }
 
 }  // namespace
@@ -51,9 +56,14 @@ int main(int argc, char** argv) {
   mismatch.pose_noise_rad = 0.001;
   const MotionLog ode = Record(SimKind::kOde, mismatch, Excitation::kSweep, seconds);
   const MotionLog kinematic = Record(SimKind::kKinematic, mismatch, Excitation::kRandom, seconds);
-  for (bool global : {false, true}) {
-    Time("ode-sweep", ode, seconds, global);
-    Time("kinematic-random", kinematic, seconds, global);
+  for (CalibrationResidual residual :
+       {CalibrationResidual::kBody, CalibrationResidual::kWheel, CalibrationResidual::kBoth}) {
+    Time("ode-sweep", ode, seconds, residual, false);
+    Time("kinematic-random", kinematic, seconds, residual, false);
+  }
+  for (const CalibrationResidual residual : {CalibrationResidual::kBoth}) {
+    Time("ode-sweep", ode, seconds, residual, true);
+    Time("kinematic-random", kinematic, seconds, residual, true);
   }
   return 0;
 }

@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "serl/cli/cli_options.h"
 #include "serl/figures/calibration_report.h"
@@ -19,18 +20,26 @@ namespace fs = std::filesystem;
 
 constexpr char kUsage[] =
     "usage: serl calibrate --log FILE [--log FILE ...] [--robot FILE] --out CALIBRATED.yaml\n"
-    "                      [--fit radius,position,steer_offset] [--global] [--window S]\n"
+    "                      [--fit radius,position,steer_offset] [--residual wheel|body|both]\n"
+    "                      [--lateral-slip M] [--global] [--window S] [--validate LOG]\n"
+    "                      [--strict]\n"
     "Fits the wheel radii, positions and steering offsets of the robot file to the logs\n"
-    "(kinematics/README.md eq. K7) with Ceres; --global first searches a start with NLopt.\n"
+    "with Ceres: each wheel's track against the pose log (wheel, kinematics/README.md K9),\n"
+    "the body's motion from all four wheels (body, K7), or both; --global first searches a\n"
+    "start with NLopt.\n"
     "Writes the calibrated robot file and, beside it, OUT.report.txt (also printed),\n"
-    "OUT.residuals.csv and OUT.residuals.png (residuals before and after over time).";
+    "OUT.residuals.csv and OUT.residuals.png (residuals before and after over time).\n"
+    "--validate LOG: odometry drift over a held-out log with the start and the calibrated\n"
+    "file, first in the report, and OUT.validation.png. --strict: a fit that does not explain\n"
+    "the logs (residual > 3x what their pose noise explains) exits 1 and writes nothing.";
 
 }  // namespace
 
 int RunCalibrate(const CommandArgs& args) {
   return RunGuarded("calibrate", [&] {
     std::vector<std::string> log_paths;
-    std::string robot_path, out, fit_text;
+    std::string robot_path, out, fit_text, residual_text, validate_path;
+    bool strict = false;
     CalibrationOptions calibration;
     po::options_description options("options");
     options.add_options()("log", po::value(&log_paths)->required(),
@@ -38,19 +47,32 @@ int RunCalibrate(const CommandArgs& args) {
         "robot", po::value(&robot_path)->default_value(DataPath("robots/default.yaml")),
         "start robot file")("out", po::value(&out)->required(), "calibrated robot file to write")(
         "fit", po::value(&fit_text)->default_value("radius,position,steer_offset"),
-        "parameters to fit")("global", po::bool_switch(&calibration.global),
-                             "search a start with NLopt (GN_CRS2_LM) before Ceres")(
+        "parameters to fit")(
+        "residual",
+        po::value(&residual_text)->default_value(std::string(ToString(calibration.residual))),
+        "wheel (K9), body (K7) or both")(
+        "lateral-slip",
+        po::value(&calibration.lateral_slip_m)->default_value(calibration.lateral_slip_m),
+        "a wheel's sideways slip per window, 1 sigma (m; K9)")(
+        "global", po::bool_switch(&calibration.global),
+        "search a start with NLopt (GN_CRS2_LM) before Ceres")(
         "window", po::value(&calibration.window_s)->default_value(calibration.window_s),
         "window over which motion is compared (s)")(
         "seed", po::value(&calibration.seed)->default_value(calibration.seed),
-        "seed of the global search");
+        "seed of the global search")("validate", po::value(&validate_path),
+                                     "held-out log: odometry drift before and after")(
+        "strict", po::bool_switch(&strict), "refuse a fit that does not explain the logs");
     po::variables_map values;
     if (!ParseCommandLine(args, options, kUsage, &values)) return 0;
     calibration.fit = ParseCalibrationFit(fit_text);
+    if (!Parse(residual_text, &calibration.residual))
+      throw ConfigError("--residual: expected wheel, body or both, got '" + residual_text + "'");
 
     const RobotParams start = LoadRobotFile(robot_path);
     std::vector<MotionLog> logs;
     for (const std::string& path : log_paths) logs.push_back(LoadMotionLog(path));
+    const std::optional<MotionLog> held_out =
+        validate_path.empty() ? std::nullopt : std::optional(LoadMotionLog(validate_path));
     const auto t0 = std::chrono::steady_clock::now();
     CalibrationReport report;
     try {
@@ -60,13 +82,25 @@ int RunCalibrate(const CommandArgs& args) {
     }
     const double fit_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (strict && !report.explains_logs)
+      throw ConfigError(report.warnings.back() + " (--strict: nothing written)");
 
     if (fs::path(out).has_parent_path()) fs::create_directories(fs::path(out).parent_path());
     RobotParams calibrated = report.calibrated;
     calibrated.name = start.name + "_calibrated";
     WriteFileAtomically(out, RobotFileText(calibrated));
     const std::string stem = (fs::path(out).parent_path() / fs::path(out).stem()).string();
-    const std::string text = CalibrationReportText(report, robot_path, logs, fit_seconds);
+    std::string text;
+    if (held_out) {
+      const OdometryDrift before = DriftOf(start, *held_out);
+      const OdometryDrift after = DriftOf(report.calibrated, *held_out);
+      text = ValidationText(*held_out, before, after);
+      WriteFileAtomically(stem + ".validation.csv", ValidationCsv(*held_out, before, after));
+      RenderWithGnuplot(stem + ".validation.gp",
+                        ValidationPlotScript(stem + ".validation.csv", stem + ".validation.png"),
+                        stem + ".gnuplot.log");
+    }
+    text += CalibrationReportText(report, robot_path, logs, fit_seconds);
     WriteFileAtomically(stem + ".report.txt", text);
     WriteFileAtomically(stem + ".residuals.csv", ResidualCsv(report));
     RenderWithGnuplot(stem + ".residuals.gp",

@@ -65,6 +65,14 @@ std::string CalibrationReportText(const CalibrationReport& report, const std::st
                 1e3 * report.before.heading_rad, 1e3 * report.after.heading_rad,
                 report.determined_combinations, report.fitted_combinations);
   out << line;
+  std::snprintf(line, sizeof line,
+                "fit quality: the logs' pose noise (%.2f mm, %.2f mrad per reading) explains "
+                "%.2f mm, %.2f mrad per window: %s\n",
+                1e3 * report.pose_noise.position_m, 1e3 * report.pose_noise.heading_rad,
+                1e3 * report.explained.position_m, 1e3 * report.explained.heading_rad,
+                report.explains_logs ? "the model explains the logs"
+                                     : "the model does NOT explain the logs (warning below)");
+  out << line;
   if (!report.global_summary.empty()) out << report.global_summary << "\n";
   out << report.solver_summary << "\n";
   for (const std::string& w : report.warnings) out << "warning: " << w << "\n";
@@ -105,6 +113,57 @@ std::string ResidualPlotScript(const std::string& csv_path, const std::string& p
      << "title 'before (start robot file)', " << data
      << " using 3:($7*1000) every ::1 with points pt 7 ps 0.6 lc rgb '#d62728' title 'after'\n"
      << "unset multiplot\n";
+  return gp.str();
+}
+
+std::string ValidationText(const MotionLog& held_out, const OdometryDrift& start,
+                           const OdometryDrift& calibrated) {
+  char text[700];
+  auto ratio = [](double before, double after) { return after > 0.0 ? before / after : 0.0; };
+  std::snprintf(
+      text, sizeof text,
+      "what calibration bought: odometry (K3, K5) open-loop over %s (held out, %.1f s)\n"
+      "  final drift  %8.1f mm %7.1f mrad  (start file)  ->  %8.1f mm %7.1f mrad  (calibrated): "
+      "%.1fx less\n"
+      "  RMS drift    %8.1f mm %7.1f mrad  (start file)  ->  %8.1f mm %7.1f mrad  (calibrated): "
+      "%.1fx less\n\n",
+      held_out.source.c_str(), held_out.samples.back().t_s - held_out.samples.front().t_s,
+      1e3 * start.final_m, 1e3 * start.final_rad, 1e3 * calibrated.final_m,
+      1e3 * calibrated.final_rad, ratio(start.final_m, calibrated.final_m), 1e3 * start.rms_m,
+      1e3 * start.rms_rad, 1e3 * calibrated.rms_m, 1e3 * calibrated.rms_rad,
+      ratio(start.rms_m, calibrated.rms_m));
+  return text;
+}
+
+std::string ValidationCsv(const MotionLog& held_out, const OdometryDrift& start,
+                          const OdometryDrift& calibrated) {
+  std::string text =
+      "t_s,measured_x_m,measured_y_m,start_x_m,start_y_m,calibrated_x_m,"
+      "calibrated_y_m\n";
+  char line[256];
+  for (std::size_t k = 0; k < held_out.samples.size(); ++k) {
+    const Pose2& m = held_out.samples[k].pose;
+    std::snprintf(line, sizeof line, "%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n",
+                  held_out.samples[k].t_s, m.x_m, m.y_m, start.path[k].x_m, start.path[k].y_m,
+                  calibrated.path[k].x_m, calibrated.path[k].y_m);
+    text += line;
+  }
+  return text;
+}
+
+std::string ValidationPlotScript(const std::string& csv_path, const std::string& png_path) {
+  const std::string data = GnuplotQuoted(csv_path);
+  std::ostringstream gp;
+  gp << "set terminal pngcairo size 900,900 font ',11' noenhanced\n"
+     << "set output " << GnuplotQuoted(png_path) << "\n"
+     << "set datafile separator ','\nset grid\nset key top left\nset size ratio -1\n"
+     << "set title 'odometry over the held-out log: measured, start file, calibrated'\n"
+     << "set xlabel 'x (m)'\nset ylabel 'y (m)'\n"
+     << "plot " << data << " using 2:3 every ::1 with lines lw 3 lc rgb '#222222' "
+     << "title 'measured', " << data
+     << " using 4:5 every ::1 with lines lw 2 lc rgb '#d62728' title 'odometry, start file', "
+     << data << " using 6:7 every ::1 with lines lw 2 lc rgb '#1f77b4' "
+     << "title 'odometry, calibrated'\n";
   return gp.str();
 }
 

@@ -10,6 +10,8 @@
 
 #include "fit_problem.h"
 #include "global_start.h"
+#include "log_noise.h"
+#include "serl/base/enum_names.h"
 #include "serl/base/validate.h"
 #include "serl/kinematics/angle.h"
 
@@ -22,7 +24,13 @@ using calibration::kParametersPerWheel;
 using calibration::MotionWindow;
 using calibration::ParameterBounds;
 using calibration::ParameterVector;
+using calibration::ResidualWeights;
+using calibration::WheelTrackResidual;
 using calibration::WindowResidual;
+
+constexpr EnumNames<CalibrationResidual, 3> kResidualNames{{{CalibrationResidual::kBody, "body"},
+                                                            {CalibrationResidual::kWheel, "wheel"},
+                                                            {CalibrationResidual::kBoth, "both"}}};
 
 // θ's slots named as the robot file's keys (kinematics/calibration/window_residual.h layout).
 constexpr std::string_view kSlotKeys[kParametersPerWheel] = {"x_m", "y_m", "radius_m",
@@ -126,18 +134,49 @@ std::string Sources(const std::vector<MotionLog>& logs) {
   return names;
 }
 
-// σ̂² = Σ ‖r‖² / (m − n) over the window residuals (no robust loss: outliers make it larger,
-// the covariance more cautious).
-double ResidualVariance(const std::vector<MotionWindow>& windows, const CalibrationOptions& options,
-                        const ParameterVector& theta, std::size_t free_count) {
-  double sum = 0.0;
+// Σ‖r‖² and the number of residuals of each kind that `weights` uses.
+struct ResidualSums {
+  double body{0.0}, wheel{0.0};
+  double body_count{0.0}, wheel_count{0.0};
+};
+
+ResidualSums SumSquares(const std::vector<MotionWindow>& windows, const CalibrationOptions& options,
+                        const ResidualWeights& weights, const ParameterVector& theta) {
+  ResidualSums sums;
+  const double lateral_scale_m = std::hypot(options.position_scale_m, options.lateral_slip_m);
   for (const MotionWindow& w : windows) {
-    double r[3];
-    WindowResidual(w, options.position_scale_m, options.angle_scale_rad)(theta.data(), r);
-    sum += r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+    if (weights.body > 0.0) {
+      double r[3];
+      WindowResidual(w, options.position_scale_m, options.angle_scale_rad)(theta.data(), r);
+      sums.body += r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+      sums.body_count += 3.0;
+    }
+    if (weights.wheel > 0.0) {
+      for (std::size_t i = 0; i < kNumWheels; ++i) {
+        double r[2];
+        WheelTrackResidual(w, i, options.position_scale_m, lateral_scale_m)(theta.data(), r);
+        sums.wheel += r[0] * r[0] + r[1] * r[1];
+        sums.wheel_count += 2.0;
+      }
+    }
   }
-  const double dof = std::max(1.0, 3.0 * windows.size() - static_cast<double>(free_count));
-  return std::max(kMinResidualVariance, sum / dof);
+  return sums;
+}
+
+// Each kind's σ̂² = Σ‖r‖² / (m − n_share), its share of the free parameters in proportion to
+// its residuals (no robust loss: outliers make it larger, the covariance more cautious); the
+// weights are their inverses.
+ResidualWeights NoiseWeights(const std::vector<MotionWindow>& windows,
+                             const CalibrationOptions& options, const ParameterVector& theta,
+                             std::size_t free_count) {
+  const ResidualSums sums = SumSquares(windows, options, calibration::UnitWeights(options), theta);
+  const double total = sums.body_count + sums.wheel_count;
+  auto weight = [&](double sum, double count) {
+    if (count == 0.0) return 0.0;
+    const double dof = std::max(1.0, count - static_cast<double>(free_count) * count / total);
+    return 1.0 / std::max(kMinResidualVariance, sum / dof);
+  };
+  return {weight(sums.body, sums.body_count), weight(sums.wheel, sums.wheel_count)};
 }
 
 // The posterior of a weighted problem over `free`: 1σ of each parameter, the share of its prior
@@ -203,11 +242,17 @@ ResidualRms Rms(const std::vector<WindowError>& errors, bool after) {
 
 }  // namespace
 
+std::string_view ToString(CalibrationResidual residual) { return NameOf(kResidualNames, residual); }
+bool Parse(std::string_view name, CalibrationResidual* residual) {
+  return ValueOf(kResidualNames, name, residual);
+}
+
 bool CalibrationOptions::Validate(std::string* error) const {
   return CheckPositive(error, "window_s", window_s) &&
          CheckPositive(error, "position_scale_m", position_scale_m) &&
          CheckPositive(error, "angle_scale_rad", angle_scale_rad) &&
          CheckPositive(error, "huber_threshold", huber_threshold) &&
+         CheckNonNegative(error, "lateral_slip_m", lateral_slip_m) &&
          CheckPositive(error, "radius_prior", radius_prior) &&
          CheckPositive(error, "position_prior_m", position_prior_m) &&
          CheckPositive(error, "steer_offset_prior_rad", steer_offset_prior_rad) &&
@@ -228,14 +273,16 @@ std::vector<int> ChosenParameters(const CalibrationOptions& options,
   for (int k = 0; k < kNumParameters; ++k)
     if (Fitted(options.fit, k)) fitted.push_back(k);
   if (fitted.empty()) throw std::invalid_argument("calibration: no parameter chosen to fit");
-  if (3 * windows.size() < 2 * fitted.size()) {
+  const ResidualWeights kinds = calibration::UnitWeights(options);
+  const std::size_t per_window = (kinds.body > 0.0 ? 3 : 0) + (kinds.wheel > 0.0 ? 8 : 0);
+  if (per_window * windows.size() < 2 * fitted.size()) {
+    const std::size_t least = (2 * fitted.size() + per_window - 1) / per_window;
     char message[300];
     std::snprintf(message, sizeof message,
                   "%s: %zu windows of %.2f s give %zu residuals, too few for %zu parameters "
                   "(at least %zu windows, i.e. %.1f s of logged motion)",
-                  sources.c_str(), windows.size(), options.window_s, 3 * windows.size(),
-                  fitted.size(), (2 * fitted.size() + 2) / 3,
-                  options.window_s * static_cast<double>((2 * fitted.size() + 2) / 3));
+                  sources.c_str(), windows.size(), options.window_s, per_window * windows.size(),
+                  fitted.size(), least, options.window_s * static_cast<double>(least));
     throw std::invalid_argument(message);
   }
   return fitted;
@@ -274,9 +321,10 @@ struct Calibration {
   Calibration(const Calibration&) = delete;
   Calibration& operator=(const Calibration&) = delete;
 
-  std::unique_ptr<FitProblem> Problem(const std::vector<int>& free, double data_weight) {
+  std::unique_ptr<FitProblem> Problem(const std::vector<int>& free,
+                                      const ResidualWeights& weights) {
     return std::make_unique<FitProblem>(windows, options, free, bounds, &prior_centre, prior_sigma,
-                                        data_weight, &theta);
+                                        weights, &theta);
   }
 
   const std::vector<MotionWindow>& windows;
@@ -288,7 +336,7 @@ struct Calibration {
   ParameterVector prior_centre;
   const ParameterVector prior_sigma;
   const ParameterBounds bounds;
-  double data_weight{1.0};
+  ResidualWeights data_weights;
   ceres::Solver::Summary summary;
   Posterior posterior;
 };
@@ -303,15 +351,16 @@ void Fit(Calibration& c, const std::vector<int>& fitted, CalibrationReport* repo
     // do not care about) from wandering over the whole box.
     ParameterVector wide_sigma = c.prior_sigma;
     for (double& sigma : wide_sigma) sigma *= kGlobalPriorWidening;
-    FitProblem search(c.windows, c.options, fitted, c.bounds, &c.start, wide_sigma, 1.0, &c.theta);
+    FitProblem search(c.windows, c.options, fitted, c.bounds, &c.start, wide_sigma,
+                      calibration::UnitWeights(c.options), &c.theta);
     report->global_summary =
         calibration::SearchGlobalStart(search, fitted, FitBounds(c.start, c.options, true),
                                        c.options.global_evaluations, c.options.seed, &c.theta);
     c.prior_centre = c.theta;
   }
-  c.Problem(fitted, 1.0)->Solve(c.options.max_iterations);
-  c.data_weight = 1.0 / ResidualVariance(c.windows, c.options, c.theta, fitted.size());
-  std::unique_ptr<FitProblem> weighted = c.Problem(fitted, c.data_weight);
+  c.Problem(fitted, calibration::UnitWeights(c.options))->Solve(c.options.max_iterations);
+  c.data_weights = NoiseWeights(c.windows, c.options, c.theta, fitted.size());
+  std::unique_ptr<FitProblem> weighted = c.Problem(fitted, c.data_weights);
   c.summary = weighted->Solve(c.options.max_iterations);
   c.posterior = PosteriorOf(*weighted, fitted, c.prior_sigma);
   if (!c.posterior.computed)
@@ -342,7 +391,7 @@ std::vector<int> PruneUnexcited(Calibration& c, const std::vector<int>& fitted,
       "Motion with consistent wheels shows 9 of the 16 combinations, kinematics/README.md K7; "
       "--excitation random shows all");
   if (!excited.empty()) {
-    std::unique_ptr<FitProblem> weighted = c.Problem(excited, c.data_weight);
+    std::unique_ptr<FitProblem> weighted = c.Problem(excited, c.data_weights);
     c.summary = weighted->Solve(c.options.max_iterations);
     c.posterior = PosteriorOf(*weighted, excited, c.prior_sigma);
   }
@@ -373,6 +422,33 @@ void ReportResult(const Calibration& c, const RobotParams& start_robot,
   report->solver_summary = c.summary.BriefReport();
 }
 
+// Fit quality: the residual left after the fit against what the logs' own pose noise explains,
+// at least 0.1 mm and 0.1 mrad per window (as kMinResidualVariance: a noise-free log still
+// leaves the integration's discretization).
+void JudgeFit(const std::vector<MotionLog>& logs, const std::string& sources,
+              CalibrationReport* report) {
+  constexpr double kExplainedFloor_m = 1e-4, kExplainedFloor_rad = 1e-4;
+  report->pose_noise = calibration::PoseNoise(logs);
+  const ResidualRms noise = calibration::NoiseExplainedResidual(report->pose_noise);
+  report->explained = {std::max(noise.position_m, kExplainedFloor_m),
+                       std::max(noise.heading_rad, kExplainedFloor_rad)};
+  const double position_ratio = report->after.position_m / report->explained.position_m;
+  const double heading_ratio = report->after.heading_rad / report->explained.heading_rad;
+  report->explains_logs =
+      position_ratio <= kUnexplainedFactor && heading_ratio <= kUnexplainedFactor;
+  if (report->explains_logs) return;
+  char message[400];
+  std::snprintf(message, sizeof message,
+                "the model does not explain %s: after the fit %.2f mm and %.2f mrad per window "
+                "remain, %.1fx and %.1fx what the logs' pose noise (%.2f mm, %.2f mrad per "
+                "reading) explains; the wheels slip, a column is wrong, or the robot file is "
+                "not this robot's",
+                sources.c_str(), 1e3 * report->after.position_m, 1e3 * report->after.heading_rad,
+                position_ratio, heading_ratio, 1e3 * report->pose_noise.position_m,
+                1e3 * report->pose_noise.heading_rad);
+  report->warnings.push_back(message);
+}
+
 }  // namespace
 
 CalibrationReport Calibrate(const RobotParams& start, const std::vector<MotionLog>& logs,
@@ -397,6 +473,7 @@ CalibrationReport Calibrate(const RobotParams& start, const std::vector<MotionLo
   const std::vector<double> information = c.posterior.information;
   const std::vector<int> excited = PruneUnexcited(c, fitted, information, sources, &report);
   ReportResult(c, start, fitted, excited, information, &report);
+  JudgeFit(logs, sources, &report);
   return report;
 }
 

@@ -8,15 +8,28 @@ namespace serl::calibration {
 FitProblem::FitProblem(const std::vector<MotionWindow>& windows, const CalibrationOptions& options,
                        const std::vector<int>& free, const ParameterBounds& bounds,
                        const ParameterVector* prior_centre, const ParameterVector& prior_sigma,
-                       double data_weight, ParameterVector* theta)
+                       const ResidualWeights& weights, ParameterVector* theta)
     : free_(free), theta_(theta->data()) {
+  auto loss = [&options](double weight) {
+    return new ceres::ScaledLoss(new ceres::HuberLoss(options.huber_threshold), weight,
+                                 ceres::TAKE_OWNERSHIP);
+  };
+  const double lateral_scale_m = std::hypot(options.position_scale_m, options.lateral_slip_m);
   for (const MotionWindow& w : windows) {
-    problem_.AddResidualBlock(
-        new ceres::AutoDiffCostFunction<WindowResidual, 3, kNumParameters>(
-            new WindowResidual(w, options.position_scale_m, options.angle_scale_rad)),
-        new ceres::ScaledLoss(new ceres::HuberLoss(options.huber_threshold), data_weight,
-                              ceres::TAKE_OWNERSHIP),
-        theta_);
+    if (weights.body > 0.0) {
+      problem_.AddResidualBlock(
+          new ceres::AutoDiffCostFunction<WindowResidual, 3, kNumParameters>(
+              new WindowResidual(w, options.position_scale_m, options.angle_scale_rad)),
+          loss(weights.body), theta_);
+    }
+    if (weights.wheel > 0.0) {
+      for (std::size_t i = 0; i < kNumWheels; ++i) {
+        problem_.AddResidualBlock(
+            new ceres::AutoDiffCostFunction<WheelTrackResidual, 2, kNumParameters>(
+                new WheelTrackResidual(w, i, options.position_scale_m, lateral_scale_m)),
+            loss(weights.wheel), theta_);
+      }
+    }
   }
   if (prior_centre != nullptr) {
     problem_.AddResidualBlock(
@@ -33,6 +46,12 @@ FitProblem::FitProblem(const std::vector<MotionWindow>& windows, const Calibrati
     if (std::isfinite(bounds.lower[k])) problem_.SetParameterLowerBound(theta_, k, bounds.lower[k]);
     if (std::isfinite(bounds.upper[k])) problem_.SetParameterUpperBound(theta_, k, bounds.upper[k]);
   }
+}
+
+ResidualWeights UnitWeights(const CalibrationOptions& options) {
+  const bool body = options.residual != CalibrationResidual::kWheel;
+  const bool wheel = options.residual != CalibrationResidual::kBody;
+  return {body ? 1.0 : 0.0, wheel ? 1.0 : 0.0};
 }
 
 double FitProblem::Cost() {

@@ -8,6 +8,7 @@
 
 #include "motion_windows.h"
 #include "serl/kinematics/calibration.h"
+#include "wheel_track_residual.h"
 #include "window_residual.h"
 
 namespace serl::calibration {
@@ -20,9 +21,18 @@ struct ParameterBounds {
   ParameterVector upper;
 };
 
-// The Ceres problem of eq. (K7) over θ (held by the caller): one residual block per window
-// with a Huber loss, its cost weighted by `data_weight` (1/σ̂², the inverse residual variance,
-// so that the residuals have unit variance), plus, unless prior_centre is null, the priors
+// Weights of the two kinds of residual: 1/σ̂², the inverse residual variance of each, so that
+// the residuals have unit variance; 0 leaves that kind out.
+struct ResidualWeights {
+  double body{0.0};   // (K7), a block per window
+  double wheel{0.0};  // (K9), a block per window and wheel
+};
+
+// The weights options.residual asks for, all 1.
+ResidualWeights UnitWeights(const CalibrationOptions& options);
+
+// The Ceres problem of eqs. (K7), (K9) over θ (held by the caller): residual blocks with a
+// Huber loss, each kind's cost weighted by `weights`, plus, unless prior_centre is null, the priors
 // (θ_k − centre_k)/σ_k; θ's entries outside `free` held constant, bounds on the free ones.
 class FitProblem {
  public:
@@ -30,7 +40,7 @@ class FitProblem {
   FitProblem(const std::vector<MotionWindow>& windows, const CalibrationOptions& options,
              const std::vector<int>& free, const ParameterBounds& bounds,
              const ParameterVector* prior_centre, const ParameterVector& prior_sigma,
-             double data_weight, ParameterVector* theta);
+             const ResidualWeights& weights, ParameterVector* theta);
 
   // ½ Σ ρ(‖r‖²) at the current θ.
   double Cost();

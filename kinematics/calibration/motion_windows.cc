@@ -3,18 +3,14 @@
 #include <algorithm>
 
 namespace serl::calibration {
-namespace {
-
-double MedianStep(const MotionLog& log) {
+double GapThreshold(const MotionLog& log) {
   std::vector<double> steps;
   for (std::size_t k = 1; k < log.samples.size(); ++k)
     steps.push_back(log.samples[k].t_s - log.samples[k - 1].t_s);
   if (steps.empty()) return 0.0;
   std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
-  return steps[steps.size() / 2];
+  return 5.0 * steps[steps.size() / 2];
 }
-
-}  // namespace
 
 double MotionWindow::CentreTime() const {
   return 0.5 * (log->samples[begin].t_s + log->samples[end].t_s);
@@ -24,7 +20,7 @@ std::vector<MotionWindow> CutWindows(const std::vector<MotionLog>& logs, double 
   std::vector<MotionWindow> windows;
   for (const MotionLog& log : logs) {
     const std::vector<MotionSample>& s = log.samples;
-    const double gap_s = 5.0 * MedianStep(log);
+    const double gap_s = GapThreshold(log);
     std::size_t begin = 0;
     for (std::size_t k = 1; k < s.size(); ++k) {
       if (s[k].t_s - s[k - 1].t_s > gap_s) {

@@ -19,9 +19,11 @@ struct MotionWindow {
   double CentreTime() const;
 };
 
-// Cuts every log into windows of at least window_s. A step longer than five times the log's
-// median time step is a gap (the log was paused, or several drives were concatenated) that no
-// window spans.
+// A step longer than this (five times the log's median time step) is a gap: the log was
+// paused, or several drives were concatenated.
+double GapThreshold(const MotionLog& log);
+
+// Cuts every log into windows of at least window_s; no window spans a gap.
 std::vector<MotionWindow> CutWindows(const std::vector<MotionLog>& logs, double window_s);
 
 }  // namespace serl::calibration

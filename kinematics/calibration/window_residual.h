@@ -23,8 +23,8 @@ WheelParamSet<T> UnpackWheels(const T* theta) {
 }
 
 // Eq. (K7): the motion over one window predicted from the encoders — row k's readings are the
-// means over the period (t_{k−1}, t_k] that ends at it (docs/file-formats.md "Calibration logs"), so the
-// (K3) twist of row k is held over that period and integrated by (K5) — against the measured
+// means over the period (t_{k−1}, t_k] that ends at it (docs/file-formats.md "Calibration logs"),
+// so the (K3) twist of row k is held over that period and integrated by (K5) — against the measured
 // motion, scaled to residual units: (Δx, Δy)/position_scale, Δθ/angle_scale.
 class WindowResidual {
  public:

@@ -13,6 +13,7 @@
 #include "serl/dynamics/simulator_factory.h"
 #include "serl/kinematics/angle.h"
 #include "serl/kinematics/forward_kinematics.h"
+#include "serl/kinematics/odometry_drift.h"
 #include "support/gradient_check.h"
 
 namespace serl {
@@ -62,6 +63,15 @@ const CalibratedParameter& Find(const CalibrationReport& report, const std::stri
     if (p.name == name) return p;
   FAIL("no parameter " << name);
   return report.parameters.front();
+}
+
+// The kinematic simulator moves the body by the least-squares twist of its wheels (K3), so where
+// the wheels disagree (the random excitation, or a robot other than the one commanded) each
+// wheel slips by construction: (K7) is that plant's exact model, (K9) is not.
+CalibrationOptions BodyResidual() {
+  CalibrationOptions options;
+  options.residual = CalibrationResidual::kBody;
+  return options;
 }
 
 }  // namespace
@@ -125,7 +135,7 @@ TEST_CASE("calibration recovers perturbed radii, positions and offsets from a no
     CAPTURE(seed);
     const MotionLog log =
         SyntheticLog(truth, nominal, Excitation::kRandom, 240.0, MeasurementNoise(), seed);
-    const CalibrationReport report = Calibrate(nominal, {log}, CalibrationOptions{});
+    const CalibrationReport report = Calibrate(nominal, {log}, BodyResidual());
     CHECK(report.warnings.empty());
     for (std::size_t i = 0; i < kNumWheels; ++i) {
       CAPTURE(kWheelNames[i]);
@@ -148,12 +158,13 @@ TEST_CASE("calibration recovers perturbed radii, positions and offsets from a no
   }
 }
 
-TEST_CASE("consistent wheels leave some combinations unexcited; the fit still explains the motion",
-          "[calibration]") {
+TEST_CASE(
+    "consistent wheels leave some combinations of (K7) unexcited; it still explains the motion",
+    "[calibration]") {
   const RobotParams nominal;
   const MotionLog log =
       SyntheticLog(PerturbedRobot(), nominal, Excitation::kSweep, 120.0, MeasurementNoise(), 3);
-  const CalibrationReport report = Calibrate(nominal, {log}, CalibrationOptions{});
+  const CalibrationReport report = Calibrate(nominal, {log}, BodyResidual());
   REQUIRE(report.warnings.size() == 1);
   CHECK_THAT(report.warnings[0], Catch::Contains("not excited by synthetic.csv"));
   int excited = 0;
@@ -161,6 +172,72 @@ TEST_CASE("consistent wheels leave some combinations unexcited; the fit still ex
   CHECK(excited < 16);
   CHECK(report.after.position_m < 0.5 * report.before.position_m);
   CHECK(report.after.heading_rad < 0.5 * report.before.heading_rad);
+}
+
+TEST_CASE("each wheel's track (K9) determines all 16 parameters where (K7) sees 9 of them",
+          "[calibration]") {
+  // Commands computed from the true robot: the wheels agree, nothing slips, and the motion is
+  // the gentle sweep a real robot can drive. The fit starts from the nominal file.
+  const RobotParams nominal;
+  const RobotParams truth = PerturbedRobot();
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    CAPTURE(seed);
+    const MotionLog log =
+        SyntheticLog(truth, truth, Excitation::kSweep, 120.0, MeasurementNoise(), seed);
+    CalibrationOptions options;
+    options.residual = CalibrationResidual::kWheel;
+    const CalibrationReport wheel = Calibrate(nominal, {log}, options);
+    CHECK(wheel.warnings.empty());
+    CHECK(wheel.determined_combinations == 16);
+    for (std::size_t i = 0; i < kNumWheels; ++i) {
+      CAPTURE(kWheelNames[i]);
+      for (const char* key : {"x_m", "y_m", "radius_m", "steer_offset_rad"}) {
+        CAPTURE(key);
+        const double error = Error(wheel, truth, i, key);
+        const double tolerance = std::string_view(key) == "radius_m"           ? 0.002 * 0.1
+                                 : std::string_view(key) == "steer_offset_rad" ? 0.1 * kDeg
+                                                                               : 0.001;
+        CHECK(std::abs(error) < tolerance);
+        CHECK(std::abs(error) < 3 * Parameter(wheel, i, key).stddev);
+      }
+    }
+    const CalibrationReport body = Calibrate(nominal, {log}, BodyResidual());
+    CHECK(body.determined_combinations < 16);
+  }
+}
+
+TEST_CASE("the fit's quality is judged against the pose noise the log itself shows",
+          "[calibration]") {
+  const RobotParams nominal;
+  const RobotParams truth = PerturbedRobot();
+  const MotionLog log =
+      SyntheticLog(truth, nominal, Excitation::kRandom, 120.0, MeasurementNoise(), 2);
+  const CalibrationReport report = Calibrate(nominal, {log}, BodyResidual());
+  // MeasurementNoise(): 2 mm and 2 mrad per reading.
+  CHECK(report.pose_noise.position_m == Approx(0.002).epsilon(0.15));
+  CHECK(report.pose_noise.heading_rad == Approx(0.002).epsilon(0.15));
+  CHECK(report.explains_logs);
+  CHECK(report.after.position_m < kUnexplainedFactor * report.explained.position_m);
+  // Steering offsets alone cannot explain wrong radii and positions.
+  CalibrationOptions offsets_only = BodyResidual();
+  offsets_only.fit = {.radius = false, .position = false, .steer_offset = true};
+  const CalibrationReport poor = Calibrate(nominal, {log}, offsets_only);
+  CHECK_FALSE(poor.explains_logs);
+  REQUIRE_FALSE(poor.warnings.empty());
+  CHECK_THAT(poor.warnings.back(), Catch::Contains("the model does not explain synthetic.csv"));
+}
+
+TEST_CASE("odometry from the true robot file follows a noise-free log; a wrong file drifts",
+          "[calibration]") {
+  const RobotParams truth = PerturbedRobot();
+  const MotionLog log = SyntheticLog(truth, truth, Excitation::kSweep, 30.0, PlantOptions{}, 1);
+  const OdometryDrift exact = DriftOf(truth, log);
+  REQUIRE(exact.path.size() == log.samples.size());
+  CHECK(exact.final_m < 1e-6);
+  CHECK(exact.rms_rad < 1e-6);
+  const OdometryDrift wrong = DriftOf(RobotParams{}, log);
+  CHECK(wrong.final_m > 0.05);
+  CHECK(wrong.rms_m > 1e3 * exact.rms_m);
 }
 
 TEST_CASE("a log without turning does not excite the wheel positions", "[calibration]") {
@@ -171,7 +248,9 @@ TEST_CASE("a log without turning does not excite the wheel positions", "[calibra
   CalibrationOptions options;
   options.fit = {.radius = false, .position = true, .steer_offset = false};
   const CalibrationReport report = Calibrate(nominal, {log}, options);
-  REQUIRE(report.warnings.size() == 1);
+  // Then, positions alone not explaining the perturbed radii and offsets, the fit-quality one.
+  REQUIRE(report.warnings.size() == 2);
+  CHECK_THAT(report.warnings[1], Catch::Contains("the model does not explain"));
   for (std::string_view w : kWheelNames) {
     CHECK_THAT(report.warnings[0], Catch::Contains("wheels." + std::string(w) + ".x_m"));
     CHECK_THAT(report.warnings[0], Catch::Contains("wheels." + std::string(w) + ".y_m"));
@@ -197,7 +276,7 @@ TEST_CASE("the global search finds the robot from a start where the local fit al
   start.wheels[3].steer_offset_rad = kPi;
   const MotionLog log =
       SyntheticLog(truth, RobotParams{}, Excitation::kRandom, 240.0, MeasurementNoise(), 5);
-  CalibrationOptions options;
+  CalibrationOptions options = BodyResidual();
   const CalibrationReport local = Calibrate(start, {log}, options);
   options.global = true;
   const CalibrationReport global = Calibrate(start, {log}, options);
@@ -242,13 +321,50 @@ TEST_CASE("on the ODE robot with a smaller wheel and a turned encoder the fit mo
   CHECK(report.after.heading_rad < 0.5 * report.before.heading_rad);
 }
 
+TEST_CASE("on the ODE robot driven with consistent wheels the wheel tracks find every parameter",
+          "[calibration]") {
+  // Commands from the true robot (another wheel geometry than the default, two radii and two
+  // offsets off): nothing slips, and (K9) goes from the nominal file to the truth.
+  RobotParams nominal;
+  for (WheelGeometry& g : nominal.wheels) {
+    g.position_m = {0.36 * (g.position_m.x() > 0 ? 1 : -1), 0.22 * (g.position_m.y() > 0 ? 1 : -1)};
+    g.radius_m = 0.09;
+  }
+  RobotParams truth = nominal;
+  truth.wheels[0].radius_m = 0.09 * 1.03;
+  truth.wheels[3].radius_m = 0.09 * 0.97;
+  truth.wheels[1].steer_offset_rad = 2.0 * kDeg;
+  truth.wheels[2].steer_offset_rad = -2.5 * kDeg;
+  PlantOptions noise;
+  noise.pose_noise_m = 0.001;
+  noise.pose_noise_rad = 0.001;
+  const std::unique_ptr<Simulator> ode = MakeSimulator(SimKind::kOde, truth, noise);
+  const SwerveKinematics kinematics(truth);
+  MotionLog log = RecordMotionLog(
+      *ode, ExcitationSchedule(Excitation::kSweep, kinematics, 120.0, 1), 120.0, 0.05, 0.005, 1);
+  log.source = "ode.csv";
+  CalibrationOptions options;
+  options.residual = CalibrationResidual::kWheel;
+  const CalibrationReport report = Calibrate(nominal, {log}, options);
+  CHECK(report.determined_combinations == 16);
+  CHECK(report.explains_logs);
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    CAPTURE(kWheelNames[i]);
+    CHECK(std::abs(Error(report, truth, i, "radius_m")) < 0.001 * truth.wheels[i].radius_m);
+    CHECK(std::abs(Error(report, truth, i, "steer_offset_rad")) < 0.1 * kDeg);
+    CHECK(std::abs(Error(report, truth, i, "x_m")) < 0.002);
+    CHECK(std::abs(Error(report, truth, i, "y_m")) < 0.002);
+  }
+}
+
 TEST_CASE("calibration refuses logs too short for the parameters, and bad options",
           "[calibration]") {
   const RobotParams nominal;
-  const MotionLog log = SyntheticLog(nominal, nominal, Excitation::kSweep, 4.0, PlantOptions{}, 1);
+  // Both residuals: 11 per 1 s window, so 2 s give 22 for 16 parameters.
+  const MotionLog log = SyntheticLog(nominal, nominal, Excitation::kSweep, 2.0, PlantOptions{}, 1);
   try {
     Calibrate(nominal, {log}, CalibrationOptions{});
-    FAIL("a 4 s log for 16 parameters was accepted");
+    FAIL("a 2 s log for 16 parameters was accepted");
   } catch (const std::invalid_argument& e) {
     CHECK_THAT(e.what(), Catch::Contains("synthetic.csv") && Catch::Contains("too few"));
   }

@@ -7,6 +7,7 @@
 #include "serl/figures/calibration_report.h"
 #include "serl/io/atomic_file.h"
 #include "serl/io/config_error.h"
+#include "serl/io/data_paths.h"
 #include "serl/io/motion_log_file.h"
 #include "serl/io/plant_file.h"
 #include "serl/io/robot_file.h"
@@ -179,6 +180,55 @@ TEST_CASE(
   // The calibrated robot file is a robot file: serl drive takes it.
   CHECK(RunDrive({"--sim", "kinematic", "--twist", "0.3,0,0", "--seconds", "1", "--robot", out}) ==
         0);
+  fs::remove_all(dir);
+}
+
+TEST_CASE(
+    "serl calibrate --validate reports first what calibration bought; --strict refuses an "
+    "unexplained fit",
+    "[apps][calibration]") {
+  const fs::path dir = TempPath("calibrate_validate");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string mismatch = (dir / "mismatch.yaml").string();
+  WriteFileAtomically(mismatch,
+                      "radius_scale: {fl: 0.95, rr: 1.04}\nsteer_offset_rad: {fr: 0.0524}\n"
+                      "pose_noise_m: 0.002\npose_noise_rad: 0.002\n");
+  const std::string log = (dir / "log.csv").string();
+  const std::string held_out = (dir / "held_out.csv").string();
+  REQUIRE(RunLog({"--sim", "kinematic", "--mismatch", mismatch, "--excitation", "random",
+                  "--seconds", "120", "--seed", "3", "--out", log}) == 0);
+  REQUIRE(RunLog({"--sim", "kinematic", "--mismatch", mismatch, "--seconds", "60", "--seed", "4",
+                  "--out", held_out}) == 0);
+  const std::string out = (dir / "calibrated.yaml").string();
+  REQUIRE(RunCalibrate({"--log", log, "--residual", "body", "--validate", held_out, "--strict",
+                        "--out", out}) == 0);
+  const std::string report = ReadFile((dir / "calibrated.report.txt").string());
+  CHECK(
+      report.starts_with("what calibration bought: odometry (K3, K5) open-loop over " + held_out));
+  CHECK_THAT(report, Catch::Contains("the model explains the logs"));
+  CHECK(fs::file_size(dir / "calibrated.validation.png") > 1000);
+  const MotionLog validation = LoadMotionLog(held_out);
+  const OdometryDrift before = DriftOf(LoadRobotFile(DataPath("robots/default.yaml")), validation);
+  const OdometryDrift after = DriftOf(LoadRobotFile(out), validation);
+  CHECK(after.final_m < before.final_m / 3.0);
+  CHECK(after.rms_m < before.rms_m / 3.0);
+
+  // Positions alone cannot explain two wrong radii and a turned encoder: a warning, and with
+  // --strict an error and no file.
+  const std::string positions = (dir / "positions.yaml").string();
+  REQUIRE(RunCalibrate(
+              {"--log", log, "--residual", "body", "--fit", "position", "--out", positions}) == 0);
+  CHECK_THAT(ReadFile((dir / "positions.report.txt").string()),
+             Catch::Contains("warning: the model does not explain " + log));
+  fs::remove(positions);
+  CHECK(RunCalibrate({"--log", log, "--residual", "body", "--fit", "position", "--strict", "--out",
+                      positions}) == 1);
+  CHECK_FALSE(fs::exists(positions));
+  CHECK(RunCalibrate({"--log", log, "--residual", "wheels", "--out", positions}) == 1);
+  CHECK(RunCalibrate(
+            {"--log", log, "--validate", (dir / "missing.csv").string(), "--out", positions}) == 1);
+  CHECK_FALSE(fs::exists(positions));
   fs::remove_all(dir);
 }
 

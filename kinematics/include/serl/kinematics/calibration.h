@@ -16,18 +16,26 @@ struct CalibrationFit {
   bool steer_offset{true};  // δ_i
 };
 
-// kinematics/README.md eq. (K7). Residuals are scaled so that position_scale_m of position and
-// angle_scale_rad of heading weigh the same; the Huber threshold is in those units.
+// What the fit compares with the pose log (kinematics/README.md): the body's motion predicted by
+// forward kinematics from all four wheels (K7), each wheel's own track (K9), or both.
+enum class CalibrationResidual { kBody, kWheel, kBoth };
+
+// kinematics/README.md eqs. (K7), (K9). Residuals are scaled so that position_scale_m of position
+// and angle_scale_rad of heading weigh the same; the Huber threshold is in those units.
 struct CalibrationOptions {
   CalibrationFit fit;
+  CalibrationResidual residual{CalibrationResidual::kBoth};
   double window_s{1.0};           // measured and predicted motion compared over windows this long
   double position_scale_m{0.01};  // 1 cm ...
   double angle_scale_rad{0.01};   // ... weighs as much as 0.01 rad
   double huber_threshold{3.0};    // windows off by more than 3 units count linearly (slip, bumps)
+  // (K9): a wheel's sideways slip over one window (1σ), added in quadrature to position_scale_m
+  // across its rolling direction.
+  double lateral_slip_m{0.01};
   // Priors (1σ) on how far the true robot is from the start file. A symmetric 4WS4WD robot
   // driven with consistent wheels shows only 9 of the 16 wheel parameters' combinations in its
-  // motion (kinematics/README.md, K7); the priors hold the other combinations at the start values, and a
-  // parameter that the logs do not remove half of the prior variance of is not excited and
+  // motion (kinematics/README.md, K7); the priors hold the other combinations at the start values,
+  // and a parameter that the logs do not remove half of the prior variance of is not excited and
   // keeps its start value.
   double radius_prior{0.05};            // fraction of r_i
   double position_prior_m{0.02};        // x_i, y_i
@@ -45,6 +53,10 @@ struct CalibrationOptions {
 
   bool Validate(std::string* error) const;
 };
+
+std::string_view ToString(CalibrationResidual residual);
+// False if `name` is not one of the ToString values ("body", "wheel", "both").
+bool Parse(std::string_view name, CalibrationResidual* residual);
 
 // One fitted quantity, named as in the robot file ("wheels.fl.radius_m").
 struct CalibratedParameter {
@@ -75,6 +87,11 @@ struct CalibrationReport {
   RobotParams calibrated;
   std::vector<CalibratedParameter> parameters;  // the 16 wheel parameters, robot-file order
   ResidualRms before, after;
+  // Fit quality: the pose sensor's noise estimated from the logs, what it alone leaves in the
+  // window residual, and whether `after` stays within kUnexplainedFactor of that (else a
+  // warning: slip, a bad column or a wrong robot file; `serl calibrate --strict` then refuses).
+  ResidualRms pose_noise, explained;
+  bool explains_logs{true};
   std::string solver_summary;  // Ceres' one-line report
   std::string global_summary;  // NLopt's outcome; empty without global
   // Directions of the fitted parameters (prior-normalized) whose σ the logs halve, of all.
@@ -83,6 +100,10 @@ struct CalibrationReport {
   std::vector<std::string> warnings;
   std::vector<WindowError> windows;
 };
+
+// A fit whose residual exceeds what the logs' noise explains by more than this does not explain
+// the logs.
+inline constexpr double kUnexplainedFactor = 3.0;
 
 // Fits the wheel parameters of `start` to `logs` (eq. K7). Throws std::invalid_argument naming
 // the logs when they hold too little motion for the parameters asked for.

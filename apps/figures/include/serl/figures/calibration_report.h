@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "serl/kinematics/calibration.h"
+#include "serl/kinematics/odometry_drift.h"
 
 namespace serl {
 
@@ -23,5 +24,17 @@ std::string ResidualCsv(const CalibrationReport& report);
 // A gnuplot script drawing the residuals of `csv_path` before and after over time into
 // `png_path`: position error (mm) above, heading error (mrad) below.
 std::string ResidualPlotScript(const std::string& csv_path, const std::string& png_path);
+
+// What calibration bought, the report's first lines: odometry drift over the held-out log
+// `held_out` with the start robot file and with the calibrated one (final and RMS).
+std::string ValidationText(const MotionLog& held_out, const OdometryDrift& start,
+                           const OdometryDrift& calibrated);
+
+// Per row of the held-out log: t_s, the measured x, y and the two odometries' x, y.
+std::string ValidationCsv(const MotionLog& held_out, const OdometryDrift& start,
+                          const OdometryDrift& calibrated);
+
+// A gnuplot script drawing those three paths on equal axes into `png_path`.
+std::string ValidationPlotScript(const std::string& csv_path, const std::string& png_path);
 
 }  // namespace serl
