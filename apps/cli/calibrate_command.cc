@@ -22,7 +22,7 @@ constexpr char kUsage[] =
     "usage: serl calibrate --log FILE [--log FILE ...] [--robot FILE] --out CALIBRATED.yaml\n"
     "                      [--fit radius,position,steer_offset] [--residual wheel|body|both]\n"
     "                      [--lateral-slip M] [--global] [--window S] [--validate LOG]\n"
-    "                      [--strict]\n"
+    "                      [--strict] [--columns serl=theirs[*factor],...]\n"
     "Fits the wheel radii, positions and steering offsets of the robot file to the logs\n"
     "with Ceres: each wheel's track against the pose log (wheel, kinematics/README.md K9),\n"
     "the body's motion from all four wheels (body, K7), or both; --global first searches a\n"
@@ -31,14 +31,16 @@ constexpr char kUsage[] =
     "OUT.residuals.csv and OUT.residuals.png (residuals before and after over time).\n"
     "--validate LOG: odometry drift over a held-out log with the start and the calibrated\n"
     "file, first in the report, and OUT.validation.png. --strict: a fit that does not explain\n"
-    "the logs (residual > 3x what their pose noise explains) exits 1 and writes nothing.";
+    "the logs (residual > 3x what their pose noise explains) exits 1 and writes nothing.\n"
+    "--columns: where an exported log keeps serl's columns, and the factor to serl's unit,\n"
+    "e.g. time_s=stamp,theta_rad=yaw_deg*0.0174533 (docs/file-formats.md).";
 
 }  // namespace
 
 int RunCalibrate(const CommandArgs& args) {
   return RunGuarded("calibrate", [&] {
     std::vector<std::string> log_paths;
-    std::string robot_path, out, fit_text, residual_text, validate_path;
+    std::string robot_path, out, fit_text, residual_text, validate_path, columns_text;
     bool strict = false;
     CalibrationOptions calibration;
     po::options_description options("options");
@@ -61,7 +63,8 @@ int RunCalibrate(const CommandArgs& args) {
         "seed", po::value(&calibration.seed)->default_value(calibration.seed),
         "seed of the global search")("validate", po::value(&validate_path),
                                      "held-out log: odometry drift before and after")(
-        "strict", po::bool_switch(&strict), "refuse a fit that does not explain the logs");
+        "strict", po::bool_switch(&strict), "refuse a fit that does not explain the logs")(
+        "columns", po::value(&columns_text), "column map of the logs: serl=theirs[*factor],...");
     po::variables_map values;
     if (!ParseCommandLine(args, options, kUsage, &values)) return 0;
     calibration.fit = ParseCalibrationFit(fit_text);
@@ -70,9 +73,10 @@ int RunCalibrate(const CommandArgs& args) {
 
     const RobotParams start = LoadRobotFile(robot_path);
     std::vector<MotionLog> logs;
-    for (const std::string& path : log_paths) logs.push_back(LoadMotionLog(path));
+    const LogColumnMap columns = ParseLogColumnMap(columns_text, "--columns");
+    for (const std::string& path : log_paths) logs.push_back(LoadMotionLog(path, columns));
     const std::optional<MotionLog> held_out =
-        validate_path.empty() ? std::nullopt : std::optional(LoadMotionLog(validate_path));
+        validate_path.empty() ? std::nullopt : std::optional(LoadMotionLog(validate_path, columns));
     const auto t0 = std::chrono::steady_clock::now();
     CalibrationReport report;
     try {

@@ -1,7 +1,10 @@
 #include "serl/io/motion_log_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <sstream>
 #include <vector>
 
 #include "serl/io/config_error.h"
@@ -31,29 +34,86 @@ constexpr double kMaxPosition_m = 1e5;
 constexpr double kMaxAngle_rad = 1e5;       // unwrapped headings and steering angles
 constexpr double kMaxSpinRate_radps = 1e4;  // ~95 000 rpm
 
-double Finite(const CsvTable& table, std::size_t row, const std::string& column, double limit,
-              const char* unit) {
-  const double value = table.Number(row, column);
-  if (!std::isfinite(value) || std::abs(value) > limit) {
-    char bound[64];
-    std::snprintf(bound, sizeof bound, "%g %s", limit, unit);
-    throw ConfigError(table.path() + ":" + std::to_string(table.Line(row)) + ": " + column +
-                      ": expected a finite number of magnitude at most " + bound + ", got '" +
-                      table.Text(row, column) + "'");
-  }
-  return value;
+bool IsCommandColumn(const std::string& column) {
+  return column.find("_cmd_") != std::string::npos;
 }
+
+// Reads serl's columns from a table through a column map: each cell in the file's unit times
+// the map's factor, checked in serl's unit; messages name the file's column.
+class LogReader {
+ public:
+  LogReader(const CsvTable& table, const LogColumnMap& map) : table_(table), map_(map) {
+    for (const std::string& column : Columns()) {
+      const std::string source = Source(column).column;
+      if (table.HasColumn(source)) continue;
+      if (IsCommandColumn(column) && !map.sources.contains(column)) continue;
+      throw ConfigError(table.path() + ":1: missing column '" + source + "'" +
+                        (source == column ? "" : " (--columns maps " + column + " to it)") +
+                        " (docs/file-formats.md \"Calibration logs\" lists the columns)");
+    }
+  }
+
+  // The value of serl's `column` in `row`: zero for an absent command column.
+  double Finite(std::size_t row, const std::string& column, double limit, const char* unit) const {
+    const LogColumnMap::Source source = Source(column);
+    if (!table_.HasColumn(source.column)) return 0.0;
+    const double value = source.factor * table_.Number(row, source.column);
+    if (!std::isfinite(value) || std::abs(value) > limit) {
+      char bound[64];
+      std::snprintf(bound, sizeof bound, "%g %s", limit, unit);
+      throw ConfigError(table_.path() + ":" + std::to_string(table_.Line(row)) + ": " +
+                        source.column + ": expected a finite number of magnitude at most " + bound +
+                        (source.factor == 1.0 ? "" : " after the factor of --columns") + ", got '" +
+                        table_.Text(row, source.column) + "'");
+    }
+    return value;
+  }
+
+ private:
+  LogColumnMap::Source Source(const std::string& column) const {
+    const auto it = map_.sources.find(column);
+    return it == map_.sources.end() ? LogColumnMap::Source{column, 1.0} : it->second;
+  }
+
+  const CsvTable& table_;
+  const LogColumnMap& map_;
+};
 
 }  // namespace
 
-MotionLog LoadMotionLog(const std::string& path) {
-  const CsvTable table = CsvTable::Read(path);
-  for (const std::string& column : Columns()) {
-    if (!table.HasColumn(column)) {
-      throw ConfigError(path + ":1: missing column '" + column +
-                        "' (docs/file-formats.md \"Calibration logs\" lists the columns)");
+LogColumnMap ParseLogColumnMap(const std::string& text, const std::string& option) {
+  LogColumnMap map;
+  const std::vector<std::string> known = Columns();
+  std::istringstream entries(text);
+  for (std::string entry; std::getline(entries, entry, ',');) {
+    const std::size_t equals = entry.find('=');
+    if (equals == std::string::npos || equals == 0 || equals + 1 == entry.size())
+      throw ConfigError(option + ": expected serl_column=their_column[*factor], got '" + entry +
+                        "'");
+    const std::string name = entry.substr(0, equals);
+    LogColumnMap::Source source{entry.substr(equals + 1), 1.0};
+    if (const std::size_t star = source.column.find('*'); star != std::string::npos) {
+      const std::string factor = source.column.substr(star + 1);
+      char* end = nullptr;
+      source.factor = std::strtod(factor.c_str(), &end);
+      if (factor.empty() || *end != '\0' || !std::isfinite(source.factor) || source.factor == 0.0)
+        throw ConfigError(option + ": " + name +
+                          ": expected a finite non-zero factor after '*', got '" + factor + "'");
+      source.column.resize(star);
     }
+    if (std::find(known.begin(), known.end(), name) == known.end())
+      throw ConfigError(option + ": '" + name +
+                        "' is not a calibration log column (docs/file-formats.md \"Calibration "
+                        "logs\")");
+    if (!map.sources.emplace(name, source).second)
+      throw ConfigError(option + ": " + name + " is mapped twice");
   }
+  return map;
+}
+
+MotionLog LoadMotionLog(const std::string& path, const LogColumnMap& columns) {
+  const CsvTable table = CsvTable::Read(path);
+  const LogReader reader(table, columns);
   if (table.rows() < static_cast<std::size_t>(kMinLogRows)) {
     throw ConfigError(path + ": " + std::to_string(table.rows()) +
                       " rows; a calibration log needs at least " + std::to_string(kMinLogRows));
@@ -63,7 +123,7 @@ MotionLog LoadMotionLog(const std::string& path) {
   log.samples.reserve(table.rows());
   for (std::size_t row = 0; row < table.rows(); ++row) {
     MotionSample s;
-    s.t_s = Finite(table, row, "time_s", kMaxTime_s, "s");
+    s.t_s = reader.Finite(row, "time_s", kMaxTime_s, "s");
     if (row > 0 && !(s.t_s > log.samples.back().t_s)) {
       char message[160];
       std::snprintf(message, sizeof message,
@@ -71,16 +131,16 @@ MotionLog LoadMotionLog(const std::string& path) {
                     s.t_s, log.samples.back().t_s);
       throw ConfigError(path + message);
     }
-    s.pose = {Finite(table, row, "x_m", kMaxPosition_m, "m"),
-              Finite(table, row, "y_m", kMaxPosition_m, "m"),
-              Finite(table, row, "theta_rad", kMaxAngle_rad, "rad")};
+    s.pose = {reader.Finite(row, "x_m", kMaxPosition_m, "m"),
+              reader.Finite(row, "y_m", kMaxPosition_m, "m"),
+              reader.Finite(row, "theta_rad", kMaxAngle_rad, "rad")};
     for (std::size_t i = 0; i < kNumWheels; ++i) {
       s.commanded[i] = {
-          Finite(table, row, WheelColumn(i, "steer_cmd_rad"), kMaxAngle_rad, "rad"),
-          Finite(table, row, WheelColumn(i, "spin_cmd_radps"), kMaxSpinRate_radps, "rad/s")};
+          reader.Finite(row, WheelColumn(i, "steer_cmd_rad"), kMaxAngle_rad, "rad"),
+          reader.Finite(row, WheelColumn(i, "spin_cmd_radps"), kMaxSpinRate_radps, "rad/s")};
       s.measured[i] = {
-          Finite(table, row, WheelColumn(i, "steer_rad"), kMaxAngle_rad, "rad"),
-          Finite(table, row, WheelColumn(i, "spin_radps"), kMaxSpinRate_radps, "rad/s")};
+          reader.Finite(row, WheelColumn(i, "steer_rad"), kMaxAngle_rad, "rad"),
+          reader.Finite(row, WheelColumn(i, "spin_radps"), kMaxSpinRate_radps, "rad/s")};
     }
     log.samples.push_back(s);
   }

@@ -1,5 +1,5 @@
-// Calibration (kinematics/README.md eq. K7) on synthetic logs from the kinematic simulator,
-// whose true robot differs from the start robot file by known amounts.
+// Calibration (kinematics/README.md eqs. K7, K9) on synthetic logs from the kinematic simulator
+// and ODE, whose true robot differs from the start robot file by known amounts.
 #include "serl/kinematics/calibration.h"
 
 #include <ceres/jet.h>
@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 #include "serl/dynamics/excitation.h"
 #include "serl/dynamics/kinematic_simulator.h"
@@ -203,6 +204,61 @@ TEST_CASE("each wheel's track (K9) determines all 16 parameters where (K7) sees 
     }
     const CalibrationReport body = Calibrate(nominal, {log}, BodyResidual());
     CHECK(body.determined_combinations < 16);
+  }
+}
+
+// The log a robot that dropped rows would have written: each dropped row's period joins the
+// next row's, whose encoder means then cover both (time-weighted; steering by circular mean),
+// as count-difference encoders report them.
+MotionLog DropRows(const MotionLog& log, double fraction, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::bernoulli_distribution drop(fraction);
+  MotionLog out{log.source, {log.samples.front()}};
+  std::array<double, kNumWheels> sum_cos{}, sum_sin{}, sum_spin{};
+  double period_s = 0.0;
+  for (std::size_t k = 1; k < log.samples.size(); ++k) {
+    const MotionSample& s = log.samples[k];
+    const double dt = s.t_s - log.samples[k - 1].t_s;
+    period_s += dt;
+    for (std::size_t i = 0; i < kNumWheels; ++i) {
+      sum_cos[i] += dt * std::cos(s.measured[i].steer_rad);
+      sum_sin[i] += dt * std::sin(s.measured[i].steer_rad);
+      sum_spin[i] += dt * s.measured[i].spin_rate_radps;
+    }
+    if (k + 1 < log.samples.size() && drop(rng)) continue;
+    MotionSample kept = s;
+    for (std::size_t i = 0; i < kNumWheels; ++i)
+      kept.measured[i] = {std::atan2(sum_sin[i], sum_cos[i]), sum_spin[i] / period_s};
+    out.samples.push_back(kept);
+    sum_cos = {};
+    sum_sin = {};
+    sum_spin = {};
+    period_s = 0.0;
+  }
+  return out;
+}
+
+TEST_CASE("a log with irregular time steps and dropped rows calibrates as well as a regular one",
+          "[calibration]") {
+  const RobotParams nominal;
+  const RobotParams truth = PerturbedRobot();
+  const MotionLog regular =
+      SyntheticLog(truth, truth, Excitation::kSweep, 120.0, MeasurementNoise(), 4);
+  const MotionLog dropped = DropRows(regular, 0.2, 9);
+  REQUIRE(dropped.samples.size() < 0.85 * regular.samples.size());
+  CalibrationOptions options;
+  options.residual = CalibrationResidual::kWheel;
+  const CalibrationReport report = Calibrate(nominal, {dropped}, options);
+  CHECK(report.explains_logs);
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    CAPTURE(kWheelNames[i]);
+    CHECK(std::abs(Error(report, truth, i, "radius_m")) < 0.002 * truth.wheels[i].radius_m);
+    CHECK(std::abs(Error(report, truth, i, "steer_offset_rad")) < 0.15 * kDeg);
+    for (const char* key : {"x_m", "y_m"}) {
+      CAPTURE(key);
+      CHECK(std::abs(Error(report, truth, i, key)) < 0.002);
+      CHECK(std::abs(Error(report, truth, i, key)) < 3 * Parameter(report, i, key).stddev);
+    }
   }
 }
 

@@ -11,6 +11,7 @@
 #include "serl/io/motion_log_file.h"
 #include "serl/io/plant_file.h"
 #include "serl/io/robot_file.h"
+#include "serl/kinematics/angle.h"
 #include "support/temp_paths.h"
 
 namespace serl {
@@ -91,6 +92,91 @@ TEST_CASE("a calibration log exported with Windows line ends reads as the same l
   fs::remove(path);
   REQUIRE(log.samples.size() == 30);
   CHECK(MotionLogText(log) == text);
+}
+
+TEST_CASE("an exported log with its own column names and units reads through a column map",
+          "[apps][calibration]") {
+  // Another program's export: its own names, millimetres, degrees, rpm, no command columns,
+  // an extra column, and the columns in another order.
+  const MotionLog original = ForwardLog();
+  std::string text = "stamp,yaw_deg,px_mm,py_mm,battery_v";
+  for (std::string_view w : kWheelNames) {
+    const std::string name(w);
+    text.append(",").append(name).append("_angle_deg,").append(name).append("_rpm");
+  }
+  text += "\n";
+  constexpr double kDegPerRad = 180.0 / kPi, kRpmPerRadps = 60.0 / (2.0 * kPi);
+  char cell[160];
+  for (const MotionSample& s : original.samples) {
+    std::snprintf(cell, sizeof cell, "%.12g,%.12g,%.12g,%.12g,24.1", s.t_s,
+                  s.pose.theta_rad * kDegPerRad, 1e3 * s.pose.x_m, 1e3 * s.pose.y_m);
+    text += cell;
+    for (const WheelState& w : s.measured) {
+      std::snprintf(cell, sizeof cell, ",%.12g,%.12g", w.steer_rad * kDegPerRad,
+                    w.spin_rate_radps * kRpmPerRadps);
+      text += cell;
+    }
+    text += "\n";
+  }
+  const std::string path = TempPath("exported_log.csv");
+  WriteFileAtomically(path, text);
+  auto factor = [](double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", value);
+    return std::string(text);
+  };
+  std::string map =
+      "time_s=stamp,x_m=px_mm*0.001,y_m=py_mm*0.001,theta_rad=yaw_deg*" + factor(1.0 / kDegPerRad);
+  for (std::string_view w : kWheelNames) {
+    const std::string name(w);
+    map.append(",").append(name).append("_steer_rad=").append(name).append("_angle_deg*");
+    map.append(factor(1.0 / kDegPerRad));
+    map.append(",").append(name).append("_spin_radps=").append(name).append("_rpm*");
+    map.append(factor(1.0 / kRpmPerRadps));
+  }
+  const MotionLog log = LoadMotionLog(path, ParseLogColumnMap(map, "--columns"));
+  REQUIRE(log.samples.size() == original.samples.size());
+  for (std::size_t k = 0; k < log.samples.size(); ++k) {
+    CHECK(log.samples[k].t_s == Approx(original.samples[k].t_s));
+    CHECK(log.samples[k].pose.x_m == Approx(original.samples[k].pose.x_m).margin(1e-9));
+    for (std::size_t i = 0; i < kNumWheels; ++i) {
+      CHECK(log.samples[k].measured[i].spin_rate_radps ==
+            Approx(original.samples[k].measured[i].spin_rate_radps).epsilon(1e-9));
+      CHECK(log.samples[k].commanded[i].spin_rate_radps == 0.0);
+    }
+  }
+  // serl calibrate takes the same map.
+  const std::string out = TempPath("exported_calibrated.yaml");
+  CHECK(RunCalibrate({"--log", path, "--columns", map, "--fit", "radius", "--out", out}) == 0);
+  // A map naming a column the file lacks: the error names the file, its column and the map.
+  std::string wrong = map;
+  wrong.replace(wrong.find("x_m=px_mm"), 9, "x_m=pose_x");
+  CHECK_THROWS_WITH(LoadMotionLog(path, ParseLogColumnMap(wrong, "--columns")),
+                    Catch::Contains(path + ":1: missing column 'pose_x' (--columns maps x_m"));
+  // Without a map the file's own names are missing.
+  CHECK_THROWS_WITH(LoadMotionLog(path), Catch::Contains("missing column 'time_s'"));
+  fs::remove(path);
+  fs::remove(out);
+}
+
+TEST_CASE("bad column maps are refused naming the option and the entry", "[apps][calibration]") {
+  CHECK_THROWS_WITH(ParseLogColumnMap("x_m", "--columns"),
+                    Catch::Contains("--columns: expected serl_column=their_column[*factor]"));
+  CHECK_THROWS_WITH(ParseLogColumnMap("x_m=", "--columns"), Catch::Contains("got 'x_m='"));
+  CHECK_THROWS_WITH(ParseLogColumnMap("pose=px", "--columns"),
+                    Catch::Contains("'pose' is not a calibration log column"));
+  CHECK_THROWS_WITH(ParseLogColumnMap("x_m=a,x_m=b", "--columns"),
+                    Catch::Contains("x_m is mapped twice"));
+  for (const char* factor : {"0", "abc", "inf", "1e999", ""}) {
+    CAPTURE(factor);
+    CHECK_THROWS_WITH(ParseLogColumnMap(std::string("x_m=px*") + factor, "--columns"),
+                      Catch::Contains("x_m: expected a finite non-zero factor"));
+  }
+  CHECK(ParseLogColumnMap("", "--columns").sources.empty());
+  const LogColumnMap map = ParseLogColumnMap("x_m=px*0.001,time_s=t", "--columns");
+  CHECK(map.sources.at("x_m").column == "px");
+  CHECK(map.sources.at("x_m").factor == 0.001);
+  CHECK(map.sources.at("time_s").factor == 1.0);
 }
 
 TEST_CASE("bad calibration logs are rejected naming file, line and column", "[apps][calibration]") {
