@@ -15,8 +15,8 @@
 namespace serl {
 namespace {
 
-constexpr EnumNames<Excitation, 2> kExcitationNames{
-    {{Excitation::kRandom, "random"}, {Excitation::kSweep, "sweep"}}};
+constexpr EnumNames<Excitation, 3> kExcitationNames{
+    {{Excitation::kRandom, "random"}, {Excitation::kSweep, "sweep"}, {Excitation::kIcr, "icr"}}};
 
 // Wheel speeds change by at most this, so that the wheels do not slip (a 10 N·m motor spins a
 // wheel up faster than friction can follow) and the log obeys the no-slip model it calibrates.
@@ -30,6 +30,34 @@ constexpr double kSweepCycle[][3] = {
     {0.0, 0.0, 0.8},   {0.0, 0.0, -0.8},   {0.6, 0.0, 0.5},     {0.6, 0.0, -0.5},
     {0.0, 0.6, 0.5},   {0.0, -0.6, -0.5},  {0.4, 0.4, 0.6},     {-0.4, 0.4, -0.6},
 };
+
+// The icr cycle: a twist whose centre of rotation is c (body frame) turns at ω about it, so
+// v = ω × (0 − c) = (ω c_y, −ω c_x); desaturated (K4) so every wheel stays within v_max. The
+// centres: the robot's centre, each wheel, and points 0.5 and 1.5 m out on both axes; then
+// crabs at 8 angles (no rotation); each both ways.
+std::vector<Twist2> IcrCycle(const SwerveKinematics& kinematics) {
+  const RobotParams& robot = kinematics.robot();
+  const double v_max = robot.limits.wheel_speed_mps;
+  const double w_max = MaxYawRate(robot);
+  std::vector<Eigen::Vector2d> centres{{0.0, 0.0}};
+  for (const WheelGeometry& g : robot.wheels) centres.push_back(g.position_m);
+  for (double d : {0.5, 1.5})
+    for (const Eigen::Vector2d& axis : {Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1)})
+      for (double sign : {1.0, -1.0}) centres.push_back(sign * d * axis);
+  std::vector<Twist2> cycle;
+  for (const Eigen::Vector2d& c : centres) {
+    for (double sign : {1.0, -1.0}) {
+      const double omega = sign * 0.8 * w_max;
+      cycle.push_back(kinematics.Desaturate({omega * c.y(), -omega * c.x(), omega}));
+    }
+  }
+  for (int k = 0; k < 8; ++k) {
+    const double angle = k * kPi / 4.0 + kPi / 8.0;
+    cycle.push_back(
+        kinematics.Desaturate({0.8 * v_max * std::cos(angle), 0.8 * v_max * std::sin(angle), 0.0}));
+  }
+  return cycle;
+}
 
 }  // namespace
 
@@ -45,10 +73,16 @@ ExcitationSchedule::ExcitationSchedule(Excitation excitation, const SwerveKinema
   const double w_max = MaxYawRate(robot_);
   std::mt19937_64 rng(seed);
   auto uniform = [&rng](double lo, double hi) { return UniformIn(rng, lo, hi); };
+  const std::vector<Twist2> icr = IcrCycle(kinematics);
   double t = 0.0;
   for (std::size_t k = 0; t < seconds; ++k) {
     Segment segment;
-    if (excitation == Excitation::kSweep) {
+    if (excitation == Excitation::kIcr) {
+      const Twist2& twist = icr[k % icr.size()];
+      for (std::size_t i = 0; i < kNumWheels; ++i)
+        segment.contact_velocity[i] = kinematics.ContactVelocity(twist, i);
+      t += kSweepHold_s;
+    } else if (excitation == Excitation::kSweep) {
       const double* f = kSweepCycle[k % std::size(kSweepCycle)];
       const Twist2 twist = kinematics.Desaturate({f[0] * v_max, f[1] * v_max, f[2] * w_max});
       for (std::size_t i = 0; i < kNumWheels; ++i)

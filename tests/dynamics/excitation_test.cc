@@ -11,7 +11,7 @@ namespace {
 WheelStates AtRest() { return WheelStates{}; }
 
 TEST_CASE("Excitations are named as the log command spells them", "[dynamics][excitation]") {
-  for (Excitation e : {Excitation::kRandom, Excitation::kSweep}) {
+  for (Excitation e : {Excitation::kRandom, Excitation::kSweep, Excitation::kIcr}) {
     Excitation parsed = e == Excitation::kRandom ? Excitation::kSweep : Excitation::kRandom;
     REQUIRE(Parse(ToString(e), &parsed));
     CHECK(parsed == e);
@@ -21,7 +21,7 @@ TEST_CASE("Excitations are named as the log command spells them", "[dynamics][ex
   CHECK(untouched == Excitation::kSweep);
 }
 
-TEST_CASE("The sweep keeps the wheels consistent; random disagrees, the same for a seed",
+TEST_CASE("The sweep and icr keep the wheels consistent; random disagrees, the same for a seed",
           "[dynamics][excitation]") {
   const RobotParams robot;
   const SwerveKinematics kinematics(robot);
@@ -43,6 +43,7 @@ TEST_CASE("The sweep keeps the wheels consistent; random disagrees, the same for
     return worst;
   };
   CHECK(worst_residual(Excitation::kSweep) < 1e-9);
+  CHECK(worst_residual(Excitation::kIcr) < 1e-9);
   CHECK(worst_residual(Excitation::kRandom) > 0.05);
   // The same seed, the same schedule; another seed, another one.
   const ExcitationSchedule a(Excitation::kRandom, kinematics, 30.0, 1);
@@ -79,5 +80,45 @@ TEST_CASE("Excitation changes no wheel's speed by more than 1 m/s² and logs eve
   CHECK(fastest > 0.5 * robot.limits.wheel_speed_mps);  // it does drive
 }
 
+TEST_CASE("icr turns the robot about its centre, each wheel and points around it",
+          "[dynamics][excitation]") {
+  // Drive the kinematic simulator through the whole cycle and collect each hold's centre of
+  // rotation c = (−v_y, v_x)/ω from the measured motion.
+  const RobotParams robot;
+  const SwerveKinematics kinematics(robot);
+  KinematicSimulator sim(robot, PlantOptions{});
+  // 13 centres (the robot's, 4 wheels, 8 points around) × 2 directions + 8 crabs, 3 s each.
+  const double seconds = 3.0 * 34;
+  const MotionLog log = RecordMotionLog(
+      sim, ExcitationSchedule(Excitation::kIcr, kinematics, seconds, 1), seconds, 0.05, 0.005, 1);
+  std::vector<Eigen::Vector2d> centres;
+  int crabs = 0;
+  for (double t = 2.5; t < seconds; t += 3.0) {
+    const std::size_t k = static_cast<std::size_t>(std::lround(t / 0.05));
+    const Twist2 twist = kinematics.ToBodyTwist(log.samples[k].measured).twist;
+    if (std::abs(twist.omega_radps) < 1e-6) {
+      ++crabs;
+      continue;
+    }
+    centres.emplace_back(-twist.vy_mps / twist.omega_radps, twist.vx_mps / twist.omega_radps);
+  }
+  CHECK(crabs == 8);
+  REQUIRE(centres.size() == 26);
+  auto visited = [&](const Eigen::Vector2d& c) {
+    return std::count_if(centres.begin(), centres.end(), [&](const Eigen::Vector2d& seen) {
+             return (seen - c).norm() < 1e-3;
+           }) == 2;  // both ways
+  };
+  CHECK(visited({0.0, 0.0}));
+  for (const WheelGeometry& g : robot.wheels) CHECK(visited(g.position_m));
+  for (double d : {0.5, 1.5}) {
+    CHECK(visited({d, 0.0}));
+    CHECK(visited({-d, 0.0}));
+    CHECK(visited({0.0, d}));
+    CHECK(visited({0.0, -d}));
+  }
+}
+
 }  // namespace
+
 }  // namespace serl

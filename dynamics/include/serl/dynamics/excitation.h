@@ -22,6 +22,11 @@ enum class Excitation {
   // A fixed cycle of consistent twists (eq. K2): translations in 8 directions, rotations both
   // ways, arcs; each held 3 s. Gentle enough for a real robot.
   kSweep,
+  // Consistent twists whose instantaneous centre of rotation moves widely: rotations both ways
+  // about the centre, about each wheel and about points 0.5 and 1.5 m ahead, behind and to
+  // either side, crabs at 8 angles; each held 3 s. Every wheel's track then turns about many
+  // points, which is what (K9) sees the wheel positions in.
+  kIcr,
 };
 
 std::string_view ToString(Excitation excitation);
