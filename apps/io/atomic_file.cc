@@ -1,6 +1,7 @@
 #include "serl/io/atomic_file.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -43,6 +44,26 @@ void WriteFileAtomically(const std::string& path, std::string_view contents) {
     ::unlink(temp.c_str());
     Throw(path, "cannot rename " + temp + " over it");
   }
+}
+
+int RemoveStaleTemporaries(const std::string& directory) {
+  int removed = 0;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(directory, error)) {
+    const std::string name = entry.path().filename().string();
+    const std::size_t tag = name.rfind(".tmp.");
+    if (tag == std::string::npos || !entry.is_regular_file(error)) continue;
+    const std::string pid_text = name.substr(tag + 5);
+    if (pid_text.empty() || pid_text.find_first_not_of("0123456789") != std::string::npos ||
+        pid_text.size() > 9)
+      continue;
+    const pid_t pid = static_cast<pid_t>(std::stol(pid_text));
+    // Its writer is gone (killed mid-write): no rename will ever come.
+    if (pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH &&
+        std::filesystem::remove(entry.path(), error))
+      ++removed;
+  }
+  return removed;
 }
 
 std::string ReadFile(const std::string& path) {

@@ -85,6 +85,10 @@ class TrainingRun {
     if (resumed) {
       LoadCheckpoint(sizes);
       CheckLogsHold(sizes);
+      // A run killed while it wrote a file leaves that file's temporary (the file itself is
+      // the old or the new one, whole).
+      RemoveStaleTemporaries(dir_.string());
+      RemoveStaleTemporaries((dir_ / "models").string());
     }
     episodes_log_.emplace((dir_ / "episodes.csv").string(), kEpisodesHeader, resumed, sizes[0]);
     evaluations_log_.emplace((dir_ / "evaluations.csv").string(), kEvaluationsHeader, resumed,

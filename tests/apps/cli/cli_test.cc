@@ -1,6 +1,11 @@
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "serl/cli/command.h"
 #include "serl/io/atomic_file.h"
@@ -90,6 +95,28 @@ TEST_CASE("Atomic writes replace the whole file or nothing", "[apps][io]") {
   CHECK_THROWS_WITH(WriteFileAtomically("/nonexistent/dir/x", "a"),
                     Catch::Contains("/nonexistent/dir/x"));
   std::filesystem::remove(path);
+}
+
+TEST_CASE("Temporaries of writers that died are removed; others are left alone", "[apps][io]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = TempPath("stale_temporaries");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const pid_t dead = fork();  // a process that has exited: its pid names no running one
+  REQUIRE(dead >= 0);
+  if (dead == 0) _exit(0);
+  waitpid(dead, nullptr, 0);
+  const std::string dead_pid = std::to_string(dead), own_pid = std::to_string(getpid());
+  const std::vector<std::string> names{"checkpoint.ckpt.tmp." + dead_pid,
+                                       "best.model.tmp." + own_pid, "notes.tmp.x", "episodes.csv",
+                                       "parent.tmp.1"};
+  for (const std::string& name : names) std::ofstream(dir / name) << "x";
+  CHECK(RemoveStaleTemporaries(dir.string()) == 1);
+  CHECK_FALSE(fs::exists(dir / ("checkpoint.ckpt.tmp." + dead_pid)));
+  for (std::size_t k = 1; k < names.size(); ++k)
+    CHECK(fs::exists(dir / names[k]));  // the caller's own, not a pid, not a temporary, init's
+  CHECK(RemoveStaleTemporaries((dir / "missing").string()) == 0);
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -206,6 +206,53 @@ TEST_CASE("A disk that fails mid-checkpoint loses nothing: the previous checkpoi
   }
 }
 
+// Fault injection: SIGKILL while the checkpoint is being written. The test watches for the
+// child's temporary checkpoint file (WriteFileAtomically's "checkpoint.ckpt.tmp.<pid>") and
+// kills at once; a kill that came too late (the file already renamed) is tried again. The old
+// checkpoint must be whole, and a resume must remove the stale temporary and write what an
+// uninterrupted run writes.
+TEST_CASE("A run killed while it writes its checkpoint resumes to the same results",
+          "[apps][training][slow]") {
+  const fs::path dir = Scratch("kill_in_checkpoint");
+  const fs::path config = SmallConfig(dir, "kinematic", 9);
+  const fs::path whole = dir / "whole";
+  REQUIRE(Run({"train", "--config", config.string(), "--out", whole.string()}) == 0);
+  bool hit = false;
+  fs::path run;
+  for (int attempt = 0; attempt < 8 && !hit; ++attempt) {
+    run = dir / ("run" + std::to_string(attempt));
+    std::fflush(stdout);
+    const pid_t child = fork();
+    REQUIRE(child >= 0);
+    if (child == 0) {
+      std::freopen("/dev/null", "w", stdout);
+      execl(SERL_BINARY, SERL_BINARY, "train", "--config", config.c_str(), "--out", run.c_str(),
+            static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    const fs::path temporary = run / ("checkpoint.ckpt.tmp." + std::to_string(child));
+    // Past the first checkpoint (episode 0; config.yaml follows it), catch a later one.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (std::chrono::steady_clock::now() < deadline &&
+           !(fs::exists(run / "config.yaml") && fs::exists(temporary))) {
+    }
+    kill(child, SIGKILL);
+    int status = 0;
+    waitpid(child, &status, 0);
+    REQUIRE(WIFSIGNALED(status));
+    hit = fs::exists(temporary);
+  }
+  REQUIRE(hit);
+  // The checkpoint that was there is whole: the resume reads it (CRC and all) and finishes.
+  REQUIRE(Run({"train", "--out", run.string(), "--resume"}) == 0);
+  for (const auto& entry : fs::directory_iterator(run))
+    CHECK(entry.path().filename().string().find(".tmp.") == std::string::npos);
+  for (const char* file : {"episodes.csv", "evaluations.csv", "checkpoint.ckpt", "tests.csv"}) {
+    INFO(file);
+    CHECK(ReadFile((run / file).string()) == ReadFile((whole / file).string()));
+  }
+}
+
 TEST_CASE("A run directory that cannot be resumed exactly is refused and left untouched",
           "[apps][training]") {
   const fs::path dir = Scratch("refuse");

@@ -11,6 +11,10 @@ namespace serl {
 // std::runtime_error naming the file on failure.
 void WriteFileAtomically(const std::string& path, std::string_view contents);
 
+// Removes from `directory` the "*.tmp.<pid>" files that WriteFileAtomically left when their
+// process was killed mid-write (no process with that pid runs); returns how many.
+int RemoveStaleTemporaries(const std::string& directory);
+
 // Every file serl reads is far smaller than this (a checkpoint with a full replay buffer is
 // ~12 MB); a larger one (or /dev/zero) is refused before it fills the memory.
 inline constexpr std::size_t kMaxInputBytes = std::size_t{256} << 20;
