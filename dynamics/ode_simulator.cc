@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "serl/base/sanitizers.h"
 #include "serl/base/validate.h"
 #include "serl/kinematics/angle.h"
 
@@ -261,6 +262,14 @@ OdeSimulator::OdeSimulator(const RobotParams& robot_file, const PlantOptions& op
 OdeSimulator::~OdeSimulator() {
   if (faulted_) AbandonFaultedWorld();
 }
+
+#ifdef SERL_UNDER_ASAN
+// ODE's threading implementation preallocates job records that a step interrupted by an ODE
+// error (AbandonFaultedWorld) leaves unreferenced; they are ODE's, and never grow.
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:dxtemplateThreadingImplementation\n";
+}
+#endif
 
 void OdeSimulator::AbandonFaultedWorld() {
   // Kept for the life of the process, never destroyed: destroying them runs ODE's checks on

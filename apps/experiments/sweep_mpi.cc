@@ -148,10 +148,12 @@ bool StartedByMpiLauncher() {
 
 int RunSweepMpi(const std::vector<SweepRun>& runs, const fs::path& out,
                 const std::string& serl_binary, std::ostream& progress, bool* is_root) {
-  {
-    const LeakCheckPause pause;  // OpenMPI keeps what it allocates here until the process ends
-    MPI_Init(nullptr, nullptr);
-  }
+  // OpenMPI allocates, in MPI_Init and in the components it loads for communication, memory it
+  // never frees, and unloads those components before exit (LeakSanitizer cannot even name
+  // them): leak checks pause for the MPI session. The scheduling code is shared with the
+  // single-process sweep and checked there; every run is a process of its own.
+  const LeakCheckPause pause;
+  MPI_Init(nullptr, nullptr);
   int rank = 0, ranks = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
@@ -169,10 +171,7 @@ int RunSweepMpi(const std::vector<SweepRun>& runs, const fs::path& out,
     progress << "serl sweep: rank " << rank << ": " << e.what() << "\n" << std::flush;
     MPI_Abort(MPI_COMM_WORLD, 2);
   }
-  {
-    const LeakCheckPause pause;
-    MPI_Finalize();
-  }
+  MPI_Finalize();
   return failures;
 }
 
