@@ -17,6 +17,12 @@ KinematicSimulator::KinematicSimulator(const RobotParams& robot_file, const Plan
   Reset(Pose2{}, 0);
 }
 
+void KinematicSimulator::SetPlant(const PlantOptions& options) {
+  true_robot_ = TrueRobot(robot_file_, options);
+  options_ = options;
+  noise_ = SensorNoise(options);
+}
+
 void KinematicSimulator::Reset(const Pose2& start, std::uint64_t seed) {
   truth_ = SimState{};
   truth_.pose = start;

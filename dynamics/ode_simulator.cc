@@ -290,6 +290,12 @@ void OdeSimulator::AbandonFaultedWorld() {
   faulted_ = false;
 }
 
+void OdeSimulator::SetPlant(const PlantOptions& options) {
+  true_robot_ = TrueRobot(robot_file_, options);
+  options_ = options;
+  noise_ = SensorNoise(options);
+}
+
 void OdeSimulator::Reset(const Pose2& start, std::uint64_t seed) {
   if (faulted_) AbandonFaultedWorld();
   world_.reset();

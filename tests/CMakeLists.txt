@@ -29,7 +29,7 @@ serl_test_suite(dynamics
   SOURCES dynamics/ode_simulator_test.cc dynamics/ode_agreement_test.cc
           dynamics/kinematic_simulator_test.cc dynamics/pose_regulation_env_test.cc
           dynamics/sensor_noise_test.cc dynamics/twist_drive_test.cc dynamics/excitation_test.cc
-          dynamics/pose_filter_test.cc
+          dynamics/pose_filter_test.cc dynamics/plant_randomization_test.cc
           support/allocation_counter.cc
   DEPS serl::dynamics Threads::Threads)
 serl_test_suite(agents

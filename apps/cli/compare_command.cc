@@ -115,7 +115,7 @@ int RunCompare(const CommandArgs& args) {
       for (Scenario s : scenarios) {
         const auto start = std::chrono::steady_clock::now();
         TrainConfig config = c.config;
-        config.plant = {plant_robot_path, ScenarioPlant(s)};
+        config.plant = {plant_robot_path, ScenarioPlant(s), PlantRandomization{}};  // fixed
         PoseRegulationEnv env = MakeEnvironment(config, robot, sim_kind);
         std::optional<ActorPolicy> actor;
         PolicyFn policy;

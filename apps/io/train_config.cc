@@ -98,13 +98,22 @@ bool TrainConfig::Validate(std::string* error) const {
     return false;
   }
   return CheckInRange(error, "episodes", episodes, 1, 1e8) && ValidateSub(error, "env", env) &&
-         ValidateSub(error, "plant", plant.options) && ValidateSub(error, "analytic", analytic) &&
-         ValidateSub(error, "residual", residual) && ValidateSub(error, "ode", ode) &&
-         ValidateSub(error, "td3", td3) && ValidateSub(error, "ppo", ppo) &&
-         ValidateSub(error, "ssrl", ssrl) && ValidateSub(error, "replay", replay) &&
-         ValidateSub(error, "relabel", relabel) && ValidateSub(error, "noise", noise) &&
-         ValidateSub(error, "curriculum", goals) && ValidateSub(error, "curriculum", evaluator) &&
+         ValidateSub(error, "plant", plant.options) &&
+         ValidateSub(error, "plant.randomize", plant.randomize) && RandomizationFits(error) &&
+         ValidateSub(error, "analytic", analytic) && ValidateSub(error, "residual", residual) &&
+         ValidateSub(error, "ode", ode) && ValidateSub(error, "td3", td3) &&
+         ValidateSub(error, "ppo", ppo) && ValidateSub(error, "ssrl", ssrl) &&
+         ValidateSub(error, "replay", replay) && ValidateSub(error, "relabel", relabel) &&
+         ValidateSub(error, "noise", noise) && ValidateSub(error, "curriculum", goals) &&
+         ValidateSub(error, "curriculum", evaluator) &&
          ValidateSub(error, "curriculum", Classifier()) && ValidateSub(error, "training", training);
+}
+
+bool TrainConfig::RandomizationFits(std::string* error) const {
+  std::string why;
+  if (plant.randomize.ValidateAround(plant.options, &why)) return true;
+  if (error != nullptr) *error = "plant.randomize: " + why;
+  return false;
 }
 
 ClassifierConfig TrainConfig::Classifier() const {
@@ -147,6 +156,17 @@ void VisitTrainConfig(ConfigVisitor& v, TrainConfig* c) {
   v.Section("plant", [&] {
     v.Field("robot", &c->plant.robot);
     VisitPlantOptions(v, &c->plant.options);
+    v.Section("randomize", [&] {
+      PlantRandomization& r = c->plant.randomize;
+      v.Field("radius_scale", &r.radius_scale);
+      v.Field("steer_offset_rad", &r.steer_offset_rad);
+      v.Field("friction_scale", &r.friction_scale);
+      v.Field("pose_noise_m", &r.pose_noise_m);
+      v.Field("pose_noise_rad", &r.pose_noise_rad);
+      v.Field("steer_noise_rad", &r.steer_noise_rad);
+      v.Field("spin_noise_radps", &r.spin_noise_radps);
+      v.Field("dead_motor_probability", &r.dead_motor_probability);
+    });
   });
   v.Section("analytic", [&] { VisitAnalyticGains(v, &c->analytic); });
   v.Section("residual", [&] {

@@ -39,6 +39,17 @@ using Clock = std::chrono::steady_clock;
 constexpr char kEpisodesHeader[] =
     "episode,env_steps,level,goal_x,goal_y,goal_theta,initial_lin,initial_ang,final_lin,"
     "final_ang,label,return,steps,truncation,noise_scale,learner_loss,learner_statistic";
+// With plant.randomize, what each training episode drew (docs/file-formats.md "Run directory").
+std::string EpisodesHeader(bool randomized) {
+  std::string header = kEpisodesHeader;
+  if (!randomized) return header;
+  for (const char* field : {"radius_scale", "steer_offset_rad"})
+    for (std::string_view w : kWheelNames) header.append(",").append(w).append("_").append(field);
+  return header +
+         ",friction_scale,pose_noise_m,pose_noise_rad,steer_noise_rad,spin_noise_radps,"
+         "dead_motor";
+}
+
 constexpr char kEvaluationsHeader[] = "episode,level,outcome,successes,goals_run,goals";
 constexpr char kModelsHeader[] = "episode,level,reason,file";
 
@@ -71,6 +82,7 @@ class TrainingRun {
         learner_(MakeLearner(config, env_)),
         goal_rng_(StreamSeed(config.seed, kGoalStream)),
         eval_rng_(StreamSeed(config.seed, kEvalStream)),
+        plant_rng_(StreamSeed(config.seed, kPlantStream)),
         generator_(config.goals),
         evaluator_(config.evaluator),
         classifier_(config.Classifier()),
@@ -90,7 +102,8 @@ class TrainingRun {
       RemoveStaleTemporaries(dir_.string());
       RemoveStaleTemporaries((dir_ / "models").string());
     }
-    episodes_log_.emplace((dir_ / "episodes.csv").string(), kEpisodesHeader, resumed, sizes[0]);
+    episodes_log_.emplace((dir_ / "episodes.csv").string(), EpisodesHeader(Randomized()), resumed,
+                          sizes[0]);
     evaluations_log_.emplace((dir_ / "evaluations.csv").string(), kEvaluationsHeader, resumed,
                              sizes[1]);
     models_log_.emplace((dir_ / "models.csv").string(), kModelsHeader, resumed, sizes[2]);
@@ -187,8 +200,15 @@ class TrainingRun {
     if (interactive_) progress_ << "\n";
   }
 
+  bool Randomized() const { return config_.plant.randomize.Enabled(); }
+
   EpisodeResult TrainingEpisode() {
     const int level = evaluator_.level();
+    if (Randomized()) {
+      episode_plant_ =
+          DrawPlant(config_.plant.options, config_.plant.randomize, plant_rng_, &dead_wheel_);
+      env_.SetPlant(episode_plant_);
+    }
     const Pose2 goal = generator_.TrainingGoal(level, goal_rng_);
     env_.Reset(goal, goal_rng_());
     learner_->StartEpisode();
@@ -219,6 +239,7 @@ class TrainingRun {
     const int level = evaluator_.level();
     ActorPolicy policy(learner_->Actor());
     const PolicyFn act = policy.AsFunction();
+    if (Randomized()) env_.SetPlant(config_.plant.options);  // evaluations: the fixed plant
     evaluator_.BeginEvaluation();
     for (;;) {
       const Pose2 goal = generator_.EvaluationGoal(level, eval_rng_);
@@ -277,6 +298,15 @@ class TrainingRun {
         << ToString(r.label) << "," << r.episode_return << "," << r.steps << ","
         << ToString(r.truncation) << "," << learner_->noise_scale() << "," << learned.loss << ","
         << learned.statistic;
+    if (Randomized()) {
+      const PlantOptions& p = episode_plant_;
+      for (double scale : p.radius_scale) row << "," << scale;
+      for (double offset : p.steer_offset_rad) row << "," << offset;
+      row << "," << p.friction_scale << "," << p.pose_noise_m << "," << p.pose_noise_rad << ","
+          << p.steer_noise_rad << "," << p.spin_noise_radps << ","
+          << (dead_wheel_ < 0 ? std::string_view("none")
+                              : kWheelNames[static_cast<std::size_t>(dead_wheel_)]);
+    }
     episodes_log_->Append(row.str());
   }
 
@@ -321,6 +351,7 @@ class TrainingRun {
     learner_->Save(&sections);
     SaveRng("goals", goal_rng_, &sections);
     SaveRng("evaluation", eval_rng_, &sections);
+    if (Randomized()) SaveRng("plant", plant_rng_, &sections);
     ByteWriter w;
     w.Put<std::int32_t>(episode_);
     w.Put<std::int64_t>(env_steps_);
@@ -365,6 +396,7 @@ class TrainingRun {
     learner_->Restore(sections, name);
     RestoreRng(sections, name, "goals", &goal_rng_);
     RestoreRng(sections, name, "evaluation", &eval_rng_);
+    if (Randomized()) RestoreRng(sections, name, "plant", &plant_rng_);
     episode_ = episode;
     checkpoint_episode_ = episode;
     env_steps_ = env_steps;
@@ -434,6 +466,9 @@ class TrainingRun {
   PoseRegulationEnv env_;
   std::unique_ptr<Learner> learner_;
   Rng goal_rng_, eval_rng_;
+  Rng plant_rng_;               // plant.randomize's draws
+  PlantOptions episode_plant_;  // what the current training episode drew ...
+  int dead_wheel_{-1};          // ... and which motor died, if any
   GoalGenerator generator_;
   DifficultyEvaluator evaluator_;
   ClassifierConfig classifier_;

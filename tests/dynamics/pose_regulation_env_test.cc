@@ -381,6 +381,7 @@ class NanAfter final : public Simulator {
     steps_ = 0;
     state_ = inner_.State();
   }
+  void SetPlant(const PlantOptions& options) override { inner_.SetPlant(options); }
   void Command(const WheelCommands& commands) override { inner_.Command(commands); }
   void Advance(double dt_s) override {
     inner_.Advance(dt_s);

@@ -77,6 +77,16 @@ TEST_CASE("Bad config keys and values name the file, the line and the key", "[ap
   CHECK_THAT(ErrorOf("sim: mujoco\n"), Catch::Contains("sim: expected ode or kinematic"));
   CHECK_THAT(ErrorOf("curriculum:\n  window: 0\n"), Catch::Contains("curriculum.window"));
   CHECK_THAT(ErrorOf("td3: 3\n"), Catch::Contains("td3: expected a mapping"));
+  CHECK_THAT(ErrorOf("plant:\n  randomize:\n    radius_scale: 0.6\n"),
+             Catch::Contains("plant.randomize.radius_scale"));
+  CHECK_THAT(ErrorOf("plant:\n  randomize:\n    dead_motor_probabilty: 0.1\n"),
+             Catch::Contains("my.yaml:3") && Catch::Contains("dead_motor_probabilty"));
+  CHECK_THAT(ErrorOf("plant:\n  radius_scale: {fl: 1.95}\n  randomize:\n    radius_scale: 0.1\n"),
+             Catch::Contains("plant.randomize: the spreads take the plant out of bounds") &&
+                 Catch::Contains("radius_scale.fl"));
+  CHECK(
+      ErrorOf("plant:\n  randomize:\n    radius_scale: 0.05\n    dead_motor_probability: 0.1\n") ==
+      "no error");
   CHECK_THAT(ErrorOf("algorithm: sac\n"),
              Catch::Contains("my.yaml:1: algorithm") && Catch::Contains("td3, ppo, ssrl"));
   CHECK_THAT(ErrorOf("algorithm: ppo\nnoise:\n  kind: gaussian\n"),

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -368,6 +369,29 @@ TEST_CASE("A TD3 run with goal relabeling and n-step returns resumes to the same
   CheckKilledRunResumesIdentically(
       dir, SmallConfig(dir, "kinematic", 12,
                        "td3:\n  n_step: 3\nrelabel:\n  strategy: future\n  ratio: 2\n"));
+}
+
+TEST_CASE("Domain randomization draws a plant per training episode, logged, and resumes exactly",
+          "[apps][training][slow]") {
+  const fs::path dir = Scratch("randomize");
+  const std::string spreads =
+      "plant:\n  randomize:\n    radius_scale: 0.05\n    steer_offset_rad: 0.03\n"
+      "    pose_noise_m: 0.004\n    dead_motor_probability: 0.3\n";
+  CheckKilledRunResumesIdentically(dir, SmallConfig(dir, "kinematic", 12, spreads));
+  const CsvTable episodes = CsvTable::Read((dir / "whole" / "episodes.csv").string());
+  REQUIRE(episodes.rows() == 12);
+  std::set<std::string> scales, dead;
+  for (std::size_t row = 0; row < episodes.rows(); ++row) {
+    CHECK(std::abs(episodes.Number(row, "fl_radius_scale") - 1.0) <= 0.05);
+    CHECK(std::abs(episodes.Number(row, "rr_steer_offset_rad")) <= 0.03);
+    CHECK((episodes.Number(row, "pose_noise_m") >= 0.0 &&
+           episodes.Number(row, "pose_noise_m") <= 0.004));
+    scales.insert(episodes.Text(row, "fl_radius_scale"));
+    dead.insert(episodes.Text(row, "dead_motor"));
+  }
+  CHECK(scales.size() == 12);  // a new plant every episode
+  CHECK(dead.contains("none"));
+  CHECK(dead.size() > 1);  // and some with a dead motor (p = 0.3 over 12 episodes)
 }
 
 // PPO with rollouts of 100 steps: checkpoints land mid-rollout. On ODE, so that episodes are

@@ -19,6 +19,7 @@ class KinematicSimulator final : public Simulator {
                      double physics_dt_s = 0.005);
 
   void Reset(const Pose2& start, std::uint64_t seed) override;
+  void SetPlant(const PlantOptions& options) override;
   void Command(const WheelCommands& commands) override;
   void Advance(double dt_s) override;
   const SimState& State() const override { return measured_; }

@@ -43,6 +43,7 @@ class OdeSimulator final : public Simulator {
   OdeSimulator& operator=(const OdeSimulator&) = delete;
 
   void Reset(const Pose2& start, std::uint64_t seed) override;
+  void SetPlant(const PlantOptions& options) override;
   void Command(const WheelCommands& commands) override;
   void Advance(double dt_s) override;
   const SimState& State() const override { return measured_; }

@@ -98,6 +98,8 @@ class PoseRegulationEnv {
   void SetBaseController(BaseController base, double scale);
 
   const Simulator& simulator() const { return *simulator_; }
+  // The simulated robot of the following episodes (Simulator::SetPlant).
+  void SetPlant(const PlantOptions& options) { simulator_->SetPlant(options); }
   // The motor commands the last Step sent (after the residual sum, if any).
   const WheelCommands& applied_commands() const { return applied_; }
   const SwerveKinematics& kinematics() const { return kinematics_; }

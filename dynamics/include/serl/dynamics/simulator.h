@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "serl/dynamics/plant_options.h"
 #include "serl/kinematics/pose2.h"
 #include "serl/kinematics/wheel.h"
 
@@ -24,6 +25,9 @@ class Simulator {
 
   // Puts the robot at rest at `start`, wheels straight. `seed` drives the sensor noise.
   virtual void Reset(const Pose2& start, std::uint64_t seed) = 0;
+  // How the simulated robot differs from its robot file from the next Reset on (domain
+  // randomization draws one per training episode); between episodes only.
+  virtual void SetPlant(const PlantOptions& options) = 0;
   // Targets for the motors: steering angles and spin rates, limited by the robot's motors.
   virtual void Command(const WheelCommands& commands) = 0;
   // Advances simulated time by dt_s (a multiple of the physics step, e.g. one control period).

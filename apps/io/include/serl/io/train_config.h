@@ -14,6 +14,7 @@
 #include "serl/curriculum/episode_classifier.h"
 #include "serl/curriculum/goal_generator.h"
 #include "serl/dynamics/env_config.h"
+#include "serl/dynamics/plant_randomization.h"
 #include "serl/io/config_visitor.h"
 #include "serl/io/sim_kind.h"
 
@@ -57,6 +58,7 @@ inline EnvConfig TrainingEnvDefaults() {
 struct PlantConfig {
   std::string robot;  // under data/, or a path
   PlantOptions options;
+  PlantRandomization randomize;  // per training episode; evaluations keep `options`
 };
 
 // Residual RL (docs/control.md "Residual RL"): the agent's action is added, times `scale`, to the
@@ -119,6 +121,8 @@ struct TrainConfig {
   TrainingLoopConfig training;
 
   bool Validate(std::string* error) const;
+  // Whether every plant plant.randomize can draw is a valid one.
+  bool RandomizationFits(std::string* error) const;
   // The classifier uses the environment's tolerances (one goal set for both).
   ClassifierConfig Classifier() const;
 };

@@ -11,7 +11,8 @@ enum Stream : std::uint64_t {
   kExploreStream,
   kGoalStream,
   kEvalStream,
-  kRelabelStream
+  kRelabelStream,
+  kPlantStream  // domain randomization's per-episode plants
 };
 
 // The seed of one stream, from the run's seed (SplitMix64 of seed and stream number), so that
