@@ -143,7 +143,7 @@ struct ResidualSums {
 ResidualSums SumSquares(const std::vector<MotionWindow>& windows, const CalibrationOptions& options,
                         const ResidualWeights& weights, const ParameterVector& theta) {
   ResidualSums sums;
-  const double lateral_scale_m = std::hypot(options.position_scale_m, options.lateral_slip_m);
+  const double lateral_scale_m = calibration::LateralScale(options);
   for (const MotionWindow& w : windows) {
     if (weights.body > 0.0) {
       double r[3];
@@ -388,8 +388,8 @@ std::vector<int> PruneUnexcited(Calibration& c, const std::vector<int>& fitted,
   report->warnings.push_back(
       "not excited by " + sources + ": " + weak +
       " (the logs remove less than half of their prior variance): kept at their start values. "
-      "Motion with consistent wheels shows 9 of the 16 combinations, kinematics/README.md K7; "
-      "--excitation random shows all");
+      "Body motion with consistent wheels shows 9 of the 16 combinations (kinematics/README.md "
+      "K7); each wheel's track (--residual wheel or both, K9) shows all where the robot turns");
   if (!excited.empty()) {
     std::unique_ptr<FitProblem> weighted = c.Problem(excited, c.data_weights);
     c.summary = weighted->Solve(c.options.max_iterations);

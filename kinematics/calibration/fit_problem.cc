@@ -14,7 +14,7 @@ FitProblem::FitProblem(const std::vector<MotionWindow>& windows, const Calibrati
     return new ceres::ScaledLoss(new ceres::HuberLoss(options.huber_threshold), weight,
                                  ceres::TAKE_OWNERSHIP);
   };
-  const double lateral_scale_m = std::hypot(options.position_scale_m, options.lateral_slip_m);
+  const double lateral_scale_m = LateralScale(options);
   for (const MotionWindow& w : windows) {
     if (weights.body > 0.0) {
       problem_.AddResidualBlock(

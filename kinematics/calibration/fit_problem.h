@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cmath>
 #include <vector>
 
 #include "motion_windows.h"
@@ -27,6 +28,11 @@ struct ResidualWeights {
   double body{0.0};   // (K7), a block per window
   double wheel{0.0};  // (K9), a block per window and wheel
 };
+
+// (K9)'s scale across a wheel's rolling direction: position noise and sideways slip.
+inline double LateralScale(const CalibrationOptions& options) {
+  return std::hypot(options.position_scale_m, options.lateral_slip_m);
+}
 
 // The weights options.residual asks for, all 1.
 ResidualWeights UnitWeights(const CalibrationOptions& options);
