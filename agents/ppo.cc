@@ -27,7 +27,11 @@ bool PpoConfig::Validate(std::string* error) const {
          CheckNonNegative(error, "value_coef", value_coef) &&
          CheckNonNegative(error, "entropy_coef", entropy_coef) &&
          CheckPositive(error, "max_grad_norm", max_grad_norm) &&
-         CheckInRange(error, "log_std_init", log_std_init, -10.0, 2.0);
+         CheckInRange(error, "log_std_init", log_std_init, -10.0, 2.0) &&
+         CheckInRange(error, "caps_temporal_weight", caps_temporal_weight, 0.0, 1e6) &&
+         CheckInRange(error, "caps_spatial_weight", caps_spatial_weight, 0.0, 1e6) &&
+         CheckPositive(error, "caps_spatial_sigma", caps_spatial_sigma) &&
+         CheckInRange(error, "caps_spatial_sigma", caps_spatial_sigma, 0.0, 10.0);
 }
 
 template <typename S>
@@ -144,7 +148,10 @@ double Ppo<S>::MinibatchLoss(std::span<const Eigen::Index> columns) {
   const double adv_scale = 1.0 / (std::sqrt(adv_var) + 1e-8);
 
   // Clipped surrogate L = −(1/B) Σ min(r A, clip(r, 1 ± ε) A), r = exp(log π − log π_old).
-  const auto mean = actor_.Forward(batch_obs_);
+  // With CAPS the actor also sees each sample's successor and its perturbation.
+  const bool caps = config_.UsesCaps();
+  if (caps) FillCapsInput(columns);
+  const auto mean = (caps ? actor_.Forward(caps_input_) : actor_.Forward(batch_obs_)).leftCols(b);
   log_std_grad_.setZero();
   double policy_loss = 0.0, approx_kl = 0.0, clipped = 0.0;
   const double eps = config_.clip_range;
@@ -176,7 +183,12 @@ double Ppo<S>::MinibatchLoss(std::span<const Eigen::Index> columns) {
     }
   }
   actor_.ZeroGradients();  // Backward adds; this loss sets the gradients
-  actor_.Backward(grad_mean_, Mlp<S>::Want::kParameters);
+  if (caps) {
+    policy_loss += CapsLoss(b);
+    actor_.Backward(caps_grad_, Mlp<S>::Want::kParameters);
+  } else {
+    actor_.Backward(grad_mean_, Mlp<S>::Want::kParameters);
+  }
 
   // Entropy of the diagonal Gaussian, H = Σ_j (log σ_j + ½ log 2πe).
   const double entropy = static_cast<double>(log_std_.sum()) + act_dim_ * (kHalfLogTwoPi + 0.5);
@@ -201,6 +213,46 @@ double Ppo<S>::MinibatchLoss(std::span<const Eigen::Index> columns) {
 }
 
 template <typename S>
+void Ppo<S>::DrawCapsNoise(Eigen::Index count) {
+  caps_noise_.resize(obs_dim_, count);
+  for (Eigen::Index k = 0; k < caps_noise_.size(); ++k)
+    caps_noise_.data()[k] = static_cast<S>(config_.caps_spatial_sigma * StandardNormal(rng_));
+}
+
+template <typename S>
+void Ppo<S>::FillCapsInput(std::span<const Eigen::Index> columns) {
+  const Eigen::Index b = static_cast<Eigen::Index>(columns.size());
+  caps_input_.resize(obs_dim_, 3 * b);
+  if (caps_noise_.cols() != b) caps_noise_.setZero(obs_dim_, b);  // λ_S = 0, or a test
+  for (Eigen::Index i = 0; i < b; ++i) {
+    const Eigen::Index c = columns[i];
+    // The successor in the same episode; a sample without one is its own, so that its
+    // temporal gap is exactly zero.
+    const bool successor = !rollout_.ended[c] && c + 1 < size_;
+    caps_input_.col(i) = batch_obs_.col(i);
+    caps_input_.col(b + i) = rollout_.observations.col(successor ? c + 1 : c);
+  }
+  caps_input_.rightCols(b) = batch_obs_ + caps_noise_;
+}
+
+template <typename S>
+double Ppo<S>::CapsLoss(Eigen::Index b) {
+  const auto out = actor_.Output();
+  temporal_gap_ = out.leftCols(b) - out.middleCols(b, b);
+  spatial_gap_ = out.leftCols(b) - out.rightCols(b);
+  const double per_sample = 1.0 / static_cast<double>(b);
+  const double loss = per_sample * (config_.caps_temporal_weight * temporal_gap_.squaredNorm() +
+                                    config_.caps_spatial_weight * spatial_gap_.squaredNorm());
+  const S wt = static_cast<S>(2.0 * config_.caps_temporal_weight * per_sample);
+  const S ws = static_cast<S>(2.0 * config_.caps_spatial_weight * per_sample);
+  caps_grad_.resize(act_dim_, 3 * b);
+  caps_grad_.leftCols(b) = grad_mean_ + wt * temporal_gap_ + ws * spatial_gap_;
+  caps_grad_.middleCols(b, b) = -wt * temporal_gap_;
+  caps_grad_.rightCols(b) = -ws * spatial_gap_;
+  return loss;
+}
+
+template <typename S>
 PpoUpdateStats Ppo<S>::Update() {
   ComputeAdvantages();
   PpoUpdateStats stats;
@@ -213,6 +265,7 @@ PpoUpdateStats Ppo<S>::Update() {
     for (Eigen::Index start = 0; start + 1 < n; start += config_.minibatch_size) {
       const Eigen::Index count = std::min<Eigen::Index>(config_.minibatch_size, n - start);
       if (count < 2) break;  // a single sample has no advantage spread to normalize
+      if (config_.caps_spatial_weight > 0.0) DrawCapsNoise(count);
       MinibatchLoss(std::span<const Eigen::Index>(order_.data() + start, count));
       // One clip of the global gradient norm over all parameters (SB3's max_grad_norm).
       const double norm = std::sqrt(static_cast<double>(actor_.gradients().squaredNorm()) +

@@ -217,6 +217,9 @@ void VisitTrainConfig(ConfigVisitor& v, TrainConfig* c) {
     v.Field("max_grad_norm", &p.max_grad_norm);
     v.Field("log_std_init", &p.log_std_init);
     v.Field("normalize_observations", &p.normalize_observations);
+    v.Field("caps_temporal_weight", &p.caps_temporal_weight);
+    v.Field("caps_spatial_weight", &p.caps_spatial_weight);
+    v.Field("caps_spatial_sigma", &p.caps_spatial_sigma);
   });
   v.Section("ssrl", [&] {
     SsrlConfig& s = c->ssrl;

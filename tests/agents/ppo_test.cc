@@ -77,6 +77,58 @@ TEST_CASE("PPO loss gradient agrees with finite differences, also where clipping
   CHECK(RelativeError(analytic, numeric) < 1e-6);
 }
 
+TEST_CASE(
+    "PPO's CAPS terms: gradient checks, zero for a constant policy, no successor across episodes",
+    "[agents][ppo]") {
+  Rng rng(4);
+  PpoConfig config = Small(12);
+  config.caps_temporal_weight = 0.7;
+  config.caps_spatial_weight = 1.3;
+  config.caps_spatial_sigma = 0.2;
+  Ppo<double> ppo(3, 2, config, 2);
+  FillRollout(ppo, 5, rng, 0.2);
+  ppo.ComputeAdvantages();
+  ppo.actor().parameters() += 0.3 * Eigen::VectorXd::Random(ppo.actor().parameter_count());
+  std::vector<Eigen::Index> columns(12);
+  std::iota(columns.begin(), columns.end(), 0);
+  ppo.DrawCapsNoise(12);
+  const double with_caps = ppo.MinibatchLoss(columns);
+  Eigen::VectorXd analytic(AllParameters(ppo).size());
+  analytic << ppo.actor().gradients(), ppo.log_std_gradient(), ppo.value().gradients();
+  Eigen::VectorXd x = AllParameters(ppo);
+  const Eigen::VectorXd numeric = NumericalGradient(x, [&] {
+    SetAllParameters(ppo, x);
+    return ppo.MinibatchLoss(columns);
+  });
+  CHECK(RelativeError(analytic, numeric) < 1e-6);
+  // The terms are what they add: the same loss without them is lower by a positive amount.
+  SetAllParameters(ppo, x);
+  PpoConfig plain_config = Small(12);
+  Ppo<double> plain(3, 2, plain_config, 2);
+  Rng same(4);
+  FillRollout(plain, 5, same, 0.2);
+  plain.ComputeAdvantages();
+  SetAllParameters(plain, x);
+  CHECK(with_caps > plain.MinibatchLoss(columns));
+  // A policy whose mean ignores the observation (zero first layer) has nothing to smooth.
+  Eigen::VectorXd flat = x;
+  ppo.actor().parameters() = flat.head(ppo.actor().parameter_count());
+  ppo.actor().Weight(0).setZero();
+  plain.actor().parameters() = ppo.actor().parameters();
+  CHECK(ppo.MinibatchLoss(columns) == Approx(plain.MinibatchLoss(columns)).epsilon(1e-12));
+
+  // Episodes of one step: no sample has a successor, so the temporal term adds nothing.
+  PpoConfig temporal_config = Small(12);
+  temporal_config.caps_temporal_weight = 5.0;
+  Ppo<double> temporal(3, 2, temporal_config, 2), reference(3, 2, Small(12), 2);
+  Rng r1(8), r2(8);
+  FillRollout(temporal, 1, r1);
+  FillRollout(reference, 1, r2);
+  temporal.ComputeAdvantages();
+  reference.ComputeAdvantages();
+  CHECK(temporal.MinibatchLoss(columns) == reference.MinibatchLoss(columns));
+}
+
 TEST_CASE("PPO's first minibatch sees ratio 1: the offset is part of the sampling distribution",
           "[agents][ppo]") {
   Rng rng(3);
