@@ -148,11 +148,11 @@ bool StartedByMpiLauncher() {
 
 int RunSweepMpi(const std::vector<SweepRun>& runs, const fs::path& out,
                 const std::string& serl_binary, std::ostream& progress, bool* is_root) {
-  // OpenMPI allocates, in MPI_Init and in the components it loads for communication, memory it
-  // never frees, and unloads those components before exit (LeakSanitizer cannot even name
-  // them): leak checks pause for the MPI session. The scheduling code is shared with the
-  // single-process sweep and checked there; every run is a process of its own.
-  const LeakCheckPause pause;
+  // OpenMPI allocates, in MPI_Init and in threads of its own, memory it never frees, and
+  // unloads its components before exit: a rank's leak check runs before MPI starts. The
+  // scheduling code is shared with the single-process sweep and checked there; every run is a
+  // process of its own, checked on its own.
+  CheckLeaksNowNotAtExit();
   MPI_Init(nullptr, nullptr);
   int rank = 0, ranks = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);

@@ -16,20 +16,14 @@
 
 namespace serl {
 
-// Allocations made while one is alive are not reported as leaks: for libraries that allocate
-// for the life of the process and never free (OpenMPI's initialization, whose components are
-// unloaded before LeakSanitizer can even name them). Nothing without AddressSanitizer.
-class LeakCheckPause {
- public:
+// Runs LeakSanitizer's end-of-process check now, and not again at exit: for a process about
+// to hand control to a library that allocates for the life of the process in threads of its own
+// and never frees (OpenMPI, whose components are unloaded before LeakSanitizer could even name
+// them). Nothing without AddressSanitizer.
+inline void CheckLeaksNowNotAtExit() {
 #ifdef SERL_UNDER_ASAN
-  LeakCheckPause() { __lsan_disable(); }
-  ~LeakCheckPause() { __lsan_enable(); }
-#else
-  LeakCheckPause() {}   // user-provided, so that a pause is never an "unused variable"
-  ~LeakCheckPause() {}  // NOLINT(modernize-use-equals-default)
+  __lsan_do_leak_check();
 #endif
-  LeakCheckPause(const LeakCheckPause&) = delete;
-  LeakCheckPause& operator=(const LeakCheckPause&) = delete;
-};
+}
 
 }  // namespace serl
