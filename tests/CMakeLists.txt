@@ -9,14 +9,18 @@ function(serl_test_suite name)
   target_link_libraries(${name}_tests PRIVATE ${ARG_DEPS} Catch2::Catch2WithMain serl_build_options)
   target_compile_definitions(${name}_tests PRIVATE
     SERL_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  # "-w NoTests": a test whose name CTest cannot pass back to Catch2 whole (a ';' splits it as
+  # a CMake list) matches nothing, and must fail instead of passing without running.
   if(ARG_HAS_SLOW)
-    catch_discover_tests(${name}_tests TEST_SPEC "~[slow]" PROPERTIES LABELS "${name}")
+    catch_discover_tests(${name}_tests TEST_SPEC "~[slow]" EXTRA_ARGS -w NoTests
+                         PROPERTIES LABELS "${name}")
     # One label "<folder>_slow" (Catch2's generated set_tests_properties splits a list of
     # labels into stray arguments); ctest's -L and -LE take regular expressions, so both
     # "-L <folder>" and "-LE slow" match it.
-    catch_discover_tests(${name}_tests TEST_SPEC "[slow]" PROPERTIES LABELS "${name}_slow")
+    catch_discover_tests(${name}_tests TEST_SPEC "[slow]" EXTRA_ARGS -w NoTests
+                         PROPERTIES LABELS "${name}_slow")
   else()
-    catch_discover_tests(${name}_tests PROPERTIES LABELS "${name}")
+    catch_discover_tests(${name}_tests EXTRA_ARGS -w NoTests PROPERTIES LABELS "${name}")
   endif()
 endfunction()
 

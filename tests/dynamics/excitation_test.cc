@@ -21,7 +21,7 @@ TEST_CASE("Excitations are named as the log command spells them", "[dynamics][ex
   CHECK(untouched == Excitation::kSweep);
 }
 
-TEST_CASE("The sweep and icr keep the wheels consistent; random disagrees, the same for a seed",
+TEST_CASE("The sweep and icr keep the wheels consistent, random disagrees, the same for a seed",
           "[dynamics][excitation]") {
   const RobotParams robot;
   const SwerveKinematics kinematics(robot);

@@ -39,7 +39,7 @@ TEST_CASE("Without spreads the plant is drawn as configured", "[dynamics][random
   CHECK(drawn.pose_noise_m == base.pose_noise_m);
 }
 
-TEST_CASE("Drawn plants stay within their spreads; a motor dies as often as asked",
+TEST_CASE("Drawn plants stay within their spreads, and a motor dies as often as asked",
           "[dynamics][randomize]") {
   const PlantRandomization r = Spreads();
   REQUIRE(r.Enabled());

@@ -159,9 +159,8 @@ TEST_CASE("calibration recovers perturbed radii, positions and offsets from a no
   }
 }
 
-TEST_CASE(
-    "consistent wheels leave some combinations of (K7) unexcited; it still explains the motion",
-    "[calibration]") {
+TEST_CASE("consistent wheels leave some combinations of (K7) unexcited, yet it explains the motion",
+          "[calibration]") {
   const RobotParams nominal;
   const MotionLog log =
       SyntheticLog(PerturbedRobot(), nominal, Excitation::kSweep, 120.0, MeasurementNoise(), 3);
@@ -283,7 +282,7 @@ TEST_CASE("the fit's quality is judged against the pose noise the log itself sho
   CHECK_THAT(poor.warnings.back(), Catch::Contains("the model does not explain synthetic.csv"));
 }
 
-TEST_CASE("odometry from the true robot file follows a noise-free log; a wrong file drifts",
+TEST_CASE("odometry from the true robot file follows a noise-free log, a wrong file drifts",
           "[calibration]") {
   const RobotParams truth = PerturbedRobot();
   const MotionLog log = SyntheticLog(truth, truth, Excitation::kSweep, 30.0, PlantOptions{}, 1);

@@ -270,7 +270,7 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "serl calibrate --validate reports first what calibration bought; --strict refuses an "
+    "serl calibrate --validate reports first what calibration bought, --strict refuses an "
     "unexplained fit",
     "[apps][calibration]") {
   const fs::path dir = TempPath("calibrate_validate");

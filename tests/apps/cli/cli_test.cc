@@ -97,7 +97,7 @@ TEST_CASE("Atomic writes replace the whole file or nothing", "[apps][io]") {
   std::filesystem::remove(path);
 }
 
-TEST_CASE("Temporaries of writers that died are removed; others are left alone", "[apps][io]") {
+TEST_CASE("Temporaries of writers that died are removed, others are left alone", "[apps][io]") {
   namespace fs = std::filesystem;
   const fs::path dir = TempPath("stale_temporaries");
   fs::remove_all(dir);

@@ -18,7 +18,7 @@ std::string ErrorOf(const std::string& text) {
   return "no error";
 }
 
-TEST_CASE("Every preset loads; ours is the built-in default", "[apps][config]") {
+TEST_CASE("Every preset loads, and ours is the built-in default", "[apps][config]") {
   for (const char* name : {"ours", "bl", "bl_dm", "bl_epn", "paper", "residual", "ppo", "ppo_tools",
                            "ssrl", "ssrl_tools"}) {
     INFO(name);

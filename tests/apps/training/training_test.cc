@@ -277,7 +277,7 @@ TEST_CASE("A run directory that cannot be resumed exactly is refused and left un
   }
 }
 
-TEST_CASE("A diverging run stops before a NaN is written; its checkpoint stays good",
+TEST_CASE("A diverging run stops before a NaN is written, and its checkpoint stays good",
           "[apps][training]") {
   const fs::path dir = Scratch("diverge");
   const fs::path config =
