@@ -39,7 +39,8 @@ using Clock = std::chrono::steady_clock;
 constexpr char kEpisodesHeader[] =
     "episode,env_steps,level,goal_x,goal_y,goal_theta,initial_lin,initial_ang,final_lin,"
     "final_ang,label,return,steps,truncation,noise_scale,learner_loss,learner_statistic";
-// With plant.randomize, what each training episode drew (docs/file-formats.md "Run directory").
+// With plant.randomize, what each training episode drew (docs/file-formats.md "Domain
+// randomization").
 std::string EpisodesHeader(bool randomized) {
   std::string header = kEpisodesHeader;
   if (!randomized) return header;
