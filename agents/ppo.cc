@@ -215,8 +215,7 @@ double Ppo<S>::MinibatchLoss(std::span<const Eigen::Index> columns) {
 template <typename S>
 void Ppo<S>::DrawCapsNoise(Eigen::Index count) {
   caps_noise_.resize(obs_dim_, count);
-  for (Eigen::Index k = 0; k < caps_noise_.size(); ++k)
-    caps_noise_.data()[k] = static_cast<S>(config_.caps_spatial_sigma * StandardNormal(rng_));
+  FillNormal(caps_noise_, config_.caps_spatial_sigma, rng_);
 }
 
 template <typename S>

@@ -144,8 +144,7 @@ Td3UpdateStats Td3<S>::Update(const TransitionBatch<S>& batch, UpdatePhases* pha
 template <typename S>
 void Td3<S>::DrawSpatialNoise(Eigen::Index batch) {
   spatial_noise_.resize(obs_dim_, batch);
-  for (Eigen::Index k = 0; k < spatial_noise_.size(); ++k)
-    spatial_noise_.data()[k] = static_cast<S>(config_.caps_spatial_sigma * StandardNormal(rng_));
+  FillNormal(spatial_noise_, config_.caps_spatial_sigma, rng_);
 }
 
 template <typename S>

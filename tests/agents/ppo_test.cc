@@ -52,6 +52,22 @@ void SetAllParameters(Ppo<double>& p, const Eigen::VectorXd& x) {
   p.value().parameters() = x.tail(p.value().parameter_count());
 }
 
+// The relative error between MinibatchLoss's gradients (all parameters) and central
+// differences of the loss; the parameters are left where they were.
+double LossGradientError(Ppo<double>& ppo, const std::vector<Eigen::Index>& columns) {
+  ppo.MinibatchLoss(columns);
+  Eigen::VectorXd analytic(AllParameters(ppo).size());
+  analytic << ppo.actor().gradients(), ppo.log_std_gradient(), ppo.value().gradients();
+  Eigen::VectorXd x = AllParameters(ppo);
+  const Eigen::VectorXd start = x;
+  const Eigen::VectorXd numeric = NumericalGradient(x, [&] {
+    SetAllParameters(ppo, x);
+    return ppo.MinibatchLoss(columns);
+  });
+  SetAllParameters(ppo, start);
+  return RelativeError(analytic, numeric);
+}
+
 TEST_CASE("PPO loss gradient agrees with finite differences, also where clipping acts",
           "[agents][ppo]") {
   Rng rng(1);
@@ -67,14 +83,7 @@ TEST_CASE("PPO loss gradient agrees with finite differences, also where clipping
   // Both branches of the min are exercised.
   CHECK(ppo.last_clip_fraction() > 0.0);
   CHECK(ppo.last_clip_fraction() < 1.0);
-  Eigen::VectorXd analytic(AllParameters(ppo).size());
-  analytic << ppo.actor().gradients(), ppo.log_std_gradient(), ppo.value().gradients();
-  Eigen::VectorXd x = AllParameters(ppo);
-  const Eigen::VectorXd numeric = NumericalGradient(x, [&] {
-    SetAllParameters(ppo, x);
-    return ppo.MinibatchLoss(columns);
-  });
-  CHECK(RelativeError(analytic, numeric) < 1e-6);
+  CHECK(LossGradientError(ppo, columns) < 1e-6);
 }
 
 TEST_CASE(
@@ -92,27 +101,17 @@ TEST_CASE(
   std::vector<Eigen::Index> columns(12);
   std::iota(columns.begin(), columns.end(), 0);
   ppo.DrawCapsNoise(12);
+  const Eigen::VectorXd x = AllParameters(ppo);
   const double with_caps = ppo.MinibatchLoss(columns);
-  Eigen::VectorXd analytic(AllParameters(ppo).size());
-  analytic << ppo.actor().gradients(), ppo.log_std_gradient(), ppo.value().gradients();
-  Eigen::VectorXd x = AllParameters(ppo);
-  const Eigen::VectorXd numeric = NumericalGradient(x, [&] {
-    SetAllParameters(ppo, x);
-    return ppo.MinibatchLoss(columns);
-  });
-  CHECK(RelativeError(analytic, numeric) < 1e-6);
+  CHECK(LossGradientError(ppo, columns) < 1e-6);
   // The terms are what they add: the same loss without them is lower by a positive amount.
-  SetAllParameters(ppo, x);
-  PpoConfig plain_config = Small(12);
-  Ppo<double> plain(3, 2, plain_config, 2);
+  Ppo<double> plain(3, 2, Small(12), 2);
   Rng same(4);
   FillRollout(plain, 5, same, 0.2);
   plain.ComputeAdvantages();
   SetAllParameters(plain, x);
   CHECK(with_caps > plain.MinibatchLoss(columns));
   // A policy whose mean ignores the observation (zero first layer) has nothing to smooth.
-  Eigen::VectorXd flat = x;
-  ppo.actor().parameters() = flat.head(ppo.actor().parameter_count());
   ppo.actor().Weight(0).setZero();
   plain.actor().parameters() = ppo.actor().parameters();
   CHECK(ppo.MinibatchLoss(columns) == Approx(plain.MinibatchLoss(columns)).epsilon(1e-12));

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -21,6 +22,14 @@ inline double StandardNormal(Rng& rng) {
   const double u1 = 1.0 - Uniform01(rng);  // (0, 1]: log is finite
   const double u2 = Uniform01(rng);
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+}
+
+// Every entry of `m` (an Eigen matrix, already sized) drawn from N(0, σ²), in storage order.
+template <typename Matrix>
+void FillNormal(Matrix& m, double sigma, Rng& rng) {
+  using Scalar = typename Matrix::Scalar;
+  for (Eigen::Index k = 0; k < m.size(); ++k)
+    m.data()[k] = static_cast<Scalar>(sigma * StandardNormal(rng));
 }
 
 // Uniform integer in [0, n) (n > 0), by Lemire's multiply-shift (bias < 2^-64 · n).
