@@ -273,9 +273,7 @@ TEST_CASE(
     "serl calibrate --validate reports first what calibration bought, --strict refuses an "
     "unexplained fit",
     "[apps][calibration]") {
-  const fs::path dir = TempPath("calibrate_validate");
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = testing::FreshTempDir("calibrate_validate");
   const std::string mismatch = (dir / "mismatch.yaml").string();
   WriteFileAtomically(mismatch,
                       "radius_scale: {fl: 0.95, rr: 1.04}\nsteer_offset_rad: {fr: 0.0524}\n"

@@ -99,9 +99,7 @@ TEST_CASE("Atomic writes replace the whole file or nothing", "[apps][io]") {
 
 TEST_CASE("Temporaries of writers that died are removed, others are left alone", "[apps][io]") {
   namespace fs = std::filesystem;
-  const fs::path dir = TempPath("stale_temporaries");
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = testing::FreshTempDir("stale_temporaries");
   const pid_t dead = fork();  // a process that has exited: its pid names no running one
   REQUIRE(dead >= 0);
   if (dead == 0) _exit(0);
