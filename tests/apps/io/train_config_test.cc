@@ -20,7 +20,7 @@ std::string ErrorOf(const std::string& text) {
 
 TEST_CASE("Every preset loads, and ours is the built-in default", "[apps][config]") {
   for (const char* name : {"ours", "bl", "bl_dm", "bl_epn", "paper", "residual", "ppo", "ppo_tools",
-                           "ssrl", "ssrl_tools", "ours_plus", "ours_fast"}) {
+                           "ssrl", "ssrl_tools", "ours_plus", "ours_fast", "ours_plus_fast"}) {
     INFO(name);
     const TrainConfig c = LoadPreset(name);
     CHECK(c.preset == name);
@@ -37,6 +37,8 @@ TEST_CASE("Every preset loads, and ours is the built-in default", "[apps][config
   CHECK(LoadPreset("bl_epn").noise.kind == NoiseKind::kEpisodic);
   CHECK(LoadPreset("paper").td3.policy_delay == 125);
   CHECK(LoadPreset("ours_fast").env.ideal.slow_down_distance_m == 0.25);
+  CHECK(LoadPreset("ours_plus_fast").env.ideal.slow_down_distance_m == 0.25);
+  CHECK(LoadPreset("ours_plus_fast").relabel.ratio == LoadPreset("ours_plus").relabel.ratio);
   CHECK(LoadPreset("ours_fast").env.ideal.slow_down_angle_rad ==
         defaults.env.ideal.slow_down_angle_rad);
   CHECK(LoadPreset("ours").algorithm == Algorithm::kTd3);
