@@ -97,12 +97,21 @@ std::string ResidualCsv(const CalibrationReport& report) {
   return text;
 }
 
+namespace {
+
+// The opening of the report's plots: a PNG of width × height from a CSV, with a grid.
+std::string CsvPlotPreamble(const std::string& png_path, int width, int height) {
+  return "set terminal pngcairo size " + std::to_string(width) + "," + std::to_string(height) +
+         " font ',11' noenhanced\nset output " + GnuplotQuoted(png_path) +
+         "\nset datafile separator ','\nset grid\n";
+}
+
+}  // namespace
+
 std::string ResidualPlotScript(const std::string& csv_path, const std::string& png_path) {
   const std::string data = GnuplotQuoted(csv_path);
   std::ostringstream gp;
-  gp << "set terminal pngcairo size 1200,800 font ',11' noenhanced\n"
-     << "set output " << GnuplotQuoted(png_path) << "\n"
-     << "set datafile separator ','\nset grid\nset key top right\n"
+  gp << CsvPlotPreamble(png_path, 1200, 800) << "set key top right\n"
      << "set multiplot layout 2,1 title 'calibration residuals per window (eq. K7)'\n"
      << "set ylabel 'position error (mm)'\n"
      << "plot " << data << " using 3:($4*1000) every ::1 with impulses lw 2 lc rgb '#bbbbbb' "
@@ -154,9 +163,7 @@ std::string ValidationCsv(const MotionLog& held_out, const OdometryDrift& start,
 std::string ValidationPlotScript(const std::string& csv_path, const std::string& png_path) {
   const std::string data = GnuplotQuoted(csv_path);
   std::ostringstream gp;
-  gp << "set terminal pngcairo size 900,900 font ',11' noenhanced\n"
-     << "set output " << GnuplotQuoted(png_path) << "\n"
-     << "set datafile separator ','\nset grid\nset key top left\nset size ratio -1\n"
+  gp << CsvPlotPreamble(png_path, 900, 900) << "set key top left\nset size ratio -1\n"
      << "set title 'odometry over the held-out log: measured, start file, calibrated'\n"
      << "set xlabel 'x (m)'\nset ylabel 'y (m)'\n"
      << "plot " << data << " using 2:3 every ::1 with lines lw 3 lc rgb '#222222' "

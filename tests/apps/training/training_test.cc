@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 #include "serl/agents/checkpoint.h"
 #include "serl/cli/command.h"
@@ -109,6 +110,27 @@ TEST_CASE("A short training writes every file of its run directory", "[apps][tra
   }
 }
 
+// Starts `serl train ARGS...` as a child process, its output (stdout and stderr) to `log`, with
+// SIGXFSZ ignored so that a lowered file-size limit makes writes fail instead of killing it.
+pid_t StartTraining(const std::vector<std::string>& args, const fs::path& log) {
+  std::vector<std::string> argv{SERL_BINARY, "train"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  std::vector<char*> pointers;
+  for (std::string& a : argv) pointers.push_back(a.data());
+  pointers.push_back(nullptr);
+  std::fflush(stdout);  // the child must not inherit (and print again) buffered output
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    std::freopen(log.c_str(), "w", stdout);
+    std::freopen(log.c_str(), "a", stderr);
+    signal(SIGXFSZ, SIG_IGN);
+    execv(SERL_BINARY, pointers.data());
+    _exit(127);
+  }
+  return child;
+}
+
 // Runs `config` whole into DIR/whole, and again as a process on two threads killed with SIGKILL
 // once past its first checkpoint, then resumed on one thread, into DIR/killed: both must write
 // the same files.
@@ -116,15 +138,8 @@ void CheckKilledRunResumesIdentically(const fs::path& dir, const fs::path& confi
   const fs::path whole = dir / "whole", killed = dir / "killed";
   REQUIRE(Run({"train", "--config", config.string(), "--out", whole.string()}) == 0);
 
-  std::fflush(stdout);  // the child must not inherit (and print again) buffered output
-  const pid_t child = fork();
-  REQUIRE(child >= 0);
-  if (child == 0) {
-    std::freopen("/dev/null", "w", stdout);
-    execl(SERL_BINARY, SERL_BINARY, "train", "--config", config.c_str(), "--out", killed.c_str(),
-          "--threads", "2", static_cast<char*>(nullptr));
-    _exit(127);
-  }
+  const pid_t child = StartTraining(
+      {"--config", config.string(), "--out", killed.string(), "--threads", "2"}, dir / "child.log");
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   bool past_checkpoint = false;
   while (!past_checkpoint && std::chrono::steady_clock::now() < deadline) {
@@ -166,17 +181,8 @@ TEST_CASE("A disk that fails mid-checkpoint loses nothing: the previous checkpoi
   const fs::path whole = dir / "whole", run = dir / "run";
   REQUIRE(Run({"train", "--config", config.string(), "--out", whole.string()}) == 0);
 
-  std::fflush(stdout);
-  const pid_t child = fork();
-  REQUIRE(child >= 0);
-  if (child == 0) {
-    std::freopen((dir / "child.log").c_str(), "w", stdout);
-    std::freopen((dir / "child.log").c_str(), "a", stderr);
-    signal(SIGXFSZ, SIG_IGN);
-    execl(SERL_BINARY, SERL_BINARY, "train", "--config", config.c_str(), "--out", run.c_str(),
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
+  const pid_t child =
+      StartTraining({"--config", config.string(), "--out", run.string()}, dir / "child.log");
   std::string good;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (good.empty() && std::chrono::steady_clock::now() < deadline) {
@@ -222,15 +228,8 @@ TEST_CASE("A run killed while it writes its checkpoint resumes to the same resul
   fs::path run;
   for (int attempt = 0; attempt < 8 && !hit; ++attempt) {
     run = dir / ("run" + std::to_string(attempt));
-    std::fflush(stdout);
-    const pid_t child = fork();
-    REQUIRE(child >= 0);
-    if (child == 0) {
-      std::freopen("/dev/null", "w", stdout);
-      execl(SERL_BINARY, SERL_BINARY, "train", "--config", config.c_str(), "--out", run.c_str(),
-            static_cast<char*>(nullptr));
-      _exit(127);
-    }
+    const pid_t child =
+        StartTraining({"--config", config.string(), "--out", run.string()}, dir / "child.log");
     const fs::path temporary = run / ("checkpoint.ckpt.tmp." + std::to_string(child));
     // Past the first checkpoint (episode 0; config.yaml follows it), catch a later one.
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
