@@ -15,8 +15,7 @@ namespace {
 namespace po = boost::program_options;
 
 constexpr char kUsage[] =
-    "usage: serl train --preset ours|bl|bl_dm|bl_epn|paper|residual|ppo|ppo_tools|ssrl|\n"
-    "                  ssrl_tools [--config FILE] [--robot FILE] [--sim ode|kinematic]\n"
+    "usage: serl train [--preset NAME] [--config FILE] [--robot FILE] [--sim ode|kinematic]\n"
     "                  [--seed N] [--episodes N] [--threads N] --out DIR [--resume]\n"
     "Trains the preset's algorithm (TD3, PPO or SSRL, with the Difficulty Manager and\n"
     "Episodic Noise as the preset says) on the pose-regulation task, writes the run into DIR\n"
@@ -40,11 +39,14 @@ int RunTrain(const CommandArgs& args) {
     int episodes = 0;
     int threads = 0;
     po::options_description options("options");
+    std::string preset_names;
+    for (const std::string& name : ShippedPresets())
+      preset_names += (preset_names.empty() ? "" : ", ") + name;
     options.add_options()("preset", po::value(&preset)->default_value("ours"),
-                          "data/configs/<preset>.yaml: ours, bl, bl_dm, bl_epn, paper, residual, "
-                          "ppo, ppo_tools, ssrl, ssrl_tools, ours_plus")(
+                          ("data/configs/<preset>.yaml: " + preset_names).c_str())(
         "config", po::value(&config_file),
-        "YAML file overriding the preset key by key (a path, or under data/)")(
+        "YAML file overriding the preset key by key (a path, or under data/); its own preset "
+        "key, if it names a shipped preset, is the one it overrides")(
         "robot", po::value(&robot_path), "robot file (default: the config's, robots/default.yaml)")(
         "sim", po::value(&sim), "simulator: ode or kinematic (default: the config's)")(
         "seed", po::value(&seed), "run seed (default: the config's)")(
@@ -69,8 +71,8 @@ int RunTrain(const CommandArgs& args) {
       config = LoadRunConfig(out);
       robot = LoadRunRobot(out);
     } else {
-      config = LoadPreset(preset);
-      if (!config_file.empty()) ApplyTrainConfigFile(ResolveDataPath(config_file), &config);
+      config = LoadPresetWithConfig(preset, !values["preset"].defaulted(),
+                                    config_file.empty() ? "" : ResolveDataPath(config_file));
       if (values.count("sim")) config.sim = sim;
       if (values.count("seed")) config.seed = seed;
       if (values.count("robot")) config.robot = robot_path;

@@ -1,5 +1,7 @@
 #include "serl/io/train_config.h"
 
+#include <algorithm>
+#include <filesystem>
 #include <limits>
 
 #include "serl/base/enum_names.h"
@@ -142,6 +144,7 @@ void VisitTrainConfig(ConfigVisitor& v, TrainConfig* c) {
     v.Field("previous_action", &e.previous_action);
     EnumField(v, "pose_estimate", &e.pose_estimate, "measured, filtered");
     v.Field("pose_filter_gain", &e.pose_filter_gain);
+    v.Field("stop_tolerance_scale", &e.stop_tolerance_scale);
     v.Section("reward", [&] {
       v.Field("linear", &e.reward.linear);
       v.Field("angular", &e.reward.angular);
@@ -301,6 +304,36 @@ void ApplyTrainConfigSection(const std::string& text, const std::string& name,
 TrainConfig PolicyTrainConfig(const Policy& policy, const std::string& policy_path) {
   TrainConfig config;
   ApplyTrainConfigSection(policy.provenance, policy_path + " (provenance)", "config", &config);
+  return config;
+}
+
+std::vector<std::string> ShippedPresets() {
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(DataPath("configs"))) {
+    if (entry.path().extension() == ".yaml") names.push_back(entry.path().stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+TrainConfig LoadPresetWithConfig(const std::string& preset, bool preset_given,
+                                 const std::string& config_path) {
+  std::string base = preset;
+  if (!config_path.empty()) {
+    // A file that says `preset: residual` means to change the residual preset; building it on
+    // `ours` instead would train something else under that name without a word.
+    std::string named;
+    YamlReader::FromFile(config_path).Read("preset", &named, YamlReader::Presence::kOptional);
+    const std::vector<std::string> shipped = ShippedPresets();
+    if (named != preset && std::find(shipped.begin(), shipped.end(), named) != shipped.end()) {
+      if (preset_given)
+        throw ConfigError(config_path + ": preset: the file builds on the shipped preset '" +
+                          named + "' but --preset says '" + preset + "'; give one of the two");
+      base = named;
+    }
+  }
+  TrainConfig config = LoadPreset(base);
+  if (!config_path.empty()) ApplyTrainConfigFile(config_path, &config);
   return config;
 }
 

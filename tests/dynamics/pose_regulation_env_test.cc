@@ -173,6 +173,33 @@ TEST_CASE("Reaching the goal set terminates the episode", "[dynamics][env]") {
   CHECK(steps == 16);  // inside 0.05 m of 0.205 m once past 0.155 m, at 0.01 m per step
 }
 
+TEST_CASE("stop_tolerance_scale ends the episode that far inside the tolerance",
+          "[dynamics][env]") {
+  for (const double scale : {1.0, 0.6, 0.2}) {
+    INFO(scale);
+    EnvConfig config;
+    config.stop_tolerance_scale = scale;
+    PoseRegulationEnv env = KinematicEnv(config);
+    env.Reset(Pose2{0.205, 0.0, 0.0}, 0);
+    int steps = 0;
+    StepResult last;
+    do {
+      last = env.Step(Uniform(0.2, 0.0));  // 0.01 m per step straight at the goal
+      ++steps;
+    } while (!last.terminated && !last.truncated);
+    CHECK(last.terminated);
+    CHECK(last.distance_m < scale * 0.05);
+    CHECK(last.distance_m >= scale * 0.05 - 0.0101);  // the first step inside, not later
+  }
+  EnvConfig config;
+  std::string error;
+  for (const double bad : {0.0, -0.5, 1.5}) {
+    config.stop_tolerance_scale = bad;
+    CHECK_FALSE(config.Validate(&error));
+    CHECK(error.find("stop_tolerance_scale") == 0);
+  }
+}
+
 TEST_CASE("Episodes are truncated at the step limit", "[dynamics][env]") {
   EnvConfig config;
   config.max_steps = 7;

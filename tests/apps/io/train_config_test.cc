@@ -1,9 +1,13 @@
 #include "serl/io/train_config.h"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
 
 #include "serl/io/config_error.h"
 #include "serl/io/goal_file.h"
+#include "support/temp_paths.h"
 
 namespace serl {
 namespace {
@@ -19,8 +23,11 @@ std::string ErrorOf(const std::string& text) {
 }
 
 TEST_CASE("Every preset loads, and ours is the built-in default", "[apps][config]") {
+  const std::vector<std::string> shipped = ShippedPresets();
   for (const char* name : {"ours", "bl", "bl_dm", "bl_epn", "paper", "residual", "ppo", "ppo_tools",
-                           "ssrl", "ssrl_tools", "ours_plus", "ours_fast", "ours_plus_fast"}) {
+                           "ssrl", "ssrl_tools", "ours_plus", "ours_fast", "ours_plus_fast"})
+    CHECK(std::find(shipped.begin(), shipped.end(), name) != shipped.end());
+  for (const std::string& name : shipped) {
     INFO(name);
     const TrainConfig c = LoadPreset(name);
     CHECK(c.preset == name);
@@ -66,6 +73,37 @@ TEST_CASE("A config file overrides key by key and round-trips", "[apps][config]"
   ApplyTrainConfigText(TrainConfigText(c), "resolved.yaml", &again);
   CHECK(TrainConfigText(again) == TrainConfigText(c));
   CHECK(again.description == c.description);
+}
+
+TEST_CASE("A config file naming a shipped preset builds on it", "[apps][config]") {
+  const std::filesystem::path dir = testing::FreshTempDir("preset_base");
+  const auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream((dir / name).string()) << text;
+    return (dir / name).string();
+  };
+  const std::string on_residual = write("r.yaml", "preset: residual\nepisodes: 7\n");
+  const TrainConfig r = LoadPresetWithConfig("ours", false, on_residual);
+  CHECK(r.residual.enabled);  // the residual preset's key, not ours'
+  CHECK(r.episodes == 7);
+  // --preset residual said as well: the same.
+  CHECK(TrainConfigText(LoadPresetWithConfig("residual", true, on_residual)) == TrainConfigText(r));
+  // --preset ours said explicitly against the file's residual: refused, both named.
+  try {
+    LoadPresetWithConfig("ours", true, on_residual);
+    FAIL("no error");
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    CHECK(what.find("r.yaml") != std::string::npos);
+    CHECK(what.find("'residual'") != std::string::npos);
+    CHECK(what.find("'ours'") != std::string::npos);
+  }
+  // A name that is not a shipped preset only names the run.
+  const std::string named = write("n.yaml", "preset: my_experiment\nepisodes: 9\n");
+  const TrainConfig n = LoadPresetWithConfig("bl", true, named);
+  CHECK(n.preset == "my_experiment");
+  CHECK(n.noise.kind == NoiseKind::kGaussian);  // bl's
+  CHECK_FALSE(LoadPresetWithConfig("ours", false, named).residual.enabled);
+  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("Bad config keys and values name the file, the line and the key", "[apps][config]") {

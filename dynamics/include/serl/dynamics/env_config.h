@@ -43,6 +43,10 @@ struct EnvConfig {
   bool previous_action{false};
   PoseEstimate pose_estimate{PoseEstimate::kMeasured};
   double pose_filter_gain{0.2};  // g of (K8), in (0, 1]
+  // The episode ends when the controllers' pose is within this fraction of ε_lin and ε_ang.
+  // Below 1 a controller keeps driving past the tolerance's edge, so that a few mm of
+  // estimate error still leave the true pose, on which success is scored, inside it.
+  double stop_tolerance_scale{1.0};
 
   bool Validate(std::string* error) const;
 };

@@ -126,7 +126,8 @@ class PoseRegulationEnv {
   double Reward(const Twist2& ideal_before, const SimState& after, double distance_m,
                 double angle_rad) const;
   bool InGoalSet(double distance_m, double angle_rad) const {
-    return distance_m < config_.success_distance_m && angle_rad < config_.success_angle_rad;
+    return distance_m < config_.stop_tolerance_scale * config_.success_distance_m &&
+           angle_rad < config_.stop_tolerance_scale * config_.success_angle_rad;
   }
   // Wheel i's reference velocity for the ideal twist (WheelReference).
   Eigen::Vector2d WheelReferenceVelocity(const Twist2& ideal, std::size_t wheel) const;

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "serl/agents/action_noise.h"
 #include "serl/agents/analytic_controller.h"
@@ -144,6 +145,13 @@ TrainConfig PolicyTrainConfig(const Policy& policy, const std::string& policy_pa
 
 // The preset data/configs/<name>.yaml on top of the defaults.
 TrainConfig LoadPreset(const std::string& name);
+// The names of the presets under data/configs/, sorted.
+std::vector<std::string> ShippedPresets();
+// `preset` overridden by the config file at `config_path` (if not empty). A file whose own
+// `preset` key names another shipped preset builds on that one, unless --preset was given
+// (`preset_given`), which is then a ConfigError; any other name only names the run.
+TrainConfig LoadPresetWithConfig(const std::string& preset, bool preset_given,
+                                 const std::string& config_path);
 
 std::string TrainConfigText(const TrainConfig& config);
 
