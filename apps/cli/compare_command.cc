@@ -1,4 +1,5 @@
 // serl compare: learned and analytic controllers on the same goals, in robustness scenarios.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -19,6 +20,7 @@
 #include "serl/io/gains_file.h"
 #include "serl/io/goal_file.h"
 #include "serl/io/robot_file.h"
+#include "serl/io/train_config.h"
 
 namespace serl {
 namespace {
@@ -31,10 +33,12 @@ constexpr char kUsage[] =
     "                    [--scenario nominal|mismatch|wheel-fault|noise ...] [--sim "
     "ode|kinematic]\n"
     "                    [--robot FILE] [--plant-robot FILE] [--out DIR] [--plot-goals N]\n"
-    "SPEC is analytic (the shipped tuned gains), analytic=GAINS.yaml, or NAME=POLICY (a trained\n"
-    "policy file; its environment comes from its provenance). Every controller believes the\n"
-    "robot file; each scenario changes the simulated robot (default: all four). Prints the table\n"
-    "and writes DIR/table.csv, DIR/ccdf.png, DIR/trajectories.png, DIR/success.png.";
+    "SPEC is analytic (the shipped tuned gains), analytic=GAINS.yaml, NAME=analytic:CONFIG (the\n"
+    "gains and env keys of a preset or config file, e.g. a residual preset's base alone), or\n"
+    "NAME=POLICY (a trained policy file; its environment comes from its provenance). Every\n"
+    "controller believes the robot file; each scenario changes the simulated robot (default:\n"
+    "all four). Prints the table and writes DIR/table.csv, DIR/ccdf.png, DIR/trajectories.png,\n"
+    "DIR/success.png.";
 
 // A controller to compare: its name, its environment config and its policy.
 struct Contender {
@@ -57,8 +61,22 @@ Contender ParseContender(const std::string& spec, const RobotParams& robot) {
     return c;
   }
   if (name.empty() || file.empty())
-    throw ConfigError("--controller: expected analytic, analytic=GAINS or NAME=POLICY, got '" +
-                      spec + "'");
+    throw ConfigError(
+        "--controller: expected analytic, analytic=GAINS, NAME=analytic:CONFIG or "
+        "NAME=POLICY, got '" +
+        spec + "'");
+  constexpr std::string_view kAnalyticOn = "analytic:";
+  if (file.rfind(kAnalyticOn, 0) == 0) {
+    // The analytic controller as a config runs it (e.g. a residual preset's base alone): the
+    // config's gains, and its env keys (pose estimate, stop tolerance).
+    const std::string config = file.substr(kAnalyticOn.size());
+    const std::vector<std::string> presets = ShippedPresets();
+    c.config = std::find(presets.begin(), presets.end(), config) != presets.end()
+                   ? LoadPreset(config)
+                   : LoadPresetWithConfig("ours", false, ResolveDataPath(config));
+    c.analytic.emplace(robot, c.config.analytic);
+    return c;
+  }
   c.learned = ParsePolicyFile(ReadFile(file), file);
   c.config = PolicyTrainConfig(*c.learned, file);
   return c;

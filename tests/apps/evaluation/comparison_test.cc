@@ -63,9 +63,8 @@ TEST_CASE("compare's effort and steering reversals match a hand-computed episode
   CHECK(row.success_rate == 0.0);
   // The test protocol (serl eval, a run's tests) reports the same, per episode.
   step = 0;
-  const TestReport report =
-      RunTestProtocol(env, {Pose2{3.0, 0.0, 0.0}, Pose2{3.0, 1.0, 0.0}}, wiggle,
-                      config.Classifier(), false);
+  const TestReport report = RunTestProtocol(env, {Pose2{3.0, 0.0, 0.0}, Pose2{3.0, 1.0, 0.0}},
+                                            wiggle, config.Classifier(), false);
   CHECK(report.mean_effort == Approx(4 * 0.16).epsilon(1e-12));
   // The second episode starts from a zero steer history again (and at step 20, +0.1): 76 too.
   CHECK(report.steering_reversals_per_episode == 76.0);
@@ -178,16 +177,25 @@ TEST_CASE("serl compare on two controllers and two goals writes the table and ev
   WriteFileAtomically(policy, PolicyFileBytes(actor, provenance));
   const std::string goals = (dir / "goals.csv").string();
   WriteFileAtomically(goals, "x,y,theta\n1.0,0.5,0.5\n-0.5,1.0,-1.0\n");
+  // The analytic controller as a config runs it: stopping at a fifth of the tolerance.
+  const std::string inside = (dir / "inside.yaml").string();
+  WriteFileAtomically(inside, "preset: residual\nenv:\n  stop_tolerance_scale: 0.2\n");
   const std::string out = (dir / "cmp").string();
-  REQUIRE(RunCompare({"--controller", "analytic", "--controller", "tiny=" + policy, "--goals",
-                      goals, "--sim", "kinematic", "--scenario", "nominal", "--scenario",
-                      "wheel-fault", "--out", out, "--plot-goals", "2"}) == 0);
+  REQUIRE(
+      RunCompare({"--controller", "analytic", "--controller", "tiny=" + policy, "--controller",
+                  "inside=analytic:" + inside, "--goals", goals, "--sim", "kinematic", "--scenario",
+                  "nominal", "--scenario", "wheel-fault", "--out", out, "--plot-goals", "2"}) == 0);
   const CsvTable table = CsvTable::Read(out + "/table.csv");
-  REQUIRE(table.rows() == 4);
+  REQUIRE(table.rows() == 6);
   CHECK(table.Text(0, "controller") == "analytic");
   CHECK(table.Text(1, "scenario") == "wheel-fault");
   CHECK(table.Text(2, "controller") == "tiny");
+  CHECK(table.Text(4, "controller") == "inside");
   CHECK(table.Number(0, "success_rate") == 1.0);
+  CHECK(table.Number(4, "success_rate") == 1.0);
+  CHECK(table.Number(0, "final_lin_median_m") > 0.02);  // stops just inside 0.05 m
+  CHECK(table.Number(4, "final_lin_median_m") < 0.01);
+  CHECK(table.Number(4, "time_median_s") > table.Number(0, "time_median_s"));
   for (const char* column :
        {"time_median_s", "time_p95_s", "path_mean_m", "final_lin_median_m", "final_lin_p95_m",
         "final_ang_median_rad", "final_ang_p95_rad", "effort", "steering_reversals"})
@@ -197,6 +205,8 @@ TEST_CASE("serl compare on two controllers and two goals writes the table and ev
   CHECK(RunCompare({"--controller", "analytic", "--scenario", "earthquake"}) == 1);
   CHECK(RunCompare({"--controller", "ours"}) == 1);                          // no policy file
   CHECK(RunCompare({"--controller", "x=" + goals, "--goals", goals}) == 1);  // not a policy
+  CHECK(RunCompare({"--controller", "x=analytic:" + (dir / "absent.yaml").string(), "--goals",
+                    goals}) == 1);
   fs::remove_all(dir);
 }
 
