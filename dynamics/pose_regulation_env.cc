@@ -11,6 +11,19 @@
 namespace serl {
 namespace {
 
+// Σ_i |Δβ_i|: how far the steering commands moved, each the short way round. A total-variation
+// (L1) penalty on it stays as strong for small back-and-forth swings as for large ones.
+double SteerChange(const std::array<double, kNumWheels>& before,
+                   const std::array<double, kNumWheels>& after) {
+  double total = 0.0;
+  for (std::size_t i = 0; i < kNumWheels; ++i) total += std::abs(WrapAngle(after[i] - before[i]));
+  return total;
+}
+
+}  // namespace
+
+namespace {
+
 constexpr int kPaperObservationSize = 14;
 constexpr EnumNames<Truncation, 3> kTruncationNames{{{Truncation::kNone, "none"},
                                                      {Truncation::kTimeLimit, "time_limit"},
@@ -97,6 +110,8 @@ const Eigen::VectorXd& PoseRegulationEnv::Reset(const Pose2& X_WG, std::uint64_t
   previous_action_ = Action{};
   simulator_->Reset(Pose2{}, seed);
   Sense(true);
+  for (std::size_t i = 0; i < kNumWheels; ++i)
+    commanded_steer_rad_[i] = sensed_.wheels[i].steer_rad;
   start_ = sensed_.pose;
   initial_distance_m_ = LinearDistance(start_, goal_);
   initial_angle_rad_ = AngularDistance(start_, goal_);
@@ -154,6 +169,8 @@ const StepResult& PoseRegulationEnv::Step(const Action& action) {
   }
   simulator_->Command(applied_);
   simulator_->Advance(config_.control_dt_s);
+  const std::array<double, kNumWheels> commanded_before = commanded_steer_rad_;
+  for (std::size_t i = 0; i < kNumWheels; ++i) commanded_steer_rad_[i] = applied_[i].steer_rad;
   ++steps_;
   for (int j = 0; j < kActionSize; ++j) previous_action_[j] = std::clamp(action[j], -1.0, 1.0);
 
@@ -161,7 +178,8 @@ const StepResult& PoseRegulationEnv::Step(const Action& action) {
   const Pose2& X_WR = sensed_.pose;
   result_.distance_m = LinearDistance(X_WR, goal_);
   result_.angle_rad = AngularDistance(X_WR, goal_);
-  result_.reward = Reward(ideal_before, sensed_, result_.distance_m, result_.angle_rad);
+  result_.reward = Reward(ideal_before, sensed_, result_.distance_m, result_.angle_rad,
+                          SteerChange(commanded_before, commanded_steer_rad_));
   result_.terminated = InGoalSet(result_.distance_m, result_.angle_rad);
   result_.truncation = Truncation::kNone;
   result_.truncation_reason.clear();
@@ -200,13 +218,16 @@ RelabeledStep PoseRegulationEnv::Relabel(const EnvSnapshot& before, const EnvSna
   ObservationFor(after.state, after.previous_action, goal, next_observation);
   const double distance_m = LinearDistance(after.state.pose, goal);
   const double angle_rad = AngularDistance(after.state.pose, goal);
-  return {Reward(ideal_before, after.state, distance_m, angle_rad),
+  return {Reward(ideal_before, after.state, distance_m, angle_rad,
+                 SteerChange(before.commanded_steer_rad, after.commanded_steer_rad)),
           InGoalSet(distance_m, angle_rad)};
 }
 
 double PoseRegulationEnv::Reward(const Twist2& ideal_before, const SimState& state,
-                                 double distance_m, double angle_rad) const {
-  // Eq. (1): r = −d_lin − d_ang − Σ_i ‖u_i − V_i^ref‖² − |ω − ω^i|, each term weighted.
+                                 double distance_m, double angle_rad,
+                                 double steer_change_rad) const {
+  // Eq. (1): r = −d_lin − d_ang − Σ_i ‖u_i − V_i^ref‖² − |ω − ω^i|, each term weighted; then
+  // our steering term −w_β Σ_i |Δβ_i| (not in the paper; 0 by default).
   double wheel_error = 0.0;
   for (std::size_t i = 0; i < kNumWheels; ++i) {
     wheel_error +=
@@ -216,7 +237,7 @@ double PoseRegulationEnv::Reward(const Twist2& ideal_before, const SimState& sta
   const double yaw_error = std::abs(state.twist.omega_radps - ideal_before.omega_radps);
   const RewardWeights& w = config_.reward;
   return -w.linear * distance_m - w.angular * angle_rad - w.wheel_velocity * wheel_error -
-         w.yaw_rate * yaw_error;
+         w.yaw_rate * yaw_error - w.steer_change * steer_change_rad;
 }
 
 void PoseRegulationEnv::UpdateIdealAndObservation() {

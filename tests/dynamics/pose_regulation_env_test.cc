@@ -139,6 +139,27 @@ TEST_CASE("Reward equals eq. (1) computed by hand", "[dynamics][env]") {
   CHECK_FALSE(step.truncated);
 }
 
+TEST_CASE("The steering term costs the commanded steering's change, the short way round",
+          "[dynamics][env]") {
+  EnvConfig config;
+  config.reward = {0.0, 0.0, 0.0, 0.0, 0.7};  // the steering term alone
+  PoseRegulationEnv env = KinematicEnv(config);
+  env.Reset(Pose2{2.0, 1.0, 0.5}, 0);  // wheels at 0
+  CHECK(env.Step(Uniform(0.5, 0.3)).reward == Approx(-0.7 * 4 * 0.3).epsilon(1e-12));
+  CHECK(env.Step(Uniform(0.5, -0.2)).reward == Approx(-0.7 * 4 * 0.5).epsilon(1e-12));
+  CHECK(env.Step(Uniform(0.5, -0.2)).reward == Approx(0.0).margin(1e-12));  // held: free
+  env.Step(Uniform(0.5, 3.0));
+  // From 3.0 to -3.0 rad is 2π − 6 the short way.
+  CHECK(env.Step(Uniform(0.5, -3.0)).reward == Approx(-0.7 * 4 * (2 * M_PI - 6.0)).epsilon(1e-12));
+  // A reset starts from where the wheels point: holding them there costs nothing.
+  env.Reset(Pose2{2.0, 1.0, 0.5}, 0);
+  CHECK(env.Step(Uniform(0.0, 0.0)).reward == Approx(0.0).margin(1e-12));
+  config.reward.steer_change = -1.0;
+  std::string error;
+  CHECK_FALSE(config.Validate(&error));
+  CHECK(error.find("reward.steer_change") == 0);
+}
+
 TEST_CASE("Observation at reset holds the normalized errors and the ideal twist",
           "[dynamics][env]") {
   PoseRegulationEnv env = KinematicEnv();
@@ -345,6 +366,7 @@ TEST_CASE("A relabeled step equals the step taken toward that goal", "[dynamics]
   EnvConfig config;
   config.observation = ObservationLayout::kPaperSteer;
   config.previous_action = GENERATE(false, true);
+  config.reward.steer_change = 0.3;  // the relabeled reward carries the steering term too
   PlantOptions noisy;
   noisy.pose_noise_m = 0.003;
   noisy.spin_noise_radps = 0.02;

@@ -21,6 +21,9 @@ struct RewardWeights {
   double angular{1.0};         // d_ang
   double wheel_velocity{1.0};  // e^{V_xy}
   double yaw_rate{1.0};        // e^{ω^i}
+  // Ours, not the paper's: per radian of commanded steering change, Σ_i |Δβ_i| per step, a
+  // price on steering chatter (docs/control.md "Smoothness").
+  double steer_change{0.0};
 };
 
 // The pose the controllers see (policy observation, reward, goal test, analytic and residual

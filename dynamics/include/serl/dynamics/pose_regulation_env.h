@@ -41,12 +41,14 @@ struct StepResult {
   double angle_rad{0.0};          // d_ang after the step
 };
 
-// What the observation and eq. (1) read of the robot, apart from the goal: the measured state
-// and the previous action. With the episode's start pose this is enough to compute both for any
-// other goal (goal relabeling, docs/algorithms.md "Goal relabeling").
+// What the observation and eq. (1) read of the robot, apart from the goal: the measured state,
+// the previous action and the steering the motors were last told. With the episode's start pose
+// this is enough to compute both for any other goal (goal relabeling, docs/algorithms.md "Goal
+// relabeling").
 struct EnvSnapshot {
   SimState state;
   Action previous_action{};
+  std::array<double, kNumWheels> commanded_steer_rad{};  // at a reset: the measured steer
 };
 
 // A step recomputed toward another goal: what Step would have returned for it.
@@ -75,7 +77,7 @@ class PoseRegulationEnv {
   // env.pose_estimate is filtered.
   const SimState& sensed_state() const { return sensed_; }
   // The state the next step starts from, and the (sensed) pose the episode started at.
-  EnvSnapshot Snapshot() const { return {sensed_, previous_action_}; }
+  EnvSnapshot Snapshot() const { return {sensed_, previous_action_, commanded_steer_rad_}; }
   const Pose2& start_pose() const { return start_; }
   // The step from `before` to `after` (both of the current episode, the one since the last
   // Reset) as if the goal had been `goal`: its observations, eq. (1)'s reward and whether it ended
@@ -123,8 +125,9 @@ class PoseRegulationEnv {
                         Eigen::VectorXd* observation) const;
   // Eq. (1) for a step: ideal of the state the action was chosen in, measured wheel and yaw
   // velocities of the state it produced, its distances to the goal.
+  // `steer_change_rad` is Σ_i |Δβ_i| of the commanded steering over the step.
   double Reward(const Twist2& ideal_before, const SimState& after, double distance_m,
-                double angle_rad) const;
+                double angle_rad, double steer_change_rad) const;
   bool InGoalSet(double distance_m, double angle_rad) const {
     return distance_m < config_.stop_tolerance_scale * config_.success_distance_m &&
            angle_rad < config_.stop_tolerance_scale * config_.success_angle_rad;
@@ -138,6 +141,7 @@ class PoseRegulationEnv {
   Action previous_action_{};  // the last Step's action (EnvConfig::previous_action)
   double residual_scale_{1.0};
   WheelCommands applied_{};
+  std::array<double, kNumWheels> commanded_steer_rad_{};  // EnvSnapshot::commanded_steer_rad
   EnvConfig config_;
   double max_yaw_rate_radps_;
   Pose2 goal_;
