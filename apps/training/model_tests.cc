@@ -49,14 +49,14 @@ std::string TestsTableCsv(const std::vector<SavedModel>& models,
   std::ostringstream table;
   table << "model,episode,level,reason,success_rate,success_at_0.1,success_at_0.2,"
            "median_final_lin,median_final_ang,p95_final_lin,p95_final_ang,effort,"
-           "steering_reversals\n";
+           "steering_reversals,median_steps_to_goal\n";
   for (std::size_t m = 0; m < models.size(); ++m) {
     const TestReport& r = reports[m];
     table << models[m].file << "," << models[m].episode << "," << models[m].level << ","
           << models[m].reason << "," << r.success_rate << "," << r.success_at_0_1 << ","
           << r.success_at_0_2 << "," << r.median_final_lin << "," << r.median_final_ang << ","
           << r.p95_final_lin << "," << r.p95_final_ang << "," << r.mean_effort << ","
-          << r.steering_reversals_per_episode << "\n";
+          << r.steering_reversals_per_episode << "," << r.median_steps_success << "\n";
   }
   return table.str();
 }

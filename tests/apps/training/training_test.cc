@@ -83,6 +83,14 @@ TEST_CASE("A short training writes every file of its run directory", "[apps][tra
   REQUIRE(models.rows() >= 2);
   CHECK(models.Text(0, "reason") == "every5");
   CHECK(fs::exists(run / models.Text(0, "file")));
+  const CsvTable tests = CsvTable::Read((run / "tests.csv").string());
+  REQUIRE(tests.rows() == models.rows());
+  for (std::size_t m = 0; m < tests.rows(); ++m) {
+    // The median time to goal of the successes: none (0) exactly when nothing succeeded.
+    CHECK(tests.Number(m, "median_steps_to_goal") >= 0.0);
+    CHECK((tests.Number(m, "median_steps_to_goal") > 0.0) == (tests.Number(m, "success_rate") > 0));
+    CHECK(tests.HasColumn("steering_reversals"));
+  }
   const std::string run_yaml = ReadFile((run / "run.yaml").string());
   CHECK_THAT(run_yaml, Catch::Contains("seed: 7") && Catch::Contains("git_revision: "));
   CHECK_THAT(ReadFile((run / "config.yaml").string()), Catch::Contains("preset: \"bl\""));
