@@ -75,6 +75,7 @@ Contender ParseContender(const std::string& spec, const RobotParams& robot) {
                    ? LoadPreset(config)
                    : LoadPresetWithConfig("ours", false, ResolveDataPath(config));
     c.analytic.emplace(robot, c.config.analytic);
+    c.config.residual.enabled = false;  // the controller alone, not added to itself as a base
     return c;
   }
   c.learned = ParsePolicyFile(ReadFile(file), file);

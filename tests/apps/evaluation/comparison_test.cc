@@ -196,6 +196,17 @@ TEST_CASE("serl compare on two controllers and two goals writes the table and ev
   CHECK(table.Number(0, "final_lin_median_m") > 0.02);  // stops just inside 0.05 m
   CHECK(table.Number(4, "final_lin_median_m") < 0.01);
   CHECK(table.Number(4, "time_median_s") > table.Number(0, "time_median_s"));
+  // A residual preset's base alone is the analytic controller, bit for bit.
+  const std::string base = (dir / "base.yaml").string();
+  WriteFileAtomically(base, "preset: residual\n");
+  REQUIRE(RunCompare({"--controller", "analytic", "--controller", "base=analytic:" + base,
+                      "--goals", goals, "--sim", "kinematic", "--scenario", "nominal", "--out",
+                      out + "_base"}) == 0);
+  const CsvTable same = CsvTable::Read(out + "_base/table.csv");
+  REQUIRE(same.rows() == 2);
+  for (const char* column : {"success_rate", "time_median_s", "path_mean_m", "final_lin_median_m",
+                             "effort", "steering_reversals"})
+    CHECK(same.Number(0, column) == same.Number(1, column));
   for (const char* column :
        {"time_median_s", "time_p95_s", "path_mean_m", "final_lin_median_m", "final_lin_p95_m",
         "final_ang_median_rad", "final_ang_p95_rad", "effort", "steering_reversals"})
