@@ -85,11 +85,15 @@ TEST_CASE("tuning lowers the analytic controller's cost on a small goal set", "[
   CHECK(TuningCost(again, config.env.control_dt_s) == Approx(result.best_cost));
 }
 
-TEST_CASE("the residual preset's base gains are the shipped tuned gains", "[apps][analytic]") {
-  const TrainConfig residual = LoadPreset("residual");
-  CHECK(residual.residual.enabled);
-  CHECK(residual.analytic.position_gain_per_s == ShippedGains().position_gain_per_s);
-  CHECK(residual.analytic.heading_gain_per_s == ShippedGains().heading_gain_per_s);
+TEST_CASE("the residual presets' base gains are the shipped tuned gains", "[apps][analytic]") {
+  for (const char* name : {"residual", "residual_deploy"}) {
+    INFO(name);
+    const TrainConfig residual = LoadPreset(name);
+    CHECK(residual.residual.enabled);
+    CHECK(residual.td3.actor_zero_last_layer);
+    CHECK(residual.analytic.position_gain_per_s == ShippedGains().position_gain_per_s);
+    CHECK(residual.analytic.heading_gain_per_s == ShippedGains().heading_gain_per_s);
+  }
 }
 
 }  // namespace serl

@@ -1,0 +1,20 @@
+# ours_fast with what a robot needs on top of the paper (issue 18; docs/control.md "Deploy
+# presets"): the policy sees the pose filter's estimate (wheel odometry fused with the pose
+# sensor, eq. K8) instead of the raw sensor, stops at 0.6 of the tolerance on that estimate, and
+# trains on a randomized robot — every episode draws wheel radii (±3%), steering offsets
+# (±0.03 rad), extra pose noise (up to 5 mm / 0.01 rad) and, with probability 0.15, one dead
+# drive motor. Evaluations and the test protocol keep the nominal robot.
+preset: ours_deploy
+description: "ours_fast on the filtered pose, stopping at 0.6 of the tolerance, randomized robot"
+env:
+  ideal:
+    slow_down_distance_m: 0.25
+  pose_estimate: filtered
+  stop_tolerance_scale: 0.6
+plant:
+  randomize:
+    radius_scale: 0.03
+    steer_offset_rad: 0.03
+    pose_noise_m: 0.005
+    pose_noise_rad: 0.01
+    dead_motor_probability: 0.15
