@@ -20,6 +20,7 @@ bool EnvConfig::Validate(std::string* error) const {
          CheckNonNegative(error, "reward.wheel_velocity", reward.wheel_velocity) &&
          CheckNonNegative(error, "reward.yaw_rate", reward.yaw_rate) &&
          CheckNonNegative(error, "reward.steer_change", reward.steer_change) &&
+         CheckNonNegative(error, "reward.step_cost", reward.step_cost) &&
          CheckInRange(error, "observation_clip", observation_clip, 1.0, 1e3) &&
          CheckPositive(error, "pose_filter_gain", pose_filter_gain) &&
          CheckInRange(error, "pose_filter_gain", pose_filter_gain, 0.0, 1.0) &&

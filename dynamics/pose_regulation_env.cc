@@ -227,7 +227,7 @@ double PoseRegulationEnv::Reward(const Twist2& ideal_before, const SimState& sta
                                  double distance_m, double angle_rad,
                                  double steer_change_rad) const {
   // Eq. (1): r = −d_lin − d_ang − Σ_i ‖u_i − V_i^ref‖² − |ω − ω^i|, each term weighted; then
-  // our steering term −w_β Σ_i |Δβ_i| (not in the paper; 0 by default).
+  // our steering term −w_β Σ_i |Δβ_i| and step cost −w_t (not in the paper; 0 by default).
   double wheel_error = 0.0;
   for (std::size_t i = 0; i < kNumWheels; ++i) {
     wheel_error +=
@@ -237,7 +237,7 @@ double PoseRegulationEnv::Reward(const Twist2& ideal_before, const SimState& sta
   const double yaw_error = std::abs(state.twist.omega_radps - ideal_before.omega_radps);
   const RewardWeights& w = config_.reward;
   return -w.linear * distance_m - w.angular * angle_rad - w.wheel_velocity * wheel_error -
-         w.yaw_rate * yaw_error - w.steer_change * steer_change_rad;
+         w.yaw_rate * yaw_error - w.steer_change * steer_change_rad - w.step_cost;
 }
 
 void PoseRegulationEnv::UpdateIdealAndObservation() {

@@ -151,6 +151,7 @@ void VisitTrainConfig(ConfigVisitor& v, TrainConfig* c) {
       v.Field("wheel_velocity", &e.reward.wheel_velocity);
       v.Field("yaw_rate", &e.reward.yaw_rate);
       v.Field("steer_change", &e.reward.steer_change);
+      v.Field("step_cost", &e.reward.step_cost);
     });
     v.Section("ideal", [&] {
       v.Field("slow_down_distance_m", &e.ideal.slow_down_distance_m);

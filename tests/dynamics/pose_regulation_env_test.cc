@@ -142,7 +142,7 @@ TEST_CASE("Reward equals eq. (1) computed by hand", "[dynamics][env]") {
 TEST_CASE("The steering term costs the commanded steering's change, the short way round",
           "[dynamics][env]") {
   EnvConfig config;
-  config.reward = {0.0, 0.0, 0.0, 0.0, 0.7};  // the steering term alone
+  config.reward = {0.0, 0.0, 0.0, 0.0, 0.7, 0.0};  // the steering term alone
   PoseRegulationEnv env = KinematicEnv(config);
   env.Reset(Pose2{2.0, 1.0, 0.5}, 0);  // wheels at 0
   CHECK(env.Step(Uniform(0.5, 0.3)).reward == Approx(-0.7 * 4 * 0.3).epsilon(1e-12));
@@ -158,6 +158,26 @@ TEST_CASE("The steering term costs the commanded steering's change, the short wa
   std::string error;
   CHECK_FALSE(config.Validate(&error));
   CHECK(error.find("reward.steer_change") == 0);
+}
+
+TEST_CASE("The step cost is paid on every step, the last included", "[dynamics][env]") {
+  EnvConfig config;
+  config.reward = {0.0, 0.0, 0.0, 0.0, 0.0, 0.4};  // the step cost alone
+  PoseRegulationEnv env = KinematicEnv(config);
+  env.Reset(Pose2{0.205, 0.0, 0.0}, 0);
+  int steps = 0;
+  StepResult last;
+  do {
+    last = env.Step(Uniform(0.2, 0.0));
+    ++steps;
+    CHECK(last.reward == Approx(-0.4).epsilon(1e-12));
+  } while (!last.terminated && !last.truncated);
+  CHECK(last.terminated);
+  CHECK(steps == 16);
+  config.reward.step_cost = -0.1;
+  std::string error;
+  CHECK_FALSE(config.Validate(&error));
+  CHECK(error.find("reward.step_cost") == 0);
 }
 
 TEST_CASE("Observation at reset holds the normalized errors and the ideal twist",

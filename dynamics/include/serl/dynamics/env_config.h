@@ -24,6 +24,8 @@ struct RewardWeights {
   // Ours, not the paper's: per radian of commanded steering change, Σ_i |Δβ_i| per step, a
   // price on steering chatter (docs/control.md "Smoothness").
   double steer_change{0.0};
+  // Ours: a constant cost per step until the goal set is reached, a price on time itself.
+  double step_cost{0.0};
 };
 
 // The pose the controllers see (policy observation, reward, goal test, analytic and residual
