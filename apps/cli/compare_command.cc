@@ -92,8 +92,9 @@ int RunCompare(const CommandArgs& args) {
     int plot_goals = 6;
     po::options_description options("options");
     options.add_options()("controller", po::value(&specs),
-                          "analytic[=GAINS] or NAME=POLICY; repeat (default: analytic and the "
-                          "shipped data/policies/ours.policy)")(
+                          "analytic[=GAINS], NAME=analytic:CONFIG or NAME=POLICY; repeat "
+                          "(default: analytic and the shipped ours_deploy and residual_deploy "
+                          "policies, data/policies/)")(
         "goals", po::value(&goals_path)->default_value(DataPath("goals/test200.csv")), "goal file")(
         "scenario", po::value(&scenario_names), "nominal, mismatch, wheel-fault, noise; repeat")(
         "sim", po::value(&sim)->default_value("ode"), "simulator: ode or kinematic")(
@@ -105,7 +106,9 @@ int RunCompare(const CommandArgs& args) {
         "plot-goals", po::value(&plot_goals)->default_value(6), "goals on the trajectory page");
     po::variables_map values;
     if (!ParseCommandLine(args, options, kUsage, &values)) return 0;
-    if (specs.empty()) specs = {"analytic", "ours=" + DataPath("policies/ours.policy")};
+    if (specs.empty())
+      specs = {"analytic", "ours_deploy=" + DataPath("policies/ours_deploy.policy"),
+               "residual_deploy=" + DataPath("policies/residual_deploy.policy")};
     if (scenario_names.empty()) scenario_names = {"nominal", "mismatch", "wheel-fault", "noise"};
     std::vector<Scenario> scenarios;
     for (const std::string& name : scenario_names) {

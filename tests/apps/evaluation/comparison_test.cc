@@ -221,13 +221,15 @@ TEST_CASE("serl compare on two controllers and two goals writes the table and ev
   fs::remove_all(dir);
 }
 
-TEST_CASE("the shipped policy rebuilds its environment from its provenance and drives",
+TEST_CASE("each shipped policy rebuilds its environment from its provenance and drives",
           "[apps][compare]") {
-  const std::string path = std::string(SERL_TEST_DATA_DIR) + "/policies/ours.policy";
+  // Their tables: data/policies/<name>.yaml (92.5%, and 100% for the deploy ones, on all 200).
+  const std::string name = GENERATE("ours", "ours_deploy", "residual_deploy");
+  const std::string path = std::string(SERL_TEST_DATA_DIR) + "/policies/" + name + ".policy";
   const Policy policy = ParsePolicyFile(ReadFile(path), path);
   TrainConfig config;
   ApplyTrainConfigSection(policy.provenance, path, "config", &config);
-  CHECK(config.preset == "ours");
+  CHECK(config.preset == name);
   CHECK(config.sim == "ode");
   PoseRegulationEnv env = MakeEnvironment(config, RobotParams{}, SimKind::kOde);
   CheckActorFits(policy.actor, env, path);
@@ -236,7 +238,7 @@ TEST_CASE("the shipped policy rebuilds its environment from its provenance and d
   goals.resize(10);
   const TestReport report =
       RunTestProtocol(env, goals, actor.AsFunction(), config.Classifier(), false);
-  CHECK(report.success_rate >= 0.8);  // 92.5% on all 200 (data/policies/ours.yaml)
+  CHECK(report.success_rate >= 0.8);
 }
 
 }  // namespace serl
