@@ -48,13 +48,14 @@ std::string TrajectoryPage(const std::vector<ComparisonRow>& rows,
   const int columns = std::min(shown, 3), lines = (shown + columns - 1) / columns;
   const double arrow = std::max(0.15, 0.5 * robot.chassis.length_m);
   const double reach = 0.5 * std::hypot(robot.chassis.length_m, robot.chassis.width_m) + arrow;
-  static const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"};
+  static const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
+                                   "#8c564b", "#e377c2", "#17becf", "#bcbd22", "#7f7f7f"};
   std::ostringstream gp;
   gp << "set terminal pngcairo size " << 520 * columns << "," << 520 * lines + 60
      << " font ',10' noenhanced\nset output " << GnuplotQuoted((out / "trajectories.png").string())
      << "\nset multiplot layout " << lines << "," << columns << " title 'paths to the same goals, "
      << scenarios[0] << " (robot outline at start and goal, heading arrows every 1 s)'\n"
-     << "set size ratio -1\nset key top left box opaque\nset xlabel 'x (m)'\nset ylabel 'y (m)'\n";
+     << "set size ratio -1\nset key box opaque\nset xlabel 'x (m)'\nset ylabel 'y (m)'\n";
   for (int g = 0; g < shown; ++g) {
     const Pose2& goal = goals[g];
     double lo_x = std::min(0.0, goal.x_m), hi_x = std::max(0.0, goal.x_m);
@@ -87,6 +88,9 @@ std::string TrajectoryPage(const std::vector<ComparisonRow>& rows,
     const double span = std::max(hi_x - lo_x, hi_y - lo_y) + 2 * reach;
     const double cx = (lo_x + hi_x) / 2, cy = (lo_y + hi_y) / 2;
     const double tic = span > 6 ? 1.0 : (span > 3 ? 0.5 : (span > 1.5 ? 0.25 : 0.1));
+    // The paths run from the start to the goal, along one diagonal of the square axes; the key
+    // goes into a top corner of the other diagonal, where it hides none of them.
+    gp << "set key top " << (goal.x_m * goal.y_m >= 0.0 ? "left" : "right") << "\n";
     gp << "set title 'goal " << g << " (" << std::fixed << std::setprecision(2) << goal.x_m << ", "
        << goal.y_m << ", " << goal.theta_rad << " rad)'\n"
        << std::defaultfloat << std::setprecision(6) << "set xrange [" << cx - span / 2 << ":"
