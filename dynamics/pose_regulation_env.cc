@@ -20,10 +20,6 @@ double SteerChange(const std::array<double, kNumWheels>& before,
   return total;
 }
 
-}  // namespace
-
-namespace {
-
 constexpr int kPaperObservationSize = 14;
 constexpr EnumNames<Truncation, 3> kTruncationNames{{{Truncation::kNone, "none"},
                                                      {Truncation::kTimeLimit, "time_limit"},
