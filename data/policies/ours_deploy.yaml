@@ -4,7 +4,7 @@
 # episode, git revision) in its header; this file says where it came from and how it tested.
 policy: ours_deploy.policy
 command: "serl train --preset ours_deploy --sim ode --seed 1 --threads 1 --out runs/ours_deploy_s1"
-source_revision: 7a1cb1b  # the tree the run recorded (7a1cb1b-dirty: these presets not yet committed); 40-episode ours bits equal at ba58339
+source_revision: 7a1cb1b  # the tree the run recorded (7a1cb1b-dirty: these presets not yet committed); training bits unchanged since (seed 1 retrained identically; 40-episode ours bits checked at b780805)
 model: models/ep000668_level5.policy
 test200_success: 0.99       # serl eval --policy data/policies/ours_deploy.policy (ODE, goals/test200.csv)
 seeds_test200_success: [0.99, 0.965, 0.96]   # seeds 1, 2, 3 (best model of each)
