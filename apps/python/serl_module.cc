@@ -43,15 +43,16 @@ FloatArray ToArray(const Eigen::VectorXd& v) {
   return out;
 }
 
-// The environment of a training config (default: the `ours` preset) on either simulator, the
+// The environment of a training config (over `ours`, or over the shipped preset its own
+// `preset:` key names, as `serl train` reads it) on either simulator, the
 // robot file believed by the controller (default data/robots/default.yaml). Goals without an
 // explicit one are the config's uniform, Difficulty-Manager-free goals.
 class Env {
  public:
   Env(const std::string& sim, const std::string& robot, const std::string& config_path)
-      : config_(LoadPreset("ours")),
+      : config_(LoadPresetWithConfig("ours", false, config_path)),
         robot_(RobotOrDefault(robot)),
-        env_(Make(sim, config_path)),
+        env_(MakeEnvironment(config_, robot_, ParseSimKind(sim))),
         uniform_goals_(UniformGoals(config_)),
         rng_(std::random_device{}()) {}
 
@@ -112,11 +113,6 @@ class Env {
     uniform.difficulty_manager = false;
     return GoalGenerator(uniform);
   }
-  PoseRegulationEnv Make(const std::string& sim, const std::string& config_path) {
-    if (!config_path.empty()) ApplyTrainConfigFile(config_path, &config_);
-    return MakeEnvironment(config_, robot_, ParseSimKind(sim));
-  }
-
   TrainConfig config_;
   RobotParams robot_;
   PoseRegulationEnv env_;

@@ -128,3 +128,16 @@ def test_errors_are_exceptions_with_serls_message(tmp_path):
         serl.PoseRegulationEnv(sim="mujoco")
     with pytest.raises(ValueError, match="observation"):
         serl.Policy(POLICY).act(np.zeros(5))
+
+
+def test_a_config_naming_a_shipped_preset_builds_on_it(tmp_path):
+    # preset: residual means the residual preset: its analytic base drives under zero actions.
+    config = tmp_path / "residual.yaml"
+    config.write_text("preset: residual\n")
+    env = make(config=str(config))
+    env.reset(seed=2, options={"goal": (1.0, -0.5, 0.7)})
+    for step in range(env.max_episode_steps):
+        _, _, terminated, truncated, _ = env.step(np.zeros(12))
+        if terminated or truncated:
+            break
+    assert terminated and not truncated

@@ -47,8 +47,9 @@ class PoseRegulationEnv(_Base):
     """The pose-regulation task: from (0, 0, 0) to a goal pose, 8 motors driven by 12 values.
 
     sim: "ode" or "kinematic"; robot: a robot file (default data/robots/default.yaml);
-    config: a training config file over the ``ours`` preset (its ``env``, ``plant``,
-    ``residual`` sections decide the environment). ``reset(seed=s)`` seeds the goals and the
+    config: a training config file over the ``ours`` preset, or over the shipped preset its own
+    ``preset:`` key names, as ``serl train`` reads it (its ``env``, ``plant``, ``residual``
+    sections decide the environment). ``reset(seed=s)`` seeds the goals and the
     episode (the same seed and actions give the same trajectory); ``options={"goal": (x, y,
     theta)}`` fixes the goal, otherwise it is drawn uniformly (no Difficulty Manager).
     """
