@@ -15,6 +15,8 @@
 #include "serl/io/atomic_file.h"
 #include "serl/io/config_error.h"
 #include "serl/io/csv_table.h"
+#include "serl/io/data_paths.h"
+#include "serl/io/train_config.h"
 #include "serl/io/yaml_reader.h"
 #include "sweep_scheduler.h"
 
@@ -126,6 +128,13 @@ std::vector<SweepRun> LoadSweepFile(const std::string& path, const fs::path& out
     group.Read("seeds", &seeds, Presence::kOptional);
     group.Finish();
     if (seeds.empty()) group.Fail(group.Path("seeds"), "expected at least one seed");
+    // Each group's preset and config are read now, before any run directory is made, as its
+    // `serl train` children will read them (otherwise they would fail one by one).
+    try {
+      LoadPresetWithConfig(preset, true, config.empty() ? "" : ResolveDataPath(config));
+    } catch (const ConfigError& e) {
+      group.Fail(group.Path(config.empty() ? "preset" : "config"), e.what());
+    }
     for (int seed : seeds) {
       if (seed < 0)
         group.Fail(group.Path("seeds"), "expected seeds >= 0, got " + std::to_string(seed));

@@ -187,6 +187,21 @@ TEST_CASE("bad sweep files name the file, the line and the key", "[apps][sweep]"
                         std::string("episodes: ") + episodes + "\nruns:\n  ours: {preset: ours}\n");
     CHECK_THROWS_WITH(LoadSweepFile(path, dir), Catch::Contains("bad.yaml:1: episodes"));
   }
+  // A group's preset and config are read at load: an unknown preset, a config naming another
+  // shipped preset, a bad key in the config.
+  WriteFileAtomically(path, "runs:\n  x: {preset: no_such_preset}\n");
+  CHECK_THROWS_WITH(LoadSweepFile(path, dir), Catch::Contains("bad.yaml:2") &&
+                                                  Catch::Contains("runs.x.preset") &&
+                                                  Catch::Contains("no_such_preset"));
+  const std::string config = (dir / "c.yaml").string();
+  WriteFileAtomically(config, "preset: residual\n");
+  WriteFileAtomically(path, "runs:\n  x: {preset: ours, config: " + config + "}\n");
+  CHECK_THROWS_WITH(LoadSweepFile(path, dir),
+                    Catch::Contains("runs.x.config") && Catch::Contains("'residual'"));
+  WriteFileAtomically(config, "td3:\n  gama: 0.9\n");
+  CHECK_THROWS_WITH(LoadSweepFile(path, dir),
+                    Catch::Contains("runs.x.config") && Catch::Contains("td3.gama"));
+  CHECK_FALSE(fs::exists(dir / "x_s1"));  // nothing was made
   WriteFileAtomically(path, "runs:\n  ours: {preset: ours, seeds: [1, -2]}\n");
   CHECK_THROWS_WITH(LoadSweepFile(path, dir), Catch::Contains("bad.yaml:2") &&
                                                   Catch::Contains("expected seeds >= 0, got -2"));
