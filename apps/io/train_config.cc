@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <limits>
+#include <utility>
 
 #include "serl/base/enum_names.h"
 #include "serl/base/validate.h"
@@ -320,22 +321,22 @@ std::vector<std::string> ShippedPresets() {
 
 TrainConfig LoadPresetWithConfig(const std::string& preset, bool preset_given,
                                  const std::string& config_path) {
+  if (config_path.empty()) return LoadPreset(preset);
+  // A file that says `preset: residual` means to change the residual preset; building it on
+  // `ours` instead would train something else under that name without a word.
+  YamlReader file = YamlReader::FromFile(config_path);
+  std::string named;
+  file.Read("preset", &named, YamlReader::Presence::kOptional);
   std::string base = preset;
-  if (!config_path.empty()) {
-    // A file that says `preset: residual` means to change the residual preset; building it on
-    // `ours` instead would train something else under that name without a word.
-    std::string named;
-    YamlReader::FromFile(config_path).Read("preset", &named, YamlReader::Presence::kOptional);
-    const std::vector<std::string> shipped = ShippedPresets();
-    if (named != preset && std::find(shipped.begin(), shipped.end(), named) != shipped.end()) {
-      if (preset_given)
-        throw ConfigError(config_path + ": preset: the file builds on the shipped preset '" +
-                          named + "' but --preset says '" + preset + "'; give one of the two");
-      base = named;
-    }
+  const std::vector<std::string> shipped = ShippedPresets();
+  if (named != preset && std::find(shipped.begin(), shipped.end(), named) != shipped.end()) {
+    if (preset_given)
+      throw ConfigError(config_path + ": preset: the file builds on the shipped preset '" + named +
+                        "' but --preset says '" + preset + "'; give one of the two");
+    base = named;
   }
   TrainConfig config = LoadPreset(base);
-  if (!config_path.empty()) ApplyTrainConfigFile(config_path, &config);
+  Apply(std::move(file), &config);  // parsed once
   return config;
 }
 
