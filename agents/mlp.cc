@@ -1,5 +1,6 @@
 #include "serl/agents/mlp.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -97,13 +98,49 @@ void Mlp<S>::PrepareBatch(Eigen::Index batch) {
 }
 
 template <typename S>
-void Mlp<S>::ForwardLayerRows(int layer, int lane) {
-  const LaneRange rows = LaneRows(sizes_[layer + 1], lane);
-  if (rows.size() == 0) return;
-  auto z = activations_[layer + 1].leftCols(batch_).middleRows(rows.begin, rows.size());
-  z.noalias() =
-      Weight(layer).middleRows(rows.begin, rows.size()) * activations_[layer].leftCols(batch_);
-  z.colwise() += Bias(layer).segment(rows.begin, rows.size());
+double Mlp<S>::MultiplyAddsPerSample() const {
+  double macs = 0.0;
+  for (int l = 0; l < layers(); ++l) macs += static_cast<double>(sizes_[l]) * sizes_[l + 1];
+  return macs;
+}
+
+template <typename S>
+LaneRange Mlp<S>::LaneSamples(int lane) const {
+  if (lane == kAllSamples) return {0, batch_};
+  Eigen::Index middle = SplitForLane(batch_, 0, Eigen::internal::gebp_traits<S, S>::nr).end;
+  // Eigen computes a one-column product as a matrix–vector product, and a product with
+  // rows + depth + columns below a threshold coefficient by coefficient: each sums in another
+  // order than the matrix kernel, so a batch that would leave such a part stays whole.
+  const Eigen::Index smallest = std::min(middle, batch_ - middle);
+  int narrowest = sizes_[0] + sizes_[1];
+  for (int l = 1; l < layers(); ++l) narrowest = std::min(narrowest, sizes_[l] + sizes_[l + 1]);
+  if (smallest < 2 || narrowest + smallest < EIGEN_GEMM_TO_COEFFBASED_THRESHOLD) middle = batch_;
+  return lane == 0 ? LaneRange{0, middle} : LaneRange{middle, batch_};
+}
+
+template <typename S>
+void Mlp<S>::ForwardSamples(LaneRange samples) {
+  if (samples.size() == 0) return;
+  for (int l = 0; l < layers(); ++l) {
+    ForwardLayer(l, samples);
+    if (Normalizes(l)) NormalizeLayer(l, samples);
+  }
+}
+
+template <typename S>
+void Mlp<S>::BackpropagateSamples(LaneRange samples, int lowest) {
+  if (samples.size() == 0) return;
+  for (int l = layers() - 1; l >= lowest; --l) {
+    BackpropagateLayer(l, samples);
+    if (l > 0 && Normalizes(l - 1)) BackpropagateNorm(l - 1, samples);
+  }
+}
+
+template <typename S>
+void Mlp<S>::ForwardLayer(int layer, LaneRange samples) {
+  auto z = activations_[layer + 1].middleCols(samples.begin, samples.size());
+  z.noalias() = Weight(layer) * activations_[layer].middleCols(samples.begin, samples.size());
+  z.colwise() += Bias(layer);
   if (Normalizes(layer)) {
     // NormalizeLayer applies the ReLU after the normalization.
   } else if (layer + 1 < layers()) {
@@ -114,33 +151,30 @@ void Mlp<S>::ForwardLayerRows(int layer, int lane) {
 }
 
 template <typename S>
-void Mlp<S>::BackpropagateLayerRows(int layer, int lane) {
-  // δ_{l-1} = W_lᵀ δ_l ⊙ relu'(z_{l-1}) (ReLU' is 1 where the activation is positive); the
-  // rows of W_lᵀ are the columns of W_l.
-  const LaneRange rows = LaneRows(sizes_[layer], lane);
-  if (rows.size() == 0) return;
-  auto delta_in = deltas_[layer].leftCols(batch_).middleRows(rows.begin, rows.size());
-  delta_in.noalias() = Weight(layer).middleCols(rows.begin, rows.size()).transpose() *
-                       deltas_[layer + 1].leftCols(batch_);
+void Mlp<S>::BackpropagateLayer(int layer, LaneRange samples) {
+  // δ_{l-1} = W_lᵀ δ_l ⊙ relu'(z_{l-1}) (ReLU' is 1 where the activation is positive).
+  auto delta_in = deltas_[layer].middleCols(samples.begin, samples.size());
+  delta_in.noalias() =
+      Weight(layer).transpose() * deltas_[layer + 1].middleCols(samples.begin, samples.size());
   if (layer > 0) {
-    const auto a_in = activations_[layer].leftCols(batch_).middleRows(rows.begin, rows.size());
+    const auto a_in = activations_[layer].middleCols(samples.begin, samples.size());
     delta_in = (a_in.array() > S(0)).select(delta_in.array(), S(0)).matrix();
   }
 }
 
 template <typename S>
-void Mlp<S>::NormalizeLayer(int layer) {
+void Mlp<S>::NormalizeLayer(int layer, LaneRange samples) {
   const Eigen::Index out = layer + 1;
-  auto z = activations_[out].leftCols(batch_);
-  auto x_hat = normalized_[out].leftCols(batch_);
+  auto z = activations_[out].middleCols(samples.begin, samples.size());
+  auto x_hat = normalized_[out].middleCols(samples.begin, samples.size());
   const S n = static_cast<S>(sizes_[out]);
-  for (Eigen::Index c = 0; c < batch_; ++c) {
+  for (Eigen::Index c = 0; c < samples.size(); ++c) {
     const S mean = z.col(c).sum() / n;
     x_hat.col(c) = z.col(c).array() - mean;
     const S variance = x_hat.col(c).squaredNorm() / n;
     const S inverse_std = S(1) / std::sqrt(variance + S(kNormEpsilon));
     x_hat.col(c) *= inverse_std;
-    inverse_std_[out][c] = inverse_std;
+    inverse_std_[out][samples.begin + c] = inverse_std;
   }
   const auto g = NormGain(layer).array();
   const auto s = NormShift(layer).array();
@@ -148,20 +182,20 @@ void Mlp<S>::NormalizeLayer(int layer) {
 }
 
 template <typename S>
-void Mlp<S>::BackpropagateNorm(int layer) {
+void Mlp<S>::BackpropagateNorm(int layer, LaneRange samples) {
   // With u = g ⊙ ẑ + s and ẑ = (z − μ)/σ over the n units of a sample:
   // δẑ = g ⊙ δu, δz = (δẑ − mean(δẑ) − ẑ mean(δẑ ⊙ ẑ)) / σ.
   const Eigen::Index out = layer + 1;
-  auto delta = deltas_[out].leftCols(batch_);
-  norm_deltas_[out].leftCols(batch_) = delta;  // δu, for dL/dg and dL/ds
-  const auto x_hat = normalized_[out].leftCols(batch_);
+  auto delta = deltas_[out].middleCols(samples.begin, samples.size());
+  norm_deltas_[out].middleCols(samples.begin, samples.size()) = delta;  // δu, for dL/dg, dL/ds
+  const auto x_hat = normalized_[out].middleCols(samples.begin, samples.size());
   delta = (delta.array().colwise() * NormGain(layer).array()).matrix();
   const S n = static_cast<S>(sizes_[out]);
-  for (Eigen::Index c = 0; c < batch_; ++c) {
+  for (Eigen::Index c = 0; c < samples.size(); ++c) {
     const S mean_delta = delta.col(c).sum() / n;
     const S mean_projection = delta.col(c).dot(x_hat.col(c)) / n;
     delta.col(c) =
-        inverse_std_[out][c] *
+        inverse_std_[out][samples.begin + c] *
         (delta.col(c).array() - mean_delta - x_hat.col(c).array() * mean_projection).matrix();
   }
 }
@@ -177,7 +211,7 @@ void Mlp<S>::AccumulateParameterGradients(int lane) {
     // stay whole, on lane 0.
     LaneRange columns{0, cols};
     bool with_bias = true;
-    if (lane != kAllRows) {
+    if (lane != kAllSamples) {
       if (rows + cols / 2 + batch_ >= EIGEN_GEMM_TO_COEFFBASED_THRESHOLD) {
         columns = SplitForLane(cols, lane, Eigen::internal::gebp_traits<S, S>::nr);
         with_bias = lane == 1;

@@ -63,7 +63,7 @@ const typename Td3<S>::Vector& Td3<S>::ComputeTargets(const TransitionBatch<S>& 
   const Eigen::Index b = batch.size();
   // Target policy smoothing: a' = clip(π'(s') + clip(N(0, σ), −c, c), −1, 1).
   actor_target_.SetInput(batch.next_observation);
-  RunForward(actor_target_);
+  RunOnSamples(actor_target_, [&](LaneRange samples) { actor_target_.ForwardSamples(samples); });
   next_action_ = actor_target_.Output();
   const double clip = config_.target_noise_clip;
   for (Eigen::Index k = 0; k < next_action_.size(); ++k) {
@@ -163,18 +163,20 @@ double Td3<S>::ActorLoss(const TransitionBatch<S>& batch) {
   } else {
     actor_.SetInput(batch.observation);
   }
-  RunForward(actor_);
+  RunOnSamples(actor_, [&](LaneRange samples) { actor_.ForwardSamples(samples); });
   critic_input_.topRows(obs_dim_) = batch.observation;
   critic_input_.bottomRows(act_dim_) = actor_.Output().leftCols(b);
   critic1_.SetInput(critic_input_);
-  RunForward(critic1_);
   // The critic is only differentiated with respect to its input (dQ/da), never updated here.
-  critic1_.SetOutputGradient(actor_grad_q_);
-  RunBackward(critic1_, 0);
+  RunOnSamples(critic1_, [&](LaneRange samples) {
+    critic1_.ForwardSamples(samples);
+    critic1_.SetOutputGradient(actor_grad_q_, samples);
+    critic1_.BackpropagateSamples(samples, 0);
+  });
   last_actor_q_ = static_cast<double>(critic1_.Output().sum()) / static_cast<double>(b);
   double loss = -last_actor_q_;
   if (!caps) {
-    actor_.SetOutputGradient(critic1_.InputGradient().bottomRows(act_dim_));
+    actor_output_grad_ = critic1_.InputGradient().bottomRows(act_dim_);
   } else {
     const auto actions = actor_.Output();
     temporal_gap_ = actions.leftCols(b) - actions.middleCols(b, b);
@@ -189,9 +191,11 @@ double Td3<S>::ActorLoss(const TransitionBatch<S>& batch) {
         critic1_.InputGradient().bottomRows(act_dim_) + wt * temporal_gap_ + ws * spatial_gap_;
     actor_output_grad_.middleCols(b, b) = -wt * temporal_gap_;
     actor_output_grad_.rightCols(b) = -ws * spatial_gap_;
-    actor_.SetOutputGradient(actor_output_grad_);
   }
-  RunBackward(actor_, 1);
+  RunOnSamples(actor_, [&](LaneRange samples) {
+    actor_.SetOutputGradient(actor_output_grad_, samples);
+    actor_.BackpropagateSamples(samples, 1);
+  });
   lanes_->Run([&](int lane) { actor_.AccumulateParameterGradients(lane); });
   return loss;
 }

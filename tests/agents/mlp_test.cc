@@ -137,14 +137,16 @@ TEST_CASE("MLP backward adds to the gradients until they are cleared", "[agents]
   CHECK(net.gradients().norm() == 0.0);
 }
 
-// The pieces that lanes run, at the paper's sizes (the row split then falls inside each hidden
-// layer, at a multiple of the matrix kernel's row block), against the whole calls: same bits.
+// The pieces that lanes run, at the paper's sizes, against the whole calls: same bits, for
+// batches the lanes split (32, 256, 9: a part of 5 columns, 33: a part of 17) and those they
+// keep whole (1; 5, which would leave a single column).
 TEST_CASE("MLP in two lanes computes the whole-batch forward and backward bit for bit",
           "[agents][mlp][lanes]") {
   const OutputActivation output = GENERATE(OutputActivation::kLinear, OutputActivation::kTanh);
-  const int batch = GENERATE(32, 256, 7);
+  const HiddenNorm norm = GENERATE(HiddenNorm::kNone, HiddenNorm::kLayerNorm);
+  const int batch = GENERATE(32, 256, 9, 33, 5, 1);
   Rng rng(6);
-  Mlp<float> whole({22, 512, 256, 12}, output);
+  Mlp<float> whole({22, 512, 256, 12}, output, norm);
   whole.InitPyTorchDefault(rng);
   Mlp<float> lanes = whole;
   const Eigen::MatrixXf x = RandomMatrix(22, batch, rng).cast<float>();
@@ -152,14 +154,19 @@ TEST_CASE("MLP in two lanes computes the whole-batch forward and backward bit fo
   const Eigen::MatrixXf y = whole.Forward(x);
   const Eigen::MatrixXf grad_x = whole.Backward(g, Mlp<float>::Want::kBoth);
 
-  // Lane 1 before lane 0 in every layer: the lanes are independent within a layer.
   lanes.SetInput(x);
-  for (int l = 0; l < lanes.layers(); ++l)
-    for (int lane = 1; lane >= 0; --lane) lanes.ForwardLayerRows(l, lane);
+  const LaneRange first = lanes.LaneSamples(0), second = lanes.LaneSamples(1);
+  CHECK(first.begin == 0);
+  CHECK(first.end == second.begin);
+  CHECK(second.end == batch);
+  CHECK((batch > 5) == (second.size() > 0));
+  // Lane 1 before lane 0: the lanes are independent.
+  for (const LaneRange& samples : {second, first}) lanes.ForwardSamples(samples);
   CHECK((lanes.Output().array() == y.array()).all());
-  lanes.SetOutputGradient(g);
-  for (int l = lanes.layers() - 1; l >= 0; --l)
-    for (int lane = 1; lane >= 0; --lane) lanes.BackpropagateLayerRows(l, lane);
+  for (const LaneRange& samples : {second, first}) {
+    lanes.SetOutputGradient(g, samples);
+    lanes.BackpropagateSamples(samples, 0);
+  }
   CHECK((lanes.InputGradient().array() == grad_x.array()).all());
   lanes.AccumulateParameterGradients(1);
   lanes.AccumulateParameterGradients(0);

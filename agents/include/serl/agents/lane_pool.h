@@ -11,10 +11,11 @@
 namespace serl {
 
 // The fork–join steps of a TD3 update split their work into exactly kLanes lanes (the twin
-// critics; the two halves of a layer's rows, or of its weight gradient's columns; the two
-// halves of a parameter vector). The split never
-// depends on the number of threads: with one thread the lanes run one after the other on the
-// caller, with two they run at once, and the results are the same bits either way.
+// critics; the two halves of a batch's samples, or of a weight gradient's columns; the two
+// halves of a parameter vector). The split never depends on the number of threads: with one
+// thread the lanes run one after the other on the caller (or, where that is the same bits and
+// faster, the work runs whole), with two they run at once, and the results are the same bits
+// either way.
 //
 // Both lanes run with subnormals flushed (float_environment.h). The worker spins briefly
 // between Run calls (a TD3 update has several of them a few microseconds apart), then sleeps

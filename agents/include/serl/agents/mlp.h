@@ -45,9 +45,7 @@ class Mlp {
   const std::vector<int>& sizes() const { return sizes_; }
   OutputActivation output_activation() const { return output_; }
   HiddenNorm hidden_norm() const { return norm_; }
-  // Whether layer `layer`'s output is normalized: then, in the pieces below, NormalizeLayer
-  // follows its ForwardLayerRows, and BackpropagateNorm follows the BackpropagateLayerRows that
-  // produced its δ (that of layer + 1).
+  // Whether layer `layer`'s output is normalized (every hidden layer, with layer normalization).
   bool Normalizes(int layer) const {
     return norm_ == HiddenNorm::kLayerNorm && layer + 1 < layers();
   }
@@ -75,28 +73,29 @@ class Mlp {
   Columns Backward(const Eigen::MatrixBase<Derived>& grad_y, Want want = Want::kBoth);
 
   // Forward and Backward in pieces that the two lanes of a LanePool run at once, each on its
-  // share of a layer's rows (so each lane reads only its share of the weights: at small
-  // batches, reading and packing the weights is what a product costs) and, for the weight
-  // gradients, of their columns. Each piece computes exactly the bits of the whole call. In order:
-  // SetInput (it alone may allocate), then ForwardLayerRows(l, lane) for l = 0, 1, ... with both
-  // lanes of a layer done before the next; SetOutputGradient, then BackpropagateLayerRows(l, lane)
-  // from the top layer down to 1 (to 0 for dL/dx); AccumulateParameterGradients(lane) once the
-  // deltas are complete.
+  // own samples (columns of the batch): a lane then runs a whole pass without waiting for the
+  // other between layers. Each piece computes exactly the bits of the whole call: the matrix
+  // kernel sums every element in the same order when a product's columns are split at a
+  // multiple of its column block (nr), as long as no part is a single column or small enough
+  // for Eigen's coefficient-wise path (LaneSamples keeps such batches whole, on lane 0).
+  // In order: SetInput (it alone may allocate), then ForwardSamples(range) for each lane's
+  // range; SetOutputGradient(dL/dy, range), then BackpropagateSamples(range, lowest) down to
+  // layer `lowest` (0 for dL/dx); AccumulateParameterGradients(lane) once every sample's deltas
+  // are complete.
   template <typename Derived>
   void SetInput(const Eigen::MatrixBase<Derived>& x);
-  void ForwardLayerRows(int layer, int lane);
+  // Lane `lane`'s samples of the current batch; kAllSamples: the whole batch.
+  LaneRange LaneSamples(int lane) const;
+  void ForwardSamples(LaneRange samples);
+  // dL/dy is for the whole batch (outputs × B); the piece reads the columns of `samples`.
   template <typename Derived>
-  void SetOutputGradient(const Eigen::MatrixBase<Derived>& grad_y);
-  // δ of layer `layer`'s inputs (W_lᵀ δ_{l+1}, masked by ReLU' below the input layer).
-  void BackpropagateLayerRows(int layer, int lane);
-  // Layer normalization needs every unit of a sample: these run whole, on one thread.
-  // z ← (z − mean z) / √(var z + ε) per sample, then ReLU(g ⊙ ẑ + s).
-  void NormalizeLayer(int layer);
-  // From δ of ReLU(g ⊙ ẑ + s)'s argument to δ of z (the layer-norm backward pass).
-  void BackpropagateNorm(int layer);
+  void SetOutputGradient(const Eigen::MatrixBase<Derived>& grad_y, LaneRange samples);
+  void BackpropagateSamples(LaneRange samples, int lowest);
   void AccumulateParameterGradients(int lane);
-  // The `lane` of the pieces above that means "every row" (what Forward and Backward use).
-  static constexpr int kAllRows = -1;
+  // The `lane` of the pieces above that means "all of it" (what Forward and Backward use).
+  static constexpr int kAllSamples = -1;
+  // Multiply-adds of one sample through the affine maps of a forward pass.
+  double MultiplyAddsPerSample() const;
   Eigen::Index batch() const { return batch_; }  // of the last SetInput (or Forward)
   Columns Output() { return activations_.back().leftCols(batch_); }
   Columns InputGradient() { return deltas_[0].leftCols(batch_); }
@@ -110,12 +109,14 @@ class Mlp {
   static constexpr double kNormEpsilon = 1e-5;  // nn.LayerNorm's
 
  private:
-  // Lane `lane`'s rows of a layer of n units, split at a multiple of the matrix kernel's row
-  // block (mr): the kernel then sums every element in the order the whole product does.
-  static LaneRange LaneRows(Eigen::Index n, int lane) {
-    return lane == kAllRows ? LaneRange{0, n}
-                            : SplitForLane(n, lane, Eigen::internal::gebp_traits<S, S>::mr);
-  }
+  // The pieces of ForwardSamples and BackpropagateSamples, layer by layer.
+  void ForwardLayer(int layer, LaneRange samples);
+  // δ of layer `layer`'s inputs (W_lᵀ δ_{l+1}, masked by ReLU' below the input layer).
+  void BackpropagateLayer(int layer, LaneRange samples);
+  // z ← (z − mean z) / √(var z + ε) per sample, then ReLU(g ⊙ ẑ + s).
+  void NormalizeLayer(int layer, LaneRange samples);
+  // From δ of ReLU(g ⊙ ẑ + s)'s argument to δ of z (the layer-norm backward pass).
+  void BackpropagateNorm(int layer, LaneRange samples);
 
   void PrepareBatch(Eigen::Index batch);
 

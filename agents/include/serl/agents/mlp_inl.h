@@ -8,10 +8,7 @@ template <typename S>
 template <typename Derived>
 typename Mlp<S>::Columns Mlp<S>::Forward(const Eigen::MatrixBase<Derived>& x) {
   SetInput(x);
-  for (int l = 0; l < layers(); ++l) {
-    ForwardLayerRows(l, kAllRows);
-    if (Normalizes(l)) NormalizeLayer(l);
-  }
+  ForwardSamples(LaneSamples(kAllSamples));
   return Output();
 }
 
@@ -25,25 +22,24 @@ void Mlp<S>::SetInput(const Eigen::MatrixBase<Derived>& x) {
 template <typename S>
 template <typename Derived>
 typename Mlp<S>::Columns Mlp<S>::Backward(const Eigen::MatrixBase<Derived>& grad_y, Want want) {
-  SetOutputGradient(grad_y);
-  const int lowest = want == Want::kParameters ? 1 : 0;
-  for (int l = layers() - 1; l >= lowest; --l) {
-    BackpropagateLayerRows(l, kAllRows);
-    if (l > 0 && Normalizes(l - 1)) BackpropagateNorm(l - 1);
-  }
-  if (want != Want::kInput) AccumulateParameterGradients(kAllRows);
+  const LaneRange all = LaneSamples(kAllSamples);
+  SetOutputGradient(grad_y, all);
+  BackpropagateSamples(all, want == Want::kParameters ? 1 : 0);
+  if (want != Want::kInput) AccumulateParameterGradients(kAllSamples);
   return InputGradient();
 }
 
 template <typename S>
 template <typename Derived>
-void Mlp<S>::SetOutputGradient(const Eigen::MatrixBase<Derived>& grad_y) {
+void Mlp<S>::SetOutputGradient(const Eigen::MatrixBase<Derived>& grad_y, LaneRange samples) {
   // δ_L = dL/dy ⊙ f'(z_L): tanh' = 1 − y², linear' = 1.
-  auto delta_out = deltas_[layers()].leftCols(batch_);
+  auto delta_out = deltas_[layers()].middleCols(samples.begin, samples.size());
+  const auto g = grad_y.middleCols(samples.begin, samples.size());
   if (output_ == OutputActivation::kTanh) {
-    delta_out = grad_y.array() * (S(1) - Output().array().square());
+    const auto y = activations_.back().middleCols(samples.begin, samples.size());
+    delta_out = g.array() * (S(1) - y.array().square());
   } else {
-    delta_out = grad_y;
+    delta_out = g;
   }
 }
 

@@ -127,34 +127,19 @@ class Td3 {
   std::int64_t& mutable_updates() { return updates_; }
 
  private:
-  // A network's forward pass from its input, and its backward pass down to layer `lowest`
-  // (0: to the input), each large layer's rows split over the lanes. A layer of fewer
-  // multiply-adds than kLaneMacs runs whole on the caller: starting vector work on the other
-  // core costs a few microseconds (measured on AMD EPYC: a 512×22 product at batch 32 took 8 µs
-  // on one core, 12 µs split over two), more than such a lane saves.
+  // Runs piece(samples) on each lane's samples of `net`'s current batch, both lanes at once;
+  // a pass of fewer multiply-adds than kLaneMacs, or any pass on one thread, runs whole on the
+  // caller: starting vector work on the other core costs a few microseconds (measured on AMD
+  // EPYC: a 512×22 product at batch 32 took 8 µs on one core, 12 µs split over two), and two
+  // lanes in turn would pack each weight matrix twice.
   static constexpr double kLaneMacs = 1e6;
-  bool WorthSplitting(const Mlp<S>& net, int layer) const {
-    return static_cast<double>(net.sizes()[layer]) * net.sizes()[layer + 1] * net.batch() >=
-           kLaneMacs;
-  }
-  void RunForward(Mlp<S>& net) {
-    for (int l = 0; l < net.layers(); ++l) {
-      if (WorthSplitting(net, l)) {
-        lanes_->Run([&](int lane) { net.ForwardLayerRows(l, lane); });
-      } else {
-        net.ForwardLayerRows(l, Mlp<S>::kAllRows);
-      }
-      if (net.Normalizes(l)) net.NormalizeLayer(l);
-    }
-  }
-  void RunBackward(Mlp<S>& net, int lowest) {
-    for (int l = net.layers() - 1; l >= lowest; --l) {
-      if (WorthSplitting(net, l)) {
-        lanes_->Run([&](int lane) { net.BackpropagateLayerRows(l, lane); });
-      } else {
-        net.BackpropagateLayerRows(l, Mlp<S>::kAllRows);
-      }
-      if (l > 0 && net.Normalizes(l - 1)) net.BackpropagateNorm(l - 1);
+  template <typename Piece>
+  void RunOnSamples(const Mlp<S>& net, Piece&& piece) {
+    if (lanes_->threads() > 1 &&
+        net.MultiplyAddsPerSample() * static_cast<double>(net.batch()) >= kLaneMacs) {
+      lanes_->Run([&](int lane) { piece(net.LaneSamples(lane)); });
+    } else {
+      piece(net.LaneSamples(Mlp<S>::kAllSamples));
     }
   }
 
