@@ -21,11 +21,19 @@ void CpuRelax() {
 #endif
 }
 
-// Spins until `flag` differs from `seen` for up to ~50 µs (the gap between the fork–join steps
-// of one update), then sleeps until it is notified. Returns the new value.
+// How long a waiting thread spins before it sleeps: longer than one environment step (an ODE
+// control step takes ~0.2 ms), so that the worker is awake when the next update starts.
+// Waking a sleeping worker costs far more than the futex call: on the 2-core AMD EPYC VM,
+// spinning 1 ms instead of 50 µs made ODE training of `ours` on two threads 19% faster
+// (train_bench, 50 episodes, twice each in turn: 658 → 786 and 742 → 886 steps/s). An idle
+// pool (evaluations, checkpoints, the end of a run) still sleeps within a millisecond.
+constexpr auto kSpinBeforeSleep = std::chrono::microseconds(1000);
+
+// Spins until `flag` differs from `seen` for up to kSpinBeforeSleep, then sleeps until it is
+// notified. Returns the new value.
 std::uint32_t AwaitChange(const std::atomic<std::uint32_t>& flag, std::uint32_t seen) {
   using Clock = std::chrono::steady_clock;
-  const auto give_up = Clock::now() + std::chrono::microseconds(50);
+  const auto give_up = Clock::now() + kSpinBeforeSleep;
   for (int spin = 0;; ++spin) {
     const std::uint32_t now = flag.load(std::memory_order_acquire);
     if (now != seen) return now;
