@@ -22,3 +22,7 @@ target_link_libraries(calibration_bench PRIVATE serl::kinematics_calibration ser
 # Run: build/bench/policy_search_bench
 add_executable(policy_search_bench policy_search_bench.cc)
 target_link_libraries(policy_search_bench PRIVATE serl::agents serl::dynamics serl_build_options)
+
+# Run: build/bench/mlp_pass_bench [repetitions]
+add_executable(mlp_pass_bench mlp_pass_bench.cc)
+target_link_libraries(mlp_pass_bench PRIVATE serl::agents serl_build_options)
