@@ -21,24 +21,32 @@ void CpuRelax() {
 #endif
 }
 
-// How long a waiting thread spins before it sleeps: longer than one environment step (an ODE
-// control step takes ~0.2 ms), so that the worker is awake when the next update starts.
-// Waking a sleeping worker costs far more than the futex call: on the 2-core AMD EPYC VM,
-// spinning 1 ms instead of 50 µs made ODE training of `ours` on two threads 19% faster
-// (train_bench, 50 episodes, twice each in turn: 658 → 786 and 742 → 886 steps/s). An idle
-// pool (evaluations, checkpoints, the end of a run) still sleeps within a millisecond.
-constexpr auto kSpinBeforeSleep = std::chrono::microseconds(1000);
+// How a waiting thread waits: it spins for kSpin (the gaps between the fork–joins of one
+// update are a few microseconds), then keeps polling but yields the core at each poll until
+// kStayAwake, then sleeps on a futex. kStayAwake is longer than one environment step (an ODE
+// control step takes ~0.2 ms), so that the worker is awake when the next update starts: on the
+// 2-core AMD EPYC VM an empty Run after a 0.5 ms pause took 53 µs on a sleeping worker, 0.3 µs
+// on an awake one. With a 220 µs pause between TD3 updates (batch 32, in one process, slices
+// interleaved) this gave 878 and 826 updates/s against 867 and 785 for sleeping after 50 µs.
+// Yielding, not spinning, through the environment step leaves the core to any other runnable
+// thread: spinning the whole millisecond made training tests run 3–4× slower under `ctest -j2`.
+constexpr auto kSpin = std::chrono::microseconds(50);
+constexpr auto kStayAwake = std::chrono::microseconds(1000);
 
-// Spins until `flag` differs from `seen` for up to kSpinBeforeSleep, then sleeps until it is
-// notified. Returns the new value.
+// Waits until `flag` differs from `seen` and returns the new value.
 std::uint32_t AwaitChange(const std::atomic<std::uint32_t>& flag, std::uint32_t seen) {
   using Clock = std::chrono::steady_clock;
-  const auto give_up = Clock::now() + kSpinBeforeSleep;
+  const auto start = Clock::now();
   for (int spin = 0;; ++spin) {
     const std::uint32_t now = flag.load(std::memory_order_acquire);
     if (now != seen) return now;
     CpuRelax();
-    if (spin % 64 == 63 && Clock::now() > give_up) break;
+    if (spin % 64 == 63 && Clock::now() - start > kSpin) break;
+  }
+  while (Clock::now() - start < kStayAwake) {
+    std::this_thread::yield();
+    const std::uint32_t now = flag.load(std::memory_order_acquire);
+    if (now != seen) return now;
   }
   for (;;) {
     flag.wait(seen, std::memory_order_acquire);

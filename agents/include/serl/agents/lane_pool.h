@@ -17,9 +17,10 @@ namespace serl {
 // faster, the work runs whole), with two they run at once, and the results are the same bits
 // either way.
 //
-// Both lanes run with subnormals flushed (float_environment.h). The worker spins for up to a
-// millisecond between Run calls (through the environment step between two updates), then
-// sleeps on a futex so that an idle pool costs no CPU.
+// Both lanes run with subnormals flushed (float_environment.h). Between Run calls the worker
+// stays awake for up to a millisecond (spinning, then yielding the core: through the
+// environment step between two updates), then sleeps on a futex so that an idle pool costs no
+// CPU.
 class LanePool {
  public:
   static constexpr int kLanes = 2;
