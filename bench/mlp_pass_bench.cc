@@ -5,6 +5,7 @@
 //   mlp_pass batch=32 weights=cached threads=1 us=N
 //   mlp_pass batch=32 weights=evicted speedup_2_threads=X
 // Usage: mlp_pass_bench [repetitions (2000)]
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
