@@ -17,6 +17,11 @@ option(SERL_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(SERL_BUILD_BENCH "Build the timing programs in bench/" ON)
 option(SERL_SANITIZE "Build serl with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SERL_FUZZ "Link the fuzz harnesses with libFuzzer (clang; implies SERL_SANITIZE)" OFF)
+# Off where the whole tree is instrumented already (SERL_SANITIZE, SERL_FUZZ).
+include(CMakeDependentOption)
+cmake_dependent_option(SERL_SANITIZED_LOADERS
+  "Also build the text loaders with ASan and UBSan, and run their fuzz harnesses on them" ON
+  "SERL_BUILD_TESTS;NOT SERL_SANITIZE;NOT SERL_FUZZ" OFF)
 
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

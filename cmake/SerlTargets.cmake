@@ -40,6 +40,16 @@ if(SERL_SANITIZE)
   target_compile_options(serl_build_options INTERFACE ${serl_sanitizers})
   target_link_options(serl_build_options INTERFACE ${serl_sanitizers})
 endif()
+# The sanitized text loaders of every other build (apps/io/CMakeLists.txt) carry the same flags
+# themselves; -O1 is what the sanitizers' documentation recommends, and the instrumented files
+# compile in a fraction of -O3's time.
+if(SERL_SANITIZED_LOADERS)
+  add_library(serl_loader_sanitizers INTERFACE)
+  target_compile_options(serl_loader_sanitizers INTERFACE
+    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1)
+  target_link_options(serl_loader_sanitizers INTERFACE
+    -fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
 
 # serl_library(NAME folder SOURCES ... DEPS ...): one library per top-level folder, public
 # headers under <folder>/include/serl/<folder>/, alias serl::<folder>.

@@ -44,3 +44,22 @@ foreach(harness robot mismatch gains train_config sweep goals calibration_log po
   add_test(NAME fuzz_${harness} COMMAND ${target} ${runs} ${serl_fuzz_corpus_${harness}})
   set_tests_properties(fuzz_${harness} PROPERTIES LABELS "fuzz" TIMEOUT 300)
 endforeach()
+
+# The text loaders' harnesses once more, on the sanitized copy of serl::io (label "sanitize";
+# the libraries below it stay uninstrumented): every run of the README's test command checks
+# the loaders that read users' files under ASan and UBSan. The binary formats (policy,
+# checkpoint) are parsed in serl::agents and the sweep file in serl::experiments, which only
+# the sanitize and fuzz presets instrument.
+if(SERL_SANITIZED_LOADERS)
+  foreach(harness robot mismatch gains train_config goals calibration_log)
+    set(target fuzz_${harness}_sanitized)
+    set(deps ${serl_fuzz_deps_${harness}})
+    list(REMOVE_ITEM deps serl::io)
+    add_executable(${target} fuzz_${harness}.cc replay_driver.cc)
+    target_link_libraries(${target} PRIVATE serl_io_sanitized ${deps} serl_build_options)
+    target_compile_definitions(${target} PRIVATE SERL_SOURCE_DATA_DIR="${serl_data}")
+    add_test(NAME sanitized_fuzz_${harness}
+             COMMAND ${target} -runs=${SERL_FUZZ_RUNS} ${serl_fuzz_corpus_${harness}})
+    set_tests_properties(sanitized_fuzz_${harness} PROPERTIES LABELS "fuzz;sanitize" TIMEOUT 300)
+  endforeach()
+endif()
