@@ -1,5 +1,6 @@
 #include "serl/cli/cli_options.h"
 
+#include <cstdint>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -11,6 +12,27 @@
 namespace serl {
 
 namespace po = boost::program_options;
+
+namespace {
+
+// Boost reads "-1" into an unsigned option as 2^64 − 1 (a seed then recorded as
+// 18446744073709551615): an unsigned option's text must be digits, and in [0, 2^63) like a
+// config's seed.
+void RequireUnsignedText(const po::parsed_options& parsed, const std::string& name) {
+  for (const po::option& option : parsed.options) {
+    if (option.string_key != name) continue;
+    for (const std::string& text : option.value) {
+      const bool digits = !text.empty() && text.size() <= 19 &&
+                          text.find_first_not_of("0123456789") == std::string::npos;
+      if (!digits || (text.size() == 19 && text > "9223372036854775807")) {
+        throw ConfigError("--" + name + ": expected an integer in [0, 2^63), got '" +
+                          text.substr(0, 40) + "'");
+      }
+    }
+  }
+}
+
+}  // namespace
 
 bool ParseCommandLine(const CommandArgs& args, const po::options_description& options,
                       const std::string& usage, po::variables_map* values,
@@ -24,7 +46,8 @@ bool ParseCommandLine(const CommandArgs& args, const po::options_description& op
   // otherwise drop it without a word).
   const po::positional_options_description none;
   parser.positional(positional != nullptr ? *positional : none);
-  po::store(parser.run(), *values);
+  const po::parsed_options parsed = parser.run();
+  po::store(parsed, *values);
   if (values->count("help") != 0) {
     std::cout << usage << "\n\n" << all << "\n";
     return false;
@@ -39,6 +62,7 @@ bool ParseCommandLine(const CommandArgs& args, const po::options_description& op
       for (const std::string& t : *texts) empty = empty || t.empty();
     }
     if (empty) throw ConfigError("--" + name + ": an empty value");
+    if (boost::any_cast<std::uint64_t>(&held) != nullptr) RequireUnsignedText(parsed, name);
   }
   po::notify(*values);
   return true;

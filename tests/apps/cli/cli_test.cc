@@ -66,6 +66,22 @@ TEST_CASE("serl drive rejects bad arguments with a usage error", "[apps][cli]") 
   CHECK(RunDrive({"--help"}) == 0);
 }
 
+TEST_CASE("Every seed option is an integer from 0 to 2^63 - 1 as a config seed is", "[apps][cli]") {
+  // Boost alone reads "-1" into an unsigned option as 2^64 - 1, without a word.
+  const std::filesystem::path dir = testing::FreshTempDir("seed_options");
+  const std::string goals = (dir / "goals.csv").string(), run = (dir / "run").string();
+  for (const char* bad : {"-1", "+3", "9223372036854775808", "18446744073709551615", "1e3"}) {
+    CAPTURE(bad);
+    CHECK(RunGoals({"--seed", bad, "--count", "2", "--out", goals}) != 0);
+    CHECK_FALSE(std::filesystem::exists(goals));
+    CHECK(RunLog({"--sim", "kinematic", "--seed", bad, "--seconds", "1", "--out", goals}) != 0);
+    CHECK(RunCheckEnv({"--sim", "kinematic", "--seed", bad, "--episodes", "1"}) != 0);
+    CHECK(RunTrain({"--preset", "bl", "--seed", bad, "--out", run}) != 0);
+  }
+  CHECK_FALSE(std::filesystem::exists(run));
+  CHECK(RunGoals({"--seed", "9223372036854775807", "--count", "2", "--out", goals}) == 0);
+}
+
 TEST_CASE("A directory where a file is expected, and a missing run, are said so", "[apps][cli]") {
   const std::filesystem::path dir = testing::FreshTempDir("a_directory");
   CHECK_THROWS_WITH(ReadFile(dir.string()), Catch::Contains("is a directory"));
