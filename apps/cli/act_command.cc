@@ -36,6 +36,7 @@ int RunAct(const CommandArgs& args) {
                                                   "print the observation header");
     po::variables_map values;
     if (!ParseCommandLine(args, options, kUsage, &values)) return 0;
+    if (!out.empty()) RequireOutputFile("out", out);
     const Policy policy = ParsePolicyFile(ReadFile(policy_path), policy_path);
     const PolicyExport p = DescribePolicy(
         policy, policy_path, PolicyTrainConfig(policy, policy_path), RobotParams{}, "");

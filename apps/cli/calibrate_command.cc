@@ -67,6 +67,7 @@ int RunCalibrate(const CommandArgs& args) {
         "columns", po::value(&columns_text), "column map of the logs: serl=theirs[*factor],...");
     po::variables_map values;
     if (!ParseCommandLine(args, options, kUsage, &values)) return 0;
+    RequireOutputFile("out", out, OutputParent::kCreated);  // its directory is made
     calibration.fit = ParseCalibrationFit(fit_text);
     if (!Parse(residual_text, &calibration.residual))
       throw ConfigError("--residual: expected wheel, body or both, got '" + residual_text + "'");

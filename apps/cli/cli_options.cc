@@ -1,6 +1,7 @@
 #include "serl/cli/cli_options.h"
 
 #include <cstdint>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -71,6 +72,26 @@ bool ParseCommandLine(const CommandArgs& args, const po::options_description& op
 void RequireOptionInRange(const std::string& option, double value, double lo, double hi) {
   std::string error;
   if (!CheckInRange(&error, "--" + option, value, lo, hi)) throw ConfigError(error);
+}
+
+void RequireOutputFile(const std::string& option, const std::string& path,
+                       OutputParent parent_rule) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  if (fs::is_directory(path, error))
+    throw ConfigError("--" + option + ": " + path +
+                      ": is a directory, where a file is to be written");
+  const fs::path parent = fs::path(path).parent_path();
+  if (parent_rule == OutputParent::kCreated) {
+    // Its nearest existing ancestor must be a directory for the command to make the rest.
+    fs::path ancestor = parent;
+    while (!ancestor.empty() && !fs::exists(ancestor, error)) ancestor = ancestor.parent_path();
+    if (ancestor.empty() || fs::is_directory(ancestor, error)) return;
+    throw ConfigError("--" + option + ": " + path + ": " + ancestor.string() +
+                      " is not a directory");
+  }
+  if (!parent.empty() && !fs::is_directory(parent, error))
+    throw ConfigError("--" + option + ": " + path + ": no directory " + parent.string());
 }
 
 Twist2 ParseTwist(const std::string& text, const std::string& option) {

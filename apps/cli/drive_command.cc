@@ -63,6 +63,7 @@ int RunDrive(const CommandArgs& args) {
         "robot file")("csv", po::value(&csv_path), "write the trajectory to this CSV file");
     po::variables_map values;
     if (!ParseCommandLine(args, options, kUsage, &values)) return 0;
+    if (!csv_path.empty()) RequireOutputFile("csv", csv_path);
     RequireOptionInRange("seconds", seconds, 0.05, 3600.0);
 
     const RobotParams robot = LoadRobotFile(robot_path);

@@ -35,6 +35,7 @@ int RunExport(const CommandArgs& args) {
                                                            "robot file (default: the policy's)");
     po::variables_map values;
     if (!ParseCommandLine(args, options, kUsage, &values)) return 0;
+    RequireOutputFile("out", out);
     if (format != "onnx" && format != "cpp")
       throw ConfigError("--format: expected onnx or cpp, got '" + format + "'");
     const Policy policy = ParsePolicyFile(ReadFile(policy_path), policy_path);

@@ -30,6 +30,7 @@ int RunGoals(const CommandArgs& args) {
         "out", po::value(&out)->required(), "goal file to write");
     po::variables_map values;
     if (!ParseCommandLine(args, options, kUsage, &values)) return 0;
+    RequireOutputFile("out", out);
     RequireOptionInRange("count", count, 1, 1e6);
     RequireOptionInRange("range", range, 1e-3, 1000.0);
     WriteFileAtomically(out, GoalFileText(MakeTestGoals(seed, count, range)));

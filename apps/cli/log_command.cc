@@ -48,6 +48,7 @@ int RunLog(const CommandArgs& args) {
         "out", po::value(&out)->required(), "log file to write (CSV)");
     po::variables_map values;
     if (!ParseCommandLine(args, options, kUsage, &values)) return 0;
+    RequireOutputFile("out", out);
     Excitation excitation;
     if (!Parse(excitation_name, &excitation))
       throw ConfigError("--excitation: expected sweep, icr or random, got '" + excitation_name +

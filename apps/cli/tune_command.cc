@@ -39,6 +39,7 @@ int RunTune(const CommandArgs& args) {
         "out", po::value(&out)->required(), "gains file to write");
     po::variables_map values;
     if (!ParseCommandLine(args, options, kUsage, &values)) return 0;
+    RequireOutputFile("out", out);
     if (controller != "analytic")
       throw ConfigError("--controller: only 'analytic' has gains to tune, got '" + controller +
                         "'");

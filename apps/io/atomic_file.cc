@@ -24,7 +24,7 @@ namespace {
 void WriteFileAtomically(const std::string& path, std::string_view contents) {
   const std::string temp = path + ".tmp." + std::to_string(::getpid());
   const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) Throw(temp, "cannot create");
+  if (fd < 0) Throw(path, "cannot create its temporary " + temp);
   std::size_t written = 0;
   while (written < contents.size()) {
     const ssize_t n = ::write(fd, contents.data() + written, contents.size() - written);

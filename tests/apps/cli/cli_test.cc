@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -93,6 +94,33 @@ TEST_CASE("A directory where a file is expected, and a missing run, are said so"
   CHECK_FALSE(std::filesystem::exists(dir / "missing"));
   CHECK(RunPlot({dir.string(), "--out", (dir / "fig").string()}) == 1);  // holds no run
   CHECK_FALSE(std::filesystem::exists(dir / "fig"));
+}
+
+TEST_CASE("An output file in a missing directory or on a directory is refused before any work",
+          "[apps][cli]") {
+  const std::filesystem::path dir = testing::FreshTempDir("output_files");
+  std::filesystem::create_directory(dir / "sub");
+  WriteFileAtomically((dir / "file").string(), "x");
+  const std::string on_dir = (dir / "sub").string(), no_dir = (dir / "missing" / "out").string(),
+                    under_file = (dir / "file" / "out").string();
+  const std::filesystem::path log_dir = testing::FreshTempDir("output_files_log");
+  const std::string log = (log_dir / "log.csv").string();
+  REQUIRE(RunLog({"--sim", "kinematic", "--seconds", "20", "--out", log}) == 0);
+  for (const std::string& out : {on_dir, no_dir, under_file}) {
+    CAPTURE(out);
+    CHECK(RunGoals({"--seed", "1", "--count", "2", "--out", out}) == 1);
+    CHECK(RunLog({"--sim", "kinematic", "--seconds", "1", "--out", out}) == 1);
+    CHECK(RunDrive({"--sim", "kinematic", "--twist", "0,0,1", "--csv", out}) == 1);
+    CHECK(RunTune({"--controller", "analytic", "--sim", "kinematic", "--out", out}) == 1);
+    CHECK(RunExport({"--policy", std::string(SERL_TEST_DATA_DIR) + "/policies/ours.policy",
+                     "--format", "cpp", "--out", out}) == 1);
+  }
+  // serl calibrate makes its output's directory (it writes a report and figures beside the
+  // file), but neither over a directory nor under a file, and writes nothing then.
+  CHECK(RunCalibrate({"--log", log, "--out", on_dir}) == 1);
+  CHECK(RunCalibrate({"--log", log, "--out", under_file}) == 1);
+  CHECK(std::distance(std::filesystem::directory_iterator(dir), {}) == 2);
+  CHECK(std::filesystem::is_empty(dir / "sub"));
 }
 
 TEST_CASE("serl check-env passes on the kinematic simulator", "[apps][cli]") {

@@ -21,6 +21,14 @@ bool ParseCommandLine(
 // one ran out of memory).
 void RequireOptionInRange(const std::string& option, double value, double lo, double hi);
 
+// Throws ConfigError "--option: ..." unless `path` can be written as a file: not a directory,
+// in a directory that exists (or, kCreated, that the command makes). Checked before a command
+// works, so that a bad --out is said at once, not after the calibration or the log it was to
+// hold.
+enum class OutputParent { kMustExist, kCreated };
+void RequireOutputFile(const std::string& option, const std::string& path,
+                       OutputParent parent = OutputParent::kMustExist);
+
 // "VX,VY,W" → Twist2; throws ConfigError naming the option.
 Twist2 ParseTwist(const std::string& text, const std::string& option);
 
