@@ -9,6 +9,7 @@
 
 #include "serl/io/config_error.h"
 #include "serl/io/csv_table.h"
+#include "serl/kinematics/pose2.h"
 
 namespace serl {
 namespace {
@@ -33,6 +34,11 @@ constexpr double kMaxTime_s = 1e9;
 constexpr double kMaxPosition_m = 1e5;
 constexpr double kMaxAngle_rad = 1e5;       // unwrapped headings and steering angles
 constexpr double kMaxSpinRate_radps = 1e4;  // ~95 000 rpm
+// Between two rows the pose may not move faster than any ground robot does: a jump beyond
+// these is a glitch of the pose sensor or a wrong column, which a fit would otherwise absorb
+// (or hide inside a window) without a word.
+constexpr double kMaxPoseSpeed_mps = 50.0;
+constexpr double kMaxPoseYawRate_radps = 20.0;  // over 3 turns a second
 
 bool IsCommandColumn(const std::string& column) {
   return column.find("_cmd_") != std::string::npos;
@@ -78,6 +84,23 @@ class LogReader {
   const CsvTable& table_;
   const LogColumnMap& map_;
 };
+
+void RequirePlausibleStep(const MotionSample& before, const MotionSample& after,
+                          const std::string& path, int line) {
+  const double dt = after.t_s - before.t_s;
+  const double speed =
+      std::hypot(after.pose.x_m - before.pose.x_m, after.pose.y_m - before.pose.y_m) / dt;
+  // Headings may be logged wrapped or unwrapped: the turn is the short way round.
+  const double yaw_rate = std::abs(WrapAngle(after.pose.theta_rad - before.pose.theta_rad)) / dt;
+  if (speed <= kMaxPoseSpeed_mps && yaw_rate <= kMaxPoseYawRate_radps) return;
+  char message[200];
+  std::snprintf(message, sizeof message,
+                ":%d: the pose jumps %.6g m and %.6g rad in %.6g s (%.3g m/s, %.3g rad/s; no "
+                "robot moves faster than %g m/s or turns faster than %g rad/s)",
+                line, speed * dt, yaw_rate * dt, dt, speed, yaw_rate, kMaxPoseSpeed_mps,
+                kMaxPoseYawRate_radps);
+  throw ConfigError(path + message);
+}
 
 }  // namespace
 
@@ -134,6 +157,7 @@ MotionLog LoadMotionLog(const std::string& path, const LogColumnMap& columns) {
     s.pose = {reader.Finite(row, "x_m", kMaxPosition_m, "m"),
               reader.Finite(row, "y_m", kMaxPosition_m, "m"),
               reader.Finite(row, "theta_rad", kMaxAngle_rad, "rad")};
+    if (row > 0) RequirePlausibleStep(log.samples.back(), s, path, table.Line(row));
     for (std::size_t i = 0; i < kNumWheels; ++i) {
       s.commanded[i] = {
           reader.Finite(row, WheelColumn(i, "steer_cmd_rad"), kMaxAngle_rad, "rad"),

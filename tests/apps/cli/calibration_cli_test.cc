@@ -203,6 +203,13 @@ TEST_CASE("bad calibration logs are rejected naming file, line and column", "[ap
              Catch::Contains("bad_log.csv:3: x_m: expected a number, got 'abc'"));
   CHECK_THAT(LoadError(Edited(good, 7, 0, "0.1")),
              Catch::Contains("bad_log.csv:7: time_s 0.1 does not increase"));
+  // A pose glitch (a sensor outlier, a wrong column): 50 m in one 50 ms row, 2 rad at once.
+  CHECK_THAT(LoadError(Edited(good, 9, 1, "50")),
+             Catch::Contains("bad_log.csv:9: the pose jumps") && Catch::Contains("50 m/s"));
+  CHECK_THAT(LoadError(Edited(good, 9, 3, "2")),
+             Catch::Contains("bad_log.csv:9: the pose jumps") && Catch::Contains("20 rad/s"));
+  // A heading logged wrapped turns the short way round: 2π is no turn at all.
+  CHECK(LoadError(Edited(good, 9, 3, "6.283185307179586")) == "accepted");
   std::string short_log = good;
   for (int k = 0; k < 25; ++k) short_log = Edited(short_log, 2, -1, "");
   CHECK_THAT(LoadError(short_log),

@@ -11,7 +11,8 @@ namespace serl {
 // columns time_s, x_m, y_m, theta_rad and, per wheel w in fl, fr, rl, rr, w_steer_rad,
 // w_spin_radps (optionally w_steer_cmd_rad, w_spin_cmd_radps; other columns are ignored). Errors
 // are ConfigErrors naming the file, the line and the column: a missing column, a value that is not
-// a finite number, time that does not increase, fewer than kMinLogRows rows.
+// a finite number, time that does not increase, a pose that jumps faster than 50 m/s or
+// 20 rad/s between two rows, fewer than kMinLogRows rows.
 inline constexpr int kMinLogRows = 20;
 
 // Where a log exported by another program keeps serl's columns: serl's name → the file's column
