@@ -6,15 +6,36 @@ target_compile_options(serl_build_options INTERFACE -Wall -Wextra)
 # use its installed package (a program built with other values corrupts the heap).
 # Eigen puts its matrix-product blocking buffers on the stack below EIGEN_STACK_ALLOCATION_LIMIT
 # and on the heap above; at the paper's layer sizes they reach a few hundred KiB, so the limit is
-# raised to keep the MLP hot loop allocation-free (tests/agents/mlp_test.cc counts). Alignment
-# is fixed at 64 bytes (AVX-512's, the default where -march=native has it) so that code built
-# for another instruction set lays Eigen's objects out alike.
+# raised to keep the MLP hot loop allocation-free (tests/agents/mlp_test.cc counts).
+# Alignment is the widest vector of the instruction set serl is built for (64 bytes with
+# AVX-512, 32 with AVX, 16 otherwise: Eigen's own default there), recorded so that a project
+# using the installed package lays Eigen's objects out alike. It must not be more: with
+# EIGEN_MAX_ALIGN_BYTES above the instruction set's own, GCC 12 at -O2 drops stores into
+# fixed-size Eigen vectors (a Ceres Jet built as Jet(a, k) came out with a zero derivative;
+# tests/kinematics/calibration_test.cc "the Jet derivatives ..." fails on an AVX2 machine).
+include(CheckCXXSourceCompiles)
+set(CMAKE_REQUIRED_QUIET ON)
+if(SERL_NATIVE)
+  set(CMAKE_REQUIRED_FLAGS -march=native)
+endif()
+check_cxx_source_compiles("#ifndef __AVX512F__\n#error\n#endif\nint main() {}" SERL_HAS_AVX512)
+check_cxx_source_compiles("#ifndef __AVX__\n#error\n#endif\nint main() {}" SERL_HAS_AVX)
+unset(CMAKE_REQUIRED_FLAGS)
+if(SERL_HAS_AVX512)
+  set(SERL_EIGEN_ALIGN_BYTES 64)
+elseif(SERL_HAS_AVX)
+  set(SERL_EIGEN_ALIGN_BYTES 32)
+else()
+  set(SERL_EIGEN_ALIGN_BYTES 16)
+endif()
 add_library(serl_eigen_abi INTERFACE)
 set_target_properties(serl_eigen_abi PROPERTIES EXPORT_NAME eigen_abi)
 target_compile_definitions(serl_eigen_abi INTERFACE EIGEN_STACK_ALLOCATION_LIMIT=2097152
-                                                    EIGEN_MAX_ALIGN_BYTES=64)
+                                                    EIGEN_MAX_ALIGN_BYTES=${SERL_EIGEN_ALIGN_BYTES})
 if(SERL_NATIVE)
-  target_compile_options(serl_build_options INTERFACE -march=native)
+  # The instruction set goes with the alignment to every target that includes serl's headers,
+  # a project using the installed package included.
+  target_compile_options(serl_eigen_abi INTERFACE -march=native)
   # GCC 12.2 misreads its own avx512fintrin.h when Eigen is inlined with AVX-512: the
   # _mm512_undefined_* idiom trips (maybe-)uninitialized (GCC bug 105593, fixed in 12.3), and
   # Eigen's masked partial-packet loads of small fixed vectors trip array-bounds. The warnings
