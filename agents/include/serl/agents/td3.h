@@ -70,8 +70,8 @@ struct Td3UpdateStats {
 // Actions are in [-1, 1] (tanh actor). Update() allocates nothing after its first call.
 //
 // Every step of an update runs as the two lanes of a LanePool (the twin critics side by side;
-// the actor and the target actor layer by layer, each layer's rows in two halves; the
-// optimizers' vectors in two halves), on `threads` threads. The result does not depend on
+// a pass of the actor, the target actor or critic 1 alone on each half of the batch's samples;
+// the optimizers' vectors in two halves), on `threads` threads. The result does not depend on
 // `threads`, and is bit for bit the one-thread, whole-batch computation.
 template <typename S>
 class Td3 {
