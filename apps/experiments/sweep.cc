@@ -95,6 +95,18 @@ std::string Statistic(const std::vector<double>& all, double scale, const char* 
   return text;
 }
 
+// A group's seeds (its own, or the file's that it inherits): at least one, none negative, none
+// twice (a seed is one run directory; twice, it would count twice in the table's statistics).
+void RequireSeeds(const YamlReader& where, const std::vector<int>& seeds) {
+  if (seeds.empty()) where.Fail(where.Path("seeds"), "expected at least one seed");
+  for (auto seed = seeds.begin(); seed != seeds.end(); ++seed) {
+    if (*seed < 0)
+      where.Fail(where.Path("seeds"), "expected seeds >= 0, got " + std::to_string(*seed));
+    if (std::find(seeds.begin(), seed, *seed) != seed)
+      where.Fail(where.Path("seeds"), "seed " + std::to_string(*seed) + " is given twice");
+  }
+}
+
 }  // namespace
 
 std::vector<SweepRun> LoadSweepFile(const std::string& path, const fs::path& out) {
@@ -127,7 +139,7 @@ std::vector<SweepRun> LoadSweepFile(const std::string& path, const fs::path& out
     group.Read("robot", &robot, Presence::kOptional);
     group.Read("seeds", &seeds, Presence::kOptional);
     group.Finish();
-    if (seeds.empty()) group.Fail(group.Path("seeds"), "expected at least one seed");
+    RequireSeeds(group.Has("seeds") ? group : file, seeds);
     // Each group's preset and config are read now, before any run directory is made, as its
     // `serl train` children will read them (otherwise they would fail one by one).
     try {
@@ -136,8 +148,6 @@ std::vector<SweepRun> LoadSweepFile(const std::string& path, const fs::path& out
       group.Fail(group.Path(config.empty() ? "preset" : "config"), e.what());
     }
     for (int seed : seeds) {
-      if (seed < 0)
-        group.Fail(group.Path("seeds"), "expected seeds >= 0, got " + std::to_string(seed));
       SweepRun run{name, seed, {"--preset", preset, "--seed", std::to_string(seed)}, {}};
       if (!config.empty()) run.train_args.insert(run.train_args.end(), {"--config", config});
       if (!robot.empty()) run.train_args.insert(run.train_args.end(), {"--robot", robot});

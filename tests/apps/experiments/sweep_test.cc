@@ -205,6 +205,14 @@ TEST_CASE("bad sweep files name the file, the line and the key", "[apps][sweep]"
   WriteFileAtomically(path, "runs:\n  ours: {preset: ours, seeds: [1, -2]}\n");
   CHECK_THROWS_WITH(LoadSweepFile(path, dir), Catch::Contains("bad.yaml:2") &&
                                                   Catch::Contains("expected seeds >= 0, got -2"));
+  // A seed given twice would be one run counted twice in the table; the file's own seeds,
+  // inherited by a group, are blamed at their line.
+  WriteFileAtomically(path, "runs:\n  ours: {preset: ours, seeds: [3, 1, 3]}\n");
+  CHECK_THROWS_WITH(LoadSweepFile(path, dir),
+                    Catch::Contains("bad.yaml:2") && Catch::Contains("seed 3 is given twice"));
+  WriteFileAtomically(path, "seeds: [-1]\nruns:\n  ours: {preset: ours}\n");
+  CHECK_THROWS_WITH(LoadSweepFile(path, dir), Catch::Contains("bad.yaml:1: seeds") &&
+                                                  Catch::Contains("expected seeds >= 0, got -1"));
   fs::remove_all(dir);
 }
 
