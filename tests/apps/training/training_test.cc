@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <iostream>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -19,6 +20,9 @@
 #include "serl/cli/command.h"
 #include "serl/io/atomic_file.h"
 #include "serl/io/csv_table.h"
+#include "serl/io/data_paths.h"
+#include "serl/io/robot_file.h"
+#include "serl/io/train_config.h"
 #include "serl/training/time_split.h"
 #include "serl/training/trainer.h"
 #include "support/temp_paths.h"
@@ -282,6 +286,24 @@ TEST_CASE("A run directory that cannot be resumed exactly is refused and left un
     CHECK(ReadFile((copy / "episodes.csv").string()) == episodes);
     CHECK(std::distance(fs::recursive_directory_iterator(copy), {}) == files);
   }
+}
+
+TEST_CASE("A learner larger than the machine's memory is refused naming its keys, before a file",
+          "[apps][training]") {
+  // 100 M transitions and hidden layers of 65536 units are each valid, and together need
+  // hundreds of GB: refused up front (Linux would let a replay buffer that size be allocated,
+  // and the run be killed when filling it).
+  const fs::path dir = Scratch("too_large");
+  const fs::path config = SmallConfig(dir, "kinematic", 2,
+                                      "replay:\n  capacity: 100000000\n"
+                                      "td3:\n  actor_hidden: [65536, 65536]\n");
+  TrainConfig loaded = LoadPresetWithConfig("ours", false, config.string());
+  CHECK_THROWS_WITH(Train(loaded, LoadRobotFile(ResolveDataPath(loaded.robot)),
+                          {(dir / "run").string(), false, ""}, std::cout),
+                    Catch::Contains("replay.capacity, td3.actor_hidden") &&
+                        Catch::Contains("more than this machine's"));
+  CHECK(Run({"train", "--config", config.string(), "--out", (dir / "run").string()}) == 1);
+  CHECK_FALSE(fs::exists(dir / "run"));
 }
 
 TEST_CASE("A diverging run stops before a NaN is written, and its checkpoint stays good",
