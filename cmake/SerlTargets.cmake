@@ -55,9 +55,9 @@ if(SERL_FUZZ)
   set(SERL_SANITIZE ON)
   target_compile_options(serl_build_options INTERFACE -fsanitize=fuzzer-no-link)
 endif()
+set(serl_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all
+                    -fno-omit-frame-pointer)
 if(SERL_SANITIZE)
-  set(serl_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer)
   target_compile_options(serl_build_options INTERFACE ${serl_sanitizers})
   target_link_options(serl_build_options INTERFACE ${serl_sanitizers})
 endif()
@@ -66,10 +66,8 @@ endif()
 # compile in a fraction of -O3's time.
 if(SERL_SANITIZED_LOADERS)
   add_library(serl_loader_sanitizers INTERFACE)
-  target_compile_options(serl_loader_sanitizers INTERFACE
-    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1)
-  target_link_options(serl_loader_sanitizers INTERFACE
-    -fsanitize=address,undefined -fno-sanitize-recover=all)
+  target_compile_options(serl_loader_sanitizers INTERFACE ${serl_sanitizers} -O1)
+  target_link_options(serl_loader_sanitizers INTERFACE ${serl_sanitizers})
 endif()
 
 # serl_library(NAME folder SOURCES ... DEPS ...): one library per top-level folder, public

@@ -103,11 +103,12 @@ std::unique_ptr<Learner> MakeLearner(const TrainConfig& config, const PoseRegula
   // allocated, and the run killed hours later when filling it reaches the machine's memory.
   const LearnerSize size = SizeOf(config, env.ObservationSize());
   const double memory = PhysicalMemoryBytes();
-  char gb[96];
-  std::snprintf(gb, sizeof gb, "%.3g GB, more than this machine's %.3g GB", size.bytes / 1e9,
-                memory / 1e9);
-  if (memory > 0 && size.bytes > memory)
-    throw ConfigError("config: " + size.keys + ": the learner would need " + gb);
+  if (memory > 0 && size.bytes > memory) {
+    char need[96];
+    std::snprintf(need, sizeof need, "%.3g GB, more than this machine's %.3g GB", size.bytes / 1e9,
+                  memory / 1e9);
+    throw ConfigError("config: " + size.keys + ": the learner would need " + need);
+  }
   try {
     return MakeLearnerOfItsKind(config, env);
   } catch (const std::bad_alloc&) {
