@@ -62,7 +62,7 @@ void KinematicSimulator::PhysicsStep() {
     const Eigen::RowVector3d sideways_row = sideways * A_i;
     rolling_rows[i] = rolling * A_i;
     normal += sideways_row.transpose() * sideways_row;
-    if (options_.drive_torque_scale[i] > 0.0) {
+    if (Driven(i)) {
       const double spin_limit = robot_file_.limits.wheel_speed_mps / robot_file_.wheels[i].radius_m;
       wheel.spin_rate_radps = std::clamp(commands_[i].spin_rate_radps, -spin_limit, spin_limit);
       normal += rolling_rows[i].transpose() * rolling_rows[i];
@@ -73,10 +73,14 @@ void KinematicSimulator::PhysicsStep() {
   truth_.twist = {t.x(), t.y(), t.z()};
   // A free-rolling wheel turns with the ground under it.
   for (std::size_t i = 0; i < kNumWheels; ++i) {
-    if (options_.drive_torque_scale[i] == 0.0)
+    if (!Driven(i))
       truth_.wheels[i].spin_rate_radps = rolling_rows[i].dot(t) / true_robot_.wheels[i].radius_m;
   }
   truth_.pose = Integrate(truth_.pose, truth_.twist, physics_dt_s_);
+}
+
+bool KinematicSimulator::Driven(std::size_t wheel) const {
+  return options_.drive_torque_scale[wheel] > 0.0 && !commands_[wheel].coasting;
 }
 
 bool KinematicSimulator::Healthy() const { return UnhealthyReason().empty(); }

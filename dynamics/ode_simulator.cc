@@ -169,6 +169,10 @@ struct OdeSimulator::World {
   void SetSpinRate(std::size_t i, double rate_radps) {
     dJointSetHinge2Param(hinges[i], dParamVel2, -rate_radps);
   }
+  // 0 switches the drive motor off: the wheel coasts.
+  void SetDriveTorqueLimit(std::size_t i, double torque_nm) {
+    dJointSetHinge2Param(hinges[i], dParamFMax2, torque_nm);
+  }
 };
 
 OdeSimulator::World::World(const RobotParams& robot, const PlantOptions& options,
@@ -233,8 +237,7 @@ OdeSimulator::World::World(const RobotParams& robot, const PlantOptions& options
     dJointSetHinge2Param(hinges[i], dParamSuspensionCFM, suspension.cfm);
     // Motors are off until their force limits are set.
     dJointSetHinge2Param(hinges[i], dParamFMax, robot.limits.steer_torque_nm);
-    dJointSetHinge2Param(hinges[i], dParamFMax2,
-                         robot.limits.drive_torque_nm * options.drive_torque_scale[i]);
+    SetDriveTorqueLimit(i, robot.limits.drive_torque_nm * options.drive_torque_scale[i]);
     dJointSetHinge2Param(hinges[i], dParamVel, 0.0);
     dJointSetHinge2Param(hinges[i], dParamVel2, 0.0);
   }
@@ -335,6 +338,9 @@ void OdeSimulator::PhysicsStep() {
                       -steer_rate_limit, steer_rate_limit));
     const double spin_limit = robot_file_.limits.wheel_speed_mps / robot_file_.wheels[i].radius_m;
     w.SetSpinRate(i, std::clamp(commands_[i].spin_rate_radps, -spin_limit, spin_limit));
+    w.SetDriveTorqueLimit(i, commands_[i].coasting ? 0.0
+                                                   : true_robot_.limits.drive_torque_nm *
+                                                         options_.drive_torque_scale[i]);
   }
 
   // Contacts: wheel spheres and chassis box against the ground, soft, with friction direction 1

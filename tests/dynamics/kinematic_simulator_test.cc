@@ -55,5 +55,27 @@ TEST_CASE("Kinematic simulator: a dead motor's wheel rolls with the others", "[d
   CHECK(sim.State().wheels[0].spin_rate_radps == Approx(5.0).epsilon(1e-12));
 }
 
+TEST_CASE("Kinematic simulator: a coasting wheel reads its contact point's motion along it",
+          "[dynamics]") {
+  // Front-left steered 0.5 rad off the others, coasting: it no longer pushes, only holds the
+  // body sideways as the least-squares twist (K3) of the rows that still act allows.
+  KinematicSimulator sim{RobotParams{}};
+  WheelCommands commands = AllWheels(0.0, 5.0);
+  commands[0] = {0.5, 5.0, /*coasting=*/true};
+  sim.Command(commands);
+  for (int k = 0; k < 20; ++k) sim.Advance(0.05);
+  const SimState& s = sim.State();
+  const Twist2& t = s.twist;
+  const Eigen::Vector2d q = RobotParams{}.wheels[0].position_m;
+  const Eigen::Vector2d contact(t.vx_mps - t.omega_radps * q.y(), t.vy_mps + t.omega_radps * q.x());
+  const Eigen::Vector2d along(std::cos(0.5), std::sin(0.5));
+  CHECK(0.1 * s.wheels[0].spin_rate_radps == Approx(contact.dot(along)).epsilon(1e-12));
+  CHECK(s.wheels[0].spin_rate_radps < 4.9);  // not its command
+  commands[0].coasting = false;              // driving again: at its command
+  sim.Command(commands);
+  sim.Advance(0.05);
+  CHECK(sim.State().wheels[0].spin_rate_radps == 5.0);
+}
+
 }  // namespace
 }  // namespace serl

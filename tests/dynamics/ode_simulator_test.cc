@@ -97,6 +97,32 @@ TEST_CASE("ODE fault: a dead drive motor rolls freely and slows the robot", "[dy
   CHECK(sim.State().pose.x_m > 0.8);
 }
 
+TEST_CASE("ODE: a coasting wheel dragged at an angle slides, its encoder reads its true direction",
+          "[dynamics][ode]") {
+  // The front-right module coasts, steered 30° off the robot's motion (and 0.04 rad off what
+  // its encoder says); the other three drive 0.5 m/s straight ahead and the robot follows them.
+  PlantOptions offset;
+  offset.steer_offset_rad[1] = 0.04;
+  OdeSimulator sim{RobotParams{}, offset};
+  WheelCommands commands = AllWheels(0.0, 5.0);
+  commands[1] = {0.5, 5.0, /*coasting=*/true};
+  Run(sim, commands, 0.5);  // steer, then drive
+  Run(sim, commands, 3.0);
+  const SimState& s = sim.State();
+  CHECK(s.twist.vx_mps == Approx(0.5).epsilon(0.01));
+  CHECK(std::abs(s.twist.vy_mps) < 0.005);
+  // Its contact point moves at 0.5 m/s along x; the wheel points at 0.5 + 0.04 rad.
+  const double direction = s.wheels[1].steer_rad + 0.04;
+  CHECK(s.wheels[1].steer_rad == Approx(0.5).margin(0.01));
+  CHECK(0.1 * s.wheels[1].spin_rate_radps == Approx(0.5 * std::cos(direction)).margin(1e-4));
+  // A driven wheel at that angle would be held at 0.5 m/s; this one is not.
+  CHECK(0.1 * s.wheels[1].spin_rate_radps < 0.45);
+  // Driving again, it rolls at its command.
+  commands[1] = {0.0, 5.0};
+  Run(sim, commands, 2.0);
+  CHECK(sim.State().wheels[1].spin_rate_radps == Approx(5.0).epsilon(0.02));
+}
+
 TEST_CASE("ODE sensor noise changes the readings, not the robot", "[dynamics][ode]") {
   PlantOptions noisy;
   noisy.pose_noise_m = 0.01;

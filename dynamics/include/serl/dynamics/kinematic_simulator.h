@@ -29,6 +29,8 @@ class KinematicSimulator final : public Simulator {
 
  private:
   void PhysicsStep();
+  // False for a dead drive motor (PlantOptions) and for a wheel commanded to coast.
+  bool Driven(std::size_t wheel) const;
 
   RobotParams robot_file_;
   RobotParams true_robot_;

@@ -19,6 +19,10 @@ inline constexpr std::array<std::string_view, kNumWheels> kWheelNames = {"fl", "
 struct WheelCommand {
   double steer_rad{0.0};        // β_i, encoder angle, CCW from the body x axis
   double spin_rate_radps{0.0};  // φ̇_i, positive rolls the wheel toward its steering direction
+  // The drive motor off: the wheel coasts, turned by the ground under it (its encoder still
+  // reads), and spin_rate_radps is ignored. Calibration drags a coasting wheel at an angle to
+  // its motion: its encoder then measures its true direction (kinematics/README.md K9).
+  bool coasting{false};
 };
 
 // What the wheel encoders report; same fields and signs as WheelCommand.
