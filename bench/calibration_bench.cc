@@ -1,7 +1,8 @@
-// Wall time of serl's calibration (eq. K7) on logs of a given length, one line per case:
-//   calibrate log=ode-sweep seconds=120 residual=both mode=local fit_s=N windows=M
+// Wall time of serl's calibration (eqs. K7, K9) on logs of a given length, one line per case:
+//   calibrate log=ode-sweep seconds=120 residual=both mode=local fit_s=N windows=M ...
 // Logs: the ODE robot with a smaller front-left wheel and a turned front-right encoder, driven
-// by the sweep; and the kinematic simulator of a perturbed robot driven by the random excitation.
+// by the sweep and by the trail excitation (fitted from its coasting wheels); and the kinematic
+// simulator of a perturbed robot driven by the random excitation.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -37,9 +38,10 @@ void Time(const char* name, const MotionLog& log, double seconds, CalibrationRes
   const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
   std::printf(
       "calibrate log=%s seconds=%.0f residual=%s mode=%s fit_s=%.3f windows=%zu "
-      "rms_mm=%.2f->%.2f\n",
+      "rms_mm=%.2f->%.2f coasting_rms_mm=%.2f->%.2f\n",
       name, seconds, std::string(ToString(residual)).c_str(), global ? "global" : "local", elapsed,
-      report.windows.size(), 1e3 * report.before.position_m, 1e3 * report.after.position_m);
+      report.window_count, 1e3 * report.before.position_m, 1e3 * report.after.position_m,
+      1e3 * report.coasting_before_m, 1e3 * report.coasting_after_m);
 }
 
 }  // namespace
@@ -55,7 +57,9 @@ int main(int argc, char** argv) {
   mismatch.pose_noise_m = 0.001;
   mismatch.pose_noise_rad = 0.001;
   const MotionLog ode = Record(SimKind::kOde, mismatch, Excitation::kSweep, seconds);
+  const MotionLog trail = Record(SimKind::kOde, mismatch, Excitation::kTrail, seconds);
   const MotionLog kinematic = Record(SimKind::kKinematic, mismatch, Excitation::kRandom, seconds);
+  Time("ode-trail", trail, seconds, CalibrationResidual::kCoast, false);
   for (CalibrationResidual residual :
        {CalibrationResidual::kBody, CalibrationResidual::kWheel, CalibrationResidual::kBoth}) {
     Time("ode-sweep", ode, seconds, residual, false);

@@ -1,5 +1,6 @@
 #include "serl/dynamics/excitation.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -15,8 +16,10 @@
 namespace serl {
 namespace {
 
-constexpr EnumNames<Excitation, 3> kExcitationNames{
-    {{Excitation::kRandom, "random"}, {Excitation::kSweep, "sweep"}, {Excitation::kIcr, "icr"}}};
+constexpr EnumNames<Excitation, 4> kExcitationNames{{{Excitation::kRandom, "random"},
+                                                     {Excitation::kSweep, "sweep"},
+                                                     {Excitation::kIcr, "icr"},
+                                                     {Excitation::kTrail, "trail"}}};
 
 // Wheel speeds change by at most this, so that the wheels do not slip (a 10 N·m motor spins a
 // wheel up faster than friction can follow) and the log obeys the no-slip model it calibrates.
@@ -59,6 +62,43 @@ std::vector<Twist2> IcrCycle(const SwerveKinematics& kinematics) {
   return cycle;
 }
 
+// The trail cycle. A coasting wheel dragged at γ to the motion of its contact point slides
+// sideways, but its encoder still measures that motion along the wheel's true direction:
+// r φ̇ = v cos γ, so the (K9) error along it moves by v sin γ per radian of offset and by
+// v cos γ / r per metre of radius. 30° gives both at least half of v, at a scrub of v/2; both
+// signs of γ separate the two. The twists, as fractions of (v_max, v_max, ω_max): crabs along
+// x and y and a rotation, each with the trailing wheel at +γ and −γ; after each wheel's six, an
+// arc with every wheel driving. Every other cycle drives each twist the other way.
+constexpr double kTrailAngle_rad = kPi / 6.0;
+constexpr double kTrailTwists[][3] = {{0.5, 0.0, 0.0}, {0.0, 0.5, 0.0}, {0.0, 0.0, 0.5}};
+constexpr double kTrailArc[3] = {0.4, 0.0, 0.4};
+
+struct TrailStep {
+  Twist2 twist;
+  int trailing_wheel;  // −1: every wheel drives
+  double angle_rad;    // γ of the trailing wheel
+};
+
+std::vector<TrailStep> TrailCycle(const SwerveKinematics& kinematics) {
+  const RobotParams& robot = kinematics.robot();
+  const double v_max = robot.limits.wheel_speed_mps;
+  const double w_max = MaxYawRate(robot);
+  auto twist = [&](const double* f, double sign) {
+    return kinematics.Desaturate({sign * f[0] * v_max, sign * f[1] * v_max, sign * f[2] * w_max});
+  };
+  std::vector<TrailStep> cycle;
+  for (double sign : {1.0, -1.0}) {
+    for (int wheel = 0; wheel < static_cast<int>(kNumWheels); ++wheel) {
+      for (const double* f : kTrailTwists) {
+        for (double gamma : {kTrailAngle_rad, -kTrailAngle_rad})
+          cycle.push_back({twist(f, sign), wheel, gamma});
+      }
+      cycle.push_back({twist(kTrailArc, sign), -1, 0.0});
+    }
+  }
+  return cycle;
+}
+
 }  // namespace
 
 std::string_view ToString(Excitation excitation) { return NameOf(kExcitationNames, excitation); }
@@ -74,6 +114,7 @@ ExcitationSchedule::ExcitationSchedule(Excitation excitation, const SwerveKinema
   std::mt19937_64 rng(seed);
   auto uniform = [&rng](double lo, double hi) { return UniformIn(rng, lo, hi); };
   const std::vector<Twist2> icr = IcrCycle(kinematics);
+  const std::vector<TrailStep> trail = TrailCycle(kinematics);
   double t = 0.0;
   for (std::size_t k = 0; t < seconds; ++k) {
     Segment segment;
@@ -81,6 +122,19 @@ ExcitationSchedule::ExcitationSchedule(Excitation excitation, const SwerveKinema
       const Twist2& twist = icr[k % icr.size()];
       for (std::size_t i = 0; i < kNumWheels; ++i)
         segment.contact_velocity[i] = kinematics.ContactVelocity(twist, i);
+      t += kSweepHold_s;
+    } else if (excitation == Excitation::kTrail) {
+      const TrailStep& step = trail[k % trail.size()];
+      for (std::size_t i = 0; i < kNumWheels; ++i)
+        segment.contact_velocity[i] = kinematics.ContactVelocity(step.twist, i);
+      if (step.trailing_wheel >= 0) {
+        // Steered γ off its contact point's motion, commanded the speed it will roll at.
+        const std::size_t i = static_cast<std::size_t>(step.trailing_wheel);
+        segment.contact_velocity[i] =
+            std::cos(step.angle_rad) *
+            (Eigen::Rotation2Dd(step.angle_rad) * segment.contact_velocity[i]);
+        segment.coasting[i] = true;
+      }
       t += kSweepHold_s;
     } else if (excitation == Excitation::kSweep) {
       const double* f = kSweepCycle[k % std::size(kSweepCycle)];
@@ -115,13 +169,15 @@ WheelCommands ExcitationSchedule::Commands(double t_s, double dt_s,
   for (std::size_t i = 0; i < kNumWheels; ++i) {
     commands[i] = ToWheelCommand(it->contact_velocity[i], robot_.wheels[i], measured[i].steer_rad,
                                  /*allow_flip=*/true);
+    commands[i].coasting = it->coasting[i];
   }
   commands = AlignBeforeDriving(commands, measured);
-  // Every wheel moves the same fraction of the way from its measured spin rate to its command,
-  // that fraction chosen so that no wheel's speed changes by more than a_max·dt: consistent
-  // wheels stay consistent while they speed up or slow down.
+  // Every driven wheel moves the same fraction of the way from its measured spin rate to its
+  // command, that fraction chosen so that no wheel's speed changes by more than a_max·dt:
+  // consistent wheels stay consistent while they speed up or slow down.
   double fraction = 1.0;
   for (std::size_t i = 0; i < kNumWheels; ++i) {
+    if (commands[i].coasting) continue;
     const double change_mps = std::abs(commands[i].spin_rate_radps - measured[i].spin_rate_radps) *
                               robot_.wheels[i].radius_m;
     if (change_mps > 0.0) fraction = std::min(fraction, kMaxAcceleration_mps2 * dt_s / change_mps);

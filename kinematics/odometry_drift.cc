@@ -1,6 +1,8 @@
 #include "serl/kinematics/odometry_drift.h"
 
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
 
 #include "serl/kinematics/angle.h"
 #include "serl/kinematics/forward_kinematics.h"
@@ -12,6 +14,17 @@ OdometryDrift DriftOf(const RobotParams& robot, const MotionLog& log) {
   if (log.samples.empty()) return drift;
   const WheelParamSet<double> wheels = WheelParamsOf(robot);
   const std::vector<MotionSample>& s = log.samples;
+  for (const MotionSample& sample : s) {
+    for (const WheelCommand& command : sample.commanded) {
+      if (!command.coasting) continue;
+      char message[160];
+      std::snprintf(message, sizeof message,
+                    ": a wheel coasts at t = %.6g s; odometry needs a log in which every wheel "
+                    "drives",
+                    sample.t_s);
+      throw std::invalid_argument(log.source + message);
+    }
+  }
   drift.path.reserve(s.size());
   Pose2 odometry = s.front().pose;
   double sum_m = 0.0, sum_rad = 0.0;

@@ -27,6 +27,7 @@ endfunction()
 serl_test_suite(kinematics
   SOURCES kinematics/pose2_test.cc kinematics/swerve_kinematics_test.cc
           kinematics/ideal_reference_test.cc kinematics/calibration_test.cc
+          kinematics/coasting_calibration_test.cc
           kinematics/steer_then_drive_test.cc
   DEPS serl::kinematics serl::kinematics_calibration serl::dynamics Ceres::ceres)
 serl_test_suite(dynamics

@@ -20,13 +20,16 @@ namespace fs = std::filesystem;
 
 constexpr char kUsage[] =
     "usage: serl calibrate --log FILE [--log FILE ...] [--robot FILE] --out CALIBRATED.yaml\n"
-    "                      [--fit radius,position,steer_offset] [--residual wheel|body|both]\n"
+    "                      [--fit radius,position,steer_offset] [--residual "
+    "auto|coast|wheel|body|both]\n"
     "                      [--lateral-slip M] [--global] [--window S] [--validate LOG]\n"
     "                      [--strict] [--columns serl=theirs[*factor],...]\n"
     "Fits the wheel radii, positions and steering offsets of the robot file to the logs\n"
     "with Ceres: each wheel's track against the pose log (wheel, kinematics/README.md K9),\n"
-    "the body's motion from all four wheels (body, K7), or both; --global first searches a\n"
-    "start with NLopt.\n"
+    "the body's motion from all four wheels (body, K7), both, or only the tracks of wheels\n"
+    "while they coast (coast: logs of serl log --excitation trail; on a robot that slips the\n"
+    "one residual a wrong file does not bias); auto: coast where the logs have coasting\n"
+    "wheels, else both. --global first searches a start with NLopt.\n"
     "Writes the calibrated robot file and, beside it, OUT.report.txt (also printed),\n"
     "OUT.residuals.csv and OUT.residuals.png (residuals before and after over time).\n"
     "--validate LOG: odometry drift over a held-out log with the start and the calibrated\n"
@@ -52,7 +55,7 @@ int RunCalibrate(const CommandArgs& args) {
         "parameters to fit")(
         "residual",
         po::value(&residual_text)->default_value(std::string(ToString(calibration.residual))),
-        "wheel (K9), body (K7) or both")(
+        "auto, coast (K9 of coasting wheels), wheel (K9), body (K7) or both")(
         "lateral-slip",
         po::value(&calibration.lateral_slip_m)->default_value(calibration.lateral_slip_m),
         "a wheel's sideways slip per window, 1 sigma (m; K9)")(
@@ -70,7 +73,8 @@ int RunCalibrate(const CommandArgs& args) {
     RequireOutputFile("out", out, OutputParent::kCreated);  // its directory is made
     calibration.fit = ParseCalibrationFit(fit_text);
     if (!Parse(residual_text, &calibration.residual))
-      throw ConfigError("--residual: expected wheel, body or both, got '" + residual_text + "'");
+      throw ConfigError("--residual: expected auto, coast, wheel, body or both, got '" +
+                        residual_text + "'");
 
     const RobotParams start = LoadRobotFile(robot_path);
     std::vector<MotionLog> logs;
@@ -80,7 +84,9 @@ int RunCalibrate(const CommandArgs& args) {
         validate_path.empty() ? std::nullopt : std::optional(LoadMotionLog(validate_path, columns));
     const auto t0 = std::chrono::steady_clock::now();
     CalibrationReport report;
+    std::optional<OdometryDrift> drift_before;
     try {
+      if (held_out) drift_before = DriftOf(start, *held_out);  // checks it before the fit
       report = Calibrate(start, logs, calibration);
     } catch (const std::invalid_argument& e) {
       throw ConfigError(e.what());
@@ -97,7 +103,7 @@ int RunCalibrate(const CommandArgs& args) {
     const std::string stem = (fs::path(out).parent_path() / fs::path(out).stem()).string();
     std::string text;
     if (held_out) {
-      const OdometryDrift before = DriftOf(start, *held_out);
+      const OdometryDrift& before = *drift_before;
       const OdometryDrift after = DriftOf(report.calibrated, *held_out);
       text = ValidationText(*held_out, before, after);
       WriteFileAtomically(stem + ".validation.csv", ValidationCsv(*held_out, before, after));

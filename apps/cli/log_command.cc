@@ -17,13 +17,15 @@ namespace po = boost::program_options;
 
 constexpr char kUsage[] =
     "usage: serl log [--sim ode|kinematic] [--robot FILE] [--plant-robot FILE] [--mismatch FILE]\n"
-    "                [--excitation sweep|icr|random] [--seconds T] [--seed N] --out LOG.csv\n"
+    "                [--excitation sweep|icr|trail|random] [--seconds T] [--seed N] --out LOG.csv\n"
     "Drives the robot of the robot file (or of --plant-robot, the simulated robot's own file),\n"
     "as the mismatch file alters it, from rest with exciting wheel commands computed from the\n"
     "robot file, and records the calibration log\n"
     "(docs/file-formats.md \"Calibration logs\") at 20 Hz. sweep: consistent twists, gentle\n"
     "enough for a real robot; icr: consistent rotations about many centres (the robot's, each\n"
-    "wheel's, points around it) and crabs; random: wheels that disagree on purpose, which\n"
+    "wheel's, points around it) and crabs; trail: each wheel in turn coasts, steered 30° off\n"
+    "its motion, while the others drive: its encoder shows its true direction where a robot\n"
+    "that slips hides it (it scrubs sideways); random: wheels that disagree on purpose, which\n"
     "determines all 16 wheel parameters on the kinematic simulator (a real or ODE robot slips).";
 
 }  // namespace
@@ -42,17 +44,18 @@ int RunLog(const CommandArgs& args) {
         "the simulated robot's own file (default: --robot); e.g. the truth, with --robot a "
         "calibrated file")("mismatch", po::value(&mismatch_path),
                            "mismatch file: how the simulated robot differs")(
-        "excitation", po::value(&excitation_name)->default_value("sweep"), "sweep, icr or random")(
-        "seconds", po::value(&seconds)->default_value(120.0), "log length (s)")(
-        "seed", po::value(&seed)->default_value(1), "seed of the excitation and sensor noise")(
+        "excitation", po::value(&excitation_name)->default_value("sweep"),
+        "sweep, icr, trail or random")("seconds", po::value(&seconds)->default_value(120.0),
+                                       "log length (s)")("seed", po::value(&seed)->default_value(1),
+                                                         "seed of the excitation and sensor noise")(
         "out", po::value(&out)->required(), "log file to write (CSV)");
     po::variables_map values;
     if (!ParseCommandLine(args, options, kUsage, &values)) return 0;
     RequireOutputFile("out", out);
     Excitation excitation;
     if (!Parse(excitation_name, &excitation))
-      throw ConfigError("--excitation: expected sweep, icr or random, got '" + excitation_name +
-                        "'");
+      throw ConfigError("--excitation: expected sweep, icr, trail or random, got '" +
+                        excitation_name + "'");
     RequireOptionInRange("seconds", seconds, 1.0, 86400.0);
 
     const RobotParams robot = LoadRobotFile(robot_path);

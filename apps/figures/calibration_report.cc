@@ -42,8 +42,11 @@ std::string CalibrationReportText(const CalibrationReport& report, const std::st
                   log.samples.size(), log.samples.back().t_s - log.samples.front().t_s);
     out << line;
   }
-  std::snprintf(line, sizeof line, "\n%zu windows; fit in %.2f s\n\n", report.windows.size(),
-                fit_seconds);
+  std::snprintf(line, sizeof line,
+                "\n%zu windows (%zu with all four wheels driving, %zu coasting wheel tracks); "
+                "residual %s; fit in %.2f s\n\n",
+                report.window_count, report.windows.size(), report.coasting_tracks,
+                std::string(ToString(report.residual)).c_str(), fit_seconds);
   out << line;
   std::snprintf(line, sizeof line, "%-26s %11s %11s %10s %6s\n", "parameter", "start", "calibrated",
                 "± 1σ", "info");
@@ -59,19 +62,35 @@ std::string CalibrationReportText(const CalibrationReport& report, const std::st
     out << line;
   }
   std::snprintf(line, sizeof line,
-                "\nresidual RMS per window: position %.2f mm -> %.2f mm, heading %.2f mrad -> "
-                "%.2f mrad\nthe logs determine %d of the %d fitted combinations (σ halved)\n",
+                "\nbody motion (K7) RMS per window of four driven wheels: position %.2f mm -> "
+                "%.2f mm, heading %.2f mrad -> %.2f mrad\nthe logs determine %d of the %d fitted "
+                "combinations (σ halved)\n",
                 1e3 * report.before.position_m, 1e3 * report.after.position_m,
                 1e3 * report.before.heading_rad, 1e3 * report.after.heading_rad,
                 report.determined_combinations, report.fitted_combinations);
   out << line;
-  std::snprintf(line, sizeof line,
-                "fit quality: the logs' pose noise (%.2f mm, %.2f mrad per reading) explains "
-                "%.2f mm, %.2f mrad per window: %s\n",
-                1e3 * report.pose_noise.position_m, 1e3 * report.pose_noise.heading_rad,
-                1e3 * report.explained.position_m, 1e3 * report.explained.heading_rad,
-                report.explains_logs ? "the model explains the logs"
-                                     : "the model does NOT explain the logs (warning below)");
+  if (report.coasting_tracks > 0) {
+    std::snprintf(
+        line, sizeof line,
+        "coasting wheels' tracks (K9, coasting form): RMS %.2f mm -> %.2f mm per window\n",
+        1e3 * report.coasting_before_m, 1e3 * report.coasting_after_m);
+    out << line;
+  }
+  const char* verdict = report.explains_logs
+                            ? "the model explains the logs"
+                            : "the model does NOT explain the logs (warning below)";
+  if (report.residual == CalibrationResidual::kCoast) {
+    std::snprintf(line, sizeof line,
+                  "fit quality: the logs' pose noise (%.2f mm per reading) explains %.2f mm per "
+                  "coasting track: %s\n",
+                  1e3 * report.pose_noise.position_m, 1e3 * report.coasting_explained_m, verdict);
+  } else {
+    std::snprintf(line, sizeof line,
+                  "fit quality: the logs' pose noise (%.2f mm, %.2f mrad per reading) explains "
+                  "%.2f mm, %.2f mrad per window: %s\n",
+                  1e3 * report.pose_noise.position_m, 1e3 * report.pose_noise.heading_rad,
+                  1e3 * report.explained.position_m, 1e3 * report.explained.heading_rad, verdict);
+  }
   out << line;
   if (!report.global_summary.empty()) out << report.global_summary << "\n";
   out << report.solver_summary << "\n";

@@ -22,7 +22,8 @@ std::string WheelColumn(std::size_t wheel, const char* field) {
 std::vector<std::string> Columns() {
   std::vector<std::string> columns{"time_s", "x_m", "y_m", "theta_rad"};
   for (std::size_t i = 0; i < kNumWheels; ++i) {
-    for (const char* field : {"steer_cmd_rad", "spin_cmd_radps", "steer_rad", "spin_radps"})
+    for (const char* field :
+         {"steer_cmd_rad", "spin_cmd_radps", "coast_cmd", "steer_rad", "spin_radps"})
       columns.push_back(WheelColumn(i, field));
   }
   return columns;
@@ -40,9 +41,7 @@ constexpr double kMaxSpinRate_radps = 1e4;  // ~95 000 rpm
 constexpr double kMaxPoseSpeed_mps = 50.0;
 constexpr double kMaxPoseYawRate_radps = 20.0;  // over 3 turns a second
 
-bool IsCommandColumn(const std::string& column) {
-  return column.find("_cmd_") != std::string::npos;
-}
+bool IsCommandColumn(const std::string& column) { return column.find("_cmd") != std::string::npos; }
 
 // Reads serl's columns from a table through a column map: each cell in the file's unit times
 // the map's factor, checked in serl's unit; messages name the file's column.
@@ -57,6 +56,17 @@ class LogReader {
                         (source == column ? "" : " (--columns maps " + column + " to it)") +
                         " (docs/file-formats.md \"Calibration logs\" lists the columns)");
     }
+  }
+
+  // A command column's 0 or 1 in `row` (false where the file lacks it).
+  bool Flag(std::size_t row, const std::string& column) const {
+    const LogColumnMap::Source source = Source(column);
+    if (!table_.HasColumn(source.column)) return false;
+    const std::string& text = table_.Text(row, source.column);
+    if (text != "0" && text != "1")
+      throw ConfigError(table_.path() + ":" + std::to_string(table_.Line(row)) + ": " +
+                        source.column + ": expected 0 or 1, got '" + text + "'");
+    return text == "1";
   }
 
   // The value of serl's `column` in `row`: zero for an absent command column.
@@ -124,6 +134,8 @@ LogColumnMap ParseLogColumnMap(const std::string& text, const std::string& optio
                           ": expected a finite non-zero factor after '*', got '" + factor + "'");
       source.column.resize(star);
     }
+    if (source.factor != 1.0 && name.ends_with("coast_cmd"))
+      throw ConfigError(option + ": " + name + " is a 0/1 flag and takes no factor");
     if (std::find(known.begin(), known.end(), name) == known.end())
       throw ConfigError(option + ": '" + name +
                         "' is not a calibration log column (docs/file-formats.md \"Calibration "
@@ -161,7 +173,8 @@ MotionLog LoadMotionLog(const std::string& path, const LogColumnMap& columns) {
     for (std::size_t i = 0; i < kNumWheels; ++i) {
       s.commanded[i] = {
           reader.Finite(row, WheelColumn(i, "steer_cmd_rad"), kMaxAngle_rad, "rad"),
-          reader.Finite(row, WheelColumn(i, "spin_cmd_radps"), kMaxSpinRate_radps, "rad/s")};
+          reader.Finite(row, WheelColumn(i, "spin_cmd_radps"), kMaxSpinRate_radps, "rad/s"),
+          reader.Flag(row, WheelColumn(i, "coast_cmd"))};
       s.measured[i] = {
           reader.Finite(row, WheelColumn(i, "steer_rad"), kMaxAngle_rad, "rad"),
           reader.Finite(row, WheelColumn(i, "spin_radps"), kMaxSpinRate_radps, "rad/s")};
@@ -181,8 +194,8 @@ std::string MotionLogText(const MotionLog& log) {
                   s.pose.theta_rad);
     text += cell;
     for (std::size_t i = 0; i < kNumWheels; ++i) {
-      std::snprintf(cell, sizeof cell, ",%.10g,%.10g", s.commanded[i].steer_rad,
-                    s.commanded[i].spin_rate_radps);
+      std::snprintf(cell, sizeof cell, ",%.10g,%.10g,%d", s.commanded[i].steer_rad,
+                    s.commanded[i].spin_rate_radps, s.commanded[i].coasting ? 1 : 0);
       text += cell;
       std::snprintf(cell, sizeof cell, ",%.10g,%.10g", s.measured[i].steer_rad,
                     s.measured[i].spin_rate_radps);

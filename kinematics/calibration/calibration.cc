@@ -28,9 +28,11 @@ using calibration::ResidualWeights;
 using calibration::WheelTrackResidual;
 using calibration::WindowResidual;
 
-constexpr EnumNames<CalibrationResidual, 3> kResidualNames{{{CalibrationResidual::kBody, "body"},
+constexpr EnumNames<CalibrationResidual, 5> kResidualNames{{{CalibrationResidual::kBody, "body"},
                                                             {CalibrationResidual::kWheel, "wheel"},
-                                                            {CalibrationResidual::kBoth, "both"}}};
+                                                            {CalibrationResidual::kBoth, "both"},
+                                                            {CalibrationResidual::kCoast, "coast"},
+                                                            {CalibrationResidual::kAuto, "auto"}}};
 
 // θ's slots named as the robot file's keys (kinematics/calibration/window_residual.h layout).
 constexpr std::string_view kSlotKeys[kParametersPerWheel] = {"x_m", "y_m", "radius_m",
@@ -136,8 +138,10 @@ std::string Sources(const std::vector<MotionLog>& logs) {
 
 // Σ‖r‖² and the number of residuals of each kind that `weights` uses.
 struct ResidualSums {
-  double body{0.0}, wheel{0.0};
-  double body_count{0.0}, wheel_count{0.0};
+  double body{0.0}, wheel{0.0}, coast{0.0};
+  double body_count{0.0}, wheel_count{0.0}, coast_count{0.0};
+
+  double Count() const { return body_count + wheel_count + coast_count; }
 };
 
 ResidualSums SumSquares(const std::vector<MotionWindow>& windows, const CalibrationOptions& options,
@@ -145,16 +149,20 @@ ResidualSums SumSquares(const std::vector<MotionWindow>& windows, const Calibrat
   ResidualSums sums;
   const double lateral_scale_m = calibration::LateralScale(options);
   for (const MotionWindow& w : windows) {
-    if (weights.body > 0.0) {
+    if (calibration::HasBodyBlock(weights, w)) {
       double r[3];
       WindowResidual(w, options.position_scale_m, options.angle_scale_rad)(theta.data(), r);
       sums.body += r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
       sums.body_count += 3.0;
     }
-    if (weights.wheel > 0.0) {
-      for (std::size_t i = 0; i < kNumWheels; ++i) {
-        double r[2];
-        WheelTrackResidual(w, i, options.position_scale_m, lateral_scale_m)(theta.data(), r);
+    for (std::size_t i = 0; i < kNumWheels; ++i) {
+      if (calibration::WheelBlockWeight(weights, w, i) == 0.0) continue;
+      double r[2];
+      WheelTrackResidual(w, i, options.position_scale_m, lateral_scale_m)(theta.data(), r);
+      if (w.coasting[i]) {
+        sums.coast += r[0] * r[0];
+        sums.coast_count += 1.0;
+      } else {
         sums.wheel += r[0] * r[0] + r[1] * r[1];
         sums.wheel_count += 2.0;
       }
@@ -170,13 +178,22 @@ ResidualWeights NoiseWeights(const std::vector<MotionWindow>& windows,
                              const CalibrationOptions& options, const ParameterVector& theta,
                              std::size_t free_count) {
   const ResidualSums sums = SumSquares(windows, options, calibration::UnitWeights(options), theta);
-  const double total = sums.body_count + sums.wheel_count;
+  const double total = sums.Count();
   auto weight = [&](double sum, double count) {
     if (count == 0.0) return 0.0;
     const double dof = std::max(1.0, count - static_cast<double>(free_count) * count / total);
     return 1.0 / std::max(kMinResidualVariance, sum / dof);
   };
-  return {weight(sums.body, sums.body_count), weight(sums.wheel, sums.wheel_count)};
+  return {weight(sums.body, sums.body_count), weight(sums.wheel, sums.wheel_count),
+          weight(sums.coast, sums.coast_count)};
+}
+
+// RMS of the coasting tracks' error (m per window) at θ.
+double CoastingRms(const std::vector<MotionWindow>& windows, const CalibrationOptions& options,
+                   const ParameterVector& theta) {
+  const ResidualSums sums = SumSquares(windows, options, {0.0, 0.0, 1.0}, theta);
+  if (sums.coast_count == 0.0) return 0.0;
+  return std::sqrt(sums.coast / sums.coast_count) * options.position_scale_m;
 }
 
 // The posterior of a weighted problem over `free`: 1σ of each parameter, the share of its prior
@@ -217,6 +234,7 @@ std::vector<WindowError> WindowErrors(const std::vector<MotionWindow>& windows,
                                       const ParameterVector& before, const ParameterVector& after) {
   std::vector<WindowError> errors;
   for (const MotionWindow& w : windows) {
+    if (!w.AllDriven()) continue;  // (K3) of all four wheels does not hold there
     const WindowResidual residual(w, options.position_scale_m, options.angle_scale_rad);
     double rb[3], ra[3];
     residual(before.data(), rb);
@@ -274,15 +292,24 @@ std::vector<int> ChosenParameters(const CalibrationOptions& options,
     if (Fitted(options.fit, k)) fitted.push_back(k);
   if (fitted.empty()) throw std::invalid_argument("calibration: no parameter chosen to fit");
   const ResidualWeights kinds = calibration::UnitWeights(options);
-  const std::size_t per_window = (kinds.body > 0.0 ? 3 : 0) + (kinds.wheel > 0.0 ? 8 : 0);
-  if (per_window * windows.size() < 2 * fitted.size()) {
-    const std::size_t least = (2 * fitted.size() + per_window - 1) / per_window;
+  std::size_t residuals = 0;
+  for (const MotionWindow& w : windows) {
+    if (calibration::HasBodyBlock(kinds, w)) residuals += 3;
+    for (std::size_t i = 0; i < kNumWheels; ++i)
+      if (calibration::WheelBlockWeight(kinds, w, i) > 0.0) residuals += w.coasting[i] ? 1 : 2;
+  }
+  if (residuals < 2 * fitted.size()) {
+    const double per_window =
+        windows.empty() ? 0.0 : static_cast<double>(residuals) / windows.size();
+    const auto least =
+        static_cast<std::size_t>(std::ceil(2.0 * fitted.size() / std::max(per_window, 1.0)));
     char message[300];
     std::snprintf(message, sizeof message,
-                  "%s: %zu windows of %.2f s give %zu residuals, too few for %zu parameters "
-                  "(at least %zu windows, i.e. %.1f s of logged motion)",
-                  sources.c_str(), windows.size(), options.window_s, per_window * windows.size(),
-                  fitted.size(), least, options.window_s * static_cast<double>(least));
+                  "%s: %zu windows of %.2f s give %zu residuals of --residual %s, too few for %zu "
+                  "parameters (at least %zu windows, i.e. %.1f s of logged motion)",
+                  sources.c_str(), windows.size(), options.window_s, residuals,
+                  std::string(ToString(options.residual)).c_str(), fitted.size(), least,
+                  options.window_s * static_cast<double>(least));
     throw std::invalid_argument(message);
   }
   return fitted;
@@ -304,6 +331,35 @@ void RequireMotion(const std::vector<MotionWindow>& windows, const std::string& 
                   moved_m, turned_rad);
     throw std::invalid_argument(sources + message);
   }
+}
+
+// The report's per-window errors, the fit-quality check and (K7) compare the motion of windows
+// in which all four wheels drive: a log of coasting wheels alone is refused, naming it.
+void RequireDrivenWindows(const std::vector<MotionWindow>& windows, const std::string& sources) {
+  if (std::any_of(windows.begin(), windows.end(),
+                  [](const MotionWindow& w) { return w.AllDriven(); }))
+    return;
+  throw std::invalid_argument(sources +
+                              ": a wheel coasts in every window; the fit's report and (K7) need "
+                              "windows in which all four wheels drive (log some driving too, e.g. "
+                              "serl log --excitation sweep)");
+}
+
+// kAuto made concrete: the coasting tracks where the logs have them (on a robot that slips, the
+// driven wheels' residuals are biased towards the start file: a wheel pointing against the
+// others slides and the body follows them), else both (K7) and (K9). kCoast needs them.
+CalibrationResidual ResolvedResidual(CalibrationResidual asked,
+                                     const std::vector<MotionWindow>& windows,
+                                     const std::string& sources) {
+  const bool coasting = std::any_of(windows.begin(), windows.end(),
+                                    [](const MotionWindow& w) { return !w.AllDriven(); });
+  if (asked == CalibrationResidual::kAuto)
+    return coasting ? CalibrationResidual::kCoast : CalibrationResidual::kBoth;
+  if (asked == CalibrationResidual::kCoast && !coasting)
+    throw std::invalid_argument(sources +
+                                ": no wheel coasts in the logs; --residual coast needs wheels "
+                                "logged while coasting (serl log --excitation trail)");
+  return asked;
 }
 
 // One calibration's problem and estimate, carried through its steps (Fit, PruneUnexcited).
@@ -419,6 +475,8 @@ void ReportResult(const Calibration& c, const RobotParams& start_robot,
   report->windows = WindowErrors(c.windows, c.options, c.start, c.theta);
   report->before = Rms(report->windows, false);
   report->after = Rms(report->windows, true);
+  report->coasting_before_m = CoastingRms(c.windows, c.options, c.start);
+  report->coasting_after_m = CoastingRms(c.windows, c.options, c.theta);
   report->solver_summary = c.summary.BriefReport();
 }
 
@@ -432,12 +490,29 @@ void JudgeFit(const std::vector<MotionLog>& logs, const std::string& sources,
   const ResidualRms noise = calibration::NoiseExplainedResidual(report->pose_noise);
   report->explained = {std::max(noise.position_m, kExplainedFloor_m),
                        std::max(noise.heading_rad, kExplainedFloor_rad)};
+  char message[400];
+  if (report->residual == CalibrationResidual::kCoast) {
+    // What was fitted is the coasting tracks: one component, two noisy ends.
+    report->coasting_explained_m =
+        std::max(std::sqrt(2.0) * report->pose_noise.position_m, kExplainedFloor_m);
+    const double ratio = report->coasting_after_m / report->coasting_explained_m;
+    report->explains_logs = ratio <= kUnexplainedFactor;
+    if (report->explains_logs) return;
+    std::snprintf(message, sizeof message,
+                  "the model does not explain %s: after the fit the coasting wheels' tracks are "
+                  "%.2f mm off per window, %.1fx what the logs' pose noise (%.2f mm per reading) "
+                  "explains; a coasting wheel slips, a column is wrong, or the robot file is not "
+                  "this robot's",
+                  sources.c_str(), 1e3 * report->coasting_after_m, ratio,
+                  1e3 * report->pose_noise.position_m);
+    report->warnings.push_back(message);
+    return;
+  }
   const double position_ratio = report->after.position_m / report->explained.position_m;
   const double heading_ratio = report->after.heading_rad / report->explained.heading_rad;
   report->explains_logs =
       position_ratio <= kUnexplainedFactor && heading_ratio <= kUnexplainedFactor;
   if (report->explains_logs) return;
-  char message[400];
   std::snprintf(message, sizeof message,
                 "the model does not explain %s: after the fit %.2f mm and %.2f mrad per window "
                 "remain, %.1fx and %.1fx what the logs' pose noise (%.2f mm, %.2f mrad per "
@@ -457,10 +532,17 @@ CalibrationReport Calibrate(const RobotParams& start, const std::vector<MotionLo
   if (!options.Validate(&error)) throw std::invalid_argument("calibration options: " + error);
   const std::string sources = Sources(logs);
   const std::vector<MotionWindow> windows = calibration::CutWindows(logs, options.window_s);
-  const std::vector<int> fitted = ChosenParameters(options, windows, sources);
   RequireMotion(windows, sources);
+  RequireDrivenWindows(windows, sources);
+  CalibrationOptions resolved = options;
+  resolved.residual = ResolvedResidual(options.residual, windows, sources);
+  const std::vector<int> fitted = ChosenParameters(resolved, windows, sources);
   CalibrationReport report;
-  Calibration c(windows, options, Pack(start));
+  report.residual = resolved.residual;
+  report.window_count = windows.size();
+  for (const MotionWindow& w : windows)
+    report.coasting_tracks += std::count(w.coasting.begin(), w.coasting.end(), true);
+  Calibration c(windows, resolved, Pack(start));
   Fit(c, fitted, &report);
   // A cost that is not finite (a log of absurd values that still parsed) makes Ceres report
   // convergence on nothing; no calibrated file may come of it.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace serl::calibration {
 
@@ -16,19 +17,19 @@ FitProblem::FitProblem(const std::vector<MotionWindow>& windows, const Calibrati
   };
   const double lateral_scale_m = LateralScale(options);
   for (const MotionWindow& w : windows) {
-    if (weights.body > 0.0) {
+    if (HasBodyBlock(weights, w)) {
       problem_.AddResidualBlock(
           new ceres::AutoDiffCostFunction<WindowResidual, 3, kNumParameters>(
               new WindowResidual(w, options.position_scale_m, options.angle_scale_rad)),
           loss(weights.body), theta_);
     }
-    if (weights.wheel > 0.0) {
-      for (std::size_t i = 0; i < kNumWheels; ++i) {
-        problem_.AddResidualBlock(
-            new ceres::AutoDiffCostFunction<WheelTrackResidual, 2, kNumParameters>(
-                new WheelTrackResidual(w, i, options.position_scale_m, lateral_scale_m)),
-            loss(weights.wheel), theta_);
-      }
+    for (std::size_t i = 0; i < kNumWheels; ++i) {
+      const double weight = WheelBlockWeight(weights, w, i);
+      if (weight == 0.0) continue;
+      problem_.AddResidualBlock(
+          new ceres::AutoDiffCostFunction<WheelTrackResidual, 2, kNumParameters>(
+              new WheelTrackResidual(w, i, options.position_scale_m, lateral_scale_m)),
+          loss(weight), theta_);
     }
   }
   if (prior_centre != nullptr) {
@@ -49,9 +50,13 @@ FitProblem::FitProblem(const std::vector<MotionWindow>& windows, const Calibrati
 }
 
 ResidualWeights UnitWeights(const CalibrationOptions& options) {
-  const bool body = options.residual != CalibrationResidual::kWheel;
-  const bool wheel = options.residual != CalibrationResidual::kBody;
-  return {body ? 1.0 : 0.0, wheel ? 1.0 : 0.0};
+  const CalibrationResidual r = options.residual;
+  if (r == CalibrationResidual::kAuto)
+    throw std::logic_error("UnitWeights: resolve CalibrationResidual::kAuto first");
+  const bool body = r == CalibrationResidual::kBody || r == CalibrationResidual::kBoth;
+  const bool wheel = r == CalibrationResidual::kWheel || r == CalibrationResidual::kBoth;
+  return {body ? 1.0 : 0.0, wheel ? 1.0 : 0.0,
+          wheel || r == CalibrationResidual::kCoast ? 1.0 : 0.0};
 }
 
 double FitProblem::Cost() {

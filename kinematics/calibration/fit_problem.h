@@ -25,9 +25,20 @@ struct ParameterBounds {
 // Weights of the two kinds of residual: 1/σ̂², the inverse residual variance of each, so that
 // the residuals have unit variance; 0 leaves that kind out.
 struct ResidualWeights {
-  double body{0.0};   // (K7), a block per window
-  double wheel{0.0};  // (K9), a block per window and wheel
+  double body{0.0};   // (K7), a block per window in which all four wheels drive
+  double wheel{0.0};  // (K9), a block per window and driven wheel
+  double coast{0.0};  // (K9), coasting form: a block per window and coasting wheel
 };
+
+// Which blocks the weights put in: (K7) for windows in which all four wheels drive; (K9) for each
+// wheel, of the coasting or the driven kind, with that kind's weight (0: none).
+inline bool HasBodyBlock(const ResidualWeights& weights, const MotionWindow& window) {
+  return weights.body > 0.0 && window.AllDriven();
+}
+inline double WheelBlockWeight(const ResidualWeights& weights, const MotionWindow& window,
+                               std::size_t wheel) {
+  return window.coasting[wheel] ? weights.coast : weights.wheel;
+}
 
 // (K9)'s scale across a wheel's rolling direction: position noise and sideways slip.
 inline double LateralScale(const CalibrationOptions& options) {

@@ -16,6 +16,10 @@ double MotionWindow::CentreTime() const {
   return 0.5 * (log->samples[begin].t_s + log->samples[end].t_s);
 }
 
+bool MotionWindow::AllDriven() const {
+  return std::none_of(coasting.begin(), coasting.end(), [](bool c) { return c; });
+}
+
 std::vector<MotionWindow> CutWindows(const std::vector<MotionLog>& logs, double window_s) {
   std::vector<MotionWindow> windows;
   for (const MotionLog& log : logs) {
@@ -28,7 +32,12 @@ std::vector<MotionWindow> CutWindows(const std::vector<MotionLog>& logs, double 
         continue;
       }
       if (s[k].t_s - s[begin].t_s >= window_s) {
-        windows.push_back({&log, begin, k, Between(s[begin].pose, s[k].pose)});
+        MotionWindow window{&log, begin, k, Between(s[begin].pose, s[k].pose)};
+        // Row j's commands hold over the period that ends at row j + 1.
+        for (std::size_t j = begin; j < k; ++j)
+          for (std::size_t i = 0; i < kNumWheels; ++i)
+            window.coasting[i] = window.coasting[i] || s[j].commanded[i].coasting;
+        windows.push_back(window);
         begin = k;
       }
     }

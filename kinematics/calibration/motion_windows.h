@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -15,8 +16,12 @@ struct MotionWindow {
   std::size_t begin{0};
   std::size_t end{0};
   Pose2 measured_delta;  // X_{R_begin R_end}: the measured motion in the first row's frame
+  // Wheels whose drive was off in some period of the window (WheelCommand::coasting): they
+  // may slide sideways, and (K3) of all four wheels does not hold.
+  std::array<bool, kNumWheels> coasting{};
 
   double CentreTime() const;
+  bool AllDriven() const;
 };
 
 // A step longer than this (five times the log's median time step) is a gap: the log was

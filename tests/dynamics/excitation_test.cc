@@ -1,9 +1,11 @@
 #include "serl/dynamics/excitation.h"
 
+#include <Eigen/QR>
 #include <catch2/catch.hpp>
 #include <cmath>
 
 #include "serl/dynamics/kinematic_simulator.h"
+#include "serl/kinematics/angle.h"
 
 namespace serl {
 namespace {
@@ -11,7 +13,8 @@ namespace {
 WheelStates AtRest() { return WheelStates{}; }
 
 TEST_CASE("Excitations are named as the log command spells them", "[dynamics][excitation]") {
-  for (Excitation e : {Excitation::kRandom, Excitation::kSweep, Excitation::kIcr}) {
+  for (Excitation e :
+       {Excitation::kRandom, Excitation::kSweep, Excitation::kIcr, Excitation::kTrail}) {
     Excitation parsed = e == Excitation::kRandom ? Excitation::kSweep : Excitation::kRandom;
     REQUIRE(Parse(ToString(e), &parsed));
     CHECK(parsed == e);
@@ -53,6 +56,58 @@ TEST_CASE("The sweep and icr keep the wheels consistent, random disagrees, the s
         b.Commands(5.0, 0.05, AtRest())[0].steer_rad);
   CHECK(a.Commands(5.0, 0.05, AtRest())[0].steer_rad !=
         c.Commands(5.0, 0.05, AtRest())[0].steer_rad);
+}
+
+TEST_CASE("The trail excitation coasts one wheel at a time, 30 degrees off the others' motion",
+          "[dynamics][excitation]") {
+  const RobotParams robot;
+  const SwerveKinematics kinematics(robot);
+  const ExcitationSchedule schedule(Excitation::kTrail, kinematics, 120.0, 1);
+  std::array<int, kNumWheels> coasting_rows{};
+  int left = 0, right = 0;
+  WheelStates measured = AtRest();  // wheels that do what they are told
+  for (int k = 0; k < 2400; ++k) {
+    const WheelStates before = measured;
+    const WheelCommands c = schedule.Commands(0.05 * k, 0.05, measured);
+    for (std::size_t i = 0; i < kNumWheels; ++i)
+      measured[i] = {c[i].steer_rad, c[i].spin_rate_radps};
+    // Held: every wheel at its target (not stopping, steering or speeding up).
+    bool held = true;
+    for (std::size_t i = 0; i < kNumWheels; ++i)
+      held =
+          held && c[i].spin_rate_radps != 0.0 && c[i].spin_rate_radps == before[i].spin_rate_radps;
+    int coasting = -1;
+    for (std::size_t i = 0; i < kNumWheels; ++i) {
+      if (!c[i].coasting) continue;
+      CHECK(coasting == -1);  // one at a time
+      coasting = static_cast<int>(i);
+      ++coasting_rows[i];
+    }
+    if (coasting < 0 || !held) continue;
+    // The twist the three driven wheels agree on (least squares of eq. K1, residual 0) ...
+    Eigen::Matrix<double, 6, 3> A;
+    Eigen::Matrix<double, 6, 1> u;
+    for (std::size_t j = 0, row = 0; j < kNumWheels; ++j) {
+      if (static_cast<int>(j) == coasting) continue;
+      const Eigen::Vector2d& p = robot.wheels[j].position_m;
+      A.block<2, 3>(row, 0) << 1.0, 0.0, -p.y(), 0.0, 1.0, p.x();
+      u.segment<2>(row) = robot.wheels[j].radius_m * c[j].spin_rate_radps *
+                          Eigen::Vector2d(std::cos(c[j].steer_rad), std::sin(c[j].steer_rad));
+      row += 2;
+    }
+    const Eigen::Vector3d t = A.colPivHouseholderQr().solve(u);
+    REQUIRE((A * t - u).norm() < 1e-9);
+    // ... moves the coasting wheel's contact point 30° off its steering (either way round).
+    const Eigen::Vector2d v =
+        kinematics.ContactVelocity({t.x(), t.y(), t.z()}, static_cast<std::size_t>(coasting));
+    const double off = WrapAngle(c[coasting].steer_rad - std::atan2(v.y(), v.x()));
+    const double folded = std::abs(off) > kPi / 2 ? WrapAngle(off + kPi) : off;
+    CHECK(std::abs(folded) == Approx(kPi / 6).margin(1e-6));
+    (folded > 0 ? left : right) += 1;
+  }
+  for (int rows : coasting_rows) CHECK(rows > 300);  // each wheel ~20% of the time
+  CHECK(left > 300);
+  CHECK(right > 300);
 }
 
 TEST_CASE("Excitation changes no wheel's speed by more than 1 m/s² and logs every period",

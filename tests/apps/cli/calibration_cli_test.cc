@@ -78,6 +78,30 @@ TEST_CASE("calibration logs round-trip through their CSV", "[apps][calibration]"
   CHECK(log.samples[29].t_s == Approx(1.45));
   CHECK(log.samples[29].pose.x_m == Approx(0.725));
   CHECK(log.samples[3].measured[2].spin_rate_radps == 5.0);
+  CHECK_FALSE(log.samples[3].commanded[2].coasting);
+  // Coasting flags survive; a log without the flag columns (older, or exported) drives.
+  MotionLog coasting = ForwardLog();
+  coasting.samples[4].commanded[1].coasting = true;
+  WriteFileAtomically(path, MotionLogText(coasting));
+  CHECK(LoadMotionLog(path).samples[4].commanded[1].coasting);
+  CHECK_FALSE(LoadMotionLog(path).samples[5].commanded[1].coasting);
+  std::string without_flags;  // cells 6, 11, 16, 21: the four *_coast_cmd columns
+  {
+    std::istringstream in(MotionLogText(coasting));
+    for (std::string line; std::getline(in, line);) {
+      std::istringstream cells(line);
+      int column = 0;
+      std::string kept;
+      for (std::string cell; std::getline(cells, cell, ','); ++column)
+        if (column < 6 || (column - 6) % 5 != 0) kept += (kept.empty() ? "" : ",") + cell;
+      without_flags += kept + "\n";
+    }
+  }
+  REQUIRE(without_flags.find("coast") == std::string::npos);
+  WriteFileAtomically(path, without_flags);
+  const MotionLog driven = LoadMotionLog(path);
+  CHECK_FALSE(driven.samples[4].commanded[1].coasting);
+  CHECK(driven.samples[4].measured[1].spin_rate_radps == 5.0);
   fs::remove(path);
 }
 
@@ -173,6 +197,8 @@ TEST_CASE("bad column maps are refused naming the option and the entry", "[apps]
                       Catch::Contains("x_m: expected a finite non-zero factor"));
   }
   CHECK(ParseLogColumnMap("", "--columns").sources.empty());
+  CHECK_THROWS_WITH(ParseLogColumnMap("fr_coast_cmd=drive_off*2", "--columns"),
+                    Catch::Contains("fr_coast_cmd is a 0/1 flag and takes no factor"));
   const LogColumnMap map = ParseLogColumnMap("x_m=px*0.001,time_s=t", "--columns");
   CHECK(map.sources.at("x_m").column == "px");
   CHECK(map.sources.at("x_m").factor == 0.001);
@@ -196,9 +222,16 @@ TEST_CASE("bad calibration logs are rejected naming file, line and column", "[ap
   CHECK_THAT(LoadError(Edited(good, 4, 2, "1e300")),
              Catch::Contains("bad_log.csv:4: y_m: expected a finite number of magnitude at most "
                              "100000 m, got '1e300'"));
-  CHECK_THAT(LoadError(Edited(good, 6, 7, "-1e6")),
+  CHECK_THAT(LoadError(Edited(good, 6, 8, "-1e6")),
              Catch::Contains("bad_log.csv:6: fl_spin_radps") && Catch::Contains("10000 rad/s"));
   CHECK_THAT(LoadError(Edited(good, 8, 0, "1e12")), Catch::Contains("bad_log.csv:8: time_s"));
+  // A coasting flag is 0 or 1, nothing that could be half a motor.
+  for (const char* flag : {"2", "0.5", "true", ""}) {
+    CAPTURE(flag);
+    CHECK_THAT(LoadError(Edited(good, 5, 6, flag)),
+               Catch::Contains("bad_log.csv:5: fl_coast_cmd: expected 0 or 1, got '" +
+                               std::string(flag) + "'"));
+  }
   CHECK_THAT(LoadError(Edited(good, 3, 1, "abc")),
              Catch::Contains("bad_log.csv:3: x_m: expected a number, got 'abc'"));
   CHECK_THAT(LoadError(Edited(good, 7, 0, "0.1")),
@@ -268,7 +301,7 @@ TEST_CASE(
        {"calibrated.report.txt", "calibrated.residuals.csv", "calibrated.residuals.png"})
     CHECK(fs::file_size(dir / "cal" / file) > 100);
   CHECK_THAT(ReadFile((dir / "cal" / "calibrated.report.txt").string()),
-             Catch::Contains("wheels.fl.radius_m") && Catch::Contains("residual RMS") &&
+             Catch::Contains("wheels.fl.radius_m") && Catch::Contains("body motion (K7) RMS") &&
                  Catch::Contains("Ceres Solver Report"));
   // The calibrated robot file is a robot file: serl drive takes it.
   CHECK(RunDrive({"--sim", "kinematic", "--twist", "0.3,0,0", "--seconds", "1", "--robot", out}) ==
@@ -320,6 +353,49 @@ TEST_CASE(
   CHECK(RunCalibrate(
             {"--log", log, "--validate", (dir / "missing.csv").string(), "--out", positions}) == 1);
   CHECK_FALSE(fs::exists(positions));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("serl log --excitation trail calibrates an ODE robot that slips from its coasting wheels",
+          "[apps][calibration]") {
+  const fs::path dir = testing::FreshTempDir("calibrate_trail");
+  const std::string mismatch = (dir / "mismatch.yaml").string();
+  WriteFileAtomically(mismatch,
+                      "radius_scale: {rl: 0.97}\nsteer_offset_rad: {fl: -0.04, rr: 0.03}\n"
+                      "pose_noise_m: 0.001\npose_noise_rad: 0.001\n");
+  const std::string log = (dir / "trail.csv").string();
+  REQUIRE(RunLog({"--mismatch", mismatch, "--excitation", "trail", "--out", log}) == 0);
+  CHECK_THAT(ReadFile(log), Catch::Contains("fl_coast_cmd"));
+  const std::string out = (dir / "calibrated.yaml").string();
+  REQUIRE(RunCalibrate({"--log", log, "--strict", "--out", out}) == 0);  // auto: coast
+  const std::string report = ReadFile((dir / "calibrated.report.txt").string());
+  CHECK_THAT(report, Catch::Contains("residual coast") &&
+                         Catch::Contains("coasting wheel tracks") &&
+                         Catch::Contains("the model explains the logs"));
+  const RobotParams calibrated = LoadRobotFile(out);
+  CHECK(calibrated.wheels[0].steer_offset_rad == Approx(-0.04).margin(0.0087));
+  CHECK(calibrated.wheels[3].steer_offset_rad == Approx(0.03).margin(0.0087));
+  CHECK(calibrated.wheels[2].radius_m == Approx(0.097).epsilon(0.01));
+
+  // A held-out drive with the calibrated file's commands on the same robot: odometry from the
+  // calibrated file follows it, the nominal file's does not.
+  const std::string held_out = (dir / "held_out.csv").string();
+  REQUIRE(RunLog({"--robot", out, "--plant-robot", DataPath("robots/default.yaml"), "--mismatch",
+                  mismatch, "--seconds", "60", "--seed", "2", "--out", held_out}) == 0);
+  const MotionLog validation = LoadMotionLog(held_out);
+  const OdometryDrift before = DriftOf(LoadRobotFile(DataPath("robots/default.yaml")), validation);
+  const OdometryDrift after = DriftOf(calibrated, validation);
+  CHECK(after.final_m < before.final_m / 3.0);
+  CHECK(after.rms_m < before.rms_m / 3.0);
+
+  // Odometry cannot model a coasting wheel: a trail log is no validation log, and nothing is
+  // written.
+  const std::string refused = (dir / "refused.yaml").string();
+  CHECK(RunCalibrate({"--log", log, "--validate", log, "--out", refused}) == 1);
+  CHECK_FALSE(fs::exists(refused));
+  // Nor can (K7) be asked to fit coasting wheels' logs alone, or coast a log without them.
+  CHECK(RunCalibrate({"--log", held_out, "--residual", "coast", "--out", refused}) == 1);
+  CHECK_FALSE(fs::exists(refused));
   fs::remove_all(dir);
 }
 

@@ -27,6 +27,13 @@ enum class Excitation {
   // either side, crabs at 8 angles; each held 3 s. Every wheel's track then turns about many
   // points, which is what (K9) sees the wheel positions in.
   kIcr,
+  // Each wheel in turn trails: its drive motor off (it coasts), steered 30° to either side of
+  // its contact point's motion, while the other three drive crabs along x and y and a rotation;
+  // after each wheel, an arc on all four; each held 3 s. A robot that slips hides a wheel
+  // pointing against the others (the body follows the three); a coasting wheel's encoder
+  // measures its true direction even while it slides (kinematics/README.md K9). Scrubs the
+  // trailing wheel sideways at half its speed.
+  kTrail,
 };
 
 std::string_view ToString(Excitation excitation);
@@ -47,6 +54,7 @@ class ExcitationSchedule {
   struct Segment {
     double end_s;
     std::array<Eigen::Vector2d, kNumWheels> contact_velocity;  // u_i, body frame
+    std::array<bool, kNumWheels> coasting{};                   // drive motor off
   };
   RobotParams robot_;
   std::vector<Segment> segments_;

@@ -17,14 +17,17 @@ struct CalibrationFit {
 };
 
 // What the fit compares with the pose log (kinematics/README.md): the body's motion predicted by
-// forward kinematics from all four wheels (K7), each wheel's own track (K9), or both.
-enum class CalibrationResidual { kBody, kWheel, kBoth };
+// forward kinematics from all four wheels (K7), each wheel's own track (K9), or both; or only
+// the tracks of wheels while they coast (K9's coasting form: on a robot that slips, the one
+// residual that a wrong robot file does not bias). kAuto: kCoast where the logs hold coasting
+// wheels (the trail excitation), else kBoth.
+enum class CalibrationResidual { kBody, kWheel, kBoth, kCoast, kAuto };
 
 // kinematics/README.md eqs. (K7), (K9). Residuals are scaled so that position_scale_m of position
 // and angle_scale_rad of heading weigh the same; the Huber threshold is in those units.
 struct CalibrationOptions {
   CalibrationFit fit;
-  CalibrationResidual residual{CalibrationResidual::kBoth};
+  CalibrationResidual residual{CalibrationResidual::kAuto};
   double window_s{1.0};           // measured and predicted motion compared over windows this long
   double position_scale_m{0.01};  // 1 cm ...
   double angle_scale_rad{0.01};   // ... weighs as much as 0.01 rad
@@ -84,6 +87,9 @@ struct WindowError {
 };
 
 struct CalibrationReport {
+  CalibrationResidual residual{CalibrationResidual::kBoth};  // the one used (kAuto resolved)
+  std::size_t window_count{0};
+  std::size_t coasting_tracks{0};  // (window, wheel) pairs in which the wheel coasts
   RobotParams calibrated;
   std::vector<CalibratedParameter> parameters;  // the 16 wheel parameters, robot-file order
   ResidualRms before, after;
@@ -98,7 +104,11 @@ struct CalibrationReport {
   int determined_combinations{0};
   int fitted_combinations{0};
   std::vector<std::string> warnings;
-  std::vector<WindowError> windows;
+  std::vector<WindowError> windows;  // (K7), windows in which all four wheels drive
+  // RMS of the coasting tracks' error (K9, coasting form) per window, before and after; with
+  // kCoast the fit quality is judged on it, against what the pose noise explains (√2 σ: two
+  // noisy ends).
+  double coasting_before_m{0.0}, coasting_after_m{0.0}, coasting_explained_m{0.0};
 };
 
 // A fit whose residual exceeds what the logs' noise explains by more than this does not explain

@@ -17,6 +17,8 @@ struct OdometryDrift {
   std::vector<Pose2> path;              // the odometry's pose at every row
 };
 
+// Throws std::invalid_argument, naming the log and the time, if a wheel coasts in it: (K3) of
+// four driven wheels does not describe a coasting one.
 OdometryDrift DriftOf(const RobotParams& robot, const MotionLog& log);
 
 }  // namespace serl
