@@ -351,8 +351,9 @@ void RequireDrivenWindows(const std::vector<MotionWindow>& windows, const std::s
 CalibrationResidual ResolvedResidual(CalibrationResidual asked,
                                      const std::vector<MotionWindow>& windows,
                                      const std::string& sources) {
-  const bool coasting = std::any_of(windows.begin(), windows.end(),
-                                    [](const MotionWindow& w) { return !w.AllDriven(); });
+  const bool coasting = std::any_of(windows.begin(), windows.end(), [](const MotionWindow& w) {
+    return std::find(w.coasting.begin(), w.coasting.end(), true) != w.coasting.end();
+  });
   if (asked == CalibrationResidual::kAuto)
     return coasting ? CalibrationResidual::kCoast : CalibrationResidual::kBoth;
   if (asked == CalibrationResidual::kCoast && !coasting)

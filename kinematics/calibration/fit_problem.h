@@ -37,6 +37,7 @@ inline bool HasBodyBlock(const ResidualWeights& weights, const MotionWindow& win
 }
 inline double WheelBlockWeight(const ResidualWeights& weights, const MotionWindow& window,
                                std::size_t wheel) {
+  if (window.partly_coasting[wheel]) return 0.0;
   return window.coasting[wheel] ? weights.coast : weights.wheel;
 }
 

@@ -17,7 +17,9 @@ double MotionWindow::CentreTime() const {
 }
 
 bool MotionWindow::AllDriven() const {
-  return std::none_of(coasting.begin(), coasting.end(), [](bool c) { return c; });
+  for (std::size_t i = 0; i < kNumWheels; ++i)
+    if (coasting[i] || partly_coasting[i]) return false;
+  return true;
 }
 
 std::vector<MotionWindow> CutWindows(const std::vector<MotionLog>& logs, double window_s) {
@@ -34,9 +36,12 @@ std::vector<MotionWindow> CutWindows(const std::vector<MotionLog>& logs, double 
       if (s[k].t_s - s[begin].t_s >= window_s) {
         MotionWindow window{&log, begin, k, Between(s[begin].pose, s[k].pose)};
         // Row j's commands hold over the period that ends at row j + 1.
-        for (std::size_t j = begin; j < k; ++j)
-          for (std::size_t i = 0; i < kNumWheels; ++i)
-            window.coasting[i] = window.coasting[i] || s[j].commanded[i].coasting;
+        for (std::size_t i = 0; i < kNumWheels; ++i) {
+          std::size_t periods = 0;
+          for (std::size_t j = begin; j < k; ++j) periods += s[j].commanded[i].coasting ? 1 : 0;
+          window.coasting[i] = periods == k - begin;
+          window.partly_coasting[i] = periods > 0 && periods < k - begin;
+        }
         windows.push_back(window);
         begin = k;
       }

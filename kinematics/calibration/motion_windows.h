@@ -16,9 +16,11 @@ struct MotionWindow {
   std::size_t begin{0};
   std::size_t end{0};
   Pose2 measured_delta;  // X_{R_begin R_end}: the measured motion in the first row's frame
-  // Wheels whose drive was off in some period of the window (WheelCommand::coasting): they
-  // may slide sideways, and (K3) of all four wheels does not hold.
+  // Wheels whose drive was off (WheelCommand::coasting) in every period of the window: they may
+  // slide sideways, and (K3) of all four wheels does not hold; and wheels that coasted in some
+  // periods only, which neither form of (K9) describes.
   std::array<bool, kNumWheels> coasting{};
+  std::array<bool, kNumWheels> partly_coasting{};
 
   double CentreTime() const;
   bool AllDriven() const;

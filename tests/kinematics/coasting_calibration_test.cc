@@ -144,6 +144,14 @@ TEST_CASE("on the ODE robot, which slips, coasting wheels find radii to 1% and o
     CHECK(e.radius < 0.01);
     CHECK(e.offset_rad < 0.5 * kDeg);
     CHECK(e.sigmas < 3.0);
+    // Windows that do not line up with the trail's segments: a wheel that coasts in part of a
+    // window only (its driven part may slip) is left out of that window.
+    CalibrationOptions unaligned;
+    unaligned.window_s = 0.7;
+    const Errors u = ErrorsOf(Calibrate(c.file, {log}, unaligned), TrueRobot(c.file, c.mismatch));
+    CHECK(u.radius < 0.01);
+    CHECK(u.offset_rad < 0.5 * kDeg);
+    CHECK(u.sigmas < 3.0);
     // Every wheel's drive slips or slides in this log: the driven wheels' tracks (both) are
     // biased towards the start file, which is why auto fits the coasting ones alone.
     CalibrationOptions both;
