@@ -20,10 +20,10 @@ namespace fs = std::filesystem;
 
 constexpr char kUsage[] =
     "usage: serl calibrate --log FILE [--log FILE ...] [--robot FILE] --out CALIBRATED.yaml\n"
-    "                      [--fit radius,position,steer_offset] [--residual "
-    "auto|coast|wheel|body|both]\n"
-    "                      [--lateral-slip M] [--global] [--window S] [--validate LOG]\n"
-    "                      [--strict] [--columns serl=theirs[*factor],...]\n"
+    "                      [--fit radius,position,steer_offset]\n"
+    "                      [--residual auto|coast|wheel|body|both] [--lateral-slip M]\n"
+    "                      [--global] [--window S] [--validate LOG] [--strict]\n"
+    "                      [--columns serl=theirs[*factor],...]\n"
     "Fits the wheel radii, positions and steering offsets of the robot file to the logs\n"
     "with Ceres: each wheel's track against the pose log (wheel, kinematics/README.md K9),\n"
     "the body's motion from all four wheels (body, K7), both, or only the tracks of wheels\n"
