@@ -22,7 +22,7 @@ struct ParameterBounds {
   ParameterVector upper;
 };
 
-// Weights of the two kinds of residual: 1/σ̂², the inverse residual variance of each, so that
+// Weights of the three kinds of residual: 1/σ̂², the inverse residual variance of each, so that
 // the residuals have unit variance; 0 leaves that kind out.
 struct ResidualWeights {
   double body{0.0};   // (K7), a block per window in which all four wheels drive
