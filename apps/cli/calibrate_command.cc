@@ -117,10 +117,18 @@ int RunCalibrate(const CommandArgs& args) {
     RenderWithGnuplot(stem + ".residuals.gp",
                       ResidualPlotScript(stem + ".residuals.csv", stem + ".residuals.png"),
                       stem + ".gnuplot.log");
+    std::string coasting_figure;
+    if (!report.coasting_tracks.empty()) {
+      WriteFileAtomically(stem + ".coasting.csv", CoastingCsv(report));
+      RenderWithGnuplot(stem + ".coasting.gp",
+                        CoastingPlotScript(stem + ".coasting.csv", stem + ".coasting.png"),
+                        stem + ".gnuplot.log");
+      coasting_figure = ", coasting wheels: " + stem + ".coasting.png";
+    }
     std::printf(
         "%s\ncalibrated robot file: %s\nreport: %s.report.txt, residuals: "
-        "%s.residuals.png\n",
-        text.c_str(), out.c_str(), stem.c_str(), stem.c_str());
+        "%s.residuals.png%s\n",
+        text.c_str(), out.c_str(), stem.c_str(), stem.c_str(), coasting_figure.c_str());
     return 0;
   });
 }

@@ -45,7 +45,7 @@ std::string CalibrationReportText(const CalibrationReport& report, const std::st
   std::snprintf(line, sizeof line,
                 "\n%zu windows (%zu with all four wheels driving, %zu coasting wheel tracks); "
                 "residual %s; fit in %.2f s\n\n",
-                report.window_count, report.windows.size(), report.coasting_tracks,
+                report.window_count, report.windows.size(), report.coasting_tracks.size(),
                 std::string(ToString(report.residual)).c_str(), fit_seconds);
   out << line;
   std::snprintf(line, sizeof line, "%-26s %11s %11s %10s %6s\n", "parameter", "start", "calibrated",
@@ -69,7 +69,7 @@ std::string CalibrationReportText(const CalibrationReport& report, const std::st
                 1e3 * report.before.heading_rad, 1e3 * report.after.heading_rad,
                 report.determined_combinations, report.fitted_combinations);
   out << line;
-  if (report.coasting_tracks > 0) {
+  if (!report.coasting_tracks.empty()) {
     std::snprintf(
         line, sizeof line,
         "coasting wheels' tracks (K9, coasting form): RMS %.2f mm -> %.2f mm per window\n",
@@ -98,19 +98,35 @@ std::string CalibrationReportText(const CalibrationReport& report, const std::st
   return out.str();
 }
 
+namespace {
+
+// The plots' time axis: each log's times run on from where the one before ended, so that
+// several logs sit side by side.
+class PlotClock {
+ public:
+  double At(const std::string& source, double t_s) {
+    if (source != source_) {
+      offset_ = last_;
+      source_ = source;
+    }
+    last_ = offset_ + t_s;
+    return last_;
+  }
+
+ private:
+  std::string source_;
+  double offset_{0.0}, last_{0.0};
+};
+
+}  // namespace
+
 std::string ResidualCsv(const CalibrationReport& report) {
   std::string text = "source,t_s,t_plot_s,before_m,before_rad,after_m,after_rad\n";
-  double offset = 0.0, last = 0.0;
-  std::string source;
+  PlotClock clock;
   char line[512];
   for (const WindowError& e : report.windows) {
-    if (e.source != source) {
-      offset = last;
-      source = e.source;
-    }
-    last = offset + e.t_s;
     std::snprintf(line, sizeof line, "%s,%.4f,%.4f,%.6g,%.6g,%.6g,%.6g\n", e.source.c_str(), e.t_s,
-                  offset + e.t_s, e.before_m, e.before_rad, e.after_m, e.after_rad);
+                  clock.At(e.source, e.t_s), e.before_m, e.before_rad, e.after_m, e.after_rad);
     text += line;
   }
   return text;
@@ -141,6 +157,37 @@ std::string ResidualPlotScript(const std::string& csv_path, const std::string& p
      << "title 'before (start robot file)', " << data
      << " using 3:($7*1000) every ::1 with points pt 7 ps 0.6 lc rgb '#d62728' title 'after'\n"
      << "unset multiplot\n";
+  return gp.str();
+}
+
+std::string CoastingCsv(const CalibrationReport& report) {
+  std::string text = "source,t_s,t_plot_s,wheel,before_m,after_m\n";
+  PlotClock clock;
+  char line[512];
+  for (const CoastingTrackError& e : report.coasting_tracks) {
+    std::snprintf(line, sizeof line, "%s,%.4f,%.4f,%s,%.6g,%.6g\n", e.source.c_str(), e.t_s,
+                  clock.At(e.source, e.t_s), std::string(kWheelNames[e.wheel]).c_str(), e.before_m,
+                  e.after_m);
+    text += line;
+  }
+  return text;
+}
+
+std::string CoastingPlotScript(const std::string& csv_path, const std::string& png_path) {
+  const std::string data = GnuplotQuoted(csv_path);
+  std::ostringstream gp;
+  gp << CsvPlotPreamble(png_path, 1200, 500) << "set key below horizontal\n"
+     << "set title 'coasting wheels: error along the wheel per window (eq. K9, coasting form)'\n"
+     << "set ylabel 'error along the wheel (mm)'\nset xlabel 'time (s)'\n"
+     << "plot " << data << " using 3:($5*1000) every ::1 with impulses lw 2 lc rgb '#bbbbbb' "
+     << "title 'before (start robot file)'";
+  constexpr const char* kColours[kNumWheels] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728"};
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    gp << ", " << data << " using 3:(strcol(4) eq '" << kWheelNames[i]
+       << "' ? $6*1000 : 1/0) every ::1 with points pt 7 ps 0.6 lc rgb '" << kColours[i]
+       << "' title 'after, " << kWheelNames[i] << "'";
+  }
+  gp << "\n";
   return gp.str();
 }
 

@@ -188,12 +188,33 @@ ResidualWeights NoiseWeights(const std::vector<MotionWindow>& windows,
           weight(sums.coast, sums.coast_count)};
 }
 
-// RMS of the coasting tracks' error (m per window) at θ.
-double CoastingRms(const std::vector<MotionWindow>& windows, const CalibrationOptions& options,
-                   const ParameterVector& theta) {
-  const ResidualSums sums = SumSquares(windows, options, {0.0, 0.0, 1.0}, theta);
-  if (sums.coast_count == 0.0) return 0.0;
-  return std::sqrt(sums.coast / sums.coast_count) * options.position_scale_m;
+// Each coasting track's error (m) with the start and the calibrated parameters.
+std::vector<CoastingTrackError> CoastingErrors(const std::vector<MotionWindow>& windows,
+                                               const CalibrationOptions& options,
+                                               const ParameterVector& before,
+                                               const ParameterVector& after) {
+  const ResidualWeights coasting_only{0.0, 0.0, 1.0};
+  const double lateral_scale_m = calibration::LateralScale(options);
+  std::vector<CoastingTrackError> errors;
+  for (const MotionWindow& w : windows) {
+    for (std::size_t i = 0; i < kNumWheels; ++i) {
+      if (!w.coasting[i] || calibration::WheelBlockWeight(coasting_only, w, i) == 0.0) continue;
+      const WheelTrackResidual residual(w, i, options.position_scale_m, lateral_scale_m);
+      double rb[2], ra[2];
+      residual(before.data(), rb);
+      residual(after.data(), ra);
+      errors.push_back({w.log->source, w.CentreTime(), i, rb[0] * options.position_scale_m,
+                        ra[0] * options.position_scale_m});
+    }
+  }
+  return errors;
+}
+
+double CoastingRms(const std::vector<CoastingTrackError>& errors, bool after) {
+  if (errors.empty()) return 0.0;
+  double sum = 0.0;
+  for (const CoastingTrackError& e : errors) sum += std::pow(after ? e.after_m : e.before_m, 2);
+  return std::sqrt(sum / static_cast<double>(errors.size()));
 }
 
 // The posterior of a weighted problem over `free`: 1σ of each parameter, the share of its prior
@@ -476,8 +497,9 @@ void ReportResult(const Calibration& c, const RobotParams& start_robot,
   report->windows = WindowErrors(c.windows, c.options, c.start, c.theta);
   report->before = Rms(report->windows, false);
   report->after = Rms(report->windows, true);
-  report->coasting_before_m = CoastingRms(c.windows, c.options, c.start);
-  report->coasting_after_m = CoastingRms(c.windows, c.options, c.theta);
+  report->coasting_tracks = CoastingErrors(c.windows, c.options, c.start, c.theta);
+  report->coasting_before_m = CoastingRms(report->coasting_tracks, false);
+  report->coasting_after_m = CoastingRms(report->coasting_tracks, true);
   report->solver_summary = c.summary.BriefReport();
 }
 
@@ -541,8 +563,6 @@ CalibrationReport Calibrate(const RobotParams& start, const std::vector<MotionLo
   CalibrationReport report;
   report.residual = resolved.residual;
   report.window_count = windows.size();
-  for (const MotionWindow& w : windows)
-    report.coasting_tracks += std::count(w.coasting.begin(), w.coasting.end(), true);
   Calibration c(windows, resolved, Pack(start));
   Fit(c, fitted, &report);
   // A cost that is not finite (a log of absurd values that still parsed) makes Ceres report

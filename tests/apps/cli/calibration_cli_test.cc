@@ -372,6 +372,10 @@ TEST_CASE("serl log --excitation trail calibrates an ODE robot that slips from i
   CHECK_THAT(report, Catch::Contains("residual coast") &&
                          Catch::Contains("coasting wheel tracks") &&
                          Catch::Contains("the model explains the logs"));
+  CHECK_THAT(
+      ReadFile((dir / "calibrated.coasting.csv").string()),
+      Catch::StartsWith("source,t_s,t_plot_s,wheel,before_m,after_m\n") && Catch::Contains(",rr,"));
+  CHECK(fs::file_size(dir / "calibrated.coasting.png") > 1000);
   const RobotParams calibrated = LoadRobotFile(out);
   CHECK(calibrated.wheels[0].steer_offset_rad == Approx(-0.04).margin(0.0087));
   CHECK(calibrated.wheels[3].steer_offset_rad == Approx(0.03).margin(0.0087));

@@ -86,10 +86,17 @@ struct WindowError {
   double after_m{0.0}, after_rad{0.0};
 };
 
+// One coasting wheel's track over one window (K9, coasting form): its error along the wheel.
+struct CoastingTrackError {
+  std::string source;
+  double t_s{0.0};  // window centre
+  std::size_t wheel{0};
+  double before_m{0.0}, after_m{0.0};
+};
+
 struct CalibrationReport {
   CalibrationResidual residual{CalibrationResidual::kBoth};  // the one used (kAuto resolved)
   std::size_t window_count{0};
-  std::size_t coasting_tracks{0};  // (window, wheel) pairs in which the wheel coasts
   RobotParams calibrated;
   std::vector<CalibratedParameter> parameters;  // the 16 wheel parameters, robot-file order
   ResidualRms before, after;
@@ -105,9 +112,10 @@ struct CalibrationReport {
   int fitted_combinations{0};
   std::vector<std::string> warnings;
   std::vector<WindowError> windows;  // (K7), windows in which all four wheels drive
-  // RMS of the coasting tracks' error (K9, coasting form) per window, before and after; with
-  // kCoast the fit quality is judged on it, against what the pose noise explains (√2 σ: two
-  // noisy ends).
+  // Every (window, wheel) in which the wheel coasts throughout, and the RMS of their errors
+  // before and after; with kCoast the fit quality is judged on it, against what the pose noise
+  // explains (√2 σ: two noisy ends).
+  std::vector<CoastingTrackError> coasting_tracks;
   double coasting_before_m{0.0}, coasting_after_m{0.0}, coasting_explained_m{0.0};
 };
 

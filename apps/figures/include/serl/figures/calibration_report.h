@@ -25,6 +25,13 @@ std::string ResidualCsv(const CalibrationReport& report);
 // `png_path`: position error (mm) above, heading error (mrad) below.
 std::string ResidualPlotScript(const std::string& csv_path, const std::string& png_path);
 
+// Per coasting track (K9, coasting form): source,t_s,t_plot_s,wheel,before_m,after_m.
+std::string CoastingCsv(const CalibrationReport& report);
+
+// A gnuplot script drawing the coasting tracks' errors of `csv_path` before and after over time
+// (mm, one colour per wheel after the fit) into `png_path`.
+std::string CoastingPlotScript(const std::string& csv_path, const std::string& png_path);
+
 // What calibration bought, the report's first lines: odometry drift over the held-out log
 // `held_out` with the start robot file and with the calibrated one (final and RMS).
 std::string ValidationText(const MotionLog& held_out, const OdometryDrift& start,
