@@ -193,12 +193,11 @@ std::vector<CoastingTrackError> CoastingErrors(const std::vector<MotionWindow>& 
                                                const CalibrationOptions& options,
                                                const ParameterVector& before,
                                                const ParameterVector& after) {
-  const ResidualWeights coasting_only{0.0, 0.0, 1.0};
   const double lateral_scale_m = calibration::LateralScale(options);
   std::vector<CoastingTrackError> errors;
   for (const MotionWindow& w : windows) {
     for (std::size_t i = 0; i < kNumWheels; ++i) {
-      if (!w.coasting[i] || calibration::WheelBlockWeight(coasting_only, w, i) == 0.0) continue;
+      if (!w.coasting[i]) continue;
       const WheelTrackResidual residual(w, i, options.position_scale_m, lateral_scale_m);
       double rb[2], ra[2];
       residual(before.data(), rb);
