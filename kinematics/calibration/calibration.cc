@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -18,6 +19,7 @@
 namespace serl {
 namespace {
 
+using calibration::BlockKind;
 using calibration::FitProblem;
 using calibration::kNumParameters;
 using calibration::kParametersPerWheel;
@@ -136,38 +138,31 @@ std::string Sources(const std::vector<MotionLog>& logs) {
   return names;
 }
 
-// Σ‖r‖² and the number of residuals of each kind that `weights` uses.
+// Σ‖r‖² and the number of informative residuals of each kind (BlockKind) that `weights` uses.
 struct ResidualSums {
-  double body{0.0}, wheel{0.0}, coast{0.0};
-  double body_count{0.0}, wheel_count{0.0}, coast_count{0.0};
+  std::array<double, 3> sum{}, count{};
 
-  double Count() const { return body_count + wheel_count + coast_count; }
+  double Count() const { return count[0] + count[1] + count[2]; }
 };
 
 ResidualSums SumSquares(const std::vector<MotionWindow>& windows, const CalibrationOptions& options,
                         const ResidualWeights& weights, const ParameterVector& theta) {
   ResidualSums sums;
   const double lateral_scale_m = calibration::LateralScale(options);
-  for (const MotionWindow& w : windows) {
-    if (calibration::HasBodyBlock(weights, w)) {
-      double r[3];
-      WindowResidual(w, options.position_scale_m, options.angle_scale_rad)(theta.data(), r);
-      sums.body += r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-      sums.body_count += 3.0;
-    }
-    for (std::size_t i = 0; i < kNumWheels; ++i) {
-      if (calibration::WheelBlockWeight(weights, w, i) == 0.0) continue;
-      double r[2];
-      WheelTrackResidual(w, i, options.position_scale_m, lateral_scale_m)(theta.data(), r);
-      if (w.coasting[i]) {
-        sums.coast += r[0] * r[0];
-        sums.coast_count += 1.0;
-      } else {
-        sums.wheel += r[0] * r[0] + r[1] * r[1];
-        sums.wheel_count += 2.0;
-      }
-    }
-  }
+  calibration::ForEachBlock(
+      windows, weights, [&](BlockKind kind, const MotionWindow& w, std::size_t wheel, double) {
+        double r[3];
+        if (kind == BlockKind::kBody)
+          WindowResidual(w, options.position_scale_m, options.angle_scale_rad)(theta.data(), r);
+        else
+          WheelTrackResidual(w, wheel, options.position_scale_m, lateral_scale_m)(theta.data(), r);
+        const int n = calibration::InformativeResiduals(kind);
+        const auto k = static_cast<std::size_t>(kind);
+        double squared = 0.0;  // the block's ‖r‖² first, then the kind's sum
+        for (int j = 0; j < n; ++j) squared += r[j] * r[j];
+        sums.sum[k] += squared;
+        sums.count[k] += n;
+      });
   return sums;
 }
 
@@ -184,8 +179,11 @@ ResidualWeights NoiseWeights(const std::vector<MotionWindow>& windows,
     const double dof = std::max(1.0, count - static_cast<double>(free_count) * count / total);
     return 1.0 / std::max(kMinResidualVariance, sum / dof);
   };
-  return {weight(sums.body, sums.body_count), weight(sums.wheel, sums.wheel_count),
-          weight(sums.coast, sums.coast_count)};
+  auto of = [&](BlockKind kind) {
+    const auto k = static_cast<std::size_t>(kind);
+    return weight(sums.sum[k], sums.count[k]);
+  };
+  return {of(BlockKind::kBody), of(BlockKind::kWheel), of(BlockKind::kCoast)};
 }
 
 // Each coasting track's error (m) with the start and the calibrated parameters.
@@ -195,17 +193,15 @@ std::vector<CoastingTrackError> CoastingErrors(const std::vector<MotionWindow>& 
                                                const ParameterVector& after) {
   const double lateral_scale_m = calibration::LateralScale(options);
   std::vector<CoastingTrackError> errors;
-  for (const MotionWindow& w : windows) {
-    for (std::size_t i = 0; i < kNumWheels; ++i) {
-      if (!w.coasting[i]) continue;
-      const WheelTrackResidual residual(w, i, options.position_scale_m, lateral_scale_m);
-      double rb[2], ra[2];
-      residual(before.data(), rb);
-      residual(after.data(), ra);
-      errors.push_back({w.log->source, w.CentreTime(), i, rb[0] * options.position_scale_m,
-                        ra[0] * options.position_scale_m});
-    }
-  }
+  calibration::ForEachBlock(
+      windows, {0.0, 0.0, 1.0}, [&](BlockKind, const MotionWindow& w, std::size_t wheel, double) {
+        const WheelTrackResidual residual(w, wheel, options.position_scale_m, lateral_scale_m);
+        double rb[2], ra[2];
+        residual(before.data(), rb);
+        residual(after.data(), ra);
+        errors.push_back({w.log->source, w.CentreTime(), wheel, rb[0] * options.position_scale_m,
+                          ra[0] * options.position_scale_m});
+      });
   return errors;
 }
 
@@ -313,11 +309,10 @@ std::vector<int> ChosenParameters(const CalibrationOptions& options,
   if (fitted.empty()) throw std::invalid_argument("calibration: no parameter chosen to fit");
   const ResidualWeights kinds = calibration::UnitWeights(options);
   std::size_t residuals = 0;
-  for (const MotionWindow& w : windows) {
-    if (calibration::HasBodyBlock(kinds, w)) residuals += 3;
-    for (std::size_t i = 0; i < kNumWheels; ++i)
-      if (calibration::WheelBlockWeight(kinds, w, i) > 0.0) residuals += w.coasting[i] ? 1 : 2;
-  }
+  calibration::ForEachBlock(windows, kinds,
+                            [&](BlockKind kind, const MotionWindow&, std::size_t, double) {
+                              residuals += calibration::InformativeResiduals(kind);
+                            });
   if (residuals < 2 * fitted.size()) {
     const double per_window =
         windows.empty() ? 0.0 : static_cast<double>(residuals) / windows.size();
@@ -512,38 +507,33 @@ void JudgeFit(const std::vector<MotionLog>& logs, const std::string& sources,
   const ResidualRms noise = calibration::NoiseExplainedResidual(report->pose_noise);
   report->explained = {std::max(noise.position_m, kExplainedFloor_m),
                        std::max(noise.heading_rad, kExplainedFloor_rad)};
-  char message[400];
+  char remains[300];  // what the fit left and what the logs' noise explains of it
   if (report->residual == CalibrationResidual::kCoast) {
     // What was fitted is the coasting tracks: one component, two noisy ends.
     report->coasting_explained_m =
         std::max(std::sqrt(2.0) * report->pose_noise.position_m, kExplainedFloor_m);
     const double ratio = report->coasting_after_m / report->coasting_explained_m;
     report->explains_logs = ratio <= kUnexplainedFactor;
-    if (report->explains_logs) return;
-    std::snprintf(message, sizeof message,
-                  "the model does not explain %s: after the fit the coasting wheels' tracks are "
-                  "%.2f mm off per window, %.1fx what the logs' pose noise (%.2f mm per reading) "
-                  "explains; a coasting wheel slips, a column is wrong, or the robot file is not "
-                  "this robot's",
-                  sources.c_str(), 1e3 * report->coasting_after_m, ratio,
-                  1e3 * report->pose_noise.position_m);
-    report->warnings.push_back(message);
-    return;
+    std::snprintf(remains, sizeof remains,
+                  "the coasting wheels' tracks are %.2f mm off per window, %.1fx what the logs' "
+                  "pose noise (%.2f mm per reading) explains; a coasting wheel slips",
+                  1e3 * report->coasting_after_m, ratio, 1e3 * report->pose_noise.position_m);
+  } else {
+    const double position_ratio = report->after.position_m / report->explained.position_m;
+    const double heading_ratio = report->after.heading_rad / report->explained.heading_rad;
+    report->explains_logs =
+        position_ratio <= kUnexplainedFactor && heading_ratio <= kUnexplainedFactor;
+    std::snprintf(remains, sizeof remains,
+                  "%.2f mm and %.2f mrad per window remain, %.1fx and %.1fx what the logs' pose "
+                  "noise (%.2f mm, %.2f mrad per reading) explains; the wheels slip",
+                  1e3 * report->after.position_m, 1e3 * report->after.heading_rad, position_ratio,
+                  heading_ratio, 1e3 * report->pose_noise.position_m,
+                  1e3 * report->pose_noise.heading_rad);
   }
-  const double position_ratio = report->after.position_m / report->explained.position_m;
-  const double heading_ratio = report->after.heading_rad / report->explained.heading_rad;
-  report->explains_logs =
-      position_ratio <= kUnexplainedFactor && heading_ratio <= kUnexplainedFactor;
   if (report->explains_logs) return;
-  std::snprintf(message, sizeof message,
-                "the model does not explain %s: after the fit %.2f mm and %.2f mrad per window "
-                "remain, %.1fx and %.1fx what the logs' pose noise (%.2f mm, %.2f mrad per "
-                "reading) explains; the wheels slip, a column is wrong, or the robot file is "
-                "not this robot's",
-                sources.c_str(), 1e3 * report->after.position_m, 1e3 * report->after.heading_rad,
-                position_ratio, heading_ratio, 1e3 * report->pose_noise.position_m,
-                1e3 * report->pose_noise.heading_rad);
-  report->warnings.push_back(message);
+  report->warnings.push_back("the model does not explain " + sources + ": after the fit " +
+                             remains +
+                             ", a column is wrong, or the robot file is not this robot's");
 }
 
 }  // namespace

@@ -16,22 +16,21 @@ FitProblem::FitProblem(const std::vector<MotionWindow>& windows, const Calibrati
                                  ceres::TAKE_OWNERSHIP);
   };
   const double lateral_scale_m = LateralScale(options);
-  for (const MotionWindow& w : windows) {
-    if (HasBodyBlock(weights, w)) {
-      problem_.AddResidualBlock(
-          new ceres::AutoDiffCostFunction<WindowResidual, 3, kNumParameters>(
-              new WindowResidual(w, options.position_scale_m, options.angle_scale_rad)),
-          loss(weights.body), theta_);
-    }
-    for (std::size_t i = 0; i < kNumWheels; ++i) {
-      const double weight = WheelBlockWeight(weights, w, i);
-      if (weight == 0.0) continue;
-      problem_.AddResidualBlock(
-          new ceres::AutoDiffCostFunction<WheelTrackResidual, 2, kNumParameters>(
-              new WheelTrackResidual(w, i, options.position_scale_m, lateral_scale_m)),
-          loss(weight), theta_);
-    }
-  }
+  ForEachBlock(
+      windows, weights,
+      [&](BlockKind kind, const MotionWindow& w, std::size_t wheel, double weight) {
+        if (kind == BlockKind::kBody) {
+          problem_.AddResidualBlock(
+              new ceres::AutoDiffCostFunction<WindowResidual, 3, kNumParameters>(
+                  new WindowResidual(w, options.position_scale_m, options.angle_scale_rad)),
+              loss(weight), theta_);
+        } else {
+          problem_.AddResidualBlock(
+              new ceres::AutoDiffCostFunction<WheelTrackResidual, 2, kNumParameters>(
+                  new WheelTrackResidual(w, wheel, options.position_scale_m, lateral_scale_m)),
+              loss(weight), theta_);
+        }
+      });
   if (prior_centre != nullptr) {
     problem_.AddResidualBlock(
         new ceres::AutoDiffCostFunction<ParameterPrior, kNumParameters, kNumParameters>(

@@ -30,15 +30,30 @@ struct ResidualWeights {
   double coast{0.0};  // (K9), coasting form: a block per window and coasting wheel
 };
 
-// Which blocks the weights put in: (K7) for windows in which all four wheels drive; (K9) for each
-// wheel, of the coasting or the driven kind, with that kind's weight (0: none).
-inline bool HasBodyBlock(const ResidualWeights& weights, const MotionWindow& window) {
-  return weights.body > 0.0 && window.AllDriven();
+// The residual blocks the weights put in, in the order of the problem: per window, (K7) if all
+// four wheels drive, then (K9) per wheel of its kind (a wheel that coasts in part of the window
+// only has none). visit(kind, window, wheel, weight); `wheel` is unused for (K7).
+enum class BlockKind { kBody, kWheel, kCoast };
+
+template <typename Visit>
+void ForEachBlock(const std::vector<MotionWindow>& windows, const ResidualWeights& weights,
+                  Visit&& visit) {
+  for (const MotionWindow& w : windows) {
+    if (weights.body > 0.0 && w.AllDriven())
+      visit(BlockKind::kBody, w, std::size_t{0}, weights.body);
+    for (std::size_t i = 0; i < kNumWheels; ++i) {
+      if (w.partly_coasting[i]) continue;
+      const BlockKind kind = w.coasting[i] ? BlockKind::kCoast : BlockKind::kWheel;
+      const double weight = w.coasting[i] ? weights.coast : weights.wheel;
+      if (weight > 0.0) visit(kind, w, i, weight);
+    }
+  }
 }
-inline double WheelBlockWeight(const ResidualWeights& weights, const MotionWindow& window,
-                               std::size_t wheel) {
-  if (window.partly_coasting[wheel]) return 0.0;
-  return window.coasting[wheel] ? weights.coast : weights.wheel;
+
+// The residuals of a block that carry information: (K7) 3; (K9) 2, 1 for a coasting wheel (its
+// across component is 0).
+inline int InformativeResiduals(BlockKind kind) {
+  return kind == BlockKind::kBody ? 3 : kind == BlockKind::kWheel ? 2 : 1;
 }
 
 // (K9)'s scale across a wheel's rolling direction: position noise and sideways slip.
