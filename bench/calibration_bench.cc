@@ -5,9 +5,9 @@
 // simulator of a perturbed robot driven by the random excitation.
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 
+#include "bench_args.h"
 #include "serl/agents/float_environment.h"
 #include "serl/dynamics/excitation.h"
 #include "serl/dynamics/simulator_factory.h"
@@ -49,8 +49,9 @@ void Time(const char* name, const MotionLog& log, double seconds, CalibrationRes
 
 int main(int argc, char** argv) {
   using namespace serl;
+  const BenchArgs args(argc, argv, "usage: calibration_bench [log seconds (120)]");
+  const double seconds = args.Number(1, "log seconds", 120.0, 10.0, 36000.0);
   FlushSubnormalsOnThisThread();
-  const double seconds = argc > 1 ? std::atof(argv[1]) : 120.0;
   PlantOptions mismatch;
   mismatch.radius_scale[0] = 0.95;
   mismatch.steer_offset_rad[1] = 0.0524;

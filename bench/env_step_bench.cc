@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "bench_args.h"
 #include "serl/agents/float_environment.h"
 #include "serl/dynamics/kinematic_simulator.h"
 #include "serl/dynamics/ode_simulator.h"
@@ -71,8 +72,9 @@ void Report(const char* what, const char* sim, const char* actions, int steps, d
 
 int main(int argc, char** argv) {
   using namespace serl;
+  const BenchArgs args(argc, argv, "usage: env_step_bench [steps (40000)]");
+  const int steps = args.Integer(1, "steps", 40000, 100, 100000000);
   FlushSubnormalsOnThisThread();
-  const int steps = argc > 1 ? std::atoi(argv[1]) : 40000;
   const RobotParams robot;
   for (const bool consistent : {false, true}) {
     const char* load = consistent ? "ik" : "random";

@@ -8,9 +8,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <vector>
 
+#include "bench_args.h"
 #include "serl/agents/float_environment.h"
 #include "serl/agents/lane_pool.h"
 #include "serl/agents/mlp.h"
@@ -54,8 +54,9 @@ double TimePass(Mlp<float>& net, const Eigen::MatrixXf& x, int threads, bool evi
 
 int main(int argc, char** argv) {
   using namespace serl;
+  const BenchArgs args(argc, argv, "usage: mlp_pass_bench [repetitions (2000)]");
+  const int repetitions = args.Integer(1, "repetitions", 2000, 10, 100000000);
   FlushSubnormalsOnThisThread();
-  const int repetitions = argc > 1 ? std::max(10, std::atoi(argv[1])) : 2000;
   Rng rng(1);
   Mlp<float> actor({22, 512, 256, 12}, OutputActivation::kTanh);
   actor.InitPyTorchDefault(rng);

@@ -16,10 +16,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <vector>
 
+#include "bench_args.h"
 #include "bench_training.h"
 #include "serl/agents/checkpoint.h"
 #include "serl/agents/float_environment.h"
@@ -129,9 +129,12 @@ void Run(const Trained& trained, int batch, int delay, double seconds) {
 
 int main(int argc, char** argv) {
   using namespace serl;
+  const BenchArgs args(argc, argv,
+                       "usage: td3_update_bench [seconds per configuration (10)] [warm-up "
+                       "episodes (60)]");
+  const double seconds = args.Number(1, "seconds per configuration", 10.0, 0.1, 3600.0);
+  const int warmup_episodes = args.Integer(2, "warm-up episodes", 60, 1, 100000);
   FlushSubnormalsOnThisThread();
-  const double seconds = argc > 1 ? std::atof(argv[1]) : 10.0;
-  const int warmup_episodes = argc > 2 ? std::atoi(argv[2]) : 60;
   Eigen::setNbThreads(1);
   const BenchRun run = TrainForBench("ours", warmup_episodes, 1, nullptr);
   Trained trained;

@@ -9,7 +9,7 @@ target_include_directories(serl_base INTERFACE
 
 serl_library(kinematics
   SOURCES robot_params.cc swerve_kinematics.cc ideal_reference.cc steer_then_drive.cc
-          pose_filter.cc odometry_drift.cc
+          pose_filter.cc odometry_drift.cc minimum_time_bound.cc
   PUBLIC_DEPS serl::base Eigen3::Eigen)
 
 # Calibration (eq. K7): the kinematic model fitted to logs with Ceres, NLopt for a global start.

@@ -28,7 +28,7 @@ serl_test_suite(kinematics
   SOURCES kinematics/pose2_test.cc kinematics/swerve_kinematics_test.cc
           kinematics/ideal_reference_test.cc kinematics/calibration_test.cc
           kinematics/coasting_calibration_test.cc
-          kinematics/steer_then_drive_test.cc
+          kinematics/steer_then_drive_test.cc kinematics/minimum_time_bound_test.cc
   DEPS serl::kinematics serl::kinematics_calibration serl::dynamics Ceres::ceres)
 serl_test_suite(dynamics
   SOURCES dynamics/ode_simulator_test.cc dynamics/ode_agreement_test.cc

@@ -12,6 +12,7 @@
 #include "serl/evaluation/analytic_policy.h"
 #include "serl/evaluation/comparison.h"
 #include "serl/evaluation/environment_factory.h"
+#include "serl/evaluation/statistics.h"
 #include "serl/evaluation/test_protocol.h"
 #include "serl/figures/comparison_figures.h"
 #include "serl/figures/gnuplot.h"
@@ -158,7 +159,14 @@ int RunCompare(const CommandArgs& args) {
       }
     }
     fs::create_directories(out);
-    const std::string text = ComparisonTableText(rows);
+    const std::vector<double> bounds =
+        TimeBoundsS(robot, goals, contenders.front().config.Classifier());
+    char bound_line[256];
+    std::snprintf(bound_line, sizeof bound_line,
+                  "lower bound on the time to goal (eq. K10: every wheel's contact point at most "
+                  "at the wheel speed limit): median %.2f s, p95 %.2f s\n",
+                  Quantile(bounds, 0.5), Quantile(bounds, 0.95));
+    const std::string text = ComparisonTableText(rows) + bound_line;
     std::printf("\n%s on %s, %s simulator\n%s", out.c_str(), goals_path.c_str(), sim.c_str(),
                 text.c_str());
     WriteFileAtomically((fs::path(out) / "table.csv").string(), ComparisonTableCsv(rows));

@@ -45,12 +45,23 @@ PlantOptions ScenarioPlant(Scenario scenario) {
   return plant;
 }
 
+std::vector<double> TimeBoundsS(const RobotParams& robot, const std::vector<Pose2>& goals,
+                                const ClassifierConfig& classifier) {
+  const GoalTolerance tolerance{classifier.success_distance_m, classifier.success_angle_rad};
+  std::vector<double> bounds;
+  bounds.reserve(goals.size());
+  for (const Pose2& goal : goals)
+    bounds.push_back(MinimumTimeBoundS(robot, Pose2{}, goal, tolerance));
+  return bounds;
+}
+
 ComparisonRow MeasureController(PoseRegulationEnv& env, const std::vector<Pose2>& goals,
                                 const PolicyFn& policy, const ClassifierConfig& classifier) {
   ComparisonRow row;
   row.goals = static_cast<int>(goals.size());
   SmoothnessMeter smoothness(env.kinematics().robot());
-  std::vector<double> times;
+  const std::vector<double> bounds = TimeBoundsS(env.kinematics().robot(), goals, classifier);
+  std::vector<double> times, times_over_bound;
   double path_sum = 0.0;
   int successes = 0;
   for (std::size_t g = 0; g < goals.size(); ++g) {
@@ -69,6 +80,7 @@ ComparisonRow MeasureController(PoseRegulationEnv& env, const std::vector<Pose2>
     if (result.label == EpisodeLabel::kSuccess) {
       ++successes;
       times.push_back(result.steps * env.config().control_dt_s);
+      if (bounds[g] > 0.0) times_over_bound.push_back(times.back() / bounds[g]);
     }
     row.trajectories.push_back(std::move(trajectory));
   }
@@ -76,6 +88,7 @@ ComparisonRow MeasureController(PoseRegulationEnv& env, const std::vector<Pose2>
   row.success_rate = successes / n;
   row.time_median_s = Quantile(times, 0.5);
   row.time_p95_s = Quantile(times, 0.95);
+  row.time_over_bound_median = Quantile(times_over_bound, 0.5);
   row.path_mean_m = path_sum / n;
   row.lin_median_m = Quantile(row.final_lin_m, 0.5);
   row.lin_p95_m = Quantile(row.final_lin_m, 0.95);
@@ -88,15 +101,17 @@ ComparisonRow MeasureController(PoseRegulationEnv& env, const std::vector<Pose2>
 
 std::string ComparisonTableCsv(const std::vector<ComparisonRow>& rows) {
   std::string text =
-      "controller,scenario,goals,success_rate,time_median_s,time_p95_s,path_mean_m,"
+      "controller,scenario,goals,success_rate,time_median_s,time_p95_s,time_over_bound_median,"
+      "path_mean_m,"
       "final_lin_median_m,final_lin_p95_m,final_ang_median_rad,final_ang_p95_rad,effort,"
       "steering_reversals\n";
   char line[512];
   for (const ComparisonRow& r : rows) {
-    std::snprintf(line, sizeof line, "%s,%s,%d,%.4f,%.3f,%.3f,%.3f,%.4f,%.4f,%.4f,%.4f,%.4f,%.2f\n",
-                  r.controller.c_str(), r.scenario.c_str(), r.goals, r.success_rate,
-                  r.time_median_s, r.time_p95_s, r.path_mean_m, r.lin_median_m, r.lin_p95_m,
-                  r.ang_median_rad, r.ang_p95_rad, r.effort, r.reversals);
+    std::snprintf(
+        line, sizeof line, "%s,%s,%d,%.4f,%.3f,%.3f,%.3f,%.3f,%.4f,%.4f,%.4f,%.4f,%.4f,%.2f\n",
+        r.controller.c_str(), r.scenario.c_str(), r.goals, r.success_rate, r.time_median_s,
+        r.time_p95_s, r.time_over_bound_median, r.path_mean_m, r.lin_median_m, r.lin_p95_m,
+        r.ang_median_rad, r.ang_p95_rad, r.effort, r.reversals);
     text += line;
   }
   return text;
@@ -105,17 +120,17 @@ std::string ComparisonTableCsv(const std::vector<ComparisonRow>& rows) {
 std::string ComparisonTableText(const std::vector<ComparisonRow>& rows) {
   std::string text;
   char line[512];
-  std::snprintf(line, sizeof line, "%-14s %-12s %8s %8s %8s %7s %16s %16s %7s %6s\n", "controller",
-                "scenario", "success", "t med", "t p95", "path", "lin med/p95 (m)", "ang med/p95",
-                "effort", "rev");
+  std::snprintf(line, sizeof line, "%-14s %-12s %8s %8s %8s %7s %7s %16s %16s %7s %6s\n",
+                "controller", "scenario", "success", "t med", "t p95", "t/bound", "path",
+                "lin med/p95 (m)", "ang med/p95", "effort", "rev");
   text += line;
   for (const ComparisonRow& r : rows) {
     std::snprintf(
         line, sizeof line,
-        "%-14s %-12s %7.1f%% %7.2fs %7.2fs %6.2fm %7.3f / %6.3f %7.3f / %6.3f %7.3f %6.1f\n",
+        "%-14s %-12s %7.1f%% %7.2fs %7.2fs %7.2f %6.2fm %7.3f / %6.3f %7.3f / %6.3f %7.3f %6.1f\n",
         r.controller.c_str(), r.scenario.c_str(), 100.0 * r.success_rate, r.time_median_s,
-        r.time_p95_s, r.path_mean_m, r.lin_median_m, r.lin_p95_m, r.ang_median_rad, r.ang_p95_rad,
-        r.effort, r.reversals);
+        r.time_p95_s, r.time_over_bound_median, r.path_mean_m, r.lin_median_m, r.lin_p95_m,
+        r.ang_median_rad, r.ang_p95_rad, r.effort, r.reversals);
     text += line;
   }
   return text;

@@ -10,11 +10,13 @@
 #include "serl/cli/command.h"
 #include "serl/dynamics/simulator_factory.h"
 #include "serl/evaluation/actor_policy.h"
+#include "serl/evaluation/analytic_policy.h"
 #include "serl/evaluation/environment_factory.h"
 #include "serl/evaluation/statistics.h"
 #include "serl/evaluation/test_protocol.h"
 #include "serl/io/atomic_file.h"
 #include "serl/io/csv_table.h"
+#include "serl/io/gains_file.h"
 #include "serl/io/goal_file.h"
 #include "serl/io/train_config.h"
 
@@ -112,6 +114,36 @@ TEST_CASE("the test CSV's normalized distances agree with its labels", "[apps][e
   CHECK(t.Text(2, "label") == "S");
 }
 
+// Eq. (K10) claims that no controller gets there sooner; the tuned analytic controller, on both
+// simulators, takes longer on every goal it reaches, but not by much: the bound is informative.
+TEST_CASE("no controller reaches a goal sooner than the time bound", "[apps][compare]") {
+  const RobotParams robot;
+  const TrainConfig config;
+  std::vector<Pose2> goals = LoadGoalFile(std::string(SERL_TEST_DATA_DIR) + "/goals/test200.csv");
+  goals.resize(40);
+  const std::vector<double> bounds = TimeBoundsS(robot, goals, config.Classifier());
+  const AnalyticController analytic(
+      robot, LoadGainsFile(std::string(SERL_TEST_DATA_DIR) + "/controllers/analytic.yaml"));
+  for (SimKind sim : {SimKind::kKinematic, SimKind::kOde}) {
+    PoseRegulationEnv env = MakeEnvironment(config, robot, sim);
+    std::vector<double> ratios;
+    for (std::size_t g = 0; g < goals.size(); ++g) {
+      const EpisodeResult result =
+          RunEpisode(env, goals[g], g, AnalyticPolicy(analytic), config.Classifier());
+      if (result.label != EpisodeLabel::kSuccess) continue;
+      const double seconds = result.steps * config.env.control_dt_s;
+      CHECK(seconds >= bounds[g]);
+      ratios.push_back(seconds / bounds[g]);
+    }
+    REQUIRE(ratios.size() >= 39);
+    CHECK(Quantile(ratios, 0.5) < 1.5);
+  }
+  PoseRegulationEnv env = MakeEnvironment(config, robot, SimKind::kKinematic);
+  const ComparisonRow row =
+      MeasureController(env, goals, AnalyticPolicy(analytic), config.Classifier());
+  CHECK(row.time_over_bound_median > 1.0);
+}
+
 TEST_CASE("the mismatch scenario shrinks the front-left wheel and turns the front-right encoder",
           "[apps][compare]") {
   const RobotParams robot;
@@ -196,6 +228,8 @@ TEST_CASE("serl compare on two controllers and two goals writes the table and ev
   CHECK(table.Number(0, "final_lin_median_m") > 0.02);  // stops just inside 0.05 m
   CHECK(table.Number(4, "final_lin_median_m") < 0.01);
   CHECK(table.Number(4, "time_median_s") > table.Number(0, "time_median_s"));
+  CHECK(table.Number(0, "time_over_bound_median") > 1.0);
+  CHECK_THAT(ReadFile(out + "/table.txt"), Catch::Contains("lower bound on the time to goal"));
   // A residual preset's base alone is the analytic controller, bit for bit.
   const std::string base = (dir / "base.yaml").string();
   WriteFileAtomically(base, "preset: residual\n");

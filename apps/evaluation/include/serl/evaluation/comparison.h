@@ -5,6 +5,7 @@
 
 #include "serl/dynamics/plant_options.h"
 #include "serl/evaluation/episode_runner.h"
+#include "serl/kinematics/minimum_time_bound.h"
 
 namespace serl {
 
@@ -27,14 +28,22 @@ struct ComparisonRow {
   int goals{0};
   double success_rate{0.0};
   double time_median_s{0.0}, time_p95_s{0.0};  // over the reached goals
-  double path_mean_m{0.0};                     // CoM path length, mean over episodes
-  double lin_median_m{0.0}, lin_p95_m{0.0};    // final distances
+  // Median over the reached goals of the time over its lower bound (eq. K10): how far from
+  // what the wheel speed limit allows at all.
+  double time_over_bound_median{0.0};
+  double path_mean_m{0.0};                   // CoM path length, mean over episodes
+  double lin_median_m{0.0}, lin_p95_m{0.0};  // final distances
   double ang_median_rad{0.0}, ang_p95_rad{0.0};
   double effort{0.0};     // mean over steps of Σ_i (commanded wheel speed / v_max)²
   double reversals{0.0};  // steering reversals per episode, summed over the wheels
   std::vector<double> final_lin_m, final_ang_rad;  // per goal, for the CCDFs
   std::vector<std::vector<Pose2>> trajectories;    // per goal (true poses)
 };
+
+// Eq. (K10)'s lower bound on the time to each goal from (0, 0, 0) at rest, for the robot file
+// and the scoring tolerance.
+std::vector<double> TimeBoundsS(const RobotParams& robot, const std::vector<Pose2>& goals,
+                                const ClassifierConfig& classifier);
 
 // Runs `policy` from (0, 0, 0) to every goal (episode seed k for goal k) and measures it.
 ComparisonRow MeasureController(PoseRegulationEnv& env, const std::vector<Pose2>& goals,
