@@ -153,8 +153,22 @@ void PoseRegulationEnv::SetBaseController(BaseController base, double scale) {
   residual_scale_ = scale;
 }
 
-const StepResult& PoseRegulationEnv::Step(const Action& action) {
+Action PoseRegulationEnv::SteeringFiltered(const Action& action) const {
+  const double alpha = config_.steer_filter_gain;
+  if (alpha >= 1.0) return action;
+  Action filtered = action;
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    for (const std::size_t j : {3 * i + 1, 3 * i + 2}) {  // <w>_sin, <w>_cos
+      const double a = std::clamp(action[j], -1.0, 1.0);
+      filtered[j] = previous_action_[j] + alpha * (a - previous_action_[j]);
+    }
+  }
+  return filtered;
+}
+
+const StepResult& PoseRegulationEnv::Step(const Action& policy_action) {
   const Twist2 ideal_before = ideal_;
+  const Action action = SteeringFiltered(policy_action);
   if (base_) {
     Action total = EncodeAction(base_(*this));
     for (int j = 0; j < kActionSize; ++j)

@@ -386,6 +386,7 @@ TEST_CASE("A relabeled step equals the step taken toward that goal", "[dynamics]
   EnvConfig config;
   config.observation = ObservationLayout::kPaperSteer;
   config.previous_action = GENERATE(false, true);
+  config.steer_filter_gain = GENERATE(1.0, 0.3);  // the filter's state is in the snapshot
   config.reward.steer_change = 0.3;  // the relabeled reward carries the steering term too
   PlantOptions noisy;
   noisy.pose_noise_m = 0.003;
@@ -489,6 +490,63 @@ TEST_CASE("A simulator whose readings turn NaN mid-episode ends it unhealthy, no
   CHECK(last.truncation == Truncation::kUnhealthy);
   CHECK_THAT(last.truncation_reason, Catch::Contains("non-finite"));
   CHECK(last.reward == 0.0);
+}
+
+}  // namespace
+}  // namespace serl
+
+namespace serl {
+namespace {
+
+// The commanded steer of wheel 0 (as the simulator is told) after each of `steps` steps of a
+// policy that swings every wheel's steering between +swing and −swing at a fixed speed.
+std::vector<double> SwingingSteer(PoseRegulationEnv& env, double swing, int steps) {
+  env.Reset(Pose2{3.0, 0.0, 0.0}, 0);
+  std::vector<double> steer;
+  for (int k = 0; k < steps; ++k) {
+    env.Step(Uniform(0.5, k % 2 == 0 ? swing : -swing));
+    steer.push_back(env.applied_commands()[0].steer_rad);
+  }
+  return steer;
+}
+
+TEST_CASE("The steering filter shrinks a swing to alpha / (2 - alpha) and passes speeds",
+          "[dynamics][env]") {
+  EnvConfig config;
+  config.previous_action = true;
+  PoseRegulationEnv plain = KinematicEnv(config);
+  const std::vector<double> unfiltered = SwingingSteer(plain, 0.2, 40);
+  CHECK(unfiltered[38] == Approx(0.2));
+  CHECK(unfiltered[39] == Approx(-0.2));
+  config.steer_filter_gain = 0.25;
+  PoseRegulationEnv env = KinematicEnv(config);
+  const std::vector<double> filtered = SwingingSteer(env, 0.2, 40);
+  CHECK(filtered[0] == Approx(0.2));  // from f = 0 the first step points as the policy says
+  // The (sin, cos) average of ±0.2 rad: the swing's angle shrinks by α/(2 − α) to first order.
+  const double expected = 0.25 / (2.0 - 0.25) * 0.2;
+  CHECK(filtered[38] == Approx(expected).epsilon(0.02));
+  CHECK(filtered[39] == Approx(-expected).epsilon(0.02));
+  // The speeds pass as commanded; the observation's previous action is the filter's state.
+  CHECK(env.applied_commands()[0].spin_rate_radps ==
+        Approx(plain.applied_commands()[0].spin_rate_radps));
+  const Eigen::VectorXd prev = env.Observation().tail(12);
+  CHECK(prev[0] == 0.5);
+  CHECK(std::atan2(prev[1], prev[2]) == Approx(filtered[39]));
+  // A steady command is followed: after a step change the filter converges to it.
+  env.Reset(Pose2{3.0, 0.0, 0.0}, 0);
+  for (int k = 0; k < 5; ++k) env.Step(Uniform(0.5, 0.0));
+  for (int k = 0; k < 60; ++k) env.Step(Uniform(0.5, 1.0));
+  CHECK(env.applied_commands()[0].steer_rad == Approx(1.0).margin(1e-6));
+  // Off (1) is exactly the unfiltered environment.
+  config.steer_filter_gain = 1.0;
+  PoseRegulationEnv off = KinematicEnv(config);
+  CHECK(SwingingSteer(off, 0.2, 40) == unfiltered);
+  config.steer_filter_gain = 0.0;
+  std::string error;
+  CHECK_FALSE(config.Validate(&error));
+  CHECK(error.find("steer_filter_gain") == 0);
+  config.steer_filter_gain = 1.5;
+  CHECK_FALSE(config.Validate(&error));
 }
 
 }  // namespace

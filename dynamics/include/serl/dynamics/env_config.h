@@ -44,8 +44,16 @@ struct EnvConfig {
   // Observations are clipped to ±this (normalized errors can exceed 1 when the robot runs away).
   double observation_clip{5.0};
   // Appends the previous step's action (12 values, zeros after a reset) to the observation: a
-  // memory of what the motors were told, which the paper's observation lacks.
+  // memory of what the motors were told, which the paper's observation lacks. With the steering
+  // filter below, the filtered action: the filter's state.
   bool previous_action{false};
+  // α of the steering filter: each step every wheel's commanded (sin, cos) pair moves this
+  // fraction of the way to the policy's, f ← f + α (a − f) from f = 0 at a reset, so the wheel
+  // points along a weighted mean of the recent commands (the first step's exactly). A policy that
+  // swings its steering back and forth by ±A each step moves the wheels by α A / (2 − α); a
+  // steady turn passes with a lag of about (1 − α)/α steps. The speeds pass unfiltered.
+  // 1 (the default) is no filter.
+  double steer_filter_gain{1.0};
   PoseEstimate pose_estimate{PoseEstimate::kMeasured};
   double pose_filter_gain{0.2};  // g of (K8), in (0, 1]
   // The episode ends when the controllers' pose is within this fraction of ε_lin and ε_ang.

@@ -69,7 +69,8 @@ class PoseRegulationEnv {
 
   // Starts an episode toward X_WG; `seed` drives the simulator's sensor noise.
   const Eigen::VectorXd& Reset(const Pose2& X_WG, std::uint64_t seed);
-  const StepResult& Step(const Action& action);
+  // One control step of the policy's action (through the steering filter, if any).
+  const StepResult& Step(const Action& policy_action);
   const Eigen::VectorXd& Observation() const { return observation_; }
 
   // What the controllers see of the robot (policy observation, reward, goal test, the
@@ -118,6 +119,8 @@ class PoseRegulationEnv {
   // sensed_ from the simulator's sensors (and the pose filter), after a reset or a step.
   void Sense(bool reset);
   bool SensedFinite() const;
+  // The action after the steering filter (EnvConfig::steer_filter_gain); `action` itself at 1.
+  Action SteeringFiltered(const Action& action) const;
   // The observation of `state` (with the previous action) toward `goal` in the current
   // episode (its normalizers are the start pose's distances to `goal`); returns the ideal twist
   // it holds.
@@ -138,7 +141,8 @@ class PoseRegulationEnv {
   std::unique_ptr<Simulator> simulator_;
   SwerveKinematics kinematics_;
   BaseController base_;
-  Action previous_action_{};  // the last Step's action (EnvConfig::previous_action)
+  // The last Step's action, filtered (EnvConfig::previous_action, steer_filter_gain).
+  Action previous_action_{};
   double residual_scale_{1.0};
   WheelCommands applied_{};
   std::array<double, kNumWheels> commanded_steer_rad_{};  // EnvSnapshot::commanded_steer_rad
