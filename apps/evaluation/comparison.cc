@@ -102,9 +102,8 @@ ComparisonRow MeasureController(PoseRegulationEnv& env, const std::vector<Pose2>
 std::string ComparisonTableCsv(const std::vector<ComparisonRow>& rows) {
   std::string text =
       "controller,scenario,goals,success_rate,time_median_s,time_p95_s,time_over_bound_median,"
-      "path_mean_m,"
-      "final_lin_median_m,final_lin_p95_m,final_ang_median_rad,final_ang_p95_rad,effort,"
-      "steering_reversals\n";
+      "path_mean_m,final_lin_median_m,final_lin_p95_m,final_ang_median_rad,final_ang_p95_rad,"
+      "effort,steering_reversals\n";
   char line[512];
   for (const ComparisonRow& r : rows) {
     std::snprintf(
