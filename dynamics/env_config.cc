@@ -26,6 +26,8 @@ bool EnvConfig::Validate(std::string* error) const {
          CheckInRange(error, "pose_filter_gain", pose_filter_gain, 0.0, 1.0) &&
          CheckPositive(error, "steer_filter_gain", steer_filter_gain) &&
          CheckInRange(error, "steer_filter_gain", steer_filter_gain, 0.0, 1.0) &&
+         CheckInRange(error, "steer_average_steps", steer_average_steps, 1,
+                      kMaxSteerAverageSteps) &&
          CheckPositive(error, "stop_tolerance_scale", stop_tolerance_scale) &&
          CheckInRange(error, "stop_tolerance_scale", stop_tolerance_scale, 0.0, 1.0);
 }

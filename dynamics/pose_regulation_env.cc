@@ -104,6 +104,7 @@ const Eigen::VectorXd& PoseRegulationEnv::Reset(const Pose2& X_WG, std::uint64_t
   steps_ = 0;
   applied_ = WheelCommands{};
   previous_action_ = Action{};
+  policy_history_size_ = 0;
   simulator_->Reset(Pose2{}, seed);
   Sense(true);
   for (std::size_t i = 0; i < kNumWheels; ++i)
@@ -153,22 +154,46 @@ void PoseRegulationEnv::SetBaseController(BaseController base, double scale) {
   residual_scale_ = scale;
 }
 
-Action PoseRegulationEnv::SteeringFiltered(const Action& action) const {
+Action PoseRegulationEnv::SteeringSmoothed(const Action& policy_action) {
+  constexpr std::size_t kSteerComponents[] = {1, 2};  // <w>_sin, <w>_cos of wheel w's triple
+  Action smoothed = policy_action;
+  const int average_steps = config_.steer_average_steps;
+  if (average_steps > 1) {
+    Action clamped = policy_action;
+    for (double& a : clamped) a = std::clamp(a, -1.0, 1.0);
+    // Binomial weights C(n − 1, k) / 2^(n − 1) over the n actions there are, k = 0 the newest.
+    const int taps = std::min(average_steps, policy_history_size_ + 1);
+    std::array<double, kMaxSteerAverageSteps> weight{1.0};
+    for (int n = 1; n < taps; ++n)
+      for (int k = n; k > 0; --k) weight[k] += weight[k - 1];
+    const double scale = std::ldexp(1.0, 1 - taps);
+    for (std::size_t i = 0; i < kNumWheels; ++i) {
+      for (const std::size_t c : kSteerComponents) {
+        const std::size_t j = 3 * i + c;
+        double sum = weight[0] * clamped[j];
+        for (int k = 1; k < taps; ++k) sum += weight[k] * policy_history_[k - 1][j];
+        smoothed[j] = scale * sum;
+      }
+    }
+    std::copy_backward(policy_history_.begin(), policy_history_.end() - 1, policy_history_.end());
+    policy_history_[0] = clamped;
+    policy_history_size_ = std::min(policy_history_size_ + 1, kMaxSteerAverageSteps - 1);
+  }
   const double alpha = config_.steer_filter_gain;
-  if (alpha >= 1.0) return action;
-  Action filtered = action;
+  if (alpha >= 1.0) return smoothed;
   for (std::size_t i = 0; i < kNumWheels; ++i) {
-    for (const std::size_t j : {3 * i + 1, 3 * i + 2}) {  // <w>_sin, <w>_cos
-      const double a = std::clamp(action[j], -1.0, 1.0);
-      filtered[j] = previous_action_[j] + alpha * (a - previous_action_[j]);
+    for (const std::size_t c : kSteerComponents) {
+      const std::size_t j = 3 * i + c;
+      const double a = std::clamp(smoothed[j], -1.0, 1.0);
+      smoothed[j] = previous_action_[j] + alpha * (a - previous_action_[j]);
     }
   }
-  return filtered;
+  return smoothed;
 }
 
 const StepResult& PoseRegulationEnv::Step(const Action& policy_action) {
   const Twist2 ideal_before = ideal_;
-  const Action action = SteeringFiltered(policy_action);
+  const Action action = SteeringSmoothed(policy_action);
   if (base_) {
     Action total = EncodeAction(base_(*this));
     for (int j = 0; j < kActionSize; ++j)

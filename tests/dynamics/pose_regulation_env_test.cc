@@ -549,5 +549,49 @@ TEST_CASE("The steering filter shrinks a swing to alpha / (2 - alpha) and passes
   CHECK_FALSE(config.Validate(&error));
 }
 
+TEST_CASE(
+    "The steering average cancels a swing that reverses every step and lags a turn by "
+    "(N - 1) / 2 steps",
+    "[dynamics][env]") {
+  const int steps = GENERATE(2, 3, 4);
+  CAPTURE(steps);
+  EnvConfig config;
+  config.previous_action = true;
+  PoseRegulationEnv plain = KinematicEnv(config);
+  const std::vector<double> unfiltered = SwingingSteer(plain, 0.2, 12);
+  config.steer_average_steps = steps;
+  PoseRegulationEnv env = KinematicEnv(config);
+  const std::vector<double> averaged = SwingingSteer(env, 0.2, 12);
+  CHECK(averaged[0] == Approx(0.2));  // one action after a reset: the policy's own
+  // Binomial weights sum the alternating signs to zero at every length, renormalized ones too.
+  for (std::size_t k = 1; k < averaged.size(); ++k) CHECK(averaged[k] == Approx(0.0).margin(1e-12));
+  CHECK(env.applied_commands()[0].spin_rate_radps ==
+        Approx(plain.applied_commands()[0].spin_rate_radps));
+  const Eigen::VectorXd prev = env.Observation().tail(12);
+  CHECK(prev[0] == 0.5);
+  CHECK(prev[1] == Approx(0.0).margin(1e-12));  // the observed previous action is the average
+  // A steady turn of 0.05 rad a step: symmetric weights point half way along their window.
+  env.Reset(Pose2{3.0, 0.0, 0.0}, 0);
+  for (int k = 0; k < 10; ++k) {
+    env.Step(Uniform(0.5, 0.05 * k));
+    const double lag = 0.5 * std::min(k, steps - 1);
+    CHECK(env.applied_commands()[0].steer_rad == Approx(0.05 * (k - lag)).margin(1e-12));
+  }
+  // A reset forgets the last episode's actions.
+  env.Reset(Pose2{3.0, 0.0, 0.0}, 0);
+  env.Step(Uniform(0.5, -0.3));
+  CHECK(env.applied_commands()[0].steer_rad == Approx(-0.3));
+  // Off (1) is exactly the unaveraged environment.
+  config.steer_average_steps = 1;
+  PoseRegulationEnv off = KinematicEnv(config);
+  CHECK(SwingingSteer(off, 0.2, 12) == unfiltered);
+  std::string error;
+  for (const int bad : {0, kMaxSteerAverageSteps + 1}) {
+    config.steer_average_steps = bad;
+    CHECK_FALSE(config.Validate(&error));
+    CHECK(error.find("steer_average_steps") == 0);
+  }
+}
+
 }  // namespace
 }  // namespace serl

@@ -32,6 +32,9 @@ struct RewardWeights {
 // base): the pose sensor's, or the PoseFilter's fusion of it with wheel odometry (K8).
 enum class PoseEstimate { kMeasured, kFiltered };
 
+// The longest steering average EnvConfig::steer_average_steps allows.
+inline constexpr int kMaxSteerAverageSteps = 4;
+
 struct EnvConfig {
   double control_dt_s{0.05};        // 20 Hz
   int max_steps{400};               // 20 s at 20 Hz, then truncated
@@ -54,6 +57,13 @@ struct EnvConfig {
   // steady turn passes with a lag of about (1 − α)/α steps. The speeds pass unfiltered.
   // 1 (the default) is no filter.
   double steer_filter_gain{1.0};
+  // N of the steering average: each wheel's commanded (sin, cos) pair is the binomial-weighted
+  // mean of the policy's last N pairs ([1, 1]/2 at N = 2, [1, 2, 1]/4 at N = 3, [1, 3, 3, 1]/8
+  // at N = 4; fewer after a reset, the weights of those there renormalized). Its gain at the
+  // step rate's Nyquist frequency is zero, so a swing that reverses every step (the chatter
+  // measured on ODE) does not reach the wheels, and a steady turn lags by only (N − 1)/2 steps.
+  // Applied before the filter above; the speeds pass unaveraged. 1 (the default) is none.
+  int steer_average_steps{1};
   PoseEstimate pose_estimate{PoseEstimate::kMeasured};
   double pose_filter_gain{0.2};  // g of (K8), in (0, 1]
   // The episode ends when the controllers' pose is within this fraction of ε_lin and ε_ang.

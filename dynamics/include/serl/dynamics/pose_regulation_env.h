@@ -119,8 +119,10 @@ class PoseRegulationEnv {
   // sensed_ from the simulator's sensors (and the pose filter), after a reset or a step.
   void Sense(bool reset);
   bool SensedFinite() const;
-  // The action after the steering filter (EnvConfig::steer_filter_gain); `action` itself at 1.
-  Action SteeringFiltered(const Action& action) const;
+  // The action after the steering average and filter (EnvConfig::steer_average_steps,
+  // steer_filter_gain); `action` itself when both are off. Records `action` in the average's
+  // history.
+  Action SteeringSmoothed(const Action& action);
   // The observation of `state` (with the previous action) toward `goal` in the current
   // episode (its normalizers are the start pose's distances to `goal`); returns the ideal twist
   // it holds.
@@ -143,6 +145,10 @@ class PoseRegulationEnv {
   BaseController base_;
   // The last Step's action, filtered (EnvConfig::previous_action, steer_filter_gain).
   Action previous_action_{};
+  // The policy's last actions, the newest first, and how many of them this episode has had
+  // (EnvConfig::steer_average_steps).
+  std::array<Action, kMaxSteerAverageSteps - 1> policy_history_{};
+  int policy_history_size_{0};
   double residual_scale_{1.0};
   WheelCommands applied_{};
   std::array<double, kNumWheels> commanded_steer_rad_{};  // EnvSnapshot::commanded_steer_rad
