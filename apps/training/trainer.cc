@@ -25,6 +25,7 @@
 #include "serl/io/goal_file.h"
 #include "serl/io/robot_file.h"
 #include "serl/io/run_files.h"
+#include "serl/training/episodes_in_order.h"
 #include "serl/training/learner.h"
 #include "serl/training/model_tests.h"
 #include "serl/training/run_streams.h"
@@ -89,7 +90,11 @@ class TrainingRun {
         classifier_(config.Classifier()),
         // Read now, before the run directory exists: a missing goal file found after training
         // would leave a directory that blocks the rerun.
-        test_goals_(LoadGoalFile(ResolveDataPath(config.training.test_goals))) {}
+        test_goals_(LoadGoalFile(ResolveDataPath(config.training.test_goals))) {
+    // Evaluations use env_ and one more environment (the fixed plant) per further thread.
+    for (int t = 1; t < ResolveThreads(config.training.threads); ++t)
+      evaluation_envs_.push_back(MakeEnvironment(config, robot, sim_));
+  }
 
   double Run() {
     const bool resumed = CheckRunDirectory();
@@ -238,15 +243,17 @@ class TrainingRun {
   // noise, aborted by the first SF.
   void Evaluate() {
     const int level = evaluator_.level();
-    ActorPolicy policy(learner_->Actor());
-    const PolicyFn act = policy.AsFunction();
     if (Randomized()) env_.SetPlant(config_.plant.options);  // evaluations: the fixed plant
+    // The goals run one per thread at a time, in order (episodes_in_order.h): the same bits on
+    // any number of threads.
+    std::vector<ActorPolicy> policies(evaluation_envs_.size() + 1, ActorPolicy(learner_->Actor()));
+    std::vector<EpisodeLane> lanes{{&env_, policies[0].AsFunction()}};
+    for (std::size_t k = 0; k < evaluation_envs_.size(); ++k)
+      lanes.push_back({&evaluation_envs_[k], policies[k + 1].AsFunction()});
     evaluator_.BeginEvaluation();
-    for (;;) {
-      const Pose2 goal = generator_.EvaluationGoal(level, eval_rng_);
-      const EpisodeResult r = RunEpisode(env_, goal, eval_rng_(), act, classifier_);
-      if (!evaluator_.RecordEvaluation(r.label)) break;
-    }
+    RunEpisodesInOrder(
+        lanes, eval_rng_, [&](Rng& rng) { return generator_.EvaluationGoal(level, rng); },
+        classifier_, [&](const EpisodeResult& r) { return evaluator_.RecordEvaluation(r.label); });
     const int successes = evaluator_.evaluation_successes();
     const int run = evaluator_.evaluation_episodes();
     const EvaluationOutcome outcome = evaluator_.FinishEvaluation();
@@ -465,6 +472,7 @@ class TrainingRun {
   fs::path dir_;
   SimKind sim_;
   PoseRegulationEnv env_;
+  std::vector<PoseRegulationEnv> evaluation_envs_;
   std::unique_ptr<Learner> learner_;
   Rng goal_rng_, eval_rng_;
   Rng plant_rng_;               // plant.randomize's draws
