@@ -4,9 +4,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 
 #include "serl/agents/checkpoint.h"
+#include "serl/agents/lane_pool.h"
 #include "serl/cli/cli_options.h"
 #include "serl/evaluation/actor_policy.h"
 #include "serl/evaluation/analytic_policy.h"
@@ -34,6 +36,7 @@ constexpr char kUsage[] =
     "                    [--scenario nominal|mismatch|wheel-fault|noise ...] [--sim "
     "ode|kinematic]\n"
     "                    [--robot FILE] [--plant-robot FILE] [--out DIR] [--plot-goals N]\n"
+    "                    [--threads N]\n"
     "SPEC is analytic (the shipped tuned gains), analytic=GAINS.yaml, NAME=analytic:CONFIG (the\n"
     "gains and env keys of a preset or config file, e.g. a residual preset's base alone), or\n"
     "NAME=POLICY (a trained policy file; its environment comes from its provenance). Every\n"
@@ -91,6 +94,7 @@ int RunCompare(const CommandArgs& args) {
     std::vector<std::string> specs, scenario_names;
     std::string goals_path, sim, robot_path, plant_robot_path, out;
     int plot_goals = 6;
+    int threads = 0;
     po::options_description options("options");
     options.add_options()("controller", po::value(&specs),
                           "analytic[=GAINS], NAME=analytic:CONFIG or NAME=POLICY; repeat "
@@ -104,7 +108,9 @@ int RunCompare(const CommandArgs& args) {
         "plant-robot", po::value(&plant_robot_path),
         "robot file of the simulated robot, which the scenario then alters (default: --robot)")(
         "out", po::value(&out)->default_value("compare"), "output directory")(
-        "plot-goals", po::value(&plot_goals)->default_value(6), "goals on the trajectory page");
+        "plot-goals", po::value(&plot_goals)->default_value(6), "goals on the trajectory page")(
+        "threads", po::value(&threads)->default_value(0),
+        "controller and scenario cells run at once (0: all cores)");
     po::variables_map values;
     if (!ParseCommandLine(args, options, kUsage, &values)) return 0;
     if (specs.empty())
@@ -120,6 +126,9 @@ int RunCompare(const CommandArgs& args) {
       scenarios.push_back(s);
     }
     if (plot_goals < 1) throw ConfigError("--plot-goals: expected a positive number");
+    if (threads < 0 || threads > 1024)
+      throw ConfigError("--threads: expected 0 (all cores) to 1024, got " +
+                        std::to_string(threads));
     const RobotParams robot = LoadRobotFile(robot_path);
     const std::vector<Pose2> goals = LoadGoalFile(goals_path);
     std::vector<Contender> contenders;
@@ -133,31 +142,37 @@ int RunCompare(const CommandArgs& args) {
     }
     const SimKind sim_kind = ParseSimKind(sim);
 
-    std::vector<ComparisonRow> rows;
-    for (Contender& c : contenders) {
-      for (Scenario s : scenarios) {
-        const auto start = std::chrono::steady_clock::now();
-        TrainConfig config = c.config;
-        config.plant = {plant_robot_path, ScenarioPlant(s), PlantRandomization{}};  // fixed
-        PoseRegulationEnv env = MakeEnvironment(config, robot, sim_kind);
-        std::optional<ActorPolicy> actor;
-        PolicyFn policy;
-        if (c.learned) {
-          CheckActorFits(c.learned->actor, env, c.name);
-          actor.emplace(c.learned->actor);
-          policy = actor->AsFunction();
-        } else {
-          policy = AnalyticPolicy(*c.analytic);
-        }
-        rows.push_back(MeasureController(env, goals, policy, config.Classifier()));
-        rows.back().controller = c.name;
-        rows.back().scenario = std::string(ToString(s));
-        std::printf(
-            "%-14s %-12s %5.1f%%  (%.1f s)\n", c.name.c_str(), rows.back().scenario.c_str(),
-            100.0 * rows.back().success_rate,
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    // Every (controller, scenario) cell is its own environment and episodes: the cells run
+    // `threads` at a time, each line printed as its cell ends, the table in the given order.
+    const std::size_t cells = contenders.size() * scenarios.size();
+    std::vector<ComparisonRow> rows(cells);
+    std::mutex print_mutex;
+    ParallelFor(static_cast<int>(cells), threads > 0 ? threads : HardwareThreads(), [&](int cell) {
+      const auto start = std::chrono::steady_clock::now();
+      const Contender& c = contenders[static_cast<std::size_t>(cell) / scenarios.size()];
+      const Scenario s = scenarios[static_cast<std::size_t>(cell) % scenarios.size()];
+      TrainConfig config = c.config;
+      config.plant = {plant_robot_path, ScenarioPlant(s), PlantRandomization{}};  // fixed
+      PoseRegulationEnv env = MakeEnvironment(config, robot, sim_kind);
+      std::optional<ActorPolicy> actor;
+      PolicyFn policy;
+      if (c.learned) {
+        CheckActorFits(c.learned->actor, env, c.name);
+        actor.emplace(c.learned->actor);
+        policy = actor->AsFunction();
+      } else {
+        policy = AnalyticPolicy(*c.analytic);
       }
-    }
+      ComparisonRow& row = rows[static_cast<std::size_t>(cell)];
+      row = MeasureController(env, goals, policy, config.Classifier());
+      row.controller = c.name;
+      row.scenario = std::string(ToString(s));
+      const std::lock_guard<std::mutex> lock(print_mutex);
+      std::printf("%-14s %-12s %5.1f%%  (%.1f s)\n", c.name.c_str(), row.scenario.c_str(),
+                  100.0 * row.success_rate,
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      std::fflush(stdout);
+    });
     fs::create_directories(out);
     const std::vector<double> bounds =
         TimeBoundsS(robot, goals, contenders.front().config.Classifier());

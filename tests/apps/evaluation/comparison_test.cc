@@ -230,6 +230,18 @@ TEST_CASE("serl compare on two controllers and two goals writes the table and ev
   CHECK(table.Number(4, "time_median_s") > table.Number(0, "time_median_s"));
   CHECK(table.Number(0, "time_over_bound_median") > 1.0);
   CHECK_THAT(ReadFile(out + "/table.txt"), Catch::Contains("lower bound on the time to goal"));
+  // The cells ran at once on every core (the default); on one thread, the same table.
+  REQUIRE(RunCompare({"--controller", "analytic",
+                      "--controller", "tiny=" + policy,
+                      "--controller", "inside=analytic:" + inside,
+                      "--goals",      goals,
+                      "--sim",        "kinematic",
+                      "--scenario",   "nominal",
+                      "--scenario",   "wheel-fault",
+                      "--out",        out + "_one",
+                      "--plot-goals", "2",
+                      "--threads",    "1"}) == 0);
+  CHECK(ReadFile(out + "_one/table.csv") == ReadFile(out + "/table.csv"));
   // A residual preset's base alone is the analytic controller, bit for bit.
   const std::string base = (dir / "base.yaml").string();
   WriteFileAtomically(base, "preset: residual\n");
@@ -248,7 +260,8 @@ TEST_CASE("serl compare on two controllers and two goals writes the table and ev
   for (const char* figure : {"ccdf.png", "trajectories.png", "success.png"})
     CHECK(fs::file_size(fs::path(out) / figure) > 1000);
   CHECK(RunCompare({"--controller", "analytic", "--scenario", "earthquake"}) == 1);
-  CHECK(RunCompare({"--controller", "ours"}) == 1);                          // no policy file
+  CHECK(RunCompare({"--controller", "ours"}) == 1);  // no policy file
+  CHECK(RunCompare({"--controller", "analytic", "--threads", "-1"}) == 1);
   CHECK(RunCompare({"--controller", "x=" + goals, "--goals", goals}) == 1);  // not a policy
   CHECK(RunCompare({"--controller", "x=analytic:" + (dir / "absent.yaml").string(), "--goals",
                     goals}) == 1);
