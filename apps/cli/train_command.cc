@@ -52,9 +52,9 @@ int RunTrain(const CommandArgs& args) {
         "seed", po::value(&seed), "run seed (default: the config's)")(
         "episodes", po::value(&episodes), "training episodes (default: the config's)")(
         "threads", po::value(&threads),
-        "threads of the TD3 update and the test protocol (default: the config's; 0 = all "
-        "cores up to 2); the results do not depend on it")("out", po::value(&out)->required(),
-                                                           "run directory")(
+        "threads of the TD3 update, the evaluations and the test protocol (default: the "
+        "config's; 0 = all cores up to 2); the results do not depend on it")(
+        "out", po::value(&out)->required(), "run directory")(
         "resume", po::bool_switch(), "continue DIR from its last checkpoint");
     po::variables_map values;
     if (!ParseCommandLine(args, options, kUsage, &values)) return 0;
