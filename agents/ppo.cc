@@ -27,11 +27,7 @@ bool PpoConfig::Validate(std::string* error) const {
          CheckNonNegative(error, "value_coef", value_coef) &&
          CheckNonNegative(error, "entropy_coef", entropy_coef) &&
          CheckPositive(error, "max_grad_norm", max_grad_norm) &&
-         CheckInRange(error, "log_std_init", log_std_init, -10.0, 2.0) &&
-         CheckInRange(error, "caps_temporal_weight", caps_temporal_weight, 0.0, 1e6) &&
-         CheckInRange(error, "caps_spatial_weight", caps_spatial_weight, 0.0, 1e6) &&
-         CheckPositive(error, "caps_spatial_sigma", caps_spatial_sigma) &&
-         CheckInRange(error, "caps_spatial_sigma", caps_spatial_sigma, 0.0, 10.0);
+         CheckInRange(error, "log_std_init", log_std_init, -10.0, 2.0) && caps.Validate(error);
 }
 
 template <typename S>
@@ -149,9 +145,16 @@ double Ppo<S>::MinibatchLoss(std::span<const Eigen::Index> columns) {
 
   // Clipped surrogate L = −(1/B) Σ min(r A, clip(r, 1 ± ε) A), r = exp(log π − log π_old).
   // With CAPS the actor also sees each sample's successor and its perturbation.
-  const bool caps = config_.UsesCaps();
-  if (caps) FillCapsInput(columns);
-  const auto mean = (caps ? actor_.Forward(caps_input_) : actor_.Forward(batch_obs_)).leftCols(b);
+  const bool caps = config_.caps.enabled();
+  // A sample's successor in the same episode; a sample without one is its own, so that its
+  // temporal gap is zero.
+  auto successor = [&](Eigen::Index i) {
+    const Eigen::Index c = columns[i];
+    return rollout_.observations.col(!rollout_.ended[c] && c + 1 < size_ ? c + 1 : c);
+  };
+  const auto mean =
+      (caps ? actor_.Forward(caps_.Input(batch_obs_, successor)) : actor_.Forward(batch_obs_))
+          .leftCols(b);
   log_std_grad_.setZero();
   double policy_loss = 0.0, approx_kl = 0.0, clipped = 0.0;
   const double eps = config_.clip_range;
@@ -184,8 +187,8 @@ double Ppo<S>::MinibatchLoss(std::span<const Eigen::Index> columns) {
   }
   actor_.ZeroGradients();  // Backward adds; this loss sets the gradients
   if (caps) {
-    policy_loss += CapsLoss(b);
-    actor_.Backward(caps_grad_, Mlp<S>::Want::kParameters);
+    policy_loss += caps_.Loss(config_.caps, actor_.Output(), grad_mean_);
+    actor_.Backward(caps_.output_gradient(), Mlp<S>::Want::kParameters);
   } else {
     actor_.Backward(grad_mean_, Mlp<S>::Want::kParameters);
   }
@@ -214,41 +217,7 @@ double Ppo<S>::MinibatchLoss(std::span<const Eigen::Index> columns) {
 
 template <typename S>
 void Ppo<S>::DrawCapsNoise(Eigen::Index count) {
-  caps_noise_.resize(obs_dim_, count);
-  FillNormal(caps_noise_, config_.caps_spatial_sigma, rng_);
-}
-
-template <typename S>
-void Ppo<S>::FillCapsInput(std::span<const Eigen::Index> columns) {
-  const Eigen::Index b = static_cast<Eigen::Index>(columns.size());
-  caps_input_.resize(obs_dim_, 3 * b);
-  if (caps_noise_.cols() != b) caps_noise_.setZero(obs_dim_, b);  // λ_S = 0, or a test
-  for (Eigen::Index i = 0; i < b; ++i) {
-    const Eigen::Index c = columns[i];
-    // The successor in the same episode; a sample without one is its own, so that its
-    // temporal gap is exactly zero.
-    const bool successor = !rollout_.ended[c] && c + 1 < size_;
-    caps_input_.col(i) = batch_obs_.col(i);
-    caps_input_.col(b + i) = rollout_.observations.col(successor ? c + 1 : c);
-  }
-  caps_input_.rightCols(b) = batch_obs_ + caps_noise_;
-}
-
-template <typename S>
-double Ppo<S>::CapsLoss(Eigen::Index b) {
-  const auto out = actor_.Output();
-  temporal_gap_ = out.leftCols(b) - out.middleCols(b, b);
-  spatial_gap_ = out.leftCols(b) - out.rightCols(b);
-  const double per_sample = 1.0 / static_cast<double>(b);
-  const double loss = per_sample * (config_.caps_temporal_weight * temporal_gap_.squaredNorm() +
-                                    config_.caps_spatial_weight * spatial_gap_.squaredNorm());
-  const S wt = static_cast<S>(2.0 * config_.caps_temporal_weight * per_sample);
-  const S ws = static_cast<S>(2.0 * config_.caps_spatial_weight * per_sample);
-  caps_grad_.resize(act_dim_, 3 * b);
-  caps_grad_.leftCols(b) = grad_mean_ + wt * temporal_gap_ + ws * spatial_gap_;
-  caps_grad_.middleCols(b, b) = -wt * temporal_gap_;
-  caps_grad_.rightCols(b) = -ws * spatial_gap_;
-  return loss;
+  caps_.DrawNoise(config_.caps, obs_dim_, count, rng_);
 }
 
 template <typename S>
@@ -264,7 +233,7 @@ PpoUpdateStats Ppo<S>::Update() {
     for (Eigen::Index start = 0; start + 1 < n; start += config_.minibatch_size) {
       const Eigen::Index count = std::min<Eigen::Index>(config_.minibatch_size, n - start);
       if (count < 2) break;  // a single sample has no advantage spread to normalize
-      if (config_.caps_spatial_weight > 0.0) DrawCapsNoise(count);
+      if (config_.caps.spatial_weight > 0.0) DrawCapsNoise(count);
       MinibatchLoss(std::span<const Eigen::Index>(order_.data() + start, count));
       // One clip of the global gradient norm over all parameters (SB3's max_grad_norm).
       const double norm = std::sqrt(static_cast<double>(actor_.gradients().squaredNorm()) +

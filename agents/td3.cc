@@ -18,11 +18,7 @@ bool Td3Config::Validate(std::string* error) const {
          CheckInRange(error, "policy_delay", policy_delay, 1, 1 << 20) &&
          CheckInRange(error, "n_step", n_step, 1, 100) &&
          CheckNonNegative(error, "target_noise", target_noise) &&
-         CheckNonNegative(error, "target_noise_clip", target_noise_clip) &&
-         CheckInRange(error, "caps_temporal_weight", caps_temporal_weight, 0.0, 1e6) &&
-         CheckInRange(error, "caps_spatial_weight", caps_spatial_weight, 0.0, 1e6) &&
-         CheckPositive(error, "caps_spatial_sigma", caps_spatial_sigma) &&
-         CheckInRange(error, "caps_spatial_sigma", caps_spatial_sigma, 0.0, 10.0);
+         CheckNonNegative(error, "target_noise_clip", target_noise_clip) && caps.Validate(error);
 }
 
 template <typename S>
@@ -126,7 +122,7 @@ Td3UpdateStats Td3<S>::Update(const TransitionBatch<S>& batch, UpdatePhases* pha
   });
   lap(UpdatePhases::kOptimizer);
   if (actor_update) {
-    if (config_.caps_spatial_weight > 0.0) DrawSpatialNoise(batch.size());
+    if (config_.caps.spatial_weight > 0.0) DrawSpatialNoise(batch.size());
     stats.actor_loss = ActorLoss(batch);
     stats.actor_q = last_actor_q_;
     lap(UpdatePhases::kActor);
@@ -143,23 +139,18 @@ Td3UpdateStats Td3<S>::Update(const TransitionBatch<S>& batch, UpdatePhases* pha
 
 template <typename S>
 void Td3<S>::DrawSpatialNoise(Eigen::Index batch) {
-  spatial_noise_.resize(obs_dim_, batch);
-  FillNormal(spatial_noise_, config_.caps_spatial_sigma, rng_);
+  caps_.DrawNoise(config_.caps, obs_dim_, batch, rng_);
 }
 
 template <typename S>
 double Td3<S>::ActorLoss(const TransitionBatch<S>& batch) {
   const Eigen::Index b = batch.size();
-  const bool caps = config_.UsesCaps();
+  const bool caps = config_.caps.enabled();
   critic_input_.resize(obs_dim_ + act_dim_, b);  // no-op when the size is unchanged
   actor_grad_q_.setConstant(1, b, S(-1.0 / static_cast<double>(b)));
   if (caps) {
-    if (spatial_noise_.cols() != b) spatial_noise_.setZero(obs_dim_, b);  // λ_S = 0
-    actor_input_.resize(obs_dim_, 3 * b);
-    actor_input_.leftCols(b) = batch.observation;
-    actor_input_.middleCols(b, b) = batch.next_observation;
-    actor_input_.rightCols(b) = batch.observation + spatial_noise_;
-    actor_.SetInput(actor_input_);
+    actor_.SetInput(caps_.Input(batch.observation,
+                                [&](Eigen::Index i) { return batch.next_observation.col(i); }));
   } else {
     actor_.SetInput(batch.observation);
   }
@@ -175,25 +166,14 @@ double Td3<S>::ActorLoss(const TransitionBatch<S>& batch) {
   });
   last_actor_q_ = static_cast<double>(critic1_.Output().sum()) / static_cast<double>(b);
   double loss = -last_actor_q_;
-  if (!caps) {
+  if (caps)
+    loss +=
+        caps_.Loss(config_.caps, actor_.Output(), critic1_.InputGradient().bottomRows(act_dim_));
+  else
     actor_output_grad_ = critic1_.InputGradient().bottomRows(act_dim_);
-  } else {
-    const auto actions = actor_.Output();
-    temporal_gap_ = actions.leftCols(b) - actions.middleCols(b, b);
-    spatial_gap_ = actions.leftCols(b) - actions.rightCols(b);
-    const double per_sample = 1.0 / static_cast<double>(b);
-    loss += per_sample * (config_.caps_temporal_weight * temporal_gap_.squaredNorm() +
-                          config_.caps_spatial_weight * spatial_gap_.squaredNorm());
-    const S wt = static_cast<S>(2.0 * config_.caps_temporal_weight * per_sample);
-    const S ws = static_cast<S>(2.0 * config_.caps_spatial_weight * per_sample);
-    actor_output_grad_.resize(act_dim_, 3 * b);
-    actor_output_grad_.leftCols(b) =
-        critic1_.InputGradient().bottomRows(act_dim_) + wt * temporal_gap_ + ws * spatial_gap_;
-    actor_output_grad_.middleCols(b, b) = -wt * temporal_gap_;
-    actor_output_grad_.rightCols(b) = -ws * spatial_gap_;
-  }
+  const Matrix& output_grad = caps ? caps_.output_gradient() : actor_output_grad_;
   RunOnSamples(actor_, [&](LaneRange samples) {
-    actor_.SetOutputGradient(actor_output_grad_, samples);
+    actor_.SetOutputGradient(output_grad, samples);
     actor_.BackpropagateSamples(samples, 1);
   });
   lanes_->Run([&](int lane) { actor_.AccumulateParameterGradients(lane); });

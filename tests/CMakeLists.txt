@@ -40,7 +40,7 @@ serl_test_suite(dynamics
 serl_test_suite(agents
   SOURCES agents/mlp_test.cc agents/adam_test.cc agents/replay_buffer_test.cc
           agents/action_noise_test.cc agents/td3_test.cc agents/checkpoint_test.cc
-          agents/ppo_test.cc agents/ssrl_test.cc agents/lane_pool_test.cc
+          agents/ppo_test.cc agents/ssrl_test.cc agents/lane_pool_test.cc agents/caps_test.cc
           support/allocation_counter.cc
   DEPS serl::agents)
 serl_test_suite(curriculum

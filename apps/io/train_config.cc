@@ -23,6 +23,13 @@ bool ValidateSection(std::string* error, const std::string& section, bool ok,
   return ok;
 }
 
+// td3's and ppo's keys of CAPS, flat in their sections.
+void VisitCaps(ConfigVisitor& v, CapsConfig* caps) {
+  v.Field("caps_temporal_weight", &caps->temporal_weight);
+  v.Field("caps_spatial_weight", &caps->spatial_weight);
+  v.Field("caps_spatial_sigma", &caps->spatial_sigma);
+}
+
 template <typename C>
 bool ValidateSub(std::string* error, const std::string& section, const C& config) {
   std::string sub;
@@ -204,9 +211,7 @@ void VisitTrainConfig(ConfigVisitor& v, TrainConfig* c) {
     v.Field("target_noise_clip", &t.target_noise_clip);
     v.Field("n_step", &t.n_step);
     v.Field("critic_layer_norm", &t.critic_layer_norm);
-    v.Field("caps_temporal_weight", &t.caps_temporal_weight);
-    v.Field("caps_spatial_weight", &t.caps_spatial_weight);
-    v.Field("caps_spatial_sigma", &t.caps_spatial_sigma);
+    VisitCaps(v, &t.caps);
     v.Field("actor_zero_last_layer", &t.actor_zero_last_layer);
   });
   v.Section("ppo", [&] {
@@ -225,9 +230,7 @@ void VisitTrainConfig(ConfigVisitor& v, TrainConfig* c) {
     v.Field("max_grad_norm", &p.max_grad_norm);
     v.Field("log_std_init", &p.log_std_init);
     v.Field("normalize_observations", &p.normalize_observations);
-    v.Field("caps_temporal_weight", &p.caps_temporal_weight);
-    v.Field("caps_spatial_weight", &p.caps_spatial_weight);
-    v.Field("caps_spatial_sigma", &p.caps_spatial_sigma);
+    VisitCaps(v, &p.caps);
   });
   v.Section("ssrl", [&] {
     SsrlConfig& s = c->ssrl;

@@ -91,9 +91,9 @@ TEST_CASE(
     "[agents][ppo]") {
   Rng rng(4);
   PpoConfig config = Small(12);
-  config.caps_temporal_weight = 0.7;
-  config.caps_spatial_weight = 1.3;
-  config.caps_spatial_sigma = 0.2;
+  config.caps.temporal_weight = 0.7;
+  config.caps.spatial_weight = 1.3;
+  config.caps.spatial_sigma = 0.2;
   Ppo<double> ppo(3, 2, config, 2);
   FillRollout(ppo, 5, rng, 0.2);
   ppo.ComputeAdvantages();
@@ -118,7 +118,7 @@ TEST_CASE(
 
   // Episodes of one step: no sample has a successor, so the temporal term adds nothing.
   PpoConfig temporal_config = Small(12);
-  temporal_config.caps_temporal_weight = 5.0;
+  temporal_config.caps.temporal_weight = 5.0;
   Ppo<double> temporal(3, 2, temporal_config, 2), reference(3, 2, Small(12), 2);
   Rng r1(8), r2(8);
   FillRollout(temporal, 1, r1);

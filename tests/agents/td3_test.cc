@@ -72,9 +72,9 @@ TEST_CASE("TD3 actor loss gradient agrees with finite differences", "[agents][td
 TEST_CASE("TD3 actor loss with the CAPS terms agrees with finite differences", "[agents][td3]") {
   Rng rng(3);
   Td3Config config = Small();
-  config.caps_temporal_weight = GENERATE(0.0, 0.7);
-  config.caps_spatial_weight = GENERATE(0.0, 2.0);
-  config.caps_spatial_sigma = 0.3;
+  config.caps.temporal_weight = GENERATE(0.0, 0.7);
+  config.caps.spatial_weight = GENERATE(0.0, 2.0);
+  config.caps.spatial_sigma = 0.3;
   Td3<double> td3(4, 3, config, 4);
   const TransitionBatch<double> batch = RandomBatch(4, 3, 9, rng);
   td3.DrawSpatialNoise(batch.size());  // held fixed over the finite differences
@@ -92,10 +92,10 @@ TEST_CASE("TD3 actor loss with the CAPS terms agrees with finite differences", "
   const double q = td3.critic(0).Forward(critic_input).mean();
   const double temporal = (a - a_next).colwise().squaredNorm().mean();
   CHECK(td3.last_actor_q() == Approx(q).epsilon(1e-12));
-  if (config.caps_spatial_weight == 0.0)
-    CHECK(loss == Approx(-q + config.caps_temporal_weight * temporal).epsilon(1e-12));
+  if (config.caps.spatial_weight == 0.0)
+    CHECK(loss == Approx(-q + config.caps.temporal_weight * temporal).epsilon(1e-12));
   else
-    CHECK(loss > -q + config.caps_temporal_weight * temporal);
+    CHECK(loss > -q + config.caps.temporal_weight * temporal);
 }
 
 TEST_CASE("TD3 target: termination stops the bootstrap, truncation does not", "[agents][td3]") {
@@ -184,7 +184,7 @@ TEST_CASE("TD3 updates the actor and the targets every policy_delay critic updat
 TEST_CASE("TD3 update does not allocate after its first call (paper sizes)", "[agents][td3]") {
   Td3Config config;
   config.critic_layer_norm = GENERATE(false, true);  // and with it the CAPS terms
-  config.caps_temporal_weight = config.caps_spatial_weight = config.critic_layer_norm ? 0.5 : 0.0;
+  config.caps.temporal_weight = config.caps.spatial_weight = config.critic_layer_norm ? 0.5 : 0.0;
   Td3<float> td3(14, 12, config, 11);
   ReplayBuffer<float> replay(14, 12, ReplayConfig{}, 12);
   const Eigen::VectorXf obs = Eigen::VectorXf::Constant(14, 0.1f), act = Eigen::VectorXf::Zero(12);
@@ -208,7 +208,7 @@ TEST_CASE("TD3 updates on two threads are the bits of one thread (paper sizes)",
   const int batch = GENERATE(32, 5);
   Td3Config config;
   config.critic_layer_norm = GENERATE(false, true);  // and with it the CAPS terms
-  config.caps_temporal_weight = config.caps_spatial_weight = config.critic_layer_norm ? 0.5 : 0.0;
+  config.caps.temporal_weight = config.caps.spatial_weight = config.critic_layer_norm ? 0.5 : 0.0;
   Td3<float> one(22, 12, config, 11, 1), two(22, 12, config, 11, 2);
   REQUIRE(two.threads() == 2);
   ReplayBuffer<float> replay(22, 12, ReplayConfig{}, 12);

@@ -142,6 +142,10 @@ TEST_CASE("Bad config keys and values name the file, the line and the key", "[ap
   CHECK_THAT(ErrorOf("seed: -1\n"),
              Catch::Contains("my.yaml:1: seed: expected an integer in [0, 2^63), got -1"));
   CHECK_THAT(ErrorOf("td3:\n  tau: 0\n"), Catch::Contains("my.yaml:2: td3.tau"));
+  CHECK_THAT(ErrorOf("td3:\n  caps_spatial_sigma: 0\n"),
+             Catch::Contains("my.yaml:2: td3.caps_spatial_sigma"));
+  CHECK_THAT(ErrorOf("ppo:\n  epochs: 2\n  caps_temporal_weight: -1\n"),
+             Catch::Contains("my.yaml:3: ppo.caps_temporal_weight"));
   CHECK_THAT(ErrorOf("plant:\n  pose_noise_m: 1e308\n"),
              Catch::Contains("my.yaml:2: plant.pose_noise_m"));
   CHECK_THAT(ErrorOf("noise:\n  sigma: 1e308\n"), Catch::Contains("my.yaml:2: noise.sigma"));

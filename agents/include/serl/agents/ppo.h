@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "serl/agents/adam.h"
+#include "serl/agents/caps.h"
 #include "serl/agents/mlp.h"
 #include "serl/agents/observation_normalizer.h"
 #include "serl/agents/random.h"
@@ -32,15 +33,11 @@ struct PpoConfig {
   double max_grad_norm{0.5};  // of all parameters' gradients together
   double log_std_init{0.0};
   bool normalize_observations{true};
-  // CAPS (Mysore et al. 2021) on the policy mean, as td3's keys: λ_T ‖μ(s_t) − μ(s_{t+1})‖²
-  // within an episode and λ_S ‖μ(s) − μ(s̃)‖², s̃ = s + N(0, σ_s²) in normalized observation
-  // units, averaged over the minibatch and added to the loss. Off by default.
-  double caps_temporal_weight{0.0};
-  double caps_spatial_weight{0.0};
-  double caps_spatial_sigma{0.05};
+  // CAPS on the policy mean μ: s' = s_{t+1} within an episode, σ_s in normalized observation
+  // units. Off by default.
+  CapsConfig caps{};
 
   bool Validate(std::string* error) const;
-  bool UsesCaps() const { return caps_temporal_weight > 0.0 || caps_spatial_weight > 0.0; }
 };
 
 struct PpoUpdateStats {
@@ -125,11 +122,6 @@ class Ppo {
   int& mutable_rollout_size() { return size_; }
 
  private:
-  // CAPS' pieces of MinibatchLoss: the actor's input for `columns`, and (after the forward
-  // pass) the loss terms, with the actor's output gradient in caps_grad_.
-  void FillCapsInput(std::span<const Eigen::Index> columns);
-  double CapsLoss(Eigen::Index b);
-
   double ValueOf(const Eigen::VectorXd& observation);
 
   PpoConfig config_;
@@ -147,9 +139,7 @@ class Ppo {
   Vector advantages_, returns_;
   std::vector<Eigen::Index> order_;
   Matrix batch_obs_, grad_mean_, grad_value_;
-  // CAPS: the actor's input [s | s_{t+1} | s̃] and output gradient, the perturbations, and the
-  // temporal and spatial gaps of the actor's outputs.
-  Matrix caps_input_, caps_grad_, caps_noise_, temporal_gap_, spatial_gap_;
+  CapsTerms<S> caps_;
   Vector batch_adv_;
   Vector log_std_grad_, actor_step_, log_std_step_, value_step_;
   Eigen::VectorXd sigma_, residual_;  // per action: σ, and a − μ − offset of one sample

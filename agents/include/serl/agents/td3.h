@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "serl/agents/adam.h"
+#include "serl/agents/caps.h"
 #include "serl/agents/lane_pool.h"
 #include "serl/agents/mlp.h"
 #include "serl/agents/random.h"
@@ -39,15 +40,10 @@ struct Td3Config {
   // The actor's last layer starts at zero, so that its first actions are 0: for residual RL,
   // where 0 means "exactly the base controller" (Johannink et al. 2019).
   bool actor_zero_last_layer{false};
-  // CAPS (Mysore et al. 2021) in the actor loss: λ_T ‖π(s) − π(s')‖² (temporal: s' the replay's
-  // next observation) and λ_S ‖π(s) − π(s + ε)‖², ε ~ N(0, σ_s²) per observation value
-  // (spatial), each averaged over the batch. 0: the paper's actor loss.
-  double caps_temporal_weight{0.0};
-  double caps_spatial_weight{0.0};
-  double caps_spatial_sigma{0.05};
+  // CAPS in the actor loss, s' the replay's next observation. Off: the paper's actor loss.
+  CapsConfig caps{};
 
   bool Validate(std::string* error) const;
-  bool UsesCaps() const { return caps_temporal_weight > 0.0 || caps_spatial_weight > 0.0; }
 };
 
 // Where an update's time goes, for the training benchmark: a phase ends at each Lap.
@@ -161,9 +157,9 @@ class Td3 {
   std::array<Matrix, 2> grad_q_;   // 1 × B per critic
   std::array<Vector, 2> half_td_;  // |δ_k| / 2 per critic
   std::array<double, 2> critic_loss_{};
-  Matrix actor_grad_q_;  // 1 × B
-  // CAPS workspaces: the actor's input [s, s', s + ε], ε, π(s) − π(s'), π(s) − π(s + ε), dL/dπ.
-  Matrix actor_input_, spatial_noise_, temporal_gap_, spatial_gap_, actor_output_grad_;
+  Matrix actor_grad_q_;       // 1 × B
+  Matrix actor_output_grad_;  // dL/dπ(s) without CAPS
+  CapsTerms<S> caps_;
   double last_actor_q_{0.0};
 };
 
