@@ -3,10 +3,13 @@
 # sensor, eq. K8) instead of the raw sensor, stops at 0.6 of the tolerance on that estimate, and
 # trains on a randomized robot — every episode draws wheel radii (±3%), steering offsets
 # (±0.03 rad), extra pose noise (up to 5 mm / 0.01 rad) and, with probability 0.15, one dead
-# drive motor. Evaluations and the test protocol keep the nominal robot.
+# drive motor. Evaluations and the test protocol keep the nominal robot. Against chatter, every
+# wheel's steering command is the binomial mean of the policy's last 3 (docs/control.md
+# "Smoothness") and the actor loss carries CAPS' two terms at weight 1 (docs/algorithms.md).
 preset: ours_deploy
-description: "ours_fast on the filtered pose, stopping at 0.6 of the tolerance, randomized robot"
+description: "ours_fast on the filtered pose, stopping at 0.6 of the tolerance, randomized robot, steering averaged, CAPS"
 env:
+  steer_average_steps: 3
   ideal:
     slow_down_distance_m: 0.25
   pose_estimate: filtered
@@ -18,3 +21,6 @@ plant:
     pose_noise_m: 0.005
     pose_noise_rad: 0.01
     dead_motor_probability: 0.15
+td3:
+  caps_temporal_weight: 1
+  caps_spatial_weight: 1
