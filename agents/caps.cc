@@ -14,6 +14,7 @@ bool CapsConfig::Validate(std::string* error) const {
 template <typename S>
 void CapsTerms<S>::DrawNoise(const CapsConfig& config, Eigen::Index obs_dim, Eigen::Index batch,
                              Rng& rng) {
+  if (config.spatial_weight <= 0.0) return;
   noise_.resize(obs_dim, batch);
   FillNormal(noise_, config.spatial_sigma, rng);
 }

@@ -233,7 +233,7 @@ PpoUpdateStats Ppo<S>::Update() {
     for (Eigen::Index start = 0; start + 1 < n; start += config_.minibatch_size) {
       const Eigen::Index count = std::min<Eigen::Index>(config_.minibatch_size, n - start);
       if (count < 2) break;  // a single sample has no advantage spread to normalize
-      if (config_.caps.spatial_weight > 0.0) DrawCapsNoise(count);
+      DrawCapsNoise(count);
       MinibatchLoss(std::span<const Eigen::Index>(order_.data() + start, count));
       // One clip of the global gradient norm over all parameters (SB3's max_grad_norm).
       const double norm = std::sqrt(static_cast<double>(actor_.gradients().squaredNorm()) +

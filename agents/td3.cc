@@ -122,7 +122,7 @@ Td3UpdateStats Td3<S>::Update(const TransitionBatch<S>& batch, UpdatePhases* pha
   });
   lap(UpdatePhases::kOptimizer);
   if (actor_update) {
-    if (config_.caps.spatial_weight > 0.0) DrawSpatialNoise(batch.size());
+    DrawSpatialNoise(batch.size());
     stats.actor_loss = ActorLoss(batch);
     stats.actor_q = last_actor_q_;
     lap(UpdatePhases::kActor);

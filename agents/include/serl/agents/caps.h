@@ -28,7 +28,8 @@ class CapsTerms {
  public:
   using Matrix = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
 
-  // Draws ε for a batch of `batch` samples. Without a draw of that size (λ_S = 0) ε is zero.
+  // Draws ε for a batch of `batch` samples; with λ_S = 0 nothing is drawn (the random stream
+  // stays where it is). Without a draw of that size ε is zero.
   void DrawNoise(const CapsConfig& config, Eigen::Index obs_dim, Eigen::Index batch, Rng& rng);
 
   // The policy's input [s | s' | s + ε]; successor(i) is sample i's s' (a column).
