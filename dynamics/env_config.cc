@@ -28,6 +28,8 @@ bool EnvConfig::Validate(std::string* error) const {
          CheckInRange(error, "steer_filter_gain", steer_filter_gain, 0.0, 1.0) &&
          CheckInRange(error, "steer_average_steps", steer_average_steps, 1,
                       kMaxSteerAverageSteps) &&
+         CheckInRange(error, "steer_deadband_rad", steer_deadband_rad, 0.0,
+                      kMaxSteerDeadband_rad) &&
          CheckPositive(error, "stop_tolerance_scale", stop_tolerance_scale) &&
          CheckInRange(error, "stop_tolerance_scale", stop_tolerance_scale, 0.0, 1.0);
 }

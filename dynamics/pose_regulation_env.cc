@@ -191,6 +191,16 @@ Action PoseRegulationEnv::SteeringSmoothed(const Action& policy_action) {
   return smoothed;
 }
 
+void PoseRegulationEnv::ApplySteerDeadband() {
+  const double deadband = config_.steer_deadband_rad;
+  if (deadband <= 0.0) return;
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    double& steer = applied_[i].steer_rad;
+    if (std::abs(WrapAngle(steer - commanded_steer_rad_[i])) <= deadband)
+      steer = commanded_steer_rad_[i];
+  }
+}
+
 const StepResult& PoseRegulationEnv::Step(const Action& policy_action) {
   const Twist2 ideal_before = ideal_;
   const Action action = SteeringSmoothed(policy_action);
@@ -202,6 +212,7 @@ const StepResult& PoseRegulationEnv::Step(const Action& policy_action) {
   } else {
     applied_ = DecodeAction(action);
   }
+  ApplySteerDeadband();
   simulator_->Command(applied_);
   simulator_->Advance(config_.control_dt_s);
   const std::array<double, kNumWheels> commanded_before = commanded_steer_rad_;

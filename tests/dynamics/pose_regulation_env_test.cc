@@ -593,5 +593,42 @@ TEST_CASE(
   }
 }
 
+TEST_CASE("The steering deadband holds a wheel until its command moves more than the band",
+          "[dynamics][env]") {
+  EnvConfig config;
+  config.steer_deadband_rad = 0.05;
+  PoseRegulationEnv env = KinematicEnv(config);
+  env.Reset(Pose2{3.0, 0.0, 0.0}, 0);
+  const auto applied_steer = [&env](double command) {
+    env.Step(Uniform(0.5, command));
+    return env.applied_commands()[0].steer_rad;
+  };
+  CHECK(applied_steer(0.03) == 0.0);  // within the band of where the wheels point at a reset
+  CHECK(applied_steer(0.08) == Approx(0.08));
+  CHECK(applied_steer(0.04) == Approx(0.08));  // 0.04 away from the held 0.08: held
+  CHECK(applied_steer(0.12) == Approx(0.08));
+  CHECK(applied_steer(0.135) == Approx(0.135));
+  const RobotParams robot;  // the environment's
+  CHECK(env.applied_commands()[0].spin_rate_radps ==
+        Approx(0.5 * robot.limits.wheel_speed_mps / robot.wheels[0].radius_m));
+  // The band is measured the short way round: −3.12 rad is 0.043 rad from 3.12 rad.
+  CHECK(applied_steer(3.12) == Approx(3.12));
+  CHECK(applied_steer(-3.12) == Approx(3.12));
+  // A wander inside the band never reaches the wheel; a swing wider than it passes whole.
+  PoseRegulationEnv plain = KinematicEnv();
+  CHECK(SwingingSteer(plain, 0.2, 6) == SwingingSteer(env, 0.2, 6));
+  for (const double steer : SwingingSteer(env, 0.02, 6)) CHECK(steer == 0.0);
+  // Off (0) is exactly the environment without it.
+  config.steer_deadband_rad = 0.0;
+  PoseRegulationEnv off = KinematicEnv(config);
+  CHECK(SwingingSteer(off, 0.02, 6) == SwingingSteer(plain, 0.02, 6));
+  std::string error;
+  for (const double bad : {-0.01, kMaxSteerDeadband_rad + 0.01}) {
+    config.steer_deadband_rad = bad;
+    CHECK_FALSE(config.Validate(&error));
+    CHECK(error.find("steer_deadband_rad") == 0);
+  }
+}
+
 }  // namespace
 }  // namespace serl

@@ -34,6 +34,9 @@ enum class PoseEstimate { kMeasured, kFiltered };
 
 // The longest steering average EnvConfig::steer_average_steps allows.
 inline constexpr int kMaxSteerAverageSteps = 4;
+// The widest steering deadband EnvConfig::steer_deadband_rad allows (about 11°): a wheel that
+// may point further off its command would scrub more than it steers.
+inline constexpr double kMaxSteerDeadband_rad = 0.2;
 
 struct EnvConfig {
   double control_dt_s{0.05};        // 20 Hz
@@ -64,6 +67,12 @@ struct EnvConfig {
   // measured on ODE) does not reach the wheels, and a steady turn lags by only (N − 1)/2 steps.
   // Applied before the filter above; the speeds pass unaveraged. 1 (the default) is none.
   int steer_average_steps{1};
+  // A deadband on every wheel's steering setpoint: the steer the simulator is told changes only
+  // when the new command is more than this away from the one it holds (after the average and
+  // filter above, and after a residual's base is added), so a command that wanders by less
+  // never moves the steering motor. The wheel then points up to this far off the command.
+  // 0 (the default) is none.
+  double steer_deadband_rad{0.0};
   PoseEstimate pose_estimate{PoseEstimate::kMeasured};
   double pose_filter_gain{0.2};  // g of (K8), in (0, 1]
   // The episode ends when the controllers' pose is within this fraction of ε_lin and ε_ang.

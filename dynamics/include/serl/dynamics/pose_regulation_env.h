@@ -123,6 +123,9 @@ class PoseRegulationEnv {
   // steer_filter_gain); `action` itself when both are off. Records `action` in the average's
   // history.
   Action SteeringSmoothed(const Action& action);
+  // Holds every wheel of applied_ at its last commanded steer while the new command is within
+  // EnvConfig::steer_deadband_rad of it.
+  void ApplySteerDeadband();
   // The observation of `state` (with the previous action) toward `goal` in the current
   // episode (its normalizers are the start pose's distances to `goal`); returns the ideal twist
   // it holds.
