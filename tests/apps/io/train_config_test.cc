@@ -46,6 +46,8 @@ TEST_CASE("Every preset loads, and ours is the built-in default", "[apps][config
   CHECK(LoadPreset("ours_fast").env.ideal.slow_down_distance_m == 0.25);
   CHECK(LoadPreset("ours_plus_fast").env.ideal.slow_down_distance_m == 0.25);
   CHECK(LoadPreset("ours_plus_fast").relabel.ratio == LoadPreset("ours_plus").relabel.ratio);
+  CHECK(LoadPreset("ours_plus_fast").td3.critic_optimizer.learning_rate == 3e-4);
+  CHECK(LoadPreset("ours_plus_fast").td3.actor_optimizer.learning_rate == 3e-4);
   CHECK(LoadPreset("ours_fast").env.ideal.slow_down_angle_rad ==
         defaults.env.ideal.slow_down_angle_rad);
   CHECK(LoadPreset("ours").algorithm == Algorithm::kTd3);
