@@ -24,6 +24,7 @@
 #include "serl/io/goal_file.h"
 #include "serl/io/robot_file.h"
 #include "serl/io/train_config.h"
+#include "serl/io/yaml_reader.h"
 
 namespace serl {
 namespace {
@@ -36,13 +37,14 @@ constexpr char kUsage[] =
     "                    [--scenario nominal|mismatch|wheel-fault|noise ...] [--sim "
     "ode|kinematic]\n"
     "                    [--robot FILE] [--plant-robot FILE] [--out DIR] [--plot-goals N]\n"
-    "                    [--threads N]\n"
+    "                    [--env NAME=ENV.yaml ...] [--threads N]\n"
     "SPEC is analytic (the shipped tuned gains), analytic=GAINS.yaml, NAME=analytic:CONFIG (the\n"
     "gains and env keys of a preset or config file, e.g. a residual preset's base alone), or\n"
     "NAME=POLICY (a trained policy file; its environment comes from its provenance). Every\n"
     "controller believes the robot file; each scenario changes the simulated robot (default:\n"
     "all four). Prints the table and writes DIR/table.csv, DIR/ccdf.png, DIR/trajectories.png,\n"
-    "DIR/success.png.";
+    "DIR/success.png. --env NAME=ENV.yaml puts the env: section of ENV.yaml on top of controller\n"
+    "NAME's environment (e.g. a steering deadband or a stop tolerance tried on a trained policy).";
 
 // A controller to compare: its name, its environment config and its policy.
 struct Contender {
@@ -87,11 +89,38 @@ Contender ParseContender(const std::string& spec, const RobotParams& robot) {
   return c;
 }
 
+// --env NAME=FILE: the env: keys of FILE on top of controller NAME's environment, so that what
+// surrounds a policy on the robot (a steering deadband, a stop tolerance, the pose estimate) can
+// be tried without retraining it. FILE may hold nothing else: the rest of a config is training.
+void ApplyEnvOverride(const std::string& spec, std::vector<Contender>* contenders) {
+  const std::size_t eq = spec.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size())
+    throw ConfigError("--env: expected NAME=ENV.yaml, got '" + spec + "'");
+  const std::string name = spec.substr(0, eq);
+  const std::string file = spec.substr(eq + 1);
+  const auto c = std::find_if(contenders->begin(), contenders->end(),
+                              [&](const Contender& x) { return x.name == name; });
+  if (c == contenders->end())
+    throw ConfigError("--env: no --controller is named '" + name + "' (NAME=ENV.yaml)");
+  YamlReader reader = YamlReader::FromFile(file);
+  for (const std::string& key : reader.Keys())
+    if (key != "env")
+      reader.Fail(key, "only an env: section may change a controller's environment");
+  const EnvConfig before = c->config.env;
+  ApplyTrainConfigFile(file, &c->config);
+  // Success is scored alike for every controller of the table.
+  constexpr char kScoring[] = "the success tolerances score the table, not one controller";
+  if (c->config.env.success_distance_m != before.success_distance_m)
+    reader.Fail("env.success_distance_m", kScoring);
+  if (c->config.env.success_angle_rad != before.success_angle_rad)
+    reader.Fail("env.success_angle_rad", kScoring);
+}
+
 }  // namespace
 
 int RunCompare(const CommandArgs& args) {
   return RunGuarded("compare", [&] {
-    std::vector<std::string> specs, scenario_names;
+    std::vector<std::string> specs, env_specs, scenario_names;
     std::string goals_path, sim, robot_path, plant_robot_path, out;
     int plot_goals = 6;
     int threads = 0;
@@ -109,6 +138,8 @@ int RunCompare(const CommandArgs& args) {
         "robot file of the simulated robot, which the scenario then alters (default: --robot)")(
         "out", po::value(&out)->default_value("compare"), "output directory")(
         "plot-goals", po::value(&plot_goals)->default_value(6), "goals on the trajectory page")(
+        "env", po::value(&env_specs),
+        "NAME=ENV.yaml: ENV.yaml's env: keys on top of controller NAME's environment; repeat")(
         "threads", po::value(&threads)->default_value(0),
         "controller and scenario cells run at once (0: all cores)");
     po::variables_map values;
@@ -140,7 +171,12 @@ int RunCompare(const CommandArgs& args) {
                           "' is given twice (NAME=FILE names a policy)");
       names.push_back(contenders.back().name);
     }
+    for (const std::string& spec : env_specs) ApplyEnvOverride(spec, &contenders);
     const SimKind sim_kind = ParseSimKind(sim);
+    // A policy must still read what its environment gives, checked before any cell runs.
+    for (const Contender& c : contenders)
+      if (c.learned)
+        CheckActorFits(c.learned->actor, MakeEnvironment(c.config, robot, sim_kind), c.name);
 
     // Every (controller, scenario) cell is its own environment and episodes: the cells run
     // `threads` at a time, each line printed as its cell ends, the table in the given order.
@@ -157,7 +193,6 @@ int RunCompare(const CommandArgs& args) {
       std::optional<ActorPolicy> actor;
       PolicyFn policy;
       if (c.learned) {
-        CheckActorFits(c.learned->actor, env, c.name);
         actor.emplace(c.learned->actor);
         policy = actor->AsFunction();
       } else {

@@ -35,6 +35,23 @@ Pose2 DriveStraight(Simulator& simulator, double spin_radps, double seconds) {
   return simulator.TruePose();
 }
 
+// A tiny untrained actor, written to DIR/tiny.policy with the provenance a trained one carries
+// (kinematic simulator, the default environment).
+std::string WriteTinyPolicy(const fs::path& dir) {
+  TrainConfig config;
+  config.sim = "kinematic";
+  PoseRegulationEnv env = MakeEnvironment(config, RobotParams{}, SimKind::kKinematic);
+  Mlp<float> actor({env.ObservationSize(), 8, kActionSize}, OutputActivation::kTanh);
+  Rng rng(1);
+  actor.InitPyTorchDefault(rng);
+  std::string provenance = "serl_policy:\n  preset: \"tiny\"\nconfig:\n";
+  std::istringstream lines(TrainConfigText(config));
+  for (std::string line; std::getline(lines, line);) provenance += "  " + line + "\n";
+  const std::string policy = (dir / "tiny.policy").string();
+  WriteFileAtomically(policy, PolicyFileBytes(actor, provenance));
+  return policy;
+}
+
 }  // namespace
 
 // The compare table's effort and steering-reversal columns rest on these two formulas: a
@@ -195,18 +212,7 @@ TEST_CASE("serl compare on two controllers and two goals writes the table and ev
   const fs::path dir = fs::temp_directory_path() / "serl_test_compare";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  // A tiny untrained actor with the provenance a trained one carries.
-  TrainConfig config;
-  config.sim = "kinematic";
-  PoseRegulationEnv env = MakeEnvironment(config, RobotParams{}, SimKind::kKinematic);
-  Mlp<float> actor({env.ObservationSize(), 8, kActionSize}, OutputActivation::kTanh);
-  Rng rng(1);
-  actor.InitPyTorchDefault(rng);
-  std::string provenance = "serl_policy:\n  preset: \"tiny\"\nconfig:\n";
-  std::istringstream lines(TrainConfigText(config));
-  for (std::string line; std::getline(lines, line);) provenance += "  " + line + "\n";
-  const std::string policy = (dir / "tiny.policy").string();
-  WriteFileAtomically(policy, PolicyFileBytes(actor, provenance));
+  const std::string policy = WriteTinyPolicy(dir);
   const std::string goals = (dir / "goals.csv").string();
   WriteFileAtomically(goals, "x,y,theta\n1.0,0.5,0.5\n-0.5,1.0,-1.0\n");
   // The analytic controller as a config runs it: stopping at a fifth of the tolerance.
@@ -265,6 +271,59 @@ TEST_CASE("serl compare on two controllers and two goals writes the table and ev
   CHECK(RunCompare({"--controller", "x=" + goals, "--goals", goals}) == 1);  // not a policy
   CHECK(RunCompare({"--controller", "x=analytic:" + (dir / "absent.yaml").string(), "--goals",
                     goals}) == 1);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("serl compare --env changes one controller's environment, and refuses what it cannot",
+          "[apps][compare]") {
+  const fs::path dir = fs::temp_directory_path() / "serl_test_compare_env";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string policy = WriteTinyPolicy(dir);
+  const std::string goals = (dir / "goals.csv").string();
+  WriteFileAtomically(goals, "x,y,theta\n1.0,0.5,0.5\n-0.5,1.0,-1.0\n");
+  const auto write = [&](const std::string& name, const std::string& text) {
+    const std::string path = (dir / name).string();
+    WriteFileAtomically(path, text);
+    return path;
+  };
+  const std::string inside = write("inside.yaml", "env:\n  stop_tolerance_scale: 0.2\n");
+  const std::string short_episodes = write("short.yaml", "env:\n  max_steps: 2\n");
+  const std::vector<std::string> common = {
+      "--controller", "analytic", "--controller", "tiny=" + policy, "--goals",
+      goals,          "--sim",    "kinematic",    "--scenario",     "nominal"};
+  const auto compare = [&](const std::string& out, std::vector<std::string> extra) {
+    std::vector<std::string> args = common;
+    args.insert(args.end(), extra.begin(), extra.end());
+    args.insert(args.end(), {"--out", (dir / out).string()});
+    return RunCompare(args);
+  };
+  REQUIRE(compare("plain", {}) == 0);
+  REQUIRE(compare("env", {"--env", "analytic=" + inside, "--env", "tiny=" + short_episodes}) == 0);
+  const CsvTable plain = CsvTable::Read((dir / "plain/table.csv").string());
+  const CsvTable changed = CsvTable::Read((dir / "env/table.csv").string());
+  REQUIRE(changed.rows() == 2);
+  // The analytic controller now drives on to a fifth of the tolerance, the policy stops after
+  // two steps (0.1 s at most 1 m/s), each only in its own row.
+  CHECK(plain.Number(0, "final_lin_median_m") > 0.02);
+  CHECK(changed.Number(0, "success_rate") == 1.0);
+  CHECK(changed.Number(0, "final_lin_median_m") < 0.01);
+  CHECK(plain.Number(1, "path_mean_m") > 0.2);
+  CHECK(changed.Number(1, "path_mean_m") < 0.1 + 1e-9);
+
+  // Refused before anything is written: no '=', an unknown controller, a file with more than
+  // env:, an invalid value, another observation than the actor reads, a scoring tolerance.
+  const std::string training = write("training.yaml", "env:\n  max_steps: 2\ntd3:\n  tau: 0.1\n");
+  const std::string wide = write("wide.yaml", "env:\n  steer_deadband_rad: 0.5\n");
+  const std::string paper = write("paper.yaml", "env:\n  observation: paper\n");
+  const std::string tolerance = write("tolerance.yaml", "env:\n  success_distance_m: 0.1\n");
+  for (const std::string& bad :
+       {std::string("tiny"), "nobody=" + inside, "tiny=" + training, "tiny=" + wide,
+        "tiny=" + paper, "tiny=" + tolerance, "tiny=" + (dir / "absent.yaml").string()}) {
+    CAPTURE(bad);
+    CHECK(compare("refused", {"--env", bad}) == 1);
+    CHECK_FALSE(fs::exists(dir / "refused"));
+  }
   fs::remove_all(dir);
 }
 
