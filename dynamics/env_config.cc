@@ -44,8 +44,15 @@ constexpr EnumNames<ObservationLayout, 2> kObservationNames{
 constexpr EnumNames<PoseEstimate, 2> kPoseEstimateNames{
     {{PoseEstimate::kMeasured, "measured"}, {PoseEstimate::kFiltered, "filtered"}}};
 
+constexpr EnumNames<WheelCommandMode, 2> kWheelCommandNames{
+    {{WheelCommandMode::kIndependent, "independent"}, {WheelCommandMode::kRigid, "rigid"}}};
+
 }  // namespace
 
+std::string_view ToString(WheelCommandMode mode) { return NameOf(kWheelCommandNames, mode); }
+bool Parse(std::string_view name, WheelCommandMode* mode) {
+  return ValueOf(kWheelCommandNames, name, mode);
+}
 std::string_view ToString(PoseEstimate estimate) { return NameOf(kPoseEstimateNames, estimate); }
 bool Parse(std::string_view name, PoseEstimate* estimate) {
   return ValueOf(kPoseEstimateNames, name, estimate);

@@ -7,6 +7,7 @@
 #include "serl/kinematics/angle.h"
 #include "serl/kinematics/ideal_reference.h"
 #include "serl/kinematics/normalized_distance.h"
+#include "serl/kinematics/steer_then_drive.h"
 
 namespace serl {
 namespace {
@@ -191,6 +192,17 @@ Action PoseRegulationEnv::SteeringSmoothed(const Action& policy_action) {
   return smoothed;
 }
 
+void PoseRegulationEnv::MakeWheelCommandsRigid() {
+  // Eq. (K3) of the commands, each read as the wheel state it asks for, then that twist's
+  // commands (K2, from the measured steer) as the analytic controller sends them.
+  WheelStates commanded;
+  for (std::size_t i = 0; i < kNumWheels; ++i)
+    commanded[i] = {applied_[i].steer_rad, applied_[i].spin_rate_radps};
+  const Twist2 V = kinematics_.Desaturate(kinematics_.ToBodyTwist(commanded).twist);
+  applied_ =
+      CompensateMisalignment(kinematics_.ToWheelCommandsFrom(V, sensed_.wheels), sensed_.wheels);
+}
+
 void PoseRegulationEnv::ApplySteerDeadband() {
   const double deadband = config_.steer_deadband_rad;
   if (deadband <= 0.0) return;
@@ -212,6 +224,7 @@ const StepResult& PoseRegulationEnv::Step(const Action& policy_action) {
   } else {
     applied_ = DecodeAction(action);
   }
+  if (config_.wheel_commands == WheelCommandMode::kRigid) MakeWheelCommandsRigid();
   ApplySteerDeadband();
   simulator_->Command(applied_);
   simulator_->Advance(config_.control_dt_s);

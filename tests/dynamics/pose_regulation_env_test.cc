@@ -630,5 +630,90 @@ TEST_CASE("The steering deadband holds a wheel until its command moves more than
   }
 }
 
+// Per wheel (speed, steer): an action with each wheel's own direction.
+Action PerWheel(const std::array<std::array<double, 2>, kNumWheels>& wheels) {
+  Action a;
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    a[3 * i] = wheels[i][0];
+    a[3 * i + 1] = std::sin(wheels[i][1]);
+    a[3 * i + 2] = std::cos(wheels[i][1]);
+  }
+  return a;
+}
+
+TEST_CASE("Rigid wheel commands drive one twist: a rigid command passes, a tug of war rests",
+          "[dynamics][env]") {
+  EnvConfig config;
+  config.wheel_commands = WheelCommandMode::kRigid;
+  PoseRegulationEnv env = KinematicEnv(config);
+  const SwerveKinematics kinematics{RobotParams{}};
+  env.Reset(Pose2{3.0, 1.0, 0.5}, 0);
+  // The commands of one twist, once the wheels point along them, pass unchanged.
+  const Twist2 V{0.4, -0.2, 0.6};
+  for (int k = 0; k < 10; ++k)
+    env.Step(env.EncodeAction(kinematics.ToWheelCommandsFrom(V, env.sensed_state().wheels)));
+  const WheelCommands rigid = kinematics.ToWheelCommandsFrom(V, env.sensed_state().wheels);
+  env.Step(env.EncodeAction(rigid));
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    CHECK(env.applied_commands()[i].steer_rad == Approx(rigid[i].steer_rad).margin(1e-9));
+    CHECK(env.applied_commands()[i].spin_rate_radps ==
+          Approx(rigid[i].spin_rate_radps).margin(1e-9));
+  }
+  // Left wheels pushing left, right wheels right: their least-squares twist is rest, so no
+  // wheel is driven and each keeps its steer.
+  std::array<double, kNumWheels> steer_before{};
+  for (std::size_t i = 0; i < kNumWheels; ++i)
+    steer_before[i] = env.sensed_state().wheels[i].steer_rad;
+  env.Step(PerWheel({{{1.0, kPi / 2}, {-1.0, kPi / 2}, {1.0, kPi / 2}, {-1.0, kPi / 2}}}));
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    CHECK(env.applied_commands()[i].spin_rate_radps == Approx(0.0).margin(1e-12));
+    CHECK(env.applied_commands()[i].steer_rad == steer_before[i]);
+  }
+  // Any command becomes one: less the cosine scaling of the wheels still turning, the applied
+  // wheels agree on one twist (K3's residual vanishes).
+  std::mt19937_64 rng(7);
+  for (int trial = 0; trial < 20; ++trial) {
+    Action a;
+    for (double& x : a) x = UniformIn(rng, -1.0, 1.0);
+    const WheelStates measured = env.sensed_state().wheels;
+    env.Step(a);
+    WheelStates applied;
+    bool aligned = true;
+    for (std::size_t i = 0; i < kNumWheels; ++i) {
+      const WheelCommand& c = env.applied_commands()[i];
+      const double cosine = std::cos(WrapAngle(c.steer_rad - measured[i].steer_rad));
+      aligned = aligned && cosine > 0.1;
+      applied[i] = {c.steer_rad, c.spin_rate_radps / std::max(cosine, 0.1)};
+    }
+    if (aligned) CHECK(kinematics.ToBodyTwist(applied).residual_mps < 1e-9);
+  }
+  WheelCommandMode mode{};
+  CHECK(Parse("rigid", &mode));
+  CHECK(mode == WheelCommandMode::kRigid);
+  CHECK_FALSE(Parse("rigd", &mode));
+  CHECK(ToString(WheelCommandMode::kIndependent) == "independent");
+}
+
+TEST_CASE("Wheels that push different ways lock the ODE robot; rigid commands drive it",
+          "[dynamics][env][ode]") {
+  // A command a policy held for a whole episode (measured): four drive motors at full command,
+  // the steering split between two directions, and the robot did not move.
+  const Action fight = PerWheel({{{-1.0, 0.85}, {1.0, -0.65}, {-1.0, 0.77}, {-1.0, -0.72}}});
+  const auto moved = [&](WheelCommandMode mode) {
+    EnvConfig config;
+    config.wheel_commands = mode;
+    PoseRegulationEnv env(std::make_unique<OdeSimulator>(RobotParams{}), RobotParams{}, config);
+    env.Reset(Pose2{-3.0, -2.0, 0.0}, 0);
+    for (int k = 0; k < 20; ++k) env.Step(fight);  // the wheels turn to it
+    const Pose2 locked = env.simulator().TruePose();
+    for (int k = 0; k < 20; ++k) env.Step(fight);
+    const Pose2 end = env.simulator().TruePose();
+    return std::hypot(end.x_m - locked.x_m, end.y_m - locked.y_m);
+  };
+  // Over the second second: stuck to the millimetre; rigid, it drives.
+  CHECK(moved(WheelCommandMode::kIndependent) < 0.001);
+  CHECK(moved(WheelCommandMode::kRigid) > 0.15);
+}
+
 }  // namespace
 }  // namespace serl

@@ -28,6 +28,15 @@ struct RewardWeights {
   double step_cost{0.0};
 };
 
+// How the decoded action reaches the motors: each wheel as the policy commands it (the paper's
+// eight motors), or made rigid — the least-squares body twist of the eight commanded
+// contact-velocity components (eq. K3), then that twist's wheel commands (K2, turned the short
+// way) with each speed times the cosine of its wheel's remaining steering error, as the
+// analytic controller drives. Wheels commanded to push different ways lock a robot by friction
+// (measured on ODE: policies stalled for the whole episode, all four drive motors at full
+// command and none turning); rigid commands cannot disagree.
+enum class WheelCommandMode { kIndependent, kRigid };
+
 // The pose the controllers see (policy observation, reward, goal test, analytic and residual
 // base): the pose sensor's, or the PoseFilter's fusion of it with wheel odometry (K8).
 enum class PoseEstimate { kMeasured, kFiltered };
@@ -73,6 +82,7 @@ struct EnvConfig {
   // never moves the steering motor. The wheel then points up to this far off the command.
   // 0 (the default) is none.
   double steer_deadband_rad{0.0};
+  WheelCommandMode wheel_commands{WheelCommandMode::kIndependent};
   PoseEstimate pose_estimate{PoseEstimate::kMeasured};
   double pose_filter_gain{0.2};  // g of (K8), in (0, 1]
   // The episode ends when the controllers' pose is within this fraction of ε_lin and ε_ang.
@@ -86,6 +96,8 @@ struct EnvConfig {
 std::string_view ToString(WheelReference reference);
 std::string_view ToString(ObservationLayout layout);
 std::string_view ToString(PoseEstimate estimate);
+std::string_view ToString(WheelCommandMode mode);
+bool Parse(std::string_view name, WheelCommandMode* mode);
 bool Parse(std::string_view name, PoseEstimate* estimate);
 // False if `name` is not one of the ToString values.
 bool Parse(std::string_view name, WheelReference* reference);

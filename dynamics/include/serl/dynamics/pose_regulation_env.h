@@ -123,6 +123,8 @@ class PoseRegulationEnv {
   // steer_filter_gain); `action` itself when both are off. Records `action` in the average's
   // history.
   Action SteeringSmoothed(const Action& action);
+  // EnvConfig::wheel_commands = rigid: applied_ becomes the commands of its least-squares twist.
+  void MakeWheelCommandsRigid();
   // Holds every wheel of applied_ at its last commanded steer while the new command is within
   // EnvConfig::steer_deadband_rad of it.
   void ApplySteerDeadband();
