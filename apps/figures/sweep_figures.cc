@@ -184,7 +184,7 @@ std::string Fig4b(const std::vector<SweepMember>& members, const fs::path& data,
   return "set output " + GnuplotQuoted(png) +
          "\nset multiplot layout 1,2 title 'Test success of the best model saved so far, mean "
          "and min-max band over seeds (Fig. 4b)'\nset ylabel 'test200 success (%)'\n"
-         "set yrange [0:100]\nset key inside left top\nset xlabel 'episode'\n" +
+         "set yrange [0:100]\nset key below\nset xlabel 'episode'\n" +
          by_episode.str() +
          "\nset xlabel 'environment steps (thousands; 1000 steps = 50 s of robot time)'\n" +
          by_steps.str() + "\nunset multiplot\nset key outside right\nset yrange [*:*]\n";
