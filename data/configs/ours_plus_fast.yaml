@@ -1,16 +1,20 @@
 # ours_plus (goal relabeling, future, k = 4; 4 TD3 updates per environment step) with the ideal
-# reference slowing down over 0.25 m as in ours_fast (docs/results.md "Arrival time"), and TD3's
-# learning rates at 3e-4 instead of Table I's 1e-4 (docs/results.md "Learning rate").
-# Measured on ODE, seeds 1-5, 200 episodes (AMD EPYC, AVX2): first passed evaluation at episode
-# 48, 60, 77, 63, 51 (median 60; 15-19k steps; the paper's is at 135), best test200 94.0, 85.0,
-# 90.0, 95.0, 86.0% (90.0 +- 4.5%). With 1e-4 (seed 1, same machine): 102 and 73.0%; with 1e-3
-# (seeds 1-2): 52, 35 and 84.5, 80.5%.
+# reference slowing down over 0.25 m as in ours_fast (docs/results.md "Arrival time"), TD3's
+# learning rates at 3e-4 instead of Table I's 1e-4 (docs/results.md "Learning rate"), and rigid
+# wheel commands: the policy's four wheels driven as their least-squares twist, so that they
+# cannot lock the robot by pushing against each other (docs/paper.md "Action"; docs/results.md
+# "Rigid wheel commands").
+# Measured on ODE, seeds 1-5, 200 episodes (AMD EPYC family 26, AVX-512): first passed
+# evaluation at episode 51, 51, 42, 41, 59 (median 51), best test200 98.5, 96.5, 95.5, 97.5,
+# 95.0% (96.6 +- 1.4%); with independent wheel commands 55, 49, 48, 58, 47 and 87.5, 82.5, 83.5,
+# 81.0, 82.0% (83.3 +- 2.5%).
 preset: ours_plus_fast
-description: "ours_plus with the ideal reference slowing down over 0.25 m, learning rates 3e-4"
+description: "ours_plus with the ideal reference slowing down over 0.25 m, learning rates 3e-4, rigid wheel commands"
 episodes: 200
 env:
   ideal:
     slow_down_distance_m: 0.25
+  wheel_commands: rigid
 td3:
   actor_lr: 0.0003
   critic_lr: 0.0003

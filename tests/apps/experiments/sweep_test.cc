@@ -150,13 +150,15 @@ TEST_CASE("under mpirun -np 2 a sweep shares its runs between the ranks and skip
   fs::remove_all(dir);
 }
 
-TEST_CASE("the shipped sweep files of the paper's study load, every preset exists",
-          "[apps][sweep]") {
-  for (const char* name : {"paper_td3", "paper_fig3"}) {
+TEST_CASE("the shipped sweep files load, every preset exists", "[apps][sweep]") {
+  // The paper's study (4 agents x 3 seeds) and the sample-efficiency study (7 groups x 5 seeds).
+  for (const auto& [name, count] : {std::pair<const char*, std::size_t>{"paper_td3", 12},
+                                    {"paper_fig3", 12},
+                                    {"sample_efficiency", 35}}) {
     INFO(name);
     const std::vector<SweepRun> runs =
         LoadSweepFile(std::string(SERL_TEST_DATA_DIR) + "/sweeps/" + name + ".yaml", "out");
-    CHECK(runs.size() == 12);
+    CHECK(runs.size() == count);
     for (const SweepRun& run : runs) {
       const auto preset = std::find(run.train_args.begin(), run.train_args.end(), "--preset");
       REQUIRE(preset + 1 < run.train_args.end());

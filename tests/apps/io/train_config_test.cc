@@ -48,6 +48,10 @@ TEST_CASE("Every preset loads, and ours is the built-in default", "[apps][config
   CHECK(LoadPreset("ours_plus_fast").relabel.ratio == LoadPreset("ours_plus").relabel.ratio);
   CHECK(LoadPreset("ours_plus_fast").td3.critic_optimizer.learning_rate == 3e-4);
   CHECK(LoadPreset("ours_plus_fast").td3.actor_optimizer.learning_rate == 3e-4);
+  CHECK(LoadPreset("ours_plus_fast").env.wheel_commands == WheelCommandMode::kRigid);
+  for (const std::string& name : shipped)  // the paper's action everywhere else
+    if (name != "ours_plus_fast")
+      CHECK(LoadPreset(name).env.wheel_commands == WheelCommandMode::kIndependent);
   CHECK(LoadPreset("ours_fast").env.ideal.slow_down_angle_rad ==
         defaults.env.ideal.slow_down_angle_rad);
   CHECK(LoadPreset("ours").algorithm == Algorithm::kTd3);
@@ -151,9 +155,9 @@ TEST_CASE("Bad config keys and values name the file, the line and the key", "[ap
   CHECK_THAT(ErrorOf("plant:\n  pose_noise_m: 1e308\n"),
              Catch::Contains("my.yaml:2: plant.pose_noise_m"));
   CHECK_THAT(ErrorOf("noise:\n  sigma: 1e308\n"), Catch::Contains("my.yaml:2: noise.sigma"));
-  CHECK_THAT(ErrorOf("env:\n  wheel_commands: stiff\n"),
-             Catch::Contains("my.yaml:2: env.wheel_commands") &&
-                 Catch::Contains("independent, rigid"));
+  CHECK_THAT(
+      ErrorOf("env:\n  wheel_commands: stiff\n"),
+      Catch::Contains("my.yaml:2: env.wheel_commands") && Catch::Contains("independent, rigid"));
   CHECK(ErrorOf("env:\n  wheel_commands: rigid\n") == "no error");
 }
 
