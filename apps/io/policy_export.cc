@@ -39,6 +39,13 @@ constexpr char kDecoding[] =
     "the wheel's radius (rad/s); its steering angle is atan2(sin b, cos b) minus the robot "
     "file's steer_offset_rad of that wheel, wrapped to [-pi, pi) (the current angle is kept when "
     "sin b and cos b are both ~0)";
+constexpr char kRigidDecoding[] =
+    "; then, since the policy was trained with rigid wheel commands (env.wheel_commands: "
+    "rigid), those four wheels' least-squares body twist (kinematics/README.md eq. K3, scaled "
+    "into the wheel limit by K4) is what the motors drive: its wheel commands (K2, each wheel "
+    "turned the short way from its measured steer) with each spin rate times the cosine of the "
+    "wheel's remaining steering error, as serl::SwerveKinematics::ToBodyTwist, "
+    "ToWheelCommandsFrom and serl::CompensateMisalignment compute them (serl::kinematics)";
 
 // Protocol Buffers' wire format, as much of it as an ONNX model needs: varints and
 // length-delimited fields (https://protobuf.dev/programming-guides/encoding/).
@@ -130,11 +137,16 @@ PolicyExport DescribePolicy(const Policy& policy, const std::string& policy_path
                       ": a residual policy (residual.enabled) acts as the analytic controller's "
                       "action plus its actor's; export and act run the actor alone");
   }
-  PolicyExport e{
-      policy.actor,  ObservationNames(config.env.observation, config.env.previous_action),
-      ActionNames(), robot,
-      robot_text,    policy.provenance,
-      policy_path};
+  std::string decoding = kDecoding;
+  if (config.env.wheel_commands == WheelCommandMode::kRigid) decoding += kRigidDecoding;
+  PolicyExport e{policy.actor,
+                 ObservationNames(config.env.observation, config.env.previous_action),
+                 ActionNames(),
+                 std::move(decoding),
+                 robot,
+                 robot_text,
+                 policy.provenance,
+                 policy_path};
   if (policy.actor.inputs() != static_cast<int>(e.observation_names.size()) ||
       policy.actor.outputs() != kActionSize) {
     throw ConfigError(policy_path + ": the actor reads " + std::to_string(policy.actor.inputs()) +
@@ -188,7 +200,7 @@ std::string OnnxModelBytes(const PolicyExport& policy) {
   const std::vector<std::pair<std::string, std::string>> metadata = {
       {"serl.observation", CsvRow(policy.observation_names)},
       {"serl.action", CsvRow(policy.action_names)},
-      {"serl.action_decoding", kDecoding},
+      {"serl.action_decoding", policy.action_decoding},
       {"serl.robot", policy.robot_text},
       {"serl.provenance", policy.provenance},
       {"serl.source", policy.source}};
@@ -209,7 +221,7 @@ std::string CppHeaderText(const PolicyExport& policy) {
     << "// Observation (kObservationSize floats, in this order):\n//   "
     << CsvRow(policy.observation_names) << "\n"
     << "// Action (kActionSize floats, in this order):\n//   " << CsvRow(policy.action_names)
-    << "\n// Decoding (DecodeAction): " << kDecoding << ".\n//\n// Provenance:\n";
+    << "\n// Decoding (DecodeAction): " << policy.action_decoding << ".\n//\n// Provenance:\n";
   std::istringstream provenance(policy.provenance);
   for (std::string line; std::getline(provenance, line);) h << "//   " << line << "\n";
   h << "#pragma once\n\n#include <cmath>\n\nnamespace serl_policy {\n\n"

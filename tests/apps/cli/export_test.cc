@@ -150,6 +150,25 @@ TEST_CASE("serl export refuses a policy the environment cannot run, and unknown 
   CHECK_FALSE(fs::exists(out));
 }
 
+TEST_CASE("an export of a policy trained with rigid wheel commands says what the robot adds",
+          "[apps][export]") {
+  const fs::path dir = testing::FreshTempDir("export_rigid");
+  Mlp<float> actor({14, 8, kActionSize}, OutputActivation::kTanh);
+  const auto header_of = [&](const std::string& name, const std::string& env) {
+    const std::string policy = (dir / (name + ".policy")).string();
+    WriteFileAtomically(policy,
+                        PolicyFileBytes(actor, "config:\n  env:\n    observation: paper\n" + env));
+    const std::string out = (dir / (name + ".h")).string();
+    REQUIRE(RunExport({"--policy", policy, "--format", "cpp", "--out", out}) == 0);
+    return ReadFile(out);
+  };
+  const std::string rigid = header_of("rigid", "    wheel_commands: rigid\n");
+  const std::string independent = header_of("independent", "");
+  CHECK_THAT(rigid, Catch::Contains("least-squares body twist") &&
+                        Catch::Contains("CompensateMisalignment"));
+  CHECK_THAT(independent, !Catch::Contains("least-squares body twist"));
+}
+
 TEST_CASE("the exported C++ header compiles with -Werror and acts and decodes as serl does",
           "[apps][export]") {
   const fs::path dir = testing::FreshTempDir("export_cpp");

@@ -16,6 +16,9 @@ struct PolicyExport {
   Mlp<float> actor;
   std::vector<std::string> observation_names;  // ObservationNames of its training config
   std::vector<std::string> action_names;       // ActionNames
+  // How the action becomes motor commands: DecodeAction's rule, and with rigid wheel commands
+  // (env.wheel_commands) the step the robot's side adds after it.
+  std::string action_decoding;
   RobotParams robot;
   std::string robot_text;  // the robot file, as exported beside the weights
   std::string provenance;  // the policy file's
