@@ -694,7 +694,7 @@ TEST_CASE("Rigid wheel commands drive one twist: a rigid command passes, a tug o
   CHECK(ToString(WheelCommandMode::kIndependent) == "independent");
 }
 
-TEST_CASE("Wheels that push different ways lock the ODE robot; rigid commands drive it",
+TEST_CASE("Wheels that push different ways lock the ODE robot, and rigid commands drive it",
           "[dynamics][env][ode]") {
   // A command a policy held for a whole episode (measured): four drive motors at full command,
   // the steering split between two directions, and the robot did not move.
