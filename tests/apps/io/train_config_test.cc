@@ -49,6 +49,7 @@ TEST_CASE("Every preset loads, and ours is the built-in default", "[apps][config
   CHECK(LoadPreset("ours_plus_fast").td3.critic_optimizer.learning_rate == 3e-4);
   CHECK(LoadPreset("ours_plus_fast").td3.actor_optimizer.learning_rate == 3e-4);
   CHECK(LoadPreset("ours_plus_fast").env.wheel_commands == WheelCommandMode::kRigid);
+  CHECK(LoadPreset("ours_plus_fast").env.observation == ObservationLayout::kPaper);
   for (const std::string& name : shipped)  // the paper's action everywhere else
     if (name != "ours_plus_fast")
       CHECK(LoadPreset(name).env.wheel_commands == WheelCommandMode::kIndependent);
