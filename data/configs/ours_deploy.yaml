@@ -1,14 +1,20 @@
-# ours_fast with what a robot needs on top of the paper (issue 18; docs/control.md "Deploy
-# presets"): the policy sees the pose filter's estimate (wheel odometry fused with the pose
-# sensor, eq. K8) instead of the raw sensor, stops at 0.6 of the tolerance on that estimate, and
+# ours_plus_fast (TD3 + Difficulty Manager + Episodic Noise, goal relabeling, 4 updates per step,
+# the 0.25 m reference, learning rates 3e-4, rigid wheel commands, the paper's observation) with
+# what a robot needs on top of the paper (docs/control.md "Deploy presets"): the policy sees the
+# pose filter's estimate (wheel odometry fused with the pose sensor, eq. K8) instead of the raw
+# sensor, and its own previous action; it stops at 0.6 of the tolerance on that estimate; it
 # trains on a randomized robot — every episode draws wheel radii (±3%), steering offsets
 # (±0.03 rad), extra pose noise (up to 5 mm / 0.01 rad) and, with probability 0.15, one dead
-# drive motor. Evaluations and the test protocol keep the nominal robot. Against chatter, every
+# drive motor (evaluations and the test protocol keep the nominal robot). Against chatter every
 # wheel's steering command is the binomial mean of the policy's last 3 (docs/control.md
 # "Smoothness") and the actor loss carries CAPS' two terms at weight 1 (docs/algorithms.md).
 preset: ours_deploy
-description: "ours_fast on the filtered pose, stopping at 0.6 of the tolerance, randomized robot, steering averaged, CAPS"
+description: "ours_plus_fast on the filtered pose with the previous action, stopping at 0.6 of the tolerance, randomized robot, steering averaged, CAPS"
+episodes: 400
 env:
+  observation: paper
+  previous_action: true
+  wheel_commands: rigid
   steer_average_steps: 3
   ideal:
     slow_down_distance_m: 0.25
@@ -22,5 +28,12 @@ plant:
     pose_noise_rad: 0.01
     dead_motor_probability: 0.15
 td3:
+  actor_lr: 0.0003
+  critic_lr: 0.0003
   caps_temporal_weight: 1
   caps_spatial_weight: 1
+relabel:
+  strategy: future
+  ratio: 4
+training:
+  gradient_steps: 4
