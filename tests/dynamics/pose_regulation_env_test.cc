@@ -330,6 +330,7 @@ namespace {
 TEST_CASE("An environment step allocates nothing on either simulator", "[dynamics][env][ode]") {
   EnvConfig config;
   config.pose_estimate = GENERATE(PoseEstimate::kMeasured, PoseEstimate::kFiltered);
+  config.wheel_commands = GENERATE(WheelCommandMode::kIndependent, WheelCommandMode::kRigid);
   for (const bool ode : {false, true}) {
     const RobotParams robot;
     std::unique_ptr<Simulator> sim =
