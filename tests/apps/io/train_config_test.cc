@@ -48,11 +48,18 @@ TEST_CASE("Every preset loads, and ours is the built-in default", "[apps][config
   CHECK(LoadPreset("ours_plus_fast").relabel.ratio == LoadPreset("ours_plus").relabel.ratio);
   CHECK(LoadPreset("ours_plus_fast").td3.critic_optimizer.learning_rate == 3e-4);
   CHECK(LoadPreset("ours_plus_fast").td3.actor_optimizer.learning_rate == 3e-4);
-  CHECK(LoadPreset("ours_plus_fast").env.wheel_commands == WheelCommandMode::kRigid);
-  CHECK(LoadPreset("ours_plus_fast").env.observation == ObservationLayout::kPaper);
-  for (const std::string& name : shipped)  // the paper's action everywhere else
-    if (name != "ours_plus_fast")
-      CHECK(LoadPreset(name).env.wheel_commands == WheelCommandMode::kIndependent);
+  // Rigid wheels and the paper's observation in ours_plus_fast and the deploy preset built on it
+  // (with its previous action); the paper's action everywhere else.
+  for (const std::string& name : shipped) {
+    INFO(name);
+    const bool rigid = name == "ours_plus_fast" || name == "ours_deploy";
+    const TrainConfig c = LoadPreset(name);
+    CHECK(c.env.wheel_commands ==
+          (rigid ? WheelCommandMode::kRigid : WheelCommandMode::kIndependent));
+    if (rigid) CHECK(c.env.observation == ObservationLayout::kPaper);
+  }
+  CHECK(LoadPreset("ours_deploy").env.previous_action);
+  CHECK(LoadPreset("ours_deploy").relabel.ratio == LoadPreset("ours_plus_fast").relabel.ratio);
   CHECK(LoadPreset("ours_fast").env.ideal.slow_down_angle_rad ==
         defaults.env.ideal.slow_down_angle_rad);
   CHECK(LoadPreset("ours").algorithm == Algorithm::kTd3);
