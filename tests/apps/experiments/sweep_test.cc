@@ -151,10 +151,10 @@ TEST_CASE("under mpirun -np 2 a sweep shares its runs between the ranks and skip
 }
 
 TEST_CASE("the shipped sweep files load, every preset exists", "[apps][sweep]") {
-  // The paper's study (4 agents x 3 seeds) and the sample-efficiency study (8 groups x 5 seeds).
+  // The paper's study (4 agents x 3 seeds) and the sample-efficiency study (9 groups x 5 seeds).
   for (const auto& [name, count] : {std::pair<const char*, std::size_t>{"paper_td3", 12},
                                     {"paper_fig3", 12},
-                                    {"sample_efficiency", 40}}) {
+                                    {"sample_efficiency", 45}}) {
     INFO(name);
     const std::vector<SweepRun> runs =
         LoadSweepFile(std::string(SERL_TEST_DATA_DIR) + "/sweeps/" + name + ".yaml", "out");

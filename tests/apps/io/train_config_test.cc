@@ -46,8 +46,9 @@ TEST_CASE("Every preset loads, and ours is the built-in default", "[apps][config
   CHECK(LoadPreset("ours_fast").env.ideal.slow_down_distance_m == 0.25);
   CHECK(LoadPreset("ours_plus_fast").env.ideal.slow_down_distance_m == 0.25);
   CHECK(LoadPreset("ours_plus_fast").relabel.ratio == LoadPreset("ours_plus").relabel.ratio);
-  CHECK(LoadPreset("ours_plus_fast").td3.critic_optimizer.learning_rate == 3e-4);
-  CHECK(LoadPreset("ours_plus_fast").td3.actor_optimizer.learning_rate == 3e-4);
+  CHECK(LoadPreset("ours_plus_fast").td3.critic_optimizer.learning_rate == 1e-3);
+  CHECK(LoadPreset("ours_plus_fast").td3.actor_optimizer.learning_rate == 1e-3);
+  CHECK(LoadPreset("ours_deploy").td3.actor_optimizer.learning_rate == 3e-4);
   // Rigid wheels and the paper's observation in ours_plus_fast and the deploy preset built on it
   // (with its previous action); the paper's action everywhere else.
   for (const std::string& name : shipped) {
