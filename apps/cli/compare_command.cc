@@ -102,12 +102,13 @@ void ApplyEnvOverride(const std::string& spec, std::vector<Contender>* contender
                               [&](const Contender& x) { return x.name == name; });
   if (c == contenders->end())
     throw ConfigError("--env: no --controller is named '" + name + "' (NAME=ENV.yaml)");
-  YamlReader reader = YamlReader::FromFile(file);
+  const std::string text = ReadFile(file);  // read once: checked, then applied
+  const YamlReader reader = YamlReader::FromString(text, file);
   for (const std::string& key : reader.Keys())
     if (key != "env")
       reader.Fail(key, "only an env: section may change a controller's environment");
   const EnvConfig before = c->config.env;
-  ApplyTrainConfigFile(file, &c->config);
+  ApplyTrainConfigText(text, file, &c->config);
   // Success is scored alike for every controller of the table.
   constexpr char kScoring[] = "the success tolerances score the table, not one controller";
   if (c->config.env.success_distance_m != before.success_distance_m)

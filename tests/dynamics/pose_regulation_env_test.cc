@@ -18,15 +18,20 @@ PoseRegulationEnv KinematicEnv(const EnvConfig& config = {}, const RobotParams& 
   return PoseRegulationEnv(std::make_unique<KinematicSimulator>(robot), robot, config);
 }
 
-// Every wheel at steer β with normalized speed s.
-Action Uniform(double speed, double beta) {
+// Per wheel (speed, steer): an action with each wheel's own direction.
+Action PerWheel(const std::array<std::array<double, 2>, kNumWheels>& wheels) {
   Action a;
   for (std::size_t i = 0; i < kNumWheels; ++i) {
-    a[3 * i] = speed;
-    a[3 * i + 1] = std::sin(beta);
-    a[3 * i + 2] = std::cos(beta);
+    a[3 * i] = wheels[i][0];
+    a[3 * i + 1] = std::sin(wheels[i][1]);
+    a[3 * i + 2] = std::cos(wheels[i][1]);
   }
   return a;
+}
+
+// Every wheel at steer β with normalized speed s.
+Action Uniform(double speed, double beta) {
+  return PerWheel({{{speed, beta}, {speed, beta}, {speed, beta}, {speed, beta}}});
 }
 
 TEST_CASE("Observation has 14 values, or 22 with the steering angles", "[dynamics][env]") {
@@ -629,17 +634,6 @@ TEST_CASE("The steering deadband holds a wheel until its command moves more than
     CHECK_FALSE(config.Validate(&error));
     CHECK(error.find("steer_deadband_rad") == 0);
   }
-}
-
-// Per wheel (speed, steer): an action with each wheel's own direction.
-Action PerWheel(const std::array<std::array<double, 2>, kNumWheels>& wheels) {
-  Action a;
-  for (std::size_t i = 0; i < kNumWheels; ++i) {
-    a[3 * i] = wheels[i][0];
-    a[3 * i + 1] = std::sin(wheels[i][1]);
-    a[3 * i + 2] = std::cos(wheels[i][1]);
-  }
-  return a;
 }
 
 TEST_CASE("Rigid wheel commands drive one twist: a rigid command passes, a tug of war rests",
