@@ -89,6 +89,12 @@ class Env {
     info["angle_rad"] = r.angle_rad;
     info["truncation"] = std::string(ToString(r.truncation));
     info["truncation_reason"] = r.truncation_reason;
+    // What the motors were told after the action's decoding (rigid wheels, steering average,
+    // deadband, residual base): per wheel (steer rad, spin rad/s), the robot's own wheel order.
+    py::list wheels;
+    for (const WheelCommand& c : env_.applied_commands())
+      wheels.append(py::make_tuple(c.steer_rad, c.spin_rate_radps));
+    info["wheel_commands"] = wheels;
     return py::make_tuple(ToArray(env_.Observation()), r.reward, r.terminated, r.truncated, info);
   }
 

@@ -73,6 +73,17 @@ def test_the_analytic_controller_drives_to_a_given_goal_and_terminates():
     assert abs(x - 1.0) < 0.06 and abs(y + 0.5) < 0.06 and abs(theta - 0.7) < 0.06
 
 
+def test_step_reports_the_wheel_commands_the_motors_were_told():
+    env = make()
+    env.reset(seed=2, options={"goal": (1.0, 0.0, 0.0)})
+    *_, info = env.step(np.zeros(12))  # zero speeds: no wheel driven
+    assert len(info["wheel_commands"]) == 4
+    assert all(spin == 0.0 for _, spin in info["wheel_commands"])
+    *_, info = env.step(serl.AnalyticController().act(env))  # straight ahead to (1, 0)
+    for steer, spin in info["wheel_commands"]:
+        assert np.isfinite(steer) and spin > 0.0
+
+
 def test_episodes_are_truncated_at_the_step_limit():
     env = make()
     env.reset(seed=4, options={"goal": (3.0, 0.0, 0.0)})
