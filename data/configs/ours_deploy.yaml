@@ -1,6 +1,6 @@
-# ours_plus_fast (TD3 + Difficulty Manager + Episodic Noise, goal relabeling, 4 updates per step,
+# ours_plus (TD3 + Difficulty Manager + Episodic Noise, goal relabeling, 4 updates per step,
 # the 0.25 m reference, rigid wheel commands, the paper's observation; learning rates 3e-4, as
-# ours_plus_fast had when this preset was measured, not its 1e-3 of now) with
+# ours_plus had when this preset was measured, not its 1e-3 of now) with
 # what a robot needs on top of the paper (docs/control.md "Deploy presets"): the policy sees the
 # pose filter's estimate (wheel odometry fused with the pose sensor, eq. K8) instead of the raw
 # sensor, and its own previous action; it stops at 0.6 of the tolerance on that estimate; it
@@ -10,7 +10,7 @@
 # wheel's steering command is the binomial mean of the policy's last 3 (docs/control.md
 # "Smoothness") and the actor loss carries CAPS' two terms at weight 1 (docs/algorithms.md).
 preset: ours_deploy
-description: "ours_plus_fast on the filtered pose with the previous action, stopping at 0.6 of the tolerance, randomized robot, steering averaged, CAPS"
+description: "ours_plus on the filtered pose with the previous action, stopping at 0.6 of the tolerance, randomized robot, steering averaged, CAPS"
 episodes: 400
 env:
   observation: paper

@@ -1,14 +1,28 @@
 # "ours" made sample-efficient (docs/algorithms.md "Beyond the paper: sample efficiency"): the
-# paper's TD3 + Difficulty Manager + Episodic Noise, plus goal relabeling (HER, future, k = 4)
-# and four TD3 updates per environment step. Chosen on ODE, seed 1, 250-300 episodes
-# (docs/results.md "Sample efficiency"): ours passes its first evaluation at episode 525,
-# relabeling alone had not by 300, four updates per step alone had not by 120, both together
-# passed at 182 (48k steps). n-step returns (td3.n_step: 3) and layer-normalized critics
-# (td3.critic_layer_norm) on top passed at 183 and 171: no clear gain on that seed, so they
-# stay off; data/sweeps/sample_efficiency.yaml measures the pieces over 5 seeds.
+# paper's TD3 + Difficulty Manager + Episodic Noise, plus goal relabeling (HER, future, k = 4),
+# four TD3 updates per environment step, the ideal reference slowing down over 0.25 m as in
+# ours_fast (docs/results.md "Arrival time"), TD3's learning rates at 1e-3 instead of Table I's
+# 1e-4 (docs/results.md "Learning rate"), and rigid wheel commands: the policy's four wheels
+# driven as their least-squares twist, so that they cannot lock the robot by pushing against
+# each other (docs/paper.md "Action"). With rigid wheels the paper's own 14-value observation
+# learns best, so this preset uses it, not the default paper_steer (docs/results.md "Rigid wheel
+# commands"). data/sweeps/sample_efficiency.yaml leaves each piece out in turn.
+# Measured on ODE, seeds 1-5, 200 episodes (AMD EPYC family 26, AVX-512): first passed
+# evaluation at episode 43, 48, 43, 61, 49 (median 48), best test200 100% on every seed.
+# Until 22 December 2026 ours_plus was ours + relabeling + 4 updates alone (the 0.5 m reference,
+# Table I's rates, independent wheels, paper_steer; 52.6 +- 10.5% in 200 episodes) and this
+# preset was called ours_plus_fast.
 preset: ours_plus
-description: "ours + goal relabeling (future, k = 4) + 4 TD3 updates per environment step"
+description: "ours + goal relabeling + 4 updates per step, the 0.25 m reference, learning rates 1e-3, rigid wheel commands, the paper's observation"
 episodes: 200
+env:
+  ideal:
+    slow_down_distance_m: 0.25
+  wheel_commands: rigid
+  observation: paper
+td3:
+  actor_lr: 0.001
+  critic_lr: 0.001
 relabel:
   strategy: future
   ratio: 4

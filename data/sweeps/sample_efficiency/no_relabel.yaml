@@ -1,3 +1,3 @@
-# ours_plus without goal relabeling (data/sweeps/sample_efficiency.yaml's ablation).
+# ours_plus without goal relabeling.
 relabel:
   strategy: none

@@ -1,3 +1,3 @@
-# ours_plus with one TD3 update per environment step, as ours (data/sweeps/sample_efficiency.yaml's ablation).
+# ours_plus with one TD3 update per environment step, as ours.
 training:
   gradient_steps: 1

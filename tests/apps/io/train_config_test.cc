@@ -25,7 +25,7 @@ std::string ErrorOf(const std::string& text) {
 TEST_CASE("Every preset loads, and ours is the built-in default", "[apps][config]") {
   const std::vector<std::string> shipped = ShippedPresets();
   for (const char* name : {"ours", "bl", "bl_dm", "bl_epn", "paper", "residual", "ppo", "ppo_tools",
-                           "ssrl", "ssrl_tools", "ours_plus", "ours_fast", "ours_plus_fast"})
+                           "ssrl", "ssrl_tools", "ours_plus", "ours_fast"})
     CHECK(std::find(shipped.begin(), shipped.end(), name) != shipped.end());
   for (const std::string& name : shipped) {
     INFO(name);
@@ -44,23 +44,24 @@ TEST_CASE("Every preset loads, and ours is the built-in default", "[apps][config
   CHECK(LoadPreset("bl_epn").noise.kind == NoiseKind::kEpisodic);
   CHECK(LoadPreset("paper").td3.policy_delay == 125);
   CHECK(LoadPreset("ours_fast").env.ideal.slow_down_distance_m == 0.25);
-  CHECK(LoadPreset("ours_plus_fast").env.ideal.slow_down_distance_m == 0.25);
-  CHECK(LoadPreset("ours_plus_fast").relabel.ratio == LoadPreset("ours_plus").relabel.ratio);
-  CHECK(LoadPreset("ours_plus_fast").td3.critic_optimizer.learning_rate == 1e-3);
-  CHECK(LoadPreset("ours_plus_fast").td3.actor_optimizer.learning_rate == 1e-3);
+  CHECK(LoadPreset("ours_plus").env.ideal.slow_down_distance_m == 0.25);
+  CHECK(LoadPreset("ours_plus").relabel.strategy == RelabelStrategy::kFuture);
+  CHECK(LoadPreset("ours_plus").training.gradient_steps == 4);
+  CHECK(LoadPreset("ours_plus").td3.critic_optimizer.learning_rate == 1e-3);
+  CHECK(LoadPreset("ours_plus").td3.actor_optimizer.learning_rate == 1e-3);
   CHECK(LoadPreset("ours_deploy").td3.actor_optimizer.learning_rate == 3e-4);
-  // Rigid wheels and the paper's observation in ours_plus_fast and the deploy preset built on it
+  // Rigid wheels and the paper's observation in ours_plus and the deploy preset built on it
   // (with its previous action); the paper's action everywhere else.
   for (const std::string& name : shipped) {
     INFO(name);
-    const bool rigid = name == "ours_plus_fast" || name == "ours_deploy";
+    const bool rigid = name == "ours_plus" || name == "ours_deploy";
     const TrainConfig c = LoadPreset(name);
     CHECK(c.env.wheel_commands ==
           (rigid ? WheelCommandMode::kRigid : WheelCommandMode::kIndependent));
     if (rigid) CHECK(c.env.observation == ObservationLayout::kPaper);
   }
   CHECK(LoadPreset("ours_deploy").env.previous_action);
-  CHECK(LoadPreset("ours_deploy").relabel.ratio == LoadPreset("ours_plus_fast").relabel.ratio);
+  CHECK(LoadPreset("ours_deploy").relabel.ratio == LoadPreset("ours_plus").relabel.ratio);
   CHECK(LoadPreset("ours_fast").env.ideal.slow_down_angle_rad ==
         defaults.env.ideal.slow_down_angle_rad);
   CHECK(LoadPreset("ours").algorithm == Algorithm::kTd3);
