@@ -22,9 +22,9 @@
 #include "serl/io/data_paths.h"
 #include "serl/io/gains_file.h"
 #include "serl/io/goal_file.h"
+#include "serl/io/policy_provenance.h"
 #include "serl/io/robot_file.h"
 #include "serl/io/train_config.h"
-#include "serl/io/yaml_reader.h"
 
 namespace serl {
 namespace {
@@ -90,31 +90,17 @@ Contender ParseContender(const std::string& spec, const RobotParams& robot) {
 }
 
 // --env NAME=FILE: the env: keys of FILE on top of controller NAME's environment, so that what
-// surrounds a policy on the robot (a steering deadband, a stop tolerance, the pose estimate) can
-// be tried without retraining it. FILE may hold nothing else: the rest of a config is training.
+// surrounds a policy on the robot can be tried without retraining it.
 void ApplyEnvOverride(const std::string& spec, std::vector<Contender>* contenders) {
   const std::size_t eq = spec.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size())
     throw ConfigError("--env: expected NAME=ENV.yaml, got '" + spec + "'");
   const std::string name = spec.substr(0, eq);
-  const std::string file = spec.substr(eq + 1);
   const auto c = std::find_if(contenders->begin(), contenders->end(),
                               [&](const Contender& x) { return x.name == name; });
   if (c == contenders->end())
     throw ConfigError("--env: no --controller is named '" + name + "' (NAME=ENV.yaml)");
-  const std::string text = ReadFile(file);  // read once: checked, then applied
-  const YamlReader reader = YamlReader::FromString(text, file);
-  for (const std::string& key : reader.Keys())
-    if (key != "env")
-      reader.Fail(key, "only an env: section may change a controller's environment");
-  const EnvConfig before = c->config.env;
-  ApplyTrainConfigText(text, file, &c->config);
-  // Success is scored alike for every controller of the table.
-  constexpr char kScoring[] = "the success tolerances score the table, not one controller";
-  if (c->config.env.success_distance_m != before.success_distance_m)
-    reader.Fail("env.success_distance_m", kScoring);
-  if (c->config.env.success_angle_rad != before.success_angle_rad)
-    reader.Fail("env.success_angle_rad", kScoring);
+  ApplyEnvAfterTraining(spec.substr(eq + 1), &c->config);
 }
 
 }  // namespace

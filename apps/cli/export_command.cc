@@ -1,10 +1,15 @@
-// serl export: a policy file as an ONNX model or a dependency-free C++ header.
+// serl export: a policy file as an ONNX model, a dependency-free C++ header, or a policy file
+// whose environment was changed after training.
+#include <algorithm>
 #include <cstdio>
 
 #include "serl/cli/cli_options.h"
+#include "serl/evaluation/actor_policy.h"
+#include "serl/evaluation/environment_factory.h"
 #include "serl/io/atomic_file.h"
 #include "serl/io/data_paths.h"
 #include "serl/io/policy_export.h"
+#include "serl/io/policy_provenance.h"
 #include "serl/io/robot_file.h"
 #include "serl/io/train_config.h"
 
@@ -14,38 +19,77 @@ namespace {
 namespace po = boost::program_options;
 
 constexpr char kUsage[] =
-    "usage: serl export --policy FILE --format onnx|cpp --out FILE [--robot FILE]\n"
+    "usage: serl export --policy FILE --format onnx|cpp|policy --out FILE [--env ENV.yaml]\n"
+    "                   [--robot FILE]\n"
     "Writes the policy's actor for use outside serl (docs/export.md):\n"
-    "  onnx  an ONNX model (opset 13, Gemm/Relu/Tanh): input 'observation' [N, obs] float32,\n"
-    "        output 'action' [N, 12] float32; layouts, decoding, robot file and provenance in\n"
-    "        its metadata_props\n"
-    "  cpp   one C++17 header without dependencies: namespace serl_policy, Act() and\n"
-    "        DecodeAction(), the weights as constexpr float arrays\n"
+    "  onnx    an ONNX model (opset 13, Gemm/Relu/Tanh): input 'observation' [N, obs] float32,\n"
+    "          output 'action' [N, 12] float32; layouts, decoding, robot file and provenance\n"
+    "          in its metadata_props\n"
+    "  cpp     one C++17 header without dependencies: namespace serl_policy, Act() and\n"
+    "          DecodeAction(), the weights as constexpr float arrays\n"
+    "  policy  a serl policy file: the same actor, its provenance's environment changed by --env\n"
+    "--env ENV.yaml puts the env: section of ENV.yaml on top of the policy's environment before\n"
+    "writing (e.g. a steering deadband or a stop tolerance for the robot, without retraining);\n"
+    "the provenance names the keys changed (serl_policy.env_after_training).\n"
     "The robot file (default: the policy's) gives the decoding's radii, offsets and speed.";
+
+// `policy` with the env: keys of `env_file` applied to its provenance's config: the actor
+// unchanged, the provenance's serl_policy block extended by what changed after training.
+Policy WithEnvAfterTraining(const Policy& policy, const std::string& policy_path,
+                            const std::string& env_file) {
+  const TrainConfig trained = PolicyTrainConfig(policy, policy_path);
+  TrainConfig deployed = trained;
+  ApplyEnvAfterTraining(env_file, &deployed);
+  std::string changed = ChangedKeys(trained, deployed);
+  std::replace(changed.begin(), changed.end(), '"', '\'');
+  ProvenanceFacts facts = PolicyProvenanceFacts(policy.provenance);
+  constexpr char kKey[] = "env_after_training";
+  const auto earlier = std::find_if(facts.begin(), facts.end(),
+                                    [&](const auto& fact) { return fact.first == kKey; });
+  if (!changed.empty()) {
+    if (earlier == facts.end())
+      facts.emplace_back(kKey, "\"" + changed + "\"");
+    else  // changed once more after training: both, in order
+      earlier->second.insert(earlier->second.size() - 1, "; " + changed);
+  }
+  return {policy.actor, PolicyProvenanceText(facts, deployed)};
+}
 
 }  // namespace
 
 int RunExport(const CommandArgs& args) {
   return RunGuarded("export", [&] {
-    std::string policy_path, format, out, robot_path;
+    std::string policy_path, format, out, robot_path, env_file;
     po::options_description options("options");
     options.add_options()("policy", po::value(&policy_path)->required(), "policy file")(
-        "format", po::value(&format)->required(), "onnx or cpp")(
-        "out", po::value(&out)->required(), "output file")("robot", po::value(&robot_path),
-                                                           "robot file (default: the policy's)");
+        "format", po::value(&format)->required(), "onnx, cpp or policy")(
+        "out", po::value(&out)->required(), "output file")(
+        "env", po::value(&env_file), "ENV.yaml: its env: keys on top of the policy's environment")(
+        "robot", po::value(&robot_path), "robot file (default: the policy's)");
     po::variables_map values;
     if (!ParseCommandLine(args, options, kUsage, &values)) return 0;
     RequireOutputFile("out", out);
-    if (format != "onnx" && format != "cpp")
-      throw ConfigError("--format: expected onnx or cpp, got '" + format + "'");
-    const Policy policy = ParsePolicyFile(ReadFile(policy_path), policy_path);
+    if (format != "onnx" && format != "cpp" && format != "policy")
+      throw ConfigError("--format: expected onnx, cpp or policy, got '" + format + "'");
+    const Policy read = ParsePolicyFile(ReadFile(policy_path), policy_path);
+    const Policy policy =
+        env_file.empty() ? read : WithEnvAfterTraining(read, policy_path, env_file);
     const TrainConfig config = PolicyTrainConfig(policy, policy_path);
     if (robot_path.empty()) robot_path = ResolveDataPath(config.robot);
-    const PolicyExport exported = DescribePolicy(policy, policy_path, config,
-                                                 LoadRobotFile(robot_path), ReadFile(robot_path));
-    WriteFileAtomically(out, format == "onnx" ? OnnxModelBytes(exported) : CppHeaderText(exported));
+    const RobotParams robot = LoadRobotFile(robot_path);
+    if (format == "policy") {
+      // A policy must still read what its environment gives (checked before writing).
+      CheckActorFits(policy.actor, MakeEnvironment(config, robot, SimKind::kKinematic),
+                     policy_path);
+      WriteFileAtomically(out, PolicyFileBytes(policy.actor, policy.provenance));
+    } else {
+      const PolicyExport exported =
+          DescribePolicy(policy, policy_path, config, robot, ReadFile(robot_path));
+      WriteFileAtomically(out,
+                          format == "onnx" ? OnnxModelBytes(exported) : CppHeaderText(exported));
+    }
     std::printf("%s: %s (%d observations -> %d actions)\n", format.c_str(), out.c_str(),
-                exported.actor.inputs(), exported.actor.outputs());
+                policy.actor.inputs(), policy.actor.outputs());
     return 0;
   });
 }

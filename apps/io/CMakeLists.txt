@@ -4,7 +4,7 @@
 set(serl_io_sources
   atomic_file.cc csv_table.cc data_paths.cc yaml_reader.cc yaml_config.cc robot_file.cc
   plant_file.cc goal_file.cc gains_file.cc motion_log_file.cc sim_kind.cc train_config.cc
-  run_files.cc policy_export.cc)
+  run_files.cc policy_export.cc policy_provenance.cc)
 serl_library(io SOURCES ${serl_io_sources}
   PUBLIC_DEPS serl::kinematics serl::dynamics serl::agents serl::curriculum yaml-cpp)
 # The revision the binary is built from (not the tree's when it runs): regenerated every build.

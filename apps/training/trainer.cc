@@ -23,6 +23,7 @@
 #include "serl/io/config_error.h"
 #include "serl/io/data_paths.h"
 #include "serl/io/goal_file.h"
+#include "serl/io/policy_provenance.h"
 #include "serl/io/robot_file.h"
 #include "serl/io/run_files.h"
 #include "serl/training/episodes_in_order.h"
@@ -54,21 +55,6 @@ std::string EpisodesHeader(bool randomized) {
 
 constexpr char kEvaluationsHeader[] = "episode,level,outcome,successes,goals_run,goals";
 constexpr char kModelsHeader[] = "episode,level,reason,file";
-
-std::string Indented(const std::string& text) {
-  std::istringstream in(text);
-  std::ostringstream out;
-  for (std::string line; std::getline(in, line);) out << "  " << line << "\n";
-  return out.str();
-}
-
-// The config as it determines a model: the thread count never changes a result (the TD3
-// update gives the same bits on one thread or two), so a model file does not record it, and
-// the same run gives the same bytes on any machine and after a resume on other threads.
-TrainConfig WithoutThreads(TrainConfig config) {
-  config.training.threads = TrainingLoopConfig{}.threads;
-  return config;
-}
 
 class TrainingRun {
  public:
@@ -269,20 +255,16 @@ class TrainingRun {
     CheckActorFinite();
     std::ostringstream name;
     name << "ep" << std::setw(6) << std::setfill('0') << episode_ << "_" << reason << ".policy";
-    std::ostringstream provenance;
-    provenance << "serl_policy:\n"
-               << "  preset: \"" << config_.preset << "\"\n"
-               << "  algorithm: " << ToString(config_.algorithm) << "\n"
-               << "  episode: " << episode_ << "\n"
-               << "  env_steps: " << env_steps_ << "\n"
-               << "  level: " << evaluator_.level() << "\n"
-               << "  reason: " << reason << "\n"
-               << "  seed: " << config_.seed << "\n"
-               << "  git_revision: " << SourceRevision() << "\n"
-               << "config:\n"
-               << Indented(TrainConfigText(WithoutThreads(config_)));
+    const ProvenanceFacts facts = {{"preset", "\"" + config_.preset + "\""},
+                                   {"algorithm", std::string(ToString(config_.algorithm))},
+                                   {"episode", std::to_string(episode_)},
+                                   {"env_steps", std::to_string(env_steps_)},
+                                   {"level", std::to_string(evaluator_.level())},
+                                   {"reason", reason},
+                                   {"seed", std::to_string(config_.seed)},
+                                   {"git_revision", SourceRevision()}};
     WriteFileAtomically((dir_ / "models" / name.str()).string(),
-                        PolicyFileBytes(learner_->Actor(), provenance.str()));
+                        PolicyFileBytes(learner_->Actor(), PolicyProvenanceText(facts, config_)));
     models_log_->Append(std::to_string(episode_) + "," + std::to_string(evaluator_.level()) + "," +
                         reason + ",models/" + name.str());
   }

@@ -11,6 +11,7 @@
 #include "serl/dynamics/pose_regulation_env.h"
 #include "serl/io/atomic_file.h"
 #include "serl/io/csv_table.h"
+#include "serl/io/policy_provenance.h"
 #include "serl/io/robot_file.h"
 #include "support/temp_paths.h"
 
@@ -148,6 +149,58 @@ TEST_CASE("serl export refuses a policy the environment cannot run, and unknown 
   CHECK(RunExport({"--policy", residual, "--format", "onnx", "--out", out}) == 1);
   CHECK(RunExport({"--policy", kShippedPolicy, "--out", out}) == 2);  // --format is required
   CHECK_FALSE(fs::exists(out));
+}
+
+TEST_CASE("serl export --env changes a policy's environment after training, and nothing else",
+          "[apps][export]") {
+  const fs::path dir = testing::FreshTempDir("export_env");
+  Mlp<float> actor({14, 8, kActionSize}, OutputActivation::kTanh);
+  std::mt19937_64 rng(3);
+  actor.InitPyTorchDefault(rng);
+  const std::string trained = (dir / "trained.policy").string();
+  WriteFileAtomically(trained, PolicyFileBytes(actor,
+                                               "serl_policy:\n  seed: 7\n  episode: 75\nconfig:\n"
+                                               "  env:\n    observation: paper\n"));
+  const auto env_file = [&](const std::string& name, const std::string& text) {
+    const std::string path = (dir / name).string();
+    WriteFileAtomically(path, text);
+    return path;
+  };
+  const std::string deadband = env_file("deadband.yaml", "env:\n  steer_deadband_rad: 0.1\n");
+  const std::string average = env_file("average.yaml", "env:\n  steer_average_steps: 2\n");
+  const std::string once = (dir / "once.policy").string();
+  const std::string twice = (dir / "twice.policy").string();
+  REQUIRE(RunExport(
+              {"--policy", trained, "--format", "policy", "--env", deadband, "--out", once}) == 0);
+  REQUIRE(RunExport({"--policy", once, "--format", "policy", "--env", average, "--out", twice}) ==
+          0);
+  const Policy result = ParsePolicyFile(ReadFile(twice), twice);
+  CHECK(result.actor.parameters() == actor.parameters());
+  const TrainConfig config = PolicyTrainConfig(result, twice);
+  CHECK(config.env.steer_deadband_rad == 0.1);
+  CHECK(config.env.steer_average_steps == 2);
+  CHECK(config.env.observation == ObservationLayout::kPaper);
+  const ProvenanceFacts facts = PolicyProvenanceFacts(result.provenance);
+  REQUIRE(facts.size() == 3);
+  CHECK(facts[0] == std::make_pair(std::string("seed"), std::string("7")));
+  CHECK(facts[2].first == "env_after_training");
+  CHECK(facts[2].second ==
+        "\"env.steer_deadband_rad: 0.10000000000000001; "
+        "env.steer_average_steps: 2\"");
+
+  // What is not the policy's surroundings, or would score it differently, or no longer fits
+  // its actor is refused, and nothing is written.
+  const std::string refused = (dir / "refused.policy").string();
+  for (const std::string& bad : {env_file("training.yaml", "td3:\n  actor_lr: 0.1\n"),
+                                 env_file("tolerance.yaml", "env:\n  success_angle_rad: 0.1\n"),
+                                 env_file("wider.yaml", "env:\n  observation: paper_steer\n"),
+                                 env_file("nonsense.yaml", "env:\n  steer_deadband_rad: -1\n"),
+                                 (dir / "absent.yaml").string()}) {
+    CAPTURE(bad);
+    CHECK(RunExport({"--policy", trained, "--format", "policy", "--env", bad, "--out", refused}) ==
+          1);
+    CHECK_FALSE(fs::exists(refused));
+  }
 }
 
 TEST_CASE("an export of a policy trained with rigid wheel commands says what the robot adds",

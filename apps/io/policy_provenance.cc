@@ -1,0 +1,92 @@
+#include "serl/io/policy_provenance.h"
+
+#include <sstream>
+
+#include "serl/io/atomic_file.h"
+#include "serl/io/yaml_reader.h"
+
+namespace serl {
+namespace {
+
+constexpr char kFactsKey[] = "serl_policy:";
+constexpr char kConfigKey[] = "config:";
+
+// Every line of `text` with its dotted key path ("env.ideal.slow_down_distance_m"), read from
+// the two-space indentation TrainConfigText writes.
+std::vector<std::pair<std::string, std::string>> KeyedLines(const std::string& text) {
+  std::vector<std::pair<std::string, std::string>> out;
+  std::vector<std::string> path;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    const std::size_t indent = line.find_first_not_of(' ');
+    const std::size_t colon = line.find(':');
+    if (indent == std::string::npos || colon == std::string::npos) continue;
+    path.resize(indent / 2);
+    path.push_back(line.substr(indent, colon - indent));
+    std::string key;
+    for (const std::string& part : path) key += (key.empty() ? "" : ".") + part;
+    out.emplace_back(key, line.substr(indent));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string PolicyProvenanceText(const ProvenanceFacts& facts, const TrainConfig& config) {
+  TrainConfig determining = config;
+  determining.training.threads = TrainingLoopConfig{}.threads;
+  std::ostringstream out;
+  out << kFactsKey << "\n";
+  for (const auto& [key, value] : facts) out << "  " << key << ": " << value << "\n";
+  out << kConfigKey << "\n";
+  std::istringstream config_lines(TrainConfigText(determining));
+  for (std::string line; std::getline(config_lines, line);) out << "  " << line << "\n";
+  return out.str();
+}
+
+ProvenanceFacts PolicyProvenanceFacts(const std::string& provenance) {
+  ProvenanceFacts facts;
+  std::istringstream in(provenance);
+  bool inside = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("  ", 0) != 0) {  // a top-level key opens or closes the block
+      inside = line == kFactsKey;
+      continue;
+    }
+    const std::size_t colon = line.find(": ");
+    if (inside && colon != std::string::npos)
+      facts.emplace_back(line.substr(2, colon - 2), line.substr(colon + 2));
+  }
+  return facts;
+}
+
+void ApplyEnvAfterTraining(const std::string& file, TrainConfig* config) {
+  const std::string text = ReadFile(file);  // read once: checked, then applied
+  const YamlReader reader = YamlReader::FromString(text, file);
+  for (const std::string& key : reader.Keys())
+    if (key != "env")
+      reader.Fail(key, "only an env: section may change a trained policy's environment");
+  const EnvConfig before = config->env;
+  ApplyTrainConfigText(text, file, config);
+  constexpr char kScoring[] =
+      "the success tolerances define success for every controller alike "
+      "(env.stop_tolerance_scale stops sooner)";
+  if (config->env.success_distance_m != before.success_distance_m)
+    reader.Fail("env.success_distance_m", kScoring);
+  if (config->env.success_angle_rad != before.success_angle_rad)
+    reader.Fail("env.success_angle_rad", kScoring);
+}
+
+std::string ChangedKeys(const TrainConfig& before, const TrainConfig& after) {
+  const auto old_lines = KeyedLines(TrainConfigText(before));
+  std::string changed;
+  for (const auto& [key, line] : KeyedLines(TrainConfigText(after))) {
+    bool same = false;
+    for (const auto& [old_key, old_line] : old_lines) same |= old_key == key && old_line == line;
+    if (!same && line.back() != ':')
+      changed += (changed.empty() ? "" : "; ") + key + line.substr(line.find(':'));
+  }
+  return changed;
+}
+
+}  // namespace serl
