@@ -63,14 +63,16 @@ RunMetrics Metrics(const SweepRun& run, const std::map<std::string, double>& wal
 }
 
 // "mean ± std [lo, hi] (n/m)" over the finite values; the interval is the 2.5–97.5 percentile
-// of 2000 bootstrap means (seeded: the table is reproducible).
-std::string Statistic(const std::vector<double>& all, double scale, const char* format) {
+// of 2000 bootstrap means (seeded: the table is reproducible). Without any, `none` (0/m): "never"
+// for what a run may not reach, "not recorded" for what sweep.csv does not hold.
+std::string Statistic(const std::vector<double>& all, double scale, const char* format,
+                      const char* none = "never") {
   std::vector<double> x;
   for (double v : all)
     if (std::isfinite(v)) x.push_back(v * scale);
   char text[320];
   if (x.empty()) {
-    std::snprintf(text, sizeof text, "never (0/%zu)", all.size());
+    std::snprintf(text, sizeof text, "%s (0/%zu)", none, all.size());
     return text;
   }
   const double n = static_cast<double>(x.size());
@@ -292,7 +294,8 @@ std::string SweepTable(const std::vector<SweepRun>& runs, const fs::path& out) {
     }
     text += group + " | " + Statistic(pass, 1.0, "%.0f") + " | " +
             Statistic(pass_steps, 1e-3, "%.0f") + " | " + Statistic(to95, 1.0, "%.0f") + " | " +
-            Statistic(best, 100.0, "%.1f") + " | " + Statistic(wall, 1.0, "%.1f") + "\n";
+            Statistic(best, 100.0, "%.1f") + " | " + Statistic(wall, 1.0, "%.1f", "not recorded") +
+            "\n";
   }
   return text;
 }

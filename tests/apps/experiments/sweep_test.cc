@@ -65,6 +65,16 @@ TEST_CASE(
   CHECK(RunSweepLocally(runs, out, SERL_BINARY, 2, again) == 0);
   CHECK_THAT(again.str(), Catch::Contains("skip ours_s1 (completed)") && !Catch::Contains("start"));
   CHECK(CsvTable::Read((out / "sweep.csv").string()).rows() == 4);
+  CHECK_THAT(table, !Catch::Contains("not recorded"));
+  // Runs that sweep.csv does not hold (run by hand into the directory) count in every column
+  // but the wall time, which is then not recorded rather than never reached.
+  const fs::path copied = dir / "copied";
+  fs::create_directories(copied);
+  for (const SweepRun& run : runs) fs::copy(run.dir, copied / run.dir.filename());
+  const std::string table_of_copies =
+      SweepTable(LoadSweepFile((dir / "sweep.yaml").string(), copied), copied);
+  CHECK_THAT(table_of_copies,
+             Catch::Contains("| not recorded (0/2)\n") && !Catch::Contains("never (0/2)\n"));
 
   // The figures over seeds: groups from the directory names, tools from the configs.
   const std::vector<SweepMember> members = FindSweepMembers({out});
