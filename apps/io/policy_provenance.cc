@@ -1,5 +1,6 @@
 #include "serl/io/policy_provenance.h"
 
+#include <map>
 #include <sstream>
 
 #include "serl/io/atomic_file.h"
@@ -78,12 +79,12 @@ void ApplyEnvAfterTraining(const std::string& file, TrainConfig* config) {
 }
 
 std::string ChangedKeys(const TrainConfig& before, const TrainConfig& after) {
-  const auto old_lines = KeyedLines(TrainConfigText(before));
+  std::map<std::string, std::string> old_lines;
+  for (auto& [key, line] : KeyedLines(TrainConfigText(before))) old_lines[key] = std::move(line);
   std::string changed;
   for (const auto& [key, line] : KeyedLines(TrainConfigText(after))) {
-    bool same = false;
-    for (const auto& [old_key, old_line] : old_lines) same |= old_key == key && old_line == line;
-    if (!same && line.back() != ':')
+    const bool is_section = line.back() == ':';
+    if (!is_section && old_lines[key] != line)
       changed += (changed.empty() ? "" : "; ") + key + line.substr(line.find(':'));
   }
   return changed;
