@@ -33,16 +33,13 @@ constexpr char kUsage[] =
     "the provenance names the keys changed (serl_policy.env_after_training).\n"
     "The robot file (default: the policy's) gives the decoding's radii, offsets and speed.";
 
-// `policy` with the env: keys of `env_file` applied to its provenance's config: the actor
-// unchanged, the provenance's serl_policy block extended by what changed after training.
-Policy WithEnvAfterTraining(const Policy& policy, const std::string& policy_path,
-                            const std::string& env_file) {
-  const TrainConfig trained = PolicyTrainConfig(policy, policy_path);
-  TrainConfig deployed = trained;
-  ApplyEnvAfterTraining(env_file, &deployed);
+// The provenance of a policy whose config went from `trained` to `deployed` after training: its
+// serl_policy block extended by the keys that changed, the config section the deployed one.
+std::string ProvenanceAfterTraining(const std::string& provenance, const TrainConfig& trained,
+                                    const TrainConfig& deployed) {
   std::string changed = ChangedKeys(trained, deployed);
   std::replace(changed.begin(), changed.end(), '"', '\'');
-  ProvenanceFacts facts = PolicyProvenanceFacts(policy.provenance);
+  ProvenanceFacts facts = PolicyProvenanceFacts(provenance);
   constexpr char kKey[] = "env_after_training";
   const auto earlier = std::find_if(facts.begin(), facts.end(),
                                     [&](const auto& fact) { return fact.first == kKey; });
@@ -52,7 +49,7 @@ Policy WithEnvAfterTraining(const Policy& policy, const std::string& policy_path
     else  // changed once more after training: both, in order
       earlier->second.insert(earlier->second.size() - 1, "; " + changed);
   }
-  return {policy.actor, PolicyProvenanceText(facts, deployed)};
+  return PolicyProvenanceText(facts, deployed);
 }
 
 }  // namespace
@@ -71,10 +68,13 @@ int RunExport(const CommandArgs& args) {
     RequireOutputFile("out", out);
     if (format != "onnx" && format != "cpp" && format != "policy")
       throw ConfigError("--format: expected onnx, cpp or policy, got '" + format + "'");
-    const Policy read = ParsePolicyFile(ReadFile(policy_path), policy_path);
-    const Policy policy =
-        env_file.empty() ? read : WithEnvAfterTraining(read, policy_path, env_file);
-    const TrainConfig config = PolicyTrainConfig(policy, policy_path);
+    Policy policy = ParsePolicyFile(ReadFile(policy_path), policy_path);
+    TrainConfig config = PolicyTrainConfig(policy, policy_path);
+    if (!env_file.empty()) {
+      const TrainConfig trained = config;
+      ApplyEnvAfterTraining(env_file, &config);
+      policy.provenance = ProvenanceAfterTraining(policy.provenance, trained, config);
+    }
     if (robot_path.empty()) robot_path = ResolveDataPath(config.robot);
     const RobotParams robot = LoadRobotFile(robot_path);
     if (format == "policy") {
