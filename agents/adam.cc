@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "serl/agents/lane_pool.h"
-
 namespace serl {
 
 template <typename S>
@@ -61,7 +59,7 @@ void Adam<S>::StepAndClear(Vector& parameters, Vector& gradients, const PolyakTa
 template <typename S>
 void Adam<S>::StepLane(Vector& parameters, Vector& gradients, int lane,
                        const PolyakTarget<S>* polyak) {
-  const LaneRange range = SplitForLane(parameters.size(), lane, kAdamChunk);
+  const LaneRange range = AdamLaneRange(parameters.size(), lane);
   UpdateRange(parameters, gradients, range.begin, range.end, polyak);
 }
 

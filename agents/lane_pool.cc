@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "serl/agents/cache_lines.h"
 #include "serl/agents/float_environment.h"
 
 #if defined(__SSE2__)
@@ -55,10 +56,46 @@ std::uint32_t AwaitChange(const std::atomic<std::uint32_t>& flag, std::uint32_t 
   }
 }
 
+// Whether, on this pool's two cores, lane 0 writing lines that lane 1 has read is slower than
+// lane 1 evicting them and lane 0 then writing them (by a clear margin; best of five each, on
+// 256 KB: the size of half a 512-256 network's parameters).
+bool EvictionIsFaster(LanePool& pool) {
+  using Clock = std::chrono::steady_clock;
+  auto seconds_since = [](Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+  };
+  std::vector<float> lines(64 * 1024, 1.0f);
+  volatile float sink = 0.0f;
+  double shared = 1e9, evicted = 1e9;
+  for (int trial = 0; trial < 5; ++trial) {
+    for (const bool evict : {false, true}) {
+      double evicting = 0.0;
+      pool.Run([&](int lane) {
+        if (lane != 1) return;
+        float sum = 0.0f;
+        for (const float x : lines) sum += x;
+        sink = sum;
+        const auto start = Clock::now();
+        if (evict) EvictFromCaches(lines.data(), lines.size() * sizeof(float));
+        evicting = seconds_since(start);
+      });
+      const auto start = Clock::now();
+      for (float& x : lines) x = 0.5f * x + 0.5f;
+      const double writing = seconds_since(start);
+      double& best = evict ? evicted : shared;
+      best = std::min(best, evicting + writing);
+    }
+  }
+  return evicted < 0.75 * shared;
+}
+
 }  // namespace
 
-LanePool::LanePool(int threads) {
-  if (threads > 1) worker_ = std::thread([this] { WorkerLoop(); });
+LanePool::LanePool(int threads, SharedLines shared_lines) {
+  if (threads <= 1) return;
+  worker_ = std::thread([this] { WorkerLoop(); });
+  evicts_shared_lines_ = shared_lines == SharedLines::kEvict ||
+                         (shared_lines == SharedLines::kMeasure && EvictionIsFaster(*this));
 }
 
 LanePool::~LanePool() {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "serl/agents/cache_lines.h"
 #include "serl/base/validate.h"
 
 namespace serl {
@@ -22,7 +23,8 @@ bool Td3Config::Validate(std::string* error) const {
 }
 
 template <typename S>
-Td3<S>::Td3(int obs_dim, int act_dim, const Td3Config& config, std::uint64_t seed, int threads)
+Td3<S>::Td3(int obs_dim, int act_dim, const Td3Config& config, std::uint64_t seed, int threads,
+            SharedLines shared_lines)
     : config_(config),
       obs_dim_(obs_dim),
       act_dim_(act_dim),
@@ -37,7 +39,7 @@ Td3<S>::Td3(int obs_dim, int act_dim, const Td3Config& config, std::uint64_t see
       actor_adam_(actor_.parameter_count(), config.actor_optimizer),
       critic1_adam_(critic1_.parameter_count(), config.critic_optimizer),
       critic2_adam_(critic1_.parameter_count(), config.critic_optimizer),
-      lanes_(std::make_unique<LanePool>(threads)) {
+      lanes_(std::make_unique<LanePool>(threads, shared_lines)) {
   gamma_powers_[0] = S(1);
   for (std::size_t n = 1; n < gamma_powers_.size(); ++n)
     gamma_powers_[n] = static_cast<S>(std::pow(config.gamma, static_cast<double>(n)));
@@ -129,12 +131,23 @@ Td3UpdateStats Td3<S>::Update(const TransitionBatch<S>& batch, UpdatePhases* pha
     actor_adam_.BeginStep();
     const PolyakTarget<S> target{&actor_target_.parameters(), config_.tau};
     lanes_->Run([&](int lane) {
+      // Both lanes have read the actor in this step and its target in the last targets.
+      EvictShared(actor_, lane);
+      EvictShared(actor_target_, lane);
       actor_adam_.StepLane(actor_.parameters(), actor_.mutable_gradients(), lane, &target);
     });
     lap(UpdatePhases::kOptimizer);
     stats.actor_updated = true;
   }
   return stats;
+}
+
+template <typename S>
+void Td3<S>::EvictShared(const Mlp<S>& net, int lane) {
+  if (!lanes_->evicts_shared_lines() || !SplitsSamples(net)) return;
+  const LaneRange part = AdamLaneRange(net.parameter_count(), lane);
+  EvictFromCaches(net.parameters().data() + part.begin,
+                  sizeof(S) * static_cast<std::size_t>(part.size()));
 }
 
 template <typename S>
@@ -176,7 +189,11 @@ double Td3<S>::ActorLoss(const TransitionBatch<S>& batch) {
     actor_.SetOutputGradient(output_grad, samples);
     actor_.BackpropagateSamples(samples, 1);
   });
-  lanes_->Run([&](int lane) { actor_.AccumulateParameterGradients(lane); });
+  lanes_->Run([&](int lane) {
+    actor_.AccumulateParameterGradients(lane);
+    // Both lanes have read critic 1 in this step; the next update's optimizer writes it on lane 0.
+    EvictShared(critic1_, lane);
+  });
   return loss;
 }
 

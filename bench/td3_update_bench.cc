@@ -1,7 +1,7 @@
 // TD3 gradient updates per second at the paper's sizes (hidden 512-256, action 12, the
 // training observation of 22 values), on one and on two threads, lines for scripts:
 //   td3_update batch=32 delay=2 threads=1 updates_per_s=N gflops=G
-//   td3_update batch=32 delay=2 speedup_2_threads=X
+//   td3_update batch=32 delay=2 speedup_2_threads=X (shared lines: evicted or kept)
 //
 // The networks, optimizer moments and replay buffer come from a real training run (the ours
 // preset on the ODE robot, seed 1, `warm-up episodes` episodes), restored from its checkpoint:
@@ -62,11 +62,12 @@ struct Trained {
 class Updater {
  public:
   Updater(const Trained& trained, const Td3Config& config, int threads)
-      : td3_(trained.obs_dim, kActionSize, config, 1, threads),
+      : td3_(trained.obs_dim, kActionSize, config, 1, threads, SharedLines::kMeasure),
         replay_(trained.obs_dim, kActionSize, trained.config.replay, 2) {
     RestoreTd3(trained.checkpoint, trained.name, &td3_);
     RestoreReplay(trained.checkpoint, trained.name, &replay_);
   }
+  bool evicts_shared_lines() const { return td3_.evicts_shared_lines(); }
   void Update() {
     replay_.Sample(td3_.config().batch_size, &sample_);
     td3_.Update(sample_);
@@ -119,8 +120,9 @@ void Run(const Trained& trained, int batch, int delay, double seconds) {
         *std::min_element(rates[t].begin(), rates[t].end()),
         *std::max_element(rates[t].begin(), rates[t].end()));
   }
-  std::printf("td3_update batch=%d delay=%d speedup_2_threads=%.2f\n", batch, delay,
-              Median(rates[1]) / Median(rates[0]));
+  std::printf("td3_update batch=%d delay=%d speedup_2_threads=%.2f (shared lines: %s)\n", batch,
+              delay, Median(rates[1]) / Median(rates[0]),
+              two.evicts_shared_lines() ? "evicted" : "kept");
   std::fflush(stdout);
 }
 

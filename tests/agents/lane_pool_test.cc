@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "serl/agents/adam.h"
+#include "serl/agents/cache_lines.h"
 #include "serl/agents/float_environment.h"
 #include "support/allocation_counter.h"
 
@@ -84,6 +85,32 @@ TEST_CASE("LanePool runs both lanes once, on two threads or on the caller", "[ag
       if (round % 50 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
   }
+}
+
+TEST_CASE("LanePool evicts shared lines only with two threads, as asked or as measured",
+          "[agents][lanes]") {
+  CHECK(LanePool(2, SharedLines::kEvict).evicts_shared_lines());
+  CHECK_FALSE(LanePool(2, SharedLines::kKeep).evicts_shared_lines());
+  // One thread shares nothing, whatever is asked; the measurement runs and leaves a usable pool.
+  CHECK_FALSE(LanePool(1, SharedLines::kEvict).evicts_shared_lines());
+  CHECK_FALSE(LanePool(1, SharedLines::kMeasure).evicts_shared_lines());
+  LanePool measured(2, SharedLines::kMeasure);
+  int calls = 0;
+  measured.Run([&](int lane) { calls += lane == 1; });
+  CHECK(calls == 1);
+}
+
+TEST_CASE("Evicting memory from the caches keeps its contents, at any alignment",
+          "[agents][lanes]") {
+  std::vector<float> data(10000);
+  for (std::size_t k = 0; k < data.size(); ++k) data[k] = static_cast<float>(k) * 0.5f;
+  const std::vector<float> before = data;
+  EvictFromCaches(data.data() + 3, 4097 * sizeof(float));  // starts and ends inside a line
+  EvictFromCaches(data.data(), data.size() * sizeof(float));
+  EvictFromCaches(data.data(), 0);
+  CHECK(data == before);
+  data[5] += 1.0f;  // and stays writable
+  CHECK(data[5] == before[5] + 1.0f);
 }
 
 TEST_CASE("LanePool rethrows a lane's exception and stays usable", "[agents][lanes]") {

@@ -209,8 +209,12 @@ TEST_CASE("TD3 updates on two threads are the bits of one thread (paper sizes)",
   Td3Config config;
   config.critic_layer_norm = GENERATE(false, true);  // and with it the CAPS terms
   config.caps.temporal_weight = config.caps.spatial_weight = config.critic_layer_norm ? 0.5 : 0.0;
-  Td3<float> one(22, 12, config, 11, 1), two(22, 12, config, 11, 2);
+  // Evicting the lines both lanes read (what the pool measures to be faster on some machines)
+  // only moves data between caches and memory.
+  const SharedLines shared_lines = GENERATE(SharedLines::kEvict, SharedLines::kKeep);
+  Td3<float> one(22, 12, config, 11, 1), two(22, 12, config, 11, 2, shared_lines);
   REQUIRE(two.threads() == 2);
+  REQUIRE(two.evicts_shared_lines() == (shared_lines == SharedLines::kEvict));
   ReplayBuffer<float> replay(22, 12, ReplayConfig{}, 12);
   Rng rng(13);
   Eigen::VectorXf obs(22), act(12), next(22);

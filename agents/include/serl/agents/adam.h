@@ -3,6 +3,8 @@
 #include <Eigen/Core>
 #include <cstdint>
 
+#include "serl/agents/lane_pool.h"
+
 namespace serl {
 
 struct AdamConfig {
@@ -69,6 +71,10 @@ void PolyakUpdate(const Eigen::Matrix<S, Eigen::Dynamic, 1>& online, double tau,
 }
 // Adam and Polyak work in chunks of this many elements; lanes split at whole chunks.
 inline constexpr Eigen::Index kAdamChunk = 1024;
+// The part of an n-element parameter vector that StepLane's lane `lane` updates.
+inline LaneRange AdamLaneRange(Eigen::Index n, int lane) {
+  return SplitForLane(n, lane, kAdamChunk);
+}
 
 extern template class Adam<float>;
 extern template class Adam<double>;

@@ -21,17 +21,28 @@ namespace serl {
 // stays awake for up to a millisecond (spinning, then yielding the core: through the
 // environment step between two updates), then sleeps on a futex so that an idle pool costs no
 // CPU.
+//
+// Whether lanes evict lines that both cores read before one core writes them (cache_lines.h)
+// is a question of the machine: where the two cores share no cache, evicting is several times
+// faster; where they share one, it only sends the lines to memory and back. kMeasure decides by
+// timing both on this pool's cores when it starts (under a millisecond). It changes only where
+// data waits, never a result.
+enum class SharedLines { kMeasure, kEvict, kKeep };
+
 class LanePool {
  public:
   static constexpr int kLanes = 2;
 
   // threads: 1 (everything on the caller) or more (one worker thread; lanes are only two).
-  explicit LanePool(int threads);
+  explicit LanePool(int threads, SharedLines shared_lines = SharedLines::kMeasure);
   ~LanePool();
   LanePool(const LanePool&) = delete;
   LanePool& operator=(const LanePool&) = delete;
 
   int threads() const { return worker_.joinable() ? 2 : 1; }
+  // Whether a lane should EvictFromCaches what both lanes have read and one will write next
+  // (never with one thread: nothing is shared then).
+  bool evicts_shared_lines() const { return evicts_shared_lines_; }
 
   // Calls task(0) and task(1) and returns when both have returned; an exception thrown by
   // either is rethrown here. Allocates nothing.
@@ -53,6 +64,7 @@ class LanePool {
   std::atomic<std::uint32_t> posted_{0};  // generation of the last posted task
   std::atomic<std::uint32_t> done_{0};    // generation the worker finished last
   std::atomic<bool> stop_{false};
+  bool evicts_shared_lines_{false};
   std::thread worker_;
 };
 

@@ -75,7 +75,9 @@ class Td3 {
   using Matrix = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
   using Vector = Eigen::Matrix<S, Eigen::Dynamic, 1>;
 
-  Td3(int obs_dim, int act_dim, const Td3Config& config, std::uint64_t seed, int threads = 1);
+  // shared_lines: see LanePool (tests and benchmarks choose; training lets the pool measure).
+  Td3(int obs_dim, int act_dim, const Td3Config& config, std::uint64_t seed, int threads = 1,
+      SharedLines shared_lines = SharedLines::kMeasure);
 
   // The actor's deterministic action for a batch of observations (obs_dim × B).
   template <typename Derived>
@@ -110,6 +112,7 @@ class Td3 {
   int obs_dim() const { return obs_dim_; }
   int act_dim() const { return act_dim_; }
   int threads() const { return lanes_->threads(); }
+  bool evicts_shared_lines() const { return lanes_->evicts_shared_lines(); }
   std::int64_t updates() const { return updates_; }
 
   // Everything a checkpoint holds, in a fixed order: networks (online, target), optimizers.
@@ -129,15 +132,23 @@ class Td3 {
   // EPYC: a 512×22 product at batch 32 took 8 µs on one core, 12 µs split over two), and two
   // lanes in turn would pack each weight matrix twice.
   static constexpr double kLaneMacs = 1e6;
+  bool SplitsSamples(const Mlp<S>& net) const {
+    return lanes_->threads() > 1 &&
+           net.MultiplyAddsPerSample() * static_cast<double>(net.batch()) >= kLaneMacs;
+  }
   template <typename Piece>
   void RunOnSamples(const Mlp<S>& net, Piece&& piece) {
-    if (lanes_->threads() > 1 &&
-        net.MultiplyAddsPerSample() * static_cast<double>(net.batch()) >= kLaneMacs) {
+    if (SplitsSamples(net)) {
       lanes_->Run([&](int lane) { piece(net.LaneSamples(lane)); });
     } else {
       piece(net.LaneSamples(Mlp<S>::kAllSamples));
     }
   }
+
+  // Lane `lane`'s part (as the optimizer splits it) of `net`'s parameters out of the caches,
+  // when both lanes have read them in its last pass (split by samples) and the pool finds that
+  // faster than letting a lane write them shared.
+  void EvictShared(const Mlp<S>& net, int lane);
 
   Td3Config config_;
   int obs_dim_;
