@@ -59,20 +59,32 @@ Td3<S>::Td3(int obs_dim, int act_dim, const Td3Config& config, std::uint64_t see
 template <typename S>
 const typename Td3<S>::Vector& Td3<S>::ComputeTargets(const TransitionBatch<S>& batch) {
   const Eigen::Index b = batch.size();
-  // Target policy smoothing: a' = clip(π'(s') + clip(N(0, σ), −c, c), −1, 1).
-  actor_target_.SetInput(batch.next_observation);
-  RunOnSamples(actor_target_, [&](LaneRange samples) { actor_target_.ForwardSamples(samples); });
-  next_action_ = actor_target_.Output();
-  const double clip = config_.target_noise_clip;
-  for (Eigen::Index k = 0; k < next_action_.size(); ++k) {
-    const double noise = std::clamp(config_.target_noise * StandardNormal(rng_), -clip, clip);
-    next_action_.data()[k] =
-        std::clamp(next_action_.data()[k] + static_cast<S>(noise), S(-1), S(1));
+  // Target policy smoothing: a' = clip(π'(s') + clip(N(0, σ), −c, c), −1, 1). The noise's
+  // uniforms are drawn here, in the stream's order; each lane turns its samples' into normals
+  // (the expensive part: a log, a square root and a cosine each) after its forward pass.
+  smoothing_uniforms_.resize(2, act_dim_ * b);
+  for (Eigen::Index k = 0; k < smoothing_uniforms_.cols(); ++k) {
+    const std::array<double, 2> u = BoxMullerUniforms(rng_);
+    smoothing_uniforms_.col(k) << u[0], u[1];
   }
-  // Clipped double Q: the smaller target critic; only termination stops the bootstrap.
+  next_action_.resize(act_dim_, b);
   critic_input_.resize(obs_dim_ + act_dim_, b);
-  critic_input_.topRows(obs_dim_) = batch.next_observation;
-  critic_input_.bottomRows(act_dim_) = next_action_;
+  const double clip = config_.target_noise_clip;
+  actor_target_.SetInput(batch.next_observation);
+  RunOnSamples(actor_target_, [&](LaneRange samples) {
+    actor_target_.ForwardSamples(samples);
+    for (Eigen::Index k = samples.begin * act_dim_; k < samples.end * act_dim_; ++k) {
+      const double normal = BoxMuller(smoothing_uniforms_(0, k), smoothing_uniforms_(1, k));
+      const double noise = std::clamp(config_.target_noise * normal, -clip, clip);
+      next_action_.data()[k] =
+          std::clamp(actor_target_.Output().data()[k] + static_cast<S>(noise), S(-1), S(1));
+    }
+    critic_input_.topRows(obs_dim_).middleCols(samples.begin, samples.size()) =
+        batch.next_observation.middleCols(samples.begin, samples.size());
+    critic_input_.bottomRows(act_dim_).middleCols(samples.begin, samples.size()) =
+        next_action_.middleCols(samples.begin, samples.size());
+  });
+  // Clipped double Q: the smaller target critic; only termination stops the bootstrap.
   lanes_->Run([&](int k) { critic_target(k).Forward(critic_input_); });
   targets_ = critic1_target_.Output().row(0).transpose();
   targets_ = targets_.cwiseMin(critic2_target_.Output().row(0).transpose());

@@ -161,6 +161,7 @@ class Td3 {
   // Workspaces.
   Matrix critic_input_;  // [s; a], (obs + act) × B
   Matrix next_action_;
+  Eigen::Matrix<double, 2, Eigen::Dynamic> smoothing_uniforms_;  // per action entry of a batch
   Vector targets_;
   Vector discounts_;  // γⁿ per column
   std::array<S, ReplayBuffer<S>::kMaxHorizon + 1> gamma_powers_{};
