@@ -171,7 +171,6 @@ template <typename S>
 double Td3<S>::ActorLoss(const TransitionBatch<S>& batch) {
   const Eigen::Index b = batch.size();
   const bool caps = config_.caps.enabled();
-  critic_input_.resize(obs_dim_ + act_dim_, b);  // no-op when the size is unchanged
   actor_grad_q_.setConstant(1, b, S(-1.0 / static_cast<double>(b)));
   if (caps) {
     actor_.SetInput(caps_.Input(batch.observation,
@@ -179,34 +178,55 @@ double Td3<S>::ActorLoss(const TransitionBatch<S>& batch) {
   } else {
     actor_.SetInput(batch.observation);
   }
-  RunOnSamples(actor_, [&](LaneRange samples) { actor_.ForwardSamples(samples); });
-  critic_input_.topRows(obs_dim_) = batch.observation;
-  critic_input_.bottomRows(act_dim_) = actor_.Output().leftCols(b);
-  critic1_.SetInput(critic_input_);
-  // The critic is only differentiated with respect to its input (dQ/da), never updated here.
-  RunOnSamples(critic1_, [&](LaneRange samples) {
+  critic1_.SetBatch(b);
+  // π on the lane's samples, and critic 1's input [s; π(s)] for those among the first B.
+  auto actor_forward = [&](LaneRange samples) {
+    actor_.ForwardSamples(samples);
+    const Eigen::Index end = std::min(samples.end, b);
+    if (end <= samples.begin) return;
+    auto input = critic1_.Input().middleCols(samples.begin, end - samples.begin);
+    input.topRows(obs_dim_) = batch.observation.middleCols(samples.begin, end - samples.begin);
+    input.bottomRows(act_dim_) = actor_.Output().middleCols(samples.begin, end - samples.begin);
+  };
+  // dQ1/da at a = π(s): the critic is only differentiated with respect to its input, never
+  // updated here.
+  auto critic_gradient = [&](LaneRange samples) {
     critic1_.ForwardSamples(samples);
     critic1_.SetOutputGradient(actor_grad_q_, samples);
     critic1_.BackpropagateSamples(samples, 0);
-  });
-  last_actor_q_ = static_cast<double>(critic1_.Output().sum()) / static_cast<double>(b);
-  double loss = -last_actor_q_;
-  if (caps)
-    loss +=
-        caps_.Loss(config_.caps, actor_.Output(), critic1_.InputGradient().bottomRows(act_dim_));
-  else
-    actor_output_grad_ = critic1_.InputGradient().bottomRows(act_dim_);
-  const Matrix& output_grad = caps ? caps_.output_gradient() : actor_output_grad_;
-  RunOnSamples(actor_, [&](LaneRange samples) {
+  };
+  auto actor_backward = [&](const auto& output_grad, LaneRange samples) {
     actor_.SetOutputGradient(output_grad, samples);
     actor_.BackpropagateSamples(samples, 1);
-  });
+  };
+  const auto dq_da = critic1_.InputGradient().bottomRows(act_dim_);
+  double caps_loss = 0.0;
+  if (!caps && SplitsAlike(actor_, critic1_)) {
+    // Without CAPS each sample's way from s to dL/dθ_π is its own: a lane goes all of it
+    // without waiting for the other between the networks.
+    RunOnSamples(actor_, [&](LaneRange samples) {
+      actor_forward(samples);
+      critic_gradient(samples);
+      actor_backward(dq_da, samples);
+    });
+  } else {
+    RunOnSamples(actor_, actor_forward);
+    RunOnSamples(critic1_, critic_gradient);
+    if (caps) {
+      caps_loss = caps_.Loss(config_.caps, actor_.Output(), dq_da);
+      RunOnSamples(actor_,
+                   [&](LaneRange samples) { actor_backward(caps_.output_gradient(), samples); });
+    } else {
+      RunOnSamples(actor_, [&](LaneRange samples) { actor_backward(dq_da, samples); });
+    }
+  }
+  last_actor_q_ = static_cast<double>(critic1_.Output().sum()) / static_cast<double>(b);
   lanes_->Run([&](int lane) {
     actor_.AccumulateParameterGradients(lane);
     // Both lanes have read critic 1 in this step; the next update's optimizer writes it on lane 0.
     EvictShared(critic1_, lane);
   });
-  return loss;
+  return caps_loss - last_actor_q_;
 }
 
 template class Td3<float>;

@@ -1,7 +1,8 @@
 // TD3 gradient updates per second at the paper's sizes (hidden 512-256, action 12, the
 // training observation of 22 values), on one and on two threads, lines for scripts:
 //   td3_update batch=32 delay=2 threads=1 updates_per_s=N gflops=G
-//   td3_update batch=32 delay=2 speedup_2_threads=X (shared lines: evicted or kept)
+//   td3_update batch=32 delay=2 speedup_2_threads=X (shared lines: evicted or kept; core
+//   round trip N ns)
 //
 // The networks, optimizer moments and replay buffer come from a real training run (the ours
 // preset on the ODE robot, seed 1, `warm-up episodes` episodes), restored from its checkpoint:
@@ -14,9 +15,11 @@
 // from the prioritized buffer and the priority update are inside the timing.
 // Usage: td3_update_bench [seconds per configuration (10)] [warm-up episodes (60)]
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <thread>
 #include <vector>
 
 #include "bench_args.h"
@@ -80,6 +83,35 @@ class Updater {
   TransitionBatch<float> sample_;
 };
 
+// Nanoseconds for a cache line to go from one core to the other and back (median of 20 000
+// round trips between the caller and a second thread). On the shared 2-core VM this changes
+// from minute to minute as the hypervisor places the two virtual CPUs (97–400 ns seen): near
+// 100 ns the cores share a cache, near 400 they do not, and the two-thread speedup follows.
+double CoreRoundTripNs() {
+  std::atomic<int> ball{0};
+  constexpr int kTrips = 20000;
+  std::thread other([&] {
+    for (int k = 1; k <= kTrips; ++k) {
+      while (ball.load(std::memory_order_acquire) != 2 * k - 1) {
+      }
+      ball.store(2 * k, std::memory_order_release);
+    }
+  });
+  std::vector<double> ns;
+  ns.reserve(kTrips);
+  for (int k = 1; k <= kTrips; ++k) {
+    const auto start = std::chrono::steady_clock::now();
+    ball.store(2 * k - 1, std::memory_order_release);
+    while (ball.load(std::memory_order_acquire) != 2 * k) {
+    }
+    ns.push_back(
+        std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count());
+  }
+  other.join();
+  std::nth_element(ns.begin(), ns.begin() + kTrips / 2, ns.end());
+  return ns[kTrips / 2];
+}
+
 double Median(std::vector<double> x) {
   std::sort(x.begin(), x.end());
   return x[x.size() / 2];
@@ -120,9 +152,11 @@ void Run(const Trained& trained, int batch, int delay, double seconds) {
         *std::min_element(rates[t].begin(), rates[t].end()),
         *std::max_element(rates[t].begin(), rates[t].end()));
   }
-  std::printf("td3_update batch=%d delay=%d speedup_2_threads=%.2f (shared lines: %s)\n", batch,
-              delay, Median(rates[1]) / Median(rates[0]),
-              two.evicts_shared_lines() ? "evicted" : "kept");
+  std::printf(
+      "td3_update batch=%d delay=%d speedup_2_threads=%.2f (shared lines: %s; core round trip "
+      "%.0f ns)\n",
+      batch, delay, Median(rates[1]) / Median(rates[0]),
+      two.evicts_shared_lines() ? "evicted" : "kept", CoreRoundTripNs());
   std::fflush(stdout);
 }
 

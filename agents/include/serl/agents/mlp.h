@@ -84,6 +84,10 @@ class Mlp {
   // are complete.
   template <typename Derived>
   void SetInput(const Eigen::MatrixBase<Derived>& x);
+  // SetInput in two steps, for lanes that each write their own samples' inputs: SetBatch(B)
+  // (it alone may allocate), then each sample's column of Input().
+  void SetBatch(Eigen::Index batch) { PrepareBatch(batch); }
+  Columns Input() { return activations_[0].leftCols(batch_); }
   // Lane `lane`'s samples of the current batch; kAllSamples: the whole batch.
   LaneRange LaneSamples(int lane) const;
   void ForwardSamples(LaneRange samples);

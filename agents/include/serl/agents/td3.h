@@ -136,6 +136,11 @@ class Td3 {
     return lanes_->threads() > 1 &&
            net.MultiplyAddsPerSample() * static_cast<double>(net.batch()) >= kLaneMacs;
   }
+  // Whether RunOnSamples gives the lanes the same samples of both networks' current batches.
+  bool SplitsAlike(const Mlp<S>& a, const Mlp<S>& b) const {
+    if (SplitsSamples(a) != SplitsSamples(b)) return false;
+    return !SplitsSamples(a) || a.LaneSamples(0).end == b.LaneSamples(0).end;
+  }
   template <typename Piece>
   void RunOnSamples(const Mlp<S>& net, Piece&& piece) {
     if (SplitsSamples(net)) {
@@ -169,8 +174,7 @@ class Td3 {
   std::array<Matrix, 2> grad_q_;   // 1 × B per critic
   std::array<Vector, 2> half_td_;  // |δ_k| / 2 per critic
   std::array<double, 2> critic_loss_{};
-  Matrix actor_grad_q_;       // 1 × B
-  Matrix actor_output_grad_;  // dL/dπ(s) without CAPS
+  Matrix actor_grad_q_;  // 1 × B
   CapsTerms<S> caps_;
   double last_actor_q_{0.0};
 };
