@@ -125,7 +125,8 @@ WheelCommands PoseRegulationEnv::DecodeAction(const Action& action) const {
   const WheelStates& wheels = sensed_.wheels;
   WheelCommands commands;
   for (std::size_t i = 0; i < kNumWheels; ++i) {
-    const double speed = std::clamp(action[3 * i], -1.0, 1.0) * robot.limits.wheel_speed_mps;
+    const double speed = std::clamp(config_.action_speed_gain * action[3 * i], -1.0, 1.0) *
+                         robot.limits.wheel_speed_mps;
     const double sin_beta = std::clamp(action[3 * i + 1], -1.0, 1.0);
     const double cos_beta = std::clamp(action[3 * i + 2], -1.0, 1.0);
     const bool has_direction = std::hypot(sin_beta, cos_beta) > 1e-6;
@@ -142,8 +143,8 @@ Action PoseRegulationEnv::EncodeAction(const WheelCommands& commands) const {
   Action action;
   for (std::size_t i = 0; i < kNumWheels; ++i) {
     const double direction = commands[i].steer_rad + robot.wheels[i].steer_offset_rad;
-    action[3 * i] =
-        commands[i].spin_rate_radps * robot.wheels[i].radius_m / robot.limits.wheel_speed_mps;
+    action[3 * i] = commands[i].spin_rate_radps * robot.wheels[i].radius_m /
+                    (robot.limits.wheel_speed_mps * config_.action_speed_gain);
     action[3 * i + 1] = std::sin(direction);
     action[3 * i + 2] = std::cos(direction);
   }

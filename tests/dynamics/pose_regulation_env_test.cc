@@ -1,6 +1,7 @@
 #include "serl/dynamics/pose_regulation_env.h"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <limits>
 
 #include "serl/base/uniform_random.h"
@@ -111,6 +112,20 @@ TEST_CASE("Actions decode to steer atan2(sin, cos) and speed times the limit", "
   CHECK(c[2].spin_rate_radps == Approx(0.5 / 0.12));
   CHECK(c[3].steer_rad == env.simulator().State().wheels[3].steer_rad);
   CHECK(c[3].spin_rate_radps == Approx(10.0));
+
+  // With an action speed gain g the limit comes at 1/g of the range, and not beyond it.
+  EnvConfig gained;
+  gained.action_speed_gain = 1.6;
+  PoseRegulationEnv fast = KinematicEnv(gained, robot);
+  fast.Reset(Pose2{1, 0, 0}, 0);
+  const WheelCommands g = fast.DecodeAction(a);
+  CHECK(g[0].spin_rate_radps == Approx(1.6 * 5.0));
+  CHECK(g[0].steer_rad == Approx(c[0].steer_rad));
+  CHECK(g[3].spin_rate_radps == Approx(10.0));  // 1.6 · 2 clipped to the limit
+  a[0] = 1.0 / 1.6;
+  CHECK(fast.DecodeAction(a)[0].spin_rate_radps == Approx(10.0));
+  a[0] = -1.0;
+  CHECK(fast.DecodeAction(a)[0].spin_rate_radps == Approx(-10.0));
 }
 
 // Eq. (1) by hand: −d_lin − d_ang − Σ_i ‖u_i − V_ref_i‖² − |ω − ω^i|, weights w.
@@ -324,6 +339,12 @@ TEST_CASE("EnvConfig validation names the bad key", "[dynamics][env]") {
   config.ideal.slow_down_distance_m = 0.0;
   CHECK_FALSE(config.Validate(&error));
   CHECK(error.find("ideal.slow_down_distance_m") == 0);
+  for (const double bad : {0.5, 2.5, std::nan("")}) {
+    config = EnvConfig{};
+    config.action_speed_gain = bad;
+    CHECK_FALSE(config.Validate(&error));
+    CHECK(error.find("action_speed_gain") == 0);
+  }
 }
 
 }  // namespace
@@ -369,7 +390,9 @@ TEST_CASE("EncodeAction is DecodeAction's inverse, flips and steering offsets in
   RobotParams robot;
   robot.wheels[1].steer_offset_rad = 0.1;
   robot.wheels[2].radius_m = 0.09;
-  PoseRegulationEnv env(std::make_unique<KinematicSimulator>(robot), robot, EnvConfig{});
+  EnvConfig config;
+  config.action_speed_gain = GENERATE(1.0, 1.25);
+  PoseRegulationEnv env(std::make_unique<KinematicSimulator>(robot), robot, config);
   env.Reset({1.0, 0.0, 0.0}, 0);
   const WheelCommands commands{{{0.3, 4.0}, {-2.0, -6.0}, {3.0, 9.0}, {0.0, 0.0}}};
   const WheelCommands decoded = env.DecodeAction(env.EncodeAction(commands));

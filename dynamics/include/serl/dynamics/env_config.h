@@ -46,6 +46,9 @@ inline constexpr int kMaxSteerAverageSteps = 4;
 // The widest steering deadband EnvConfig::steer_deadband_rad allows (about 11°): a wheel that
 // may point further off its command would scrub more than it steers.
 inline constexpr double kMaxSteerDeadband_rad = 0.2;
+// The largest EnvConfig::action_speed_gain: beyond it, half the policy's range would mean the
+// limit.
+inline constexpr double kMaxActionSpeedGain = 2.0;
 
 struct EnvConfig {
   double control_dt_s{0.05};        // 20 Hz
@@ -83,6 +86,10 @@ struct EnvConfig {
   // 0 (the default) is none.
   double steer_deadband_rad{0.0};
   WheelCommandMode wheel_commands{WheelCommandMode::kIndependent};
+  // g of the action's speeds: a wheel is told clip(g · a, −1, 1) · v_max. At 1 (the default,
+  // the paper's) a tanh policy reaches the wheel-speed limit only at its asymptote; above 1
+  // it reaches it at a = 1/g, inside the range where its gradient still moves it.
+  double action_speed_gain{1.0};
   PoseEstimate pose_estimate{PoseEstimate::kMeasured};
   double pose_filter_gain{0.2};  // g of (K8), in (0, 1]
   // The episode ends when the controllers' pose is within this fraction of ε_lin and ε_ang.

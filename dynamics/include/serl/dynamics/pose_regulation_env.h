@@ -89,10 +89,11 @@ class PoseRegulationEnv {
                         Eigen::VectorXd* observation, Eigen::VectorXd* next_observation) const;
 
   // The wheel commands an action means: steer = atan2(sin, cos) less the file's offset (a zero
-  // (sin, cos) keeps the current steer), spin = speed · v_max / r_i, actions clipped to [-1, 1].
+  // (sin, cos) keeps the current steer), spin = clip(g · speed, −1, 1) · v_max / r_i (g the
+  // action speed gain), the (sin, cos) clipped to [-1, 1].
   WheelCommands DecodeAction(const Action& action) const;
-  // The action that decodes to `commands` (speed = spin · r_i / v_max, direction = steer plus
-  // the file's offset): how a controller that thinks in motor commands speaks to the env.
+  // The action that decodes to `commands` (speed = spin · r_i / (g v_max), direction = steer
+  // plus the file's offset): how a controller that thinks in motor commands speaks to the env.
   Action EncodeAction(const WheelCommands& commands) const;
 
   // Residual RL: from now on every action a is applied as clip(a_base + scale · a), a_base the
