@@ -56,15 +56,13 @@ std::uint32_t AwaitChange(const std::atomic<std::uint32_t>& flag, std::uint32_t 
   }
 }
 
-// Whether, on this pool's two cores, lane 0 writing lines that lane 1 has read is slower than
-// lane 1 evicting them and lane 0 then writing them (by a clear margin; best of five each, on
-// 256 KB: the size of half a 512-256 network's parameters).
-bool EvictionIsFaster(LanePool& pool) {
+// Whether, on this pool's two cores, lane 0 writing `lines` after lane 1 has read them is slower
+// than lane 1 evicting them and lane 0 then writing them (by a clear margin; best of five each).
+bool EvictionIsFaster(LanePool& pool, std::vector<float>& lines) {
   using Clock = std::chrono::steady_clock;
   auto seconds_since = [](Clock::time_point start) {
     return std::chrono::duration<double>(Clock::now() - start).count();
   };
-  std::vector<float> lines(64 * 1024, 1.0f);
   volatile float sink = 0.0f;
   double shared = 1e9, evicted = 1e9;
   for (int trial = 0; trial < 5; ++trial) {
@@ -91,11 +89,19 @@ bool EvictionIsFaster(LanePool& pool) {
 
 }  // namespace
 
-LanePool::LanePool(int threads, SharedLines shared_lines) {
+LanePool::LanePool(int threads, SharedLines shared_lines) : shared_lines_(shared_lines) {
   if (threads <= 1) return;
   worker_ = std::thread([this] { WorkerLoop(); });
-  evicts_shared_lines_ = shared_lines == SharedLines::kEvict ||
-                         (shared_lines == SharedLines::kMeasure && EvictionIsFaster(*this));
+  evicts_shared_lines_ = shared_lines == SharedLines::kEvict;
+  if (shared_lines == SharedLines::kMeasure) {
+    probe_lines_.assign(64 * 1024, 1.0f);  // 256 KB: about half a 512-256 network's parameters
+    MeasureSharedLines();
+  }
+}
+
+void LanePool::MeasureSharedLines() {
+  if (shared_lines_ != SharedLines::kMeasure || !worker_.joinable()) return;
+  evicts_shared_lines_ = EvictionIsFaster(*this, probe_lines_);
 }
 
 LanePool::~LanePool() {

@@ -122,6 +122,8 @@ Td3UpdateStats Td3<S>::Update(const TransitionBatch<S>& batch, UpdatePhases* pha
     if (phases) phases->Lap(phase);
   };
   Td3UpdateStats stats;
+  // The VM's cores may have moved since the pool last looked (LanePool, SharedLines).
+  if (updates_ > 0 && updates_ % kSharedLinesRemeasure == 0) lanes_->MeasureSharedLines();
   ComputeTargets(batch);
   stats.critic_loss = CriticLoss(batch, targets_);
   lap(UpdatePhases::kCritic);

@@ -94,7 +94,14 @@ TEST_CASE("LanePool evicts shared lines only with two threads, as asked or as me
   // One thread shares nothing, whatever is asked; the measurement runs and leaves a usable pool.
   CHECK_FALSE(LanePool(1, SharedLines::kEvict).evicts_shared_lines());
   CHECK_FALSE(LanePool(1, SharedLines::kMeasure).evicts_shared_lines());
-  LanePool measured(2, SharedLines::kMeasure);
+  CHECK_FALSE(LanePool(2).evicts_shared_lines());  // a pool asked nothing keeps them
+  // Measuring again leaves a forced choice alone, and a measured pool usable, allocation-free.
+  LanePool evicting(2, SharedLines::kEvict), measured(2, SharedLines::kMeasure);
+  testing::AllocationCounter counter;
+  evicting.MeasureSharedLines();
+  measured.MeasureSharedLines();
+  CHECK(counter.count() == 0);
+  CHECK(evicting.evicts_shared_lines());
   int calls = 0;
   measured.Run([&](int lane) { calls += lane == 1; });
   CHECK(calls == 1);

@@ -7,6 +7,7 @@
 #include <functional>
 #include <thread>
 #include <type_traits>
+#include <vector>
 
 namespace serl {
 
@@ -24,9 +25,11 @@ namespace serl {
 //
 // Whether lanes evict lines that both cores read before one core writes them (cache_lines.h)
 // is a question of the machine: where the two cores share no cache, evicting is several times
-// faster; where they share one, it only sends the lines to memory and back. kMeasure decides by
-// timing both on this pool's cores when it starts (under a millisecond). It changes only where
-// data waits, never a result.
+// faster; where they share one, it only sends the lines to memory and back. On a VM the answer
+// changes while a run goes on (the hypervisor moves the virtual CPUs: docs/performance.md), so
+// kMeasure times both on this pool's cores when it starts and again at each
+// MeasureSharedLines() (under a millisecond each). It changes only where data waits, never a
+// result.
 enum class SharedLines { kMeasure, kEvict, kKeep };
 
 class LanePool {
@@ -34,7 +37,7 @@ class LanePool {
   static constexpr int kLanes = 2;
 
   // threads: 1 (everything on the caller) or more (one worker thread; lanes are only two).
-  explicit LanePool(int threads, SharedLines shared_lines = SharedLines::kMeasure);
+  explicit LanePool(int threads, SharedLines shared_lines = SharedLines::kKeep);
   ~LanePool();
   LanePool(const LanePool&) = delete;
   LanePool& operator=(const LanePool&) = delete;
@@ -43,6 +46,9 @@ class LanePool {
   // Whether a lane should EvictFromCaches what both lanes have read and one will write next
   // (never with one thread: nothing is shared then).
   bool evicts_shared_lines() const { return evicts_shared_lines_; }
+  // With kMeasure and two threads, times both ways again and takes the faster; else nothing.
+  // Allocates nothing; runs lane tasks, so not from inside one.
+  void MeasureSharedLines();
 
   // Calls task(0) and task(1) and returns when both have returned; an exception thrown by
   // either is rethrown here. Allocates nothing.
@@ -64,7 +70,9 @@ class LanePool {
   std::atomic<std::uint32_t> posted_{0};  // generation of the last posted task
   std::atomic<std::uint32_t> done_{0};    // generation the worker finished last
   std::atomic<bool> stop_{false};
+  SharedLines shared_lines_;
   bool evicts_shared_lines_{false};
+  std::vector<float> probe_lines_;  // MeasureSharedLines' memory
   std::thread worker_;
 };
 

@@ -75,7 +75,8 @@ class Td3 {
   using Matrix = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
   using Vector = Eigen::Matrix<S, Eigen::Dynamic, 1>;
 
-  // shared_lines: see LanePool (tests and benchmarks choose; training lets the pool measure).
+  // shared_lines: see LanePool (tests and benchmarks may choose; training lets the pool measure,
+  // at the start and every kSharedLinesRemeasure updates).
   Td3(int obs_dim, int act_dim, const Td3Config& config, std::uint64_t seed, int threads = 1,
       SharedLines shared_lines = SharedLines::kMeasure);
 
@@ -132,6 +133,9 @@ class Td3 {
   // EPYC: a 512×22 product at batch 32 took 8 µs on one core, 12 µs split over two), and two
   // lanes in turn would pack each weight matrix twice.
   static constexpr double kLaneMacs = 1e6;
+  // Updates between two of the pool's looks at whether evicting shared lines pays (each under a
+  // millisecond, ~1 s of updates apart at batch 32).
+  static constexpr std::int64_t kSharedLinesRemeasure = 2000;
   bool SplitsSamples(const Mlp<S>& net) const {
     return lanes_->threads() > 1 &&
            net.MultiplyAddsPerSample() * static_cast<double>(net.batch()) >= kLaneMacs;
