@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 namespace serl::testing {
@@ -17,6 +18,14 @@ inline std::filesystem::path FreshTempDir(const std::string& name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+// Writes `text` to dir/name (a test's input file) and returns its path.
+inline std::string WriteTestFile(const std::filesystem::path& dir, const std::string& name,
+                                 const std::string& text) {
+  const std::filesystem::path path = dir / name;
+  std::ofstream(path) << text;
+  return path.string();
 }
 
 }  // namespace serl::testing

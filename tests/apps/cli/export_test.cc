@@ -162,9 +162,7 @@ TEST_CASE("serl export --env changes a policy's environment after training, and 
                                                "serl_policy:\n  seed: 7\n  episode: 75\nconfig:\n"
                                                "  env:\n    observation: paper\n"));
   const auto env_file = [&](const std::string& name, const std::string& text) {
-    const std::string path = (dir / name).string();
-    WriteFileAtomically(path, text);
-    return path;
+    return testing::WriteTestFile(dir, name, text);
   };
   const std::string deadband = env_file("deadband.yaml", "env:\n  steer_deadband_rad: 0.1\n");
   const std::string average = env_file("average.yaml", "env:\n  steer_average_steps: 2\n");

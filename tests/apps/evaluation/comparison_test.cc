@@ -19,6 +19,7 @@
 #include "serl/io/gains_file.h"
 #include "serl/io/goal_file.h"
 #include "serl/io/train_config.h"
+#include "support/temp_paths.h"
 
 namespace serl {
 namespace {
@@ -283,9 +284,7 @@ TEST_CASE("serl compare --env changes one controller's environment, and refuses 
   const std::string goals = (dir / "goals.csv").string();
   WriteFileAtomically(goals, "x,y,theta\n1.0,0.5,0.5\n-0.5,1.0,-1.0\n");
   const auto write = [&](const std::string& name, const std::string& text) {
-    const std::string path = (dir / name).string();
-    WriteFileAtomically(path, text);
-    return path;
+    return testing::WriteTestFile(dir, name, text);
   };
   const std::string inside = write("inside.yaml", "env:\n  stop_tolerance_scale: 0.2\n");
   const std::string short_episodes = write("short.yaml", "env:\n  max_steps: 2\n");
