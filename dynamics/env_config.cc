@@ -45,8 +45,10 @@ constexpr EnumNames<ObservationLayout, 2> kObservationNames{
 constexpr EnumNames<PoseEstimate, 2> kPoseEstimateNames{
     {{PoseEstimate::kMeasured, "measured"}, {PoseEstimate::kFiltered, "filtered"}}};
 
-constexpr EnumNames<WheelCommandMode, 2> kWheelCommandNames{
-    {{WheelCommandMode::kIndependent, "independent"}, {WheelCommandMode::kRigid, "rigid"}}};
+constexpr EnumNames<WheelCommandMode, 3> kWheelCommandNames{
+    {{WheelCommandMode::kIndependent, "independent"},
+     {WheelCommandMode::kRigid, "rigid"},
+     {WheelCommandMode::kRigidPaced, "rigid_paced"}}};
 
 }  // namespace
 

@@ -46,6 +46,10 @@ constexpr char kRigidDecoding[] =
     "turned the short way from its measured steer) with each spin rate times the cosine of the "
     "wheel's remaining steering error, as serl::SwerveKinematics::ToBodyTwist, "
     "ToWheelCommandsFrom and serl::CompensateMisalignment compute them (serl::kinematics)";
+constexpr char kPacedDecoding[] =
+    "; paced (env.wheel_commands: rigid_paced): before that scaling the twist is scaled so that "
+    "its fastest wheel's contact speed equals the fastest of the four decoded contact speeds "
+    "(zero when the twist's fastest wheel is below 1e-9 m/s)";
 
 // Protocol Buffers' wire format, as much of it as an ONNX model needs: varints and
 // length-delimited fields (https://protobuf.dev/programming-guides/encoding/).
@@ -138,7 +142,8 @@ PolicyExport DescribePolicy(const Policy& policy, const std::string& policy_path
                       "action plus its actor's; export and act run the actor alone");
   }
   std::string decoding = kDecoding;
-  if (config.env.wheel_commands == WheelCommandMode::kRigid) decoding += kRigidDecoding;
+  if (config.env.wheel_commands != WheelCommandMode::kIndependent) decoding += kRigidDecoding;
+  if (config.env.wheel_commands == WheelCommandMode::kRigidPaced) decoding += kPacedDecoding;
   PolicyExport e{policy.actor,
                  ObservationNames(config.env.observation, config.env.previous_action),
                  ActionNames(),

@@ -154,7 +154,7 @@ void VisitTrainConfig(ConfigVisitor& v, TrainConfig* c) {
     v.Field("steer_average_steps", &e.steer_average_steps);
     v.Field("steer_deadband_rad", &e.steer_deadband_rad);
     v.Field("action_speed_gain", &e.action_speed_gain);
-    EnumField(v, "wheel_commands", &e.wheel_commands, "independent, rigid");
+    EnumField(v, "wheel_commands", &e.wheel_commands, "independent, rigid, rigid_paced");
     EnumField(v, "pose_estimate", &e.pose_estimate, "measured, filtered");
     v.Field("pose_filter_gain", &e.pose_filter_gain);
     v.Field("stop_tolerance_scale", &e.stop_tolerance_scale);

@@ -356,7 +356,8 @@ namespace {
 TEST_CASE("An environment step allocates nothing on either simulator", "[dynamics][env][ode]") {
   EnvConfig config;
   config.pose_estimate = GENERATE(PoseEstimate::kMeasured, PoseEstimate::kFiltered);
-  config.wheel_commands = GENERATE(WheelCommandMode::kIndependent, WheelCommandMode::kRigid);
+  config.wheel_commands = GENERATE(WheelCommandMode::kIndependent, WheelCommandMode::kRigid,
+                                   WheelCommandMode::kRigidPaced);
   for (const bool ode : {false, true}) {
     const RobotParams robot;
     std::unique_ptr<Simulator> sim =
@@ -662,7 +663,7 @@ TEST_CASE("The steering deadband holds a wheel until its command moves more than
 TEST_CASE("Rigid wheel commands drive one twist: a rigid command passes, a tug of war rests",
           "[dynamics][env]") {
   EnvConfig config;
-  config.wheel_commands = WheelCommandMode::kRigid;
+  config.wheel_commands = GENERATE(WheelCommandMode::kRigid, WheelCommandMode::kRigidPaced);
   PoseRegulationEnv env = KinematicEnv(config);
   const SwerveKinematics kinematics{RobotParams{}};
   env.Reset(Pose2{3.0, 1.0, 0.5}, 0);
@@ -708,8 +709,42 @@ TEST_CASE("Rigid wheel commands drive one twist: a rigid command passes, a tug o
   WheelCommandMode mode{};
   CHECK(Parse("rigid", &mode));
   CHECK(mode == WheelCommandMode::kRigid);
+  CHECK(Parse("rigid_paced", &mode));
+  CHECK(mode == WheelCommandMode::kRigidPaced);
   CHECK_FALSE(Parse("rigd", &mode));
   CHECK(ToString(WheelCommandMode::kIndependent) == "independent");
+}
+
+TEST_CASE("Paced rigid commands keep the fastest ask's speed where the asks disagree in direction",
+          "[dynamics][env]") {
+  // Every wheel asks for speed s, the left ones 30° to the left, the right ones 30° to the
+  // right: the fit is straight ahead at s cos 30° (the lateral asks cancel, and no yaw fits a
+  // left-right pattern); paced, straight ahead at s. The wheels point ahead from the reset, so
+  // no cosine scaling enters.
+  const double speed = GENERATE(1.0, 0.5, -0.8);
+  const double toe = kPi / 6;
+  const Action asks = PerWheel({{{speed, toe}, {speed, -toe}, {speed, toe}, {speed, -toe}}});
+  const auto forward_speeds = [&](WheelCommandMode mode) {
+    EnvConfig config;
+    config.wheel_commands = mode;
+    PoseRegulationEnv env = KinematicEnv(config);
+    env.Reset(Pose2{3.0, 1.0, 0.5}, 0);
+    env.Step(asks);
+    std::array<double, kNumWheels> v{};
+    for (std::size_t i = 0; i < kNumWheels; ++i) {
+      const WheelCommand& c = env.applied_commands()[i];
+      CHECK(std::abs(std::sin(c.steer_rad)) < 1e-9);  // straight ahead or straight back
+      v[i] = std::cos(c.steer_rad) * c.spin_rate_radps * RobotParams{}.wheels[i].radius_m;
+    }
+    return v;
+  };
+  const double v_max = RobotParams{}.limits.wheel_speed_mps;
+  const std::array<double, kNumWheels> fit = forward_speeds(WheelCommandMode::kRigid);
+  const std::array<double, kNumWheels> paced = forward_speeds(WheelCommandMode::kRigidPaced);
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    CHECK(fit[i] == Approx(speed * v_max * std::cos(toe)).margin(1e-9));
+    CHECK(paced[i] == Approx(speed * v_max).margin(1e-9));
+  }
 }
 
 TEST_CASE("Wheels that push different ways lock the ODE robot, and rigid commands drive it",

@@ -214,9 +214,12 @@ TEST_CASE("an export of a policy trained with rigid wheel commands says what the
     return ReadFile(out);
   };
   const std::string rigid = header_of("rigid", "    wheel_commands: rigid\n");
+  const std::string paced = header_of("paced", "    wheel_commands: rigid_paced\n");
   const std::string independent = header_of("independent", "");
   CHECK_THAT(rigid, Catch::Contains("least-squares body twist") &&
-                        Catch::Contains("CompensateMisalignment"));
+                        Catch::Contains("CompensateMisalignment") && !Catch::Contains("paced"));
+  CHECK_THAT(paced, Catch::Contains("least-squares body twist") &&
+                        Catch::Contains("fastest of the four decoded contact speeds"));
   CHECK_THAT(independent, !Catch::Contains("least-squares body twist"));
 }
 

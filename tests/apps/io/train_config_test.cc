@@ -165,10 +165,11 @@ TEST_CASE("Bad config keys and values name the file, the line and the key", "[ap
   CHECK_THAT(ErrorOf("plant:\n  pose_noise_m: 1e308\n"),
              Catch::Contains("my.yaml:2: plant.pose_noise_m"));
   CHECK_THAT(ErrorOf("noise:\n  sigma: 1e308\n"), Catch::Contains("my.yaml:2: noise.sigma"));
-  CHECK_THAT(
-      ErrorOf("env:\n  wheel_commands: stiff\n"),
-      Catch::Contains("my.yaml:2: env.wheel_commands") && Catch::Contains("independent, rigid"));
+  CHECK_THAT(ErrorOf("env:\n  wheel_commands: stiff\n"),
+             Catch::Contains("my.yaml:2: env.wheel_commands") &&
+                 Catch::Contains("independent, rigid, rigid_paced"));
   CHECK(ErrorOf("env:\n  wheel_commands: rigid\n") == "no error");
+  CHECK(ErrorOf("env:\n  wheel_commands: rigid_paced\n") == "no error");
 }
 
 TEST_CASE("Goal files: the test set is reproducible and bad files name the line",

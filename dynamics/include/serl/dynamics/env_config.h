@@ -34,8 +34,11 @@ struct RewardWeights {
 // way) with each speed times the cosine of its wheel's remaining steering error, as the
 // analytic controller drives. Wheels commanded to push different ways lock a robot by friction
 // (measured on ODE: policies stalled for the whole episode, all four drive motors at full
-// command and none turning); rigid commands cannot disagree.
-enum class WheelCommandMode { kIndependent, kRigid };
+// command and none turning); rigid commands cannot disagree. Rigid and paced: the same twist's
+// direction and shape, scaled so that its fastest wheel moves as fast as the fastest commanded
+// speed — four asks that disagree in direction keep their pace instead of averaging it away
+// (docs/control.md "Time"); asks that already form one twist pass unchanged either way.
+enum class WheelCommandMode { kIndependent, kRigid, kRigidPaced };
 
 // The pose the controllers see (policy observation, reward, goal test, analytic and residual
 // base): the pose sensor's, or the PoseFilter's fusion of it with wheel odometry (K8).

@@ -124,7 +124,8 @@ class PoseRegulationEnv {
   // steer_filter_gain); `action` itself when both are off. Records `action` in the average's
   // history.
   Action SteeringSmoothed(const Action& action);
-  // EnvConfig::wheel_commands = rigid: applied_ becomes the commands of its least-squares twist.
+  // EnvConfig::wheel_commands = rigid: applied_ becomes the commands of its least-squares twist;
+  // rigid_paced: of that twist scaled to the fastest commanded wheel's speed.
   void MakeWheelCommandsRigid();
   // Holds every wheel of applied_ at its last commanded steer while the new command is within
   // EnvConfig::steer_deadband_rad of it.
