@@ -9,13 +9,17 @@
 # drive motor (evaluations and the test protocol keep the nominal robot). Against chatter every
 # wheel's steering command is the binomial mean of the policy's last 3 (docs/control.md
 # "Smoothness") and the actor loss carries CAPS' two terms at weight 1 (docs/algorithms.md).
+# For time, its rigid wheels are paced — the least-squares twist of the four wheels the policy
+# asks for, scaled so that its fastest wheel moves as fast as the fastest ask — and a speed
+# output reaches the wheel-speed limit at 0.8 (docs/control.md "Time").
 preset: ours_deploy
-description: "ours_plus on the filtered pose with the previous action, stopping at 0.6 of the tolerance, randomized robot, steering averaged, CAPS"
+description: "ours_plus on the filtered pose with the previous action, stopping at 0.6 of the tolerance, randomized robot, steering averaged, CAPS, paced rigid wheels with a speed gain"
 episodes: 400
 env:
   observation: paper
   previous_action: true
-  wheel_commands: rigid
+  wheel_commands: rigid_paced
+  action_speed_gain: 1.25
   steer_average_steps: 3
   ideal:
     slow_down_distance_m: 0.25

@@ -1,20 +1,24 @@
-# The shipped "ours_deploy" policy (data/configs/ours_deploy.yaml: ours_plus, then named
-# ours_plus_fast — rigid wheel commands, the paper's observation — with the previous action
-# observed, on the filtered pose, stopping at 0.6 of the tolerance, trained on a randomized
-# robot, its steering averaged over 3 steps, CAPS in the actor loss), the best model of seed 1
-# (the run's best.model; seeds 1-3 in docs/results.md "Controllers to deploy"), for serl
-# compare's default. The policy file carries its full provenance (config, seed, episode, git
-# revision) in its header; this file says where it came from and how it tested.
+# The shipped "ours_deploy" policy (data/configs/ours_deploy.yaml: ours_plus — rigid wheel
+# commands, the paper's observation — with the previous action observed, on the filtered pose,
+# stopping at 0.6 of the tolerance, trained on a randomized robot, its steering averaged over 3
+# steps, CAPS in the actor loss, its rigid wheels paced and a speed gain of 1.25), the best of
+# seeds 1-3 (each run's best.model; all three in docs/results.md "Controllers to deploy"), for
+# serl compare's default. The policy file carries its full provenance (config, seed, episode,
+# git revision) in its header; this file says where it came from and how it tested.
 policy: ours_deploy.policy
-command: "serl train --preset ours_deploy --sim ode --seed 1 --threads 1 --out runs/ours_deploy_s1"
-# then the steering deadband of data/policies/ours_deploy_env.yaml put into its environment:
-after_training: "serl export --policy runs/ours_deploy_s1/best.model --format policy --env data/policies/ours_deploy_env.yaml --out data/policies/ours_deploy.policy"
-# The run recorded 17aa4f9-dirty: the binary held the rigid wheel commands before they were
-# committed in aacb30b (unchanged since). Built from accc37e with this preset, the first 40
-# episodes of the same command are byte-identical to this run's.
-source_revision: aacb30b
-model: models/ep000075_level0.policy
+command: "serl train --preset ours_deploy --sim ode --seed 3 --threads 1 --out runs/ours_deploy_s3"
+# then the steering deadband and the 0.8 stop of data/policies/ours_deploy_env.yaml put into its
+# environment:
+after_training: "serl export --policy runs/ours_deploy_s3/best.model --format policy --env data/policies/ours_deploy_env.yaml --out data/policies/ours_deploy.policy"
+# The run was `serl train --config C` with C = {preset: ours_deploy} + the two keys the preset
+# took on afterwards (env.wheel_commands: rigid_paced, env.action_speed_gain: 1.25); it recorded
+# 778d6fc-dirty, the tree of a8d37d5 (rigid_paced) before that commit. With the preset as it is
+# now, the first 15 episodes of the command above write the run's episodes.csv rows byte for
+# byte, and the same checkpoint as the config file does.
+source_revision: a8d37d5
+model: models/ep000115_level1.policy
 test200_success: 1.0        # serl eval --policy data/policies/ours_deploy.policy (ODE, goals/test200.csv)
-compare_test200: "100 / 100 / 100 / 100% nominal / mismatch / wheel-fault / noise, median 4.90 s, 21.9 steering reversals per episode (48.9 before the deadband)"
-seeds_test200_success: [1.0, 1.0, 1.0]   # seeds 1, 2, 3 (best model of each)
+compare_test200: "100 / 99.5 / 99.5 / 99.5% nominal / mismatch / wheel-fault / noise, median 3.60 s, 31.5 steering reversals per episode (64.5 before the deadband and the 0.8 stop)"
+seeds_compare_test200_median_s: [3.75, 3.95, 3.60]   # seeds 1, 2, 3 (best model of each, with ours_deploy_env.yaml)
+seeds_test200_success: [1.0, 1.0, 1.0]   # seeds 1, 2, 3 (the test protocol's, best model of each)
 machine: "2-core AMD EPYC (family 26, AVX-512), Debian 12, g++ 12.2, -O3 -march=native"

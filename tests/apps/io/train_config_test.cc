@@ -50,15 +50,18 @@ TEST_CASE("Every preset loads, and ours is the built-in default", "[apps][config
   CHECK(LoadPreset("ours_plus").td3.critic_optimizer.learning_rate == 1e-3);
   CHECK(LoadPreset("ours_plus").td3.actor_optimizer.learning_rate == 1e-3);
   CHECK(LoadPreset("ours_deploy").td3.actor_optimizer.learning_rate == 3e-4);
-  // Rigid wheels and the paper's observation in ours_plus and the deploy preset built on it
-  // (with its previous action); the paper's action everywhere else.
+  // Rigid wheels and the paper's observation in ours_plus, paced ones with a speed gain in the
+  // deploy preset built on it (with its previous action); the paper's action everywhere else.
   for (const std::string& name : shipped) {
     INFO(name);
-    const bool rigid = name == "ours_plus" || name == "ours_deploy";
     const TrainConfig c = LoadPreset(name);
-    CHECK(c.env.wheel_commands ==
-          (rigid ? WheelCommandMode::kRigid : WheelCommandMode::kIndependent));
-    if (rigid) CHECK(c.env.observation == ObservationLayout::kPaper);
+    const WheelCommandMode expected = name == "ours_plus"     ? WheelCommandMode::kRigid
+                                      : name == "ours_deploy" ? WheelCommandMode::kRigidPaced
+                                                              : WheelCommandMode::kIndependent;
+    CHECK(c.env.wheel_commands == expected);
+    if (expected != WheelCommandMode::kIndependent)
+      CHECK(c.env.observation == ObservationLayout::kPaper);
+    CHECK(c.env.action_speed_gain == (name == "ours_deploy" ? 1.25 : 1.0));
   }
   CHECK(LoadPreset("ours_deploy").env.previous_action);
   CHECK(LoadPreset("ours_deploy").relabel.ratio == LoadPreset("ours_plus").relabel.ratio);
