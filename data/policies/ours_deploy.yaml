@@ -10,12 +10,13 @@ command: "serl train --preset ours_deploy --sim ode --seed 3 --threads 1 --out r
 # then the steering deadband and the 0.8 stop of data/policies/ours_deploy_env.yaml put into its
 # environment:
 after_training: "serl export --policy runs/ours_deploy_s3/best.model --format policy --env data/policies/ours_deploy_env.yaml --out data/policies/ours_deploy.policy"
-# The run was `serl train --config C` with C = {preset: ours_deploy} + the two keys the preset
-# took on afterwards (env.wheel_commands: rigid_paced, env.action_speed_gain: 1.25); it recorded
-# 778d6fc-dirty, the tree of a8d37d5 (rigid_paced) before that commit. With the preset as it is
-# now, the first 15 episodes of the command above write the run's episodes.csv rows byte for
-# byte, and the same checkpoint as the config file does.
-source_revision: a8d37d5
+# The policy file comes from that command run at 5c2765e (clean). It was first trained as
+# `serl train --config C` with C = {preset: ours_deploy} + the two keys the preset took on
+# afterwards (env.wheel_commands: rigid_paced, env.action_speed_gain: 1.25), from the tree of
+# a8d37d5 before that commit; the rerun with the preset wrote the same episodes.csv, tests.csv
+# and checkpoint byte for byte, and its best model differs from the first run's only in the
+# provenance text.
+source_revision: 5c2765e
 model: models/ep000115_level1.policy
 test200_success: 1.0        # serl eval --policy data/policies/ours_deploy.policy (ODE, goals/test200.csv)
 compare_test200: "100 / 99.5 / 99.5 / 99.5% nominal / mismatch / wheel-fault / noise, median 3.60 s, 31.5 steering reversals per episode (64.5 before the deadband and the 0.8 stop)"
