@@ -197,20 +197,19 @@ void PoseRegulationEnv::MakeWheelCommandsRigid() {
   // Eq. (K3) of the commands, each read as the wheel state it asks for, then that twist's
   // commands (K2, from the measured steer) as the analytic controller sends them.
   WheelStates commanded;
-  double fastest_ask_mps = 0.0;
-  for (std::size_t i = 0; i < kNumWheels; ++i) {
+  for (std::size_t i = 0; i < kNumWheels; ++i)
     commanded[i] = {applied_[i].steer_rad, applied_[i].spin_rate_radps};
-    fastest_ask_mps =
-        std::max(fastest_ask_mps, kinematics_.ContactVelocity(commanded[i], i).norm());
-  }
   Twist2 V = kinematics_.ToBodyTwist(commanded).twist;
   if (config_.wheel_commands == WheelCommandMode::kRigidPaced) {
     // The fit's wheels are the asks projected onto one twist: asks that disagree in direction
     // shrink it. Paced, its fastest wheel moves at the fastest ask instead (no pace without one).
+    double fastest_ask_mps = 0.0;
+    for (std::size_t i = 0; i < kNumWheels; ++i)
+      fastest_ask_mps =
+          std::max(fastest_ask_mps, kinematics_.ContactVelocity(commanded[i], i).norm());
     constexpr double kNoFit_mps = 1e-9;  // asks that cancel out fit no direction to pace
     const double fastest_fit_mps = kinematics_.MaxWheelSpeed(V);
-    const double scale = fastest_fit_mps > kNoFit_mps ? fastest_ask_mps / fastest_fit_mps : 0.0;
-    V = {V.vx_mps * scale, V.vy_mps * scale, V.omega_radps * scale};
+    V = Scaled(V, fastest_fit_mps > kNoFit_mps ? fastest_ask_mps / fastest_fit_mps : 0.0);
   }
   V = kinematics_.Desaturate(V);
   applied_ =

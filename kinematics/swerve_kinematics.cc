@@ -38,8 +38,7 @@ Twist2 SwerveKinematics::Desaturate(const Twist2& V) const {
   const double max_speed = MaxWheelSpeed(V);
   const double limit = robot_.limits.wheel_speed_mps;
   if (max_speed <= limit) return V;
-  const double scale = limit / max_speed;
-  return {V.vx_mps * scale, V.vy_mps * scale, V.omega_radps * scale};
+  return Scaled(V, limit / max_speed);
 }
 
 WheelCommand ToWheelCommand(const Eigen::Vector2d& v, const WheelGeometry& geometry,

@@ -26,6 +26,12 @@ struct Twist2T {
 using Pose2 = Pose2T<double>;
 using Twist2 = Twist2T<double>;
 
+// V with every component times `factor`: the same motion, faster or slower.
+template <typename T>
+Twist2T<T> Scaled(const Twist2T<T>& V, T factor) {
+  return {V.vx_mps * factor, V.vy_mps * factor, V.omega_radps * factor};
+}
+
 // X_AC = X_AB · X_BC.
 template <typename T>
 Pose2T<T> Compose(const Pose2T<T>& X_AB, const Pose2T<T>& X_BC) {
