@@ -30,6 +30,8 @@ bool EnvConfig::Validate(std::string* error) const {
                       kMaxSteerAverageSteps) &&
          CheckInRange(error, "steer_deadband_rad", steer_deadband_rad, 0.0,
                       kMaxSteerDeadband_rad) &&
+         CheckInRange(error, "steer_deadband_cross_speed", steer_deadband_cross_speed, 0.0,
+                      kMaxSteerDeadbandCrossSpeed) &&
          CheckInRange(error, "action_speed_gain", action_speed_gain, 1.0, kMaxActionSpeedGain) &&
          CheckPositive(error, "stop_tolerance_scale", stop_tolerance_scale) &&
          CheckInRange(error, "stop_tolerance_scale", stop_tolerance_scale, 0.0, 1.0);

@@ -217,11 +217,18 @@ void PoseRegulationEnv::MakeWheelCommandsRigid() {
 }
 
 void PoseRegulationEnv::ApplySteerDeadband() {
-  const double deadband = config_.steer_deadband_rad;
-  if (deadband <= 0.0) return;
+  const double band_rad = config_.steer_deadband_rad;
+  const RobotParams& robot = kinematics_.robot();
+  const double cross_speed_mps = config_.steer_deadband_cross_speed * robot.limits.wheel_speed_mps;
+  if (band_rad <= 0.0 && cross_speed_mps <= 0.0) return;
   for (std::size_t i = 0; i < kNumWheels; ++i) {
     double& steer = applied_[i].steer_rad;
-    if (std::abs(WrapAngle(steer - commanded_steer_rad_[i])) <= deadband)
+    const double move_rad = std::abs(WrapAngle(steer - commanded_steer_rad_[i]));
+    // The velocity the wheel misses by pointing along the held steer: its commanded contact
+    // velocity's component across that direction.
+    const double speed_mps = std::abs(applied_[i].spin_rate_radps) * robot.wheels[i].radius_m;
+    const double cross_mps = speed_mps * std::sin(std::min(move_rad, kPi / 2));
+    if (move_rad <= band_rad || (cross_speed_mps > 0.0 && cross_mps <= cross_speed_mps))
       steer = commanded_steer_rad_[i];
   }
 }

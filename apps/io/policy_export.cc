@@ -51,6 +51,22 @@ constexpr char kPacedDecoding[] =
     "its fastest wheel's contact speed equals the fastest of the four decoded contact speeds "
     "(zero when the twist's fastest wheel is below 1e-9 m/s)";
 
+// The steering deadbands (EnvConfig::steer_deadband_rad, steer_deadband_cross_speed), with their
+// values: they sit between the decoding and the steering motors.
+std::string SteerDeadbandDecoding(const EnvConfig& env) {
+  if (env.steer_deadband_rad <= 0.0 && env.steer_deadband_cross_speed <= 0.0) return "";
+  char text[512];
+  std::snprintf(text, sizeof text,
+                "; last, each wheel's steering setpoint keeps its previous value (the measured "
+                "steer after a reset) while the new one is within %.9g rad of it, the short way "
+                "round (env.steer_deadband_rad), or while the decoded contact velocity's "
+                "component across the kept direction is at most %.9g * max_wheel_speed "
+                "(env.steer_deadband_cross_speed; the whole velocity beyond 90 degrees); the "
+                "spin rate passes unchanged",
+                env.steer_deadband_rad, env.steer_deadband_cross_speed);
+  return text;
+}
+
 // Protocol Buffers' wire format, as much of it as an ONNX model needs: varints and
 // length-delimited fields (https://protobuf.dev/programming-guides/encoding/).
 class ProtoWriter {
@@ -144,6 +160,7 @@ PolicyExport DescribePolicy(const Policy& policy, const std::string& policy_path
   std::string decoding = kDecoding;
   if (config.env.wheel_commands != WheelCommandMode::kIndependent) decoding += kRigidDecoding;
   if (config.env.wheel_commands == WheelCommandMode::kRigidPaced) decoding += kPacedDecoding;
+  decoding += SteerDeadbandDecoding(config.env);
   PolicyExport e{policy.actor,
                  ObservationNames(config.env.observation, config.env.previous_action),
                  ActionNames(),

@@ -153,6 +153,7 @@ void VisitTrainConfig(ConfigVisitor& v, TrainConfig* c) {
     v.Field("steer_filter_gain", &e.steer_filter_gain);
     v.Field("steer_average_steps", &e.steer_average_steps);
     v.Field("steer_deadband_rad", &e.steer_deadband_rad);
+    v.Field("steer_deadband_cross_speed", &e.steer_deadband_cross_speed);
     v.Field("action_speed_gain", &e.action_speed_gain);
     EnumField(v, "wheel_commands", &e.wheel_commands, "independent, rigid, rigid_paced");
     EnumField(v, "pose_estimate", &e.pose_estimate, "measured, filtered");

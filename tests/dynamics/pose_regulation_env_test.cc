@@ -660,6 +660,47 @@ TEST_CASE("The steering deadband holds a wheel until its command moves more than
   }
 }
 
+TEST_CASE("The cross-speed deadband holds a slow wheel through wider swings than a fast one",
+          "[dynamics][env]") {
+  EnvConfig config;
+  config.steer_deadband_cross_speed = 0.1;  // 0.1 m/s across the held direction (v_max 1 m/s)
+  PoseRegulationEnv env = KinematicEnv(config);
+  env.Reset(Pose2{3.0, 0.0, 0.0}, 0);
+  const auto applied_steer = [&env](double speed, double command) {
+    env.Step(Uniform(speed, command));
+    return env.applied_commands()[0].steer_rad;
+  };
+  CHECK(applied_steer(0.5, 0.15) == 0.0);           // 0.5 sin 0.15 = 0.075 m/s across: held
+  CHECK(applied_steer(0.5, 0.25) == Approx(0.25));  // 0.5 sin 0.25 = 0.124 m/s: moves
+  CHECK(applied_steer(1.0, 0.33) == Approx(0.25));  // 1.0 sin 0.08 = 0.080 m/s: held
+  CHECK(applied_steer(1.0, 0.40) == Approx(0.40));  // 1.0 sin 0.15 = 0.149 m/s: moves
+  // A wheel told to move at the band's speed or slower never steers, a half turn included.
+  CHECK(applied_steer(0.1, 1.9) == Approx(0.40));
+  CHECK(applied_steer(-0.08, 0.4 - 2.5) == Approx(0.40));
+  const RobotParams robot;  // the environment's
+  CHECK(env.applied_commands()[0].spin_rate_radps ==
+        Approx(-0.08 * robot.limits.wheel_speed_mps / robot.wheels[0].radius_m));
+  // Beyond 90° the whole velocity is across: a wheel faster than the band turns.
+  CHECK(applied_steer(0.2, 0.4 + 2.0) == Approx(0.4 + 2.0));
+  // With an angle band as well the wider band holds: 0.15 rad at full speed is within 0.2 rad.
+  config.steer_deadband_rad = 0.2;
+  PoseRegulationEnv both = KinematicEnv(config);
+  both.Reset(Pose2{3.0, 0.0, 0.0}, 0);
+  both.Step(Uniform(1.0, 0.15));
+  CHECK(both.applied_commands()[0].steer_rad == 0.0);
+  // A fast swing wider than either band passes whole, as without a band.
+  PoseRegulationEnv plain = KinematicEnv();
+  config.steer_deadband_rad = 0.0;
+  PoseRegulationEnv fast = KinematicEnv(config);
+  CHECK(SwingingSteer(plain, 0.3, 6) == SwingingSteer(fast, 0.3, 6));
+  std::string error;
+  for (const double bad : {-0.01, kMaxSteerDeadbandCrossSpeed + 0.01}) {
+    config.steer_deadband_cross_speed = bad;
+    CHECK_FALSE(config.Validate(&error));
+    CHECK(error.find("steer_deadband_cross_speed") == 0);
+  }
+}
+
 TEST_CASE("Rigid wheel commands drive one twist: a rigid command passes, a tug of war rests",
           "[dynamics][env]") {
   EnvConfig config;

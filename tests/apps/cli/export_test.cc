@@ -216,11 +216,16 @@ TEST_CASE("an export of a policy trained with rigid wheel commands says what the
   const std::string rigid = header_of("rigid", "    wheel_commands: rigid\n");
   const std::string paced = header_of("paced", "    wheel_commands: rigid_paced\n");
   const std::string independent = header_of("independent", "");
+  const std::string banded =
+      header_of("banded", "    steer_deadband_rad: 0.2\n    steer_deadband_cross_speed: 0.1\n");
   CHECK_THAT(rigid, Catch::Contains("least-squares body twist") &&
                         Catch::Contains("CompensateMisalignment") && !Catch::Contains("paced"));
   CHECK_THAT(paced, Catch::Contains("least-squares body twist") &&
                         Catch::Contains("fastest of the four decoded contact speeds"));
-  CHECK_THAT(independent, !Catch::Contains("least-squares body twist"));
+  CHECK_THAT(independent,
+             !Catch::Contains("least-squares body twist") && !Catch::Contains("steer_deadband"));
+  CHECK_THAT(banded, Catch::Contains("within 0.2 rad of it") &&
+                         Catch::Contains("at most 0.1 * max_wheel_speed"));
 }
 
 TEST_CASE("the exported C++ header compiles with -Werror and acts and decodes as serl does",

@@ -49,6 +49,9 @@ inline constexpr int kMaxSteerAverageSteps = 4;
 // The widest steering deadband EnvConfig::steer_deadband_rad allows (about 11°): a wheel that
 // may point further off its command would scrub more than it steers.
 inline constexpr double kMaxSteerDeadband_rad = 0.2;
+// The largest EnvConfig::steer_deadband_cross_speed: a wheel told to move at half the limit or
+// less may then never steer, which leaves too little of the wheels to turn the robot.
+inline constexpr double kMaxSteerDeadbandCrossSpeed = 0.5;
 // The largest EnvConfig::action_speed_gain: beyond it, half the policy's range would mean the
 // limit.
 inline constexpr double kMaxActionSpeedGain = 2.0;
@@ -88,6 +91,13 @@ struct EnvConfig {
   // never moves the steering motor. The wheel then points up to this far off the command.
   // 0 (the default) is none.
   double steer_deadband_rad{0.0};
+  // A deadband on the velocity error the held steer leaves instead of on its angle, as a
+  // fraction c of the wheel-speed limit: the steer also holds while the commanded contact
+  // velocity's component across the held direction, |v| sin |Δβ| (|v| for |Δβ| ≥ 90°), is at
+  // most c · v_max. A fast wheel then holds for less than a slow one (asin(c v_max / |v|)), and
+  // one told to move at c · v_max or slower never steers. With steer_deadband_rad the wider of
+  // the two bands holds. 0 (the default) is none.
+  double steer_deadband_cross_speed{0.0};
   WheelCommandMode wheel_commands{WheelCommandMode::kIndependent};
   // g of the action's speeds: a wheel is told clip(g · a, −1, 1) · v_max. At 1 (the default,
   // the paper's) a tanh policy reaches the wheel-speed limit only at its asymptote; above 1

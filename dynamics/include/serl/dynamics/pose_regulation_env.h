@@ -128,7 +128,8 @@ class PoseRegulationEnv {
   // rigid_paced: of that twist scaled to the fastest commanded wheel's speed.
   void MakeWheelCommandsRigid();
   // Holds every wheel of applied_ at its last commanded steer while the new command is within
-  // EnvConfig::steer_deadband_rad of it.
+  // EnvConfig::steer_deadband_rad of it or leaves a cross-track velocity within
+  // EnvConfig::steer_deadband_cross_speed of the limit.
   void ApplySteerDeadband();
   // The observation of `state` (with the previous action) toward `goal` in the current
   // episode (its normalizers are the start pose's distances to `goal`); returns the ideal twist
