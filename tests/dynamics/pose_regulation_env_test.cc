@@ -674,7 +674,7 @@ TEST_CASE("The cross-speed deadband holds a slow wheel through wider swings than
   CHECK(applied_steer(0.5, 0.25) == Approx(0.25));  // 0.5 sin 0.25 = 0.124 m/s: moves
   CHECK(applied_steer(1.0, 0.33) == Approx(0.25));  // 1.0 sin 0.08 = 0.080 m/s: held
   CHECK(applied_steer(1.0, 0.40) == Approx(0.40));  // 1.0 sin 0.15 = 0.149 m/s: moves
-  // A wheel told to move at the band's speed or slower never steers, a half turn included.
+  // A wheel told to move at the band's speed or slower never steers, however far it swings.
   CHECK(applied_steer(0.1, 1.9) == Approx(0.40));
   CHECK(applied_steer(-0.08, 0.4 - 2.5) == Approx(0.40));
   const RobotParams robot;  // the environment's
