@@ -126,7 +126,7 @@ std::string ComparisonTableText(const std::vector<ComparisonRow>& rows) {
   for (const ComparisonRow& r : rows) {
     std::snprintf(
         line, sizeof line,
-        "%-14s %-12s %7.1f%% %7.2fs %7.2fs %7.2f %6.2fm %7.3f / %6.3f %7.3f / %6.3f %7.3f %6.1f\n",
+        "%-14s %-12s %7.1f%% %7.3fs %7.3fs %7.2f %6.2fm %7.3f / %6.3f %7.3f / %6.3f %7.3f %6.1f\n",
         r.controller.c_str(), r.scenario.c_str(), 100.0 * r.success_rate, r.time_median_s,
         r.time_p95_s, r.time_over_bound_median, r.path_mean_m, r.lin_median_m, r.lin_p95_m,
         r.ang_median_rad, r.ang_p95_rad, r.effort, r.reversals);
