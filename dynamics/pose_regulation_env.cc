@@ -226,9 +226,11 @@ void PoseRegulationEnv::ApplySteerDeadband() {
     const double move_rad = std::abs(WrapAngle(steer - commanded_steer_rad_[i]));
     // The velocity the wheel misses by pointing along the held steer: its commanded contact
     // velocity's component across that direction.
-    const double speed_mps = std::abs(applied_[i].spin_rate_radps) * robot.wheels[i].radius_m;
-    const double cross_mps = speed_mps * std::sin(std::min(move_rad, kPi / 2));
-    if (move_rad <= band_rad || (cross_speed_mps > 0.0 && cross_mps <= cross_speed_mps))
+    const auto cross_mps = [&] {
+      const double speed_mps = std::abs(applied_[i].spin_rate_radps) * robot.wheels[i].radius_m;
+      return speed_mps * std::sin(std::min(move_rad, kPi / 2));
+    };
+    if (move_rad <= band_rad || (cross_speed_mps > 0.0 && cross_mps() <= cross_speed_mps))
       steer = commanded_steer_rad_[i];
   }
 }

@@ -19,6 +19,12 @@ PoseRegulationEnv KinematicEnv(const EnvConfig& config = {}, const RobotParams& 
   return PoseRegulationEnv(std::make_unique<KinematicSimulator>(robot), robot, config);
 }
 
+// EnvConfig::Validate's error for `config`; empty when it is valid.
+std::string ValidationError(const EnvConfig& config) {
+  std::string error;
+  return config.Validate(&error) ? std::string() : error;
+}
+
 // Per wheel (speed, steer): an action with each wheel's own direction.
 Action PerWheel(const std::array<std::array<double, 2>, kNumWheels>& wheels) {
   Action a;
@@ -175,9 +181,7 @@ TEST_CASE("The steering term costs the commanded steering's change, the short wa
   env.Reset(Pose2{2.0, 1.0, 0.5}, 0);
   CHECK(env.Step(Uniform(0.0, 0.0)).reward == Approx(0.0).margin(1e-12));
   config.reward.steer_change = -1.0;
-  std::string error;
-  CHECK_FALSE(config.Validate(&error));
-  CHECK(error.find("reward.steer_change") == 0);
+  CHECK_THAT(ValidationError(config), Catch::StartsWith("reward.steer_change"));
 }
 
 TEST_CASE("The step cost is paid on every step, the last included", "[dynamics][env]") {
@@ -195,9 +199,7 @@ TEST_CASE("The step cost is paid on every step, the last included", "[dynamics][
   CHECK(last.terminated);
   CHECK(steps == 16);
   config.reward.step_cost = -0.1;
-  std::string error;
-  CHECK_FALSE(config.Validate(&error));
-  CHECK(error.find("reward.step_cost") == 0);
+  CHECK_THAT(ValidationError(config), Catch::StartsWith("reward.step_cost"));
 }
 
 TEST_CASE("Observation at reset holds the normalized errors and the ideal twist",
@@ -253,11 +255,9 @@ TEST_CASE("stop_tolerance_scale ends the episode that far inside the tolerance",
     CHECK(last.distance_m >= scale * 0.05 - 0.0101);  // the first step inside, not later
   }
   EnvConfig config;
-  std::string error;
   for (const double bad : {0.0, -0.5, 1.5}) {
     config.stop_tolerance_scale = bad;
-    CHECK_FALSE(config.Validate(&error));
-    CHECK(error.find("stop_tolerance_scale") == 0);
+    CHECK_THAT(ValidationError(config), Catch::StartsWith("stop_tolerance_scale"));
   }
 }
 
@@ -330,20 +330,16 @@ TEST_CASE("The environment checker passes on both simulators", "[dynamics][env][
 
 TEST_CASE("EnvConfig validation names the bad key", "[dynamics][env]") {
   EnvConfig config;
-  std::string error;
-  CHECK(config.Validate(&error));
+  CHECK(ValidationError(config).empty());
   config.reward.yaw_rate = -1.0;
-  CHECK_FALSE(config.Validate(&error));
-  CHECK(error.find("reward.yaw_rate") == 0);
+  CHECK_THAT(ValidationError(config), Catch::StartsWith("reward.yaw_rate"));
   config = EnvConfig{};
   config.ideal.slow_down_distance_m = 0.0;
-  CHECK_FALSE(config.Validate(&error));
-  CHECK(error.find("ideal.slow_down_distance_m") == 0);
+  CHECK_THAT(ValidationError(config), Catch::StartsWith("ideal.slow_down_distance_m"));
   for (const double bad : {0.5, 2.5, std::nan("")}) {
     config = EnvConfig{};
     config.action_speed_gain = bad;
-    CHECK_FALSE(config.Validate(&error));
-    CHECK(error.find("action_speed_gain") == 0);
+    CHECK_THAT(ValidationError(config), Catch::StartsWith("action_speed_gain"));
   }
 }
 
@@ -572,11 +568,9 @@ TEST_CASE("The steering filter shrinks a swing to alpha / (2 - alpha) and passes
   PoseRegulationEnv off = KinematicEnv(config);
   CHECK(SwingingSteer(off, 0.2, 40) == unfiltered);
   config.steer_filter_gain = 0.0;
-  std::string error;
-  CHECK_FALSE(config.Validate(&error));
-  CHECK(error.find("steer_filter_gain") == 0);
+  CHECK_THAT(ValidationError(config), Catch::StartsWith("steer_filter_gain"));
   config.steer_filter_gain = 1.5;
-  CHECK_FALSE(config.Validate(&error));
+  CHECK_FALSE(ValidationError(config).empty());
 }
 
 TEST_CASE(
@@ -615,11 +609,9 @@ TEST_CASE(
   config.steer_average_steps = 1;
   PoseRegulationEnv off = KinematicEnv(config);
   CHECK(SwingingSteer(off, 0.2, 12) == unfiltered);
-  std::string error;
   for (const int bad : {0, kMaxSteerAverageSteps + 1}) {
     config.steer_average_steps = bad;
-    CHECK_FALSE(config.Validate(&error));
-    CHECK(error.find("steer_average_steps") == 0);
+    CHECK_THAT(ValidationError(config), Catch::StartsWith("steer_average_steps"));
   }
 }
 
@@ -652,11 +644,9 @@ TEST_CASE("The steering deadband holds a wheel until its command moves more than
   config.steer_deadband_rad = 0.0;
   PoseRegulationEnv off = KinematicEnv(config);
   CHECK(SwingingSteer(off, 0.02, 6) == SwingingSteer(plain, 0.02, 6));
-  std::string error;
   for (const double bad : {-0.01, kMaxSteerDeadband_rad + 0.01}) {
     config.steer_deadband_rad = bad;
-    CHECK_FALSE(config.Validate(&error));
-    CHECK(error.find("steer_deadband_rad") == 0);
+    CHECK_THAT(ValidationError(config), Catch::StartsWith("steer_deadband_rad"));
   }
 }
 
@@ -693,11 +683,9 @@ TEST_CASE("The cross-speed deadband holds a slow wheel through wider swings than
   config.steer_deadband_rad = 0.0;
   PoseRegulationEnv fast = KinematicEnv(config);
   CHECK(SwingingSteer(plain, 0.3, 6) == SwingingSteer(fast, 0.3, 6));
-  std::string error;
   for (const double bad : {-0.01, kMaxSteerDeadbandCrossSpeed + 0.01}) {
     config.steer_deadband_cross_speed = bad;
-    CHECK_FALSE(config.Validate(&error));
-    CHECK(error.find("steer_deadband_cross_speed") == 0);
+    CHECK_THAT(ValidationError(config), Catch::StartsWith("steer_deadband_cross_speed"));
   }
 }
 
