@@ -19,31 +19,38 @@ namespace po = boost::program_options;
 constexpr char kUsage[] =
     "usage: serl tune --controller analytic [--goals FILE] [--sim ode|kinematic]\n"
     "                 [--robot FILE] [--start GAINS.yaml] [--evaluations N] --out GAINS.yaml\n"
-    "Tunes the analytic controller's gains (eq. A1) with NLopt's BOBYQA (derivative-free,\n"
-    "bounded to [0.1, 10] /s) to minimize the mean over the goals of t_end + 20 [missed] +\n"
-    "10 (d_lin + d_ang) (seconds), on the simulated robot of the robot file. Writes the gains.";
+    "Tunes the analytic controller's gains (eq. A1) to minimize the mean over the goals of\n"
+    "t_end + 20 [missed] + 10 (d_lin + d_ang) (seconds), on the simulated robot of the robot\n"
+    "file: a 5 x 5 grid log-spaced over [0.1, 10] /s, then NLopt's BOBYQA (derivative-free,\n"
+    "bounded) from the best of the grid and the start. Writes the gains.";
+
+static_assert(kTuningGridSteps == 5, "kUsage describes the grid");
 
 }  // namespace
 
 int RunTune(const CommandArgs& args) {
   return RunGuarded("tune", [&] {
     std::string controller, goals_path, sim, robot_path, start_path, out;
-    int evaluations = 40;
+    int evaluations = 60;
     po::options_description options("options");
     options.add_options()("controller", po::value(&controller)->required(), "analytic")(
         "goals", po::value(&goals_path)->default_value(DataPath("goals/tune20.csv")), "goal file")(
         "sim", po::value(&sim)->default_value("ode"), "simulator: ode or kinematic")(
         "robot", po::value(&robot_path)->default_value(DataPath("robots/default.yaml")),
         "robot file")("start", po::value(&start_path), "gains to start from (default: 1, 1)")(
-        "evaluations", po::value(&evaluations)->default_value(40), "runs of the goal set")(
-        "out", po::value(&out)->required(), "gains file to write");
+        "evaluations", po::value(&evaluations)->default_value(60),
+        "runs of the goal set, the grid's included")("out", po::value(&out)->required(),
+                                                     "gains file to write");
     po::variables_map values;
     if (!ParseCommandLine(args, options, kUsage, &values)) return 0;
     RequireOutputFile("out", out);
     if (controller != "analytic")
       throw ConfigError("--controller: only 'analytic' has gains to tune, got '" + controller +
                         "'");
-    if (evaluations < 2) throw ConfigError("--evaluations: expected at least 2");
+    if (evaluations < kMinTuningEvaluations)
+      throw ConfigError("--evaluations: expected at least " +
+                        std::to_string(kMinTuningEvaluations) +
+                        " (the start, the grid and one more), got " + std::to_string(evaluations));
     const RobotParams robot = LoadRobotFile(robot_path);
     const std::vector<Pose2> goals = LoadGoalFile(goals_path);
     const AnalyticGains start = start_path.empty() ? AnalyticGains{} : LoadGainsFile(start_path);

@@ -1,7 +1,11 @@
 #include "serl/evaluation/gain_tuning.h"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <nlopt.hpp>
+#include <stdexcept>
+#include <string>
 
 #include "serl/evaluation/analytic_policy.h"
 
@@ -39,6 +43,10 @@ double Objective(const std::vector<double>& x, std::vector<double>& /*gradient*/
 
 }  // namespace
 
+double TuningGridGain(int i) {
+  return kMinGain * std::pow(kMaxGain / kMinGain, i / static_cast<double>(kTuningGridSteps - 1));
+}
+
 double TuningCost(const TestReport& report, double control_dt_s) {
   double total = 0.0;
   for (const EpisodeResult& e : report.episodes) {
@@ -51,18 +59,30 @@ double TuningCost(const TestReport& report, double control_dt_s) {
 TuningResult TuneAnalyticGains(PoseRegulationEnv& env, const std::vector<Pose2>& goals,
                                const ClassifierConfig& classifier, const AnalyticGains& start,
                                int evaluations) {
+  if (evaluations < kMinTuningEvaluations)
+    throw std::invalid_argument("TuneAnalyticGains: needs at least " +
+                                std::to_string(kMinTuningEvaluations) + " evaluations");
   Search search{&env, &goals, &classifier, {}};
   search.result.gains = start;
   search.result.start_cost = search.result.best_cost = search.Cost(start);
+  // BOBYQA is local, and the cost is a staircase in the gains (an episode lasts whole control
+  // steps): from (1, 1) alone it stopped at k_p = 4.69 /s on tune20 (cost 3.777 s) where
+  // k_p = 8 /s costs 3.569 s. So it starts from the best of the start and a coarse grid,
+  // log-spaced over the bounds.
+  std::vector<double> no_gradient;
+  for (int i = 0; i < kTuningGridSteps; ++i) {
+    for (int j = 0; j < kTuningGridSteps; ++j)
+      Objective({TuningGridGain(i), TuningGridGain(j)}, no_gradient, &search);
+  }
   nlopt::opt opt(nlopt::LN_BOBYQA, 2);
   opt.set_lower_bounds({kMinGain, kMinGain});
   opt.set_upper_bounds({kMaxGain, kMaxGain});
-  opt.set_maxeval(evaluations - 1);
+  opt.set_maxeval(evaluations - search.result.evaluations);
   opt.set_xtol_rel(1e-3);
   opt.set_initial_step(0.5);
   opt.set_min_objective(Objective, &search);
-  std::vector<double> x{std::clamp(start.position_gain_per_s, kMinGain, kMaxGain),
-                        std::clamp(start.heading_gain_per_s, kMinGain, kMaxGain)};
+  std::vector<double> x{std::clamp(search.result.gains.position_gain_per_s, kMinGain, kMaxGain),
+                        std::clamp(search.result.gains.heading_gain_per_s, kMinGain, kMaxGain)};
   double cost = 0.0;
   try {
     opt.optimize(x, cost);

@@ -123,6 +123,18 @@ TEST_CASE("An output file in a missing directory or on a directory is refused be
   CHECK(std::filesystem::is_empty(dir / "sub"));
 }
 
+TEST_CASE("serl tune refuses a budget smaller than its grid, and writes nothing then",
+          "[apps][cli]") {
+  const std::filesystem::path dir = testing::FreshTempDir("tune_budget");
+  const std::string out = (dir / "gains.yaml").string();
+  for (const char* evaluations : {"26", "0", "-3"}) {
+    CAPTURE(evaluations);
+    CHECK(RunTune({"--controller", "analytic", "--sim", "kinematic", "--evaluations", evaluations,
+                   "--out", out}) == 1);
+  }
+  CHECK(std::filesystem::is_empty(dir));
+}
+
 TEST_CASE("serl check-env passes on the kinematic simulator", "[apps][cli]") {
   CHECK(RunCheckEnv({"--sim", "kinematic", "--episodes", "1"}) == 0);
   CHECK(RunCheckEnv({"--sim", "kinematic", "--wheel-reference", "both"}) == 1);

@@ -75,14 +75,27 @@ TEST_CASE("tuning lowers the analytic controller's cost on a small goal set", "[
   PoseRegulationEnv env = MakeEnvironment(config, robot, SimKind::kKinematic);
   const std::vector<Pose2> goals = {{1.5, -1.0, 2.0}, {-1.0, 2.0, -1.0}, {2.5, 0.5, 0.3}};
   const AnalyticGains slow{0.3, 0.3};
-  const TuningResult result = TuneAnalyticGains(env, goals, config.Classifier(), slow, 12);
-  CHECK(result.evaluations <= 12);
+  const TuningResult result =
+      TuneAnalyticGains(env, goals, config.Classifier(), slow, kMinTuningEvaluations + 10);
+  CHECK(result.evaluations <= kMinTuningEvaluations + 10);
   CHECK(result.best_cost < 0.8 * result.start_cost);
+  auto cost = [&](const AnalyticGains& gains) {
+    const TestReport report = RunTestProtocol(
+        env, goals, AnalyticPolicy(AnalyticController(robot, gains)), config.Classifier(), false);
+    return TuningCost(report, config.env.control_dt_s);
+  };
   // The reported cost is the cost of the reported gains.
-  const TestReport again =
-      RunTestProtocol(env, goals, AnalyticPolicy(AnalyticController(robot, result.gains)),
-                      config.Classifier(), false);
-  CHECK(TuningCost(again, config.env.control_dt_s) == Approx(result.best_cost));
+  CHECK(cost(result.gains) == Approx(result.best_cost));
+  // No point of the coarse grid is better: the local search starts from the best of them.
+  CHECK(TuningGridGain(0) == Approx(0.1));
+  CHECK(TuningGridGain(kTuningGridSteps - 1) == Approx(10.0));
+  for (int i = 0; i < kTuningGridSteps; ++i) {
+    for (int j = 0; j < kTuningGridSteps; ++j)
+      CHECK(result.best_cost <= cost({TuningGridGain(i), TuningGridGain(j)}));
+  }
+  CHECK_THROWS_AS(
+      TuneAnalyticGains(env, goals, config.Classifier(), slow, kMinTuningEvaluations - 1),
+      std::invalid_argument);
 }
 
 TEST_CASE("the residual presets' base gains are the shipped tuned gains", "[apps][analytic]") {

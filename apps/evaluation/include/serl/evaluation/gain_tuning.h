@@ -20,8 +20,17 @@ struct TuningResult {
   int evaluations{0};
 };
 
-// NLopt's BOBYQA (local, derivative-free, bounded) over both gains in [0.1, 10] /s, from
-// `start`, at most `evaluations` runs of the goal set in `env` (the robot file it believes).
+// The coarse grid TuneAnalyticGains starts from: kTuningGridSteps log-spaced values of each
+// gain over [0.1, 10] /s.
+inline constexpr int kTuningGridSteps = 5;
+// The fewest evaluations TuneAnalyticGains takes: the start, the grid, one of BOBYQA's.
+inline constexpr int kMinTuningEvaluations = 2 + kTuningGridSteps * kTuningGridSteps;
+// Gain i (0 … kTuningGridSteps − 1) of the grid, /s.
+double TuningGridGain(int i);
+
+// NLopt's BOBYQA (local, derivative-free, bounded) over both gains in [0.1, 10] /s, from the
+// best of `start` and the grid, at most `evaluations` (≥ kMinTuningEvaluations, else
+// std::invalid_argument) runs of the goal set in `env` (the robot file it believes) in all.
 TuningResult TuneAnalyticGains(PoseRegulationEnv& env, const std::vector<Pose2>& goals,
                                const ClassifierConfig& classifier, const AnalyticGains& start,
                                int evaluations);
