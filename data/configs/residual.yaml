@@ -14,5 +14,5 @@ residual:
   enabled: true
   scale: 0.3
 analytic:
-  position_gain_per_s: 4.6940033052197032
-  heading_gain_per_s: 9.9513274219364298
+  position_gain_per_s: 10
+  heading_gain_per_s: 9.9994999999999994
