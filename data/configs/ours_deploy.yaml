@@ -11,9 +11,11 @@
 # "Smoothness") and the actor loss carries CAPS' two terms at weight 1 (docs/algorithms.md).
 # For time, its rigid wheels are paced — the least-squares twist of the four wheels the policy
 # asks for, scaled so that its fastest wheel moves as fast as the fastest ask — and a speed
-# output reaches the wheel-speed limit at 0.8 (docs/control.md "Time").
+# output reaches the wheel-speed limit at 0.8 (docs/control.md "Time"). Eq. (1) prices the
+# commanded steering's change at 0.075 per radian (env.reward.steer_change; docs/results.md
+# "Controllers to deploy": 23.8 reversals per episode over seeds 1-3 against 28.4 without).
 preset: ours_deploy
-description: "ours_plus on the filtered pose with the previous action, stopping at 0.6 of the tolerance, randomized robot, steering averaged, CAPS, paced rigid wheels with a speed gain"
+description: "ours_plus on the filtered pose with the previous action, stopping at 0.6 of the tolerance, randomized robot, steering averaged and priced, CAPS, paced rigid wheels with a speed gain"
 episodes: 400
 env:
   observation: paper
@@ -25,6 +27,8 @@ env:
     slow_down_distance_m: 0.25
   pose_estimate: filtered
   stop_tolerance_scale: 0.6
+  reward:
+    steer_change: 0.075
 plant:
   randomize:
     radius_scale: 0.03
