@@ -8,8 +8,8 @@
 #   serl export --policy RUN/best.model --format policy --env data/policies/ours_deploy_env.yaml \
 #                --out data/policies/ours_deploy.policy
 # Measured on the shipped policy (serl compare, test200, ODE, four scenarios): steering reversals
-# per episode 64.5 -> 24.9 (36.0 with the angle band alone, 31.5 with the 0.8 stop as well),
-# median time 3.65 -> 3.625 s, success 100 / 100 / 100 / 100% -> 100 / 100 / 99.5 / 100%
+# per episode 71.1 -> 19.7 (50.8 with the angle band alone, 26.6 with the 0.8 stop as well),
+# median time 3.95 -> 3.70 s, success 100 / 100 / 100 / 100% -> 99.5 / 98.5 / 99.5 / 99.0%
 # (docs/results.md "Controllers to deploy").
 env:
   steer_deadband_rad: 0.2
