@@ -12,8 +12,9 @@
 # For time, its rigid wheels are paced — the least-squares twist of the four wheels the policy
 # asks for, scaled so that its fastest wheel moves as fast as the fastest ask — and a speed
 # output reaches the wheel-speed limit at 0.8 (docs/control.md "Time"). Eq. (1) prices the
-# commanded steering's change at 0.075 per radian (env.reward.steer_change; docs/results.md
-# "Controllers to deploy": 23.8 reversals per episode over seeds 1-3 against 28.4 without).
+# commanded steering's change at 0.1 per radian (env.reward.steer_change), and its ideal
+# reference slows down over 0.1 m and 0.2 rad, as residual_deploy's (docs/results.md
+# "Controllers to deploy": the first preset whose best seed meets every target of issue 18).
 preset: ours_deploy
 description: "ours_plus on the filtered pose with the previous action, stopping at 0.6 of the tolerance, randomized robot, steering averaged and priced, CAPS, paced rigid wheels with a speed gain"
 episodes: 400
@@ -24,11 +25,12 @@ env:
   action_speed_gain: 1.25
   steer_average_steps: 3
   ideal:
-    slow_down_distance_m: 0.25
+    slow_down_distance_m: 0.1
+    slow_down_angle_rad: 0.2
   pose_estimate: filtered
   stop_tolerance_scale: 0.6
   reward:
-    steer_change: 0.075
+    steer_change: 0.1
 plant:
   randomize:
     radius_scale: 0.03
