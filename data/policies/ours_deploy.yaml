@@ -4,8 +4,8 @@
 # steps and priced in eq. (1), CAPS in the actor loss, its rigid wheels paced and a speed gain of
 # 1.25, its ideal reference slowing down over 0.1 m and 0.2 rad), the best of seeds 1-3 (each
 # run's best.model; all three in docs/results.md "Controllers to deploy"), for serl compare's
-# default. The policy file carries its full provenance (config,
-# seed, episode, git revision) in its header; this file says where it came from and how it tested.
+# default. The policy file carries its full provenance (config, seed, episode, git revision) in
+# its header; this file says where it came from and how it tested.
 policy: ours_deploy.policy
 command: "serl train --preset ours_deploy --sim ode --seed 1 --threads 1 --out runs/ours_deploy_s1"
 # then the steering deadbands of data/policies/ours_deploy_env.yaml put into its environment:
