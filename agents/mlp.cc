@@ -130,10 +130,7 @@ void Mlp<S>::ForwardSamples(LaneRange samples) {
 template <typename S>
 void Mlp<S>::BackpropagateSamples(LaneRange samples, int lowest) {
   if (samples.size() == 0) return;
-  for (int l = layers() - 1; l >= lowest; --l) {
-    BackpropagateLayer(l, samples);
-    if (l > 0 && Normalizes(l - 1)) BackpropagateNorm(l - 1, samples);
-  }
+  for (int l = layers() - 1; l >= lowest; --l) BackpropagateStep(l, samples);
 }
 
 template <typename S>
@@ -202,43 +199,67 @@ void Mlp<S>::BackpropagateNorm(int layer, LaneRange samples) {
 
 template <typename S>
 void Mlp<S>::AccumulateParameterGradients(int lane) {
-  for (int l = 0; l < layers(); ++l) {
-    const Eigen::Index rows = sizes_[l + 1], cols = sizes_[l];
-    // Lanes take column blocks of dW_l (contiguous memory: a row split would interleave the
-    // two cores' cache lines, and their prefetchers would fight over them), cut at a multiple
-    // of the kernel's column block, so that each element is the same sum as in the whole
-    // product; lane 1 takes the bias. Products small enough for Eigen's coefficient-wise path
-    // stay whole, on lane 0.
-    LaneRange columns{0, cols};
-    bool with_bias = true;
-    if (lane != kAllSamples) {
-      if (rows + cols / 2 + batch_ >= EIGEN_GEMM_TO_COEFFBASED_THRESHOLD) {
-        columns = SplitForLane(cols, lane, Eigen::internal::gebp_traits<S, S>::nr);
-        with_bias = lane == 1;
-      } else if (lane != 0) {
-        continue;
-      }
-    }
-    const auto delta = deltas_[l + 1].leftCols(batch_);
-    const auto inputs = activations_[l].leftCols(batch_).middleRows(columns.begin, columns.size());
-    // dL/dW_l += δ_l a_{l-1}ᵀ, dL/db_l += Σ_batch δ_l.
-    if (columns.size() > 0) {
-      MatrixMap(grads_.data() + weight_offset_[l], rows, cols)
-          .middleCols(columns.begin, columns.size())
-          .noalias() += delta * inputs.transpose();
-    }
-    if (with_bias) {
-      Eigen::Map<Vector>(grads_.data() + bias_offset_[l], rows) += delta.rowwise().sum();
-      if (Normalizes(l)) {  // dL/dg = Σ_batch δu ⊙ ẑ, dL/ds = Σ_batch δu
-        const auto delta_u = norm_deltas_[l + 1].leftCols(batch_);
-        Eigen::Map<Vector>(grads_.data() + gain_offset_[l], rows) +=
-            (delta_u.array() * normalized_[l + 1].leftCols(batch_).array())
-                .matrix()
-                .rowwise()
-                .sum();
-        Eigen::Map<Vector>(grads_.data() + shift_offset_[l], rows) += delta_u.rowwise().sum();
-      }
-    }
+  for (int l = 0; l < layers(); ++l) AccumulateLayerLane(l, lane);
+}
+
+template <typename S>
+void Mlp<S>::BackpropagateUpper() {
+  const LaneRange all = LaneSamples(kAllSamples);
+  for (int l = layers() - 1; l >= 2; --l) BackpropagateStep(l, all);
+}
+
+template <typename S>
+void Mlp<S>::BackpropagateLowerLane(int lane) {
+  if (lane == 0) {
+    if (layers() >= 2) BackpropagateStep(1, LaneSamples(kAllSamples));
+    AccumulateLayerLane(0, kAllSamples);
+  } else {
+    for (int l = 1; l < layers(); ++l) AccumulateLayerLane(l, kAllSamples);
+  }
+}
+
+template <typename S>
+void Mlp<S>::AccumulateLayerLane(int l, int lane) {
+  const Eigen::Index rows = sizes_[l + 1], cols = sizes_[l];
+  // Lanes take column blocks of dW_l (contiguous memory: a row split would interleave the two
+  // cores' cache lines, and their prefetchers would fight over them), cut at a multiple of the
+  // kernel's column block, so that each element is the same sum as in the whole product; lane
+  // 1 takes the bias. Products small enough for Eigen's coefficient-wise path stay whole, on
+  // lane 0.
+  if (lane == kAllSamples) {
+    AccumulateLayerGradients(l, {0, cols}, true);
+  } else if (rows + cols / 2 + batch_ >= EIGEN_GEMM_TO_COEFFBASED_THRESHOLD) {
+    AccumulateLayerGradients(l, SplitForLane(cols, lane, Eigen::internal::gebp_traits<S, S>::nr),
+                             lane == 1);
+  } else if (lane == 0) {
+    AccumulateLayerGradients(l, {0, cols}, true);
+  }
+}
+
+template <typename S>
+void Mlp<S>::BackpropagateStep(int layer, LaneRange samples) {
+  BackpropagateLayer(layer, samples);
+  if (layer > 0 && Normalizes(layer - 1)) BackpropagateNorm(layer - 1, samples);
+}
+
+template <typename S>
+void Mlp<S>::AccumulateLayerGradients(int l, LaneRange columns, bool with_bias) {
+  const Eigen::Index rows = sizes_[l + 1], cols = sizes_[l];
+  const auto delta = deltas_[l + 1].leftCols(batch_);
+  const auto inputs = activations_[l].leftCols(batch_).middleRows(columns.begin, columns.size());
+  // dL/dW_l += δ_l a_{l-1}ᵀ, dL/db_l += Σ_batch δ_l.
+  if (columns.size() > 0) {
+    MatrixMap(grads_.data() + weight_offset_[l], rows, cols)
+        .middleCols(columns.begin, columns.size())
+        .noalias() += delta * inputs.transpose();
+  }
+  if (!with_bias) return;
+  Eigen::Map<Vector>(grads_.data() + bias_offset_[l], rows) += delta.rowwise().sum();
+  if (Normalizes(l)) {  // dL/dg = Σ_batch δu ⊙ ẑ, dL/ds = Σ_batch δu
+    const auto delta_u = norm_deltas_[l + 1].leftCols(batch_);
+    Eigen::Map<Vector>(grads_.data() + gain_offset_[l], rows) +=
+        (delta_u.array() * normalized_[l + 1].leftCols(batch_).array()).matrix().rowwise().sum();
+    Eigen::Map<Vector>(grads_.data() + shift_offset_[l], rows) += delta_u.rowwise().sum();
   }
 }
 

@@ -97,23 +97,49 @@ const typename Td3<S>::Vector& Td3<S>::ComputeTargets(const TransitionBatch<S>& 
 }
 
 template <typename S>
-double Td3<S>::CriticLoss(const TransitionBatch<S>& batch, const Vector& targets) {
-  const Eigen::Index b = batch.size();
-  critic_input_.resize(obs_dim_ + act_dim_, b);
+void Td3<S>::SetCriticInputs(const TransitionBatch<S>& batch) {
+  critic_input_.resize(obs_dim_ + act_dim_, batch.size());
   critic_input_.topRows(obs_dim_) = batch.observation;
   critic_input_.bottomRows(act_dim_) = batch.action;
-  lanes_->Run([&](int k) {
-    // dL/dQ_i = 2 w_i (Q_i − y_i) / B.
-    Matrix& grad_q = grad_q_[k];
-    grad_q = critic(k).Forward(critic_input_) - targets.transpose();
-    half_td_[k] = S(0.5) * grad_q.row(0).transpose().cwiseAbs();
-    critic_loss_[k] =
-        static_cast<double>((batch.weight.transpose().array() * grad_q.array().square()).sum());
-    grad_q.array() *= S(2.0 / static_cast<double>(b)) * batch.weight.transpose().array();
+}
+
+template <typename S>
+void Td3<S>::CriticLossLane(int k, const TransitionBatch<S>& batch, const Vector& targets,
+                            bool with_weight_gradients) {
+  // dL/dQ_i = 2 w_i (Q_i − y_i) / B.
+  Matrix& grad_q = grad_q_[k];
+  grad_q = critic(k).Forward(critic_input_) - targets.transpose();
+  half_td_[k] = S(0.5) * grad_q.row(0).transpose().cwiseAbs();
+  critic_loss_[k] =
+      static_cast<double>((batch.weight.transpose().array() * grad_q.array().square()).sum());
+  grad_q.array() *= S(2.0 / static_cast<double>(batch.size())) * batch.weight.transpose().array();
+  if (with_weight_gradients) {
     critic(k).Backward(grad_q, Mlp<S>::Want::kParameters);
-  });
+  } else {
+    const LaneRange all = critic(k).LaneSamples(Mlp<S>::kAllSamples);
+    critic(k).SetOutputGradient(grad_q, all);
+    critic(k).BackpropagateSamples(all, 1);
+  }
+}
+
+template <typename S>
+double Td3<S>::FinishCriticLoss(Eigen::Index batch) {
   td_errors_ = half_td_[0] + half_td_[1];
-  return (critic_loss_[0] + critic_loss_[1]) / static_cast<double>(b);
+  return (critic_loss_[0] + critic_loss_[1]) / static_cast<double>(batch);
+}
+
+template <typename S>
+double Td3<S>::CriticLoss(const TransitionBatch<S>& batch, const Vector& targets) {
+  SetCriticInputs(batch);
+  lanes_->Run([&](int k) { CriticLossLane(k, batch, targets, true); });
+  return FinishCriticLoss(batch.size());
+}
+
+template <typename S>
+void Td3<S>::StepCritic(int k, bool with_targets) {
+  const PolyakTarget<S> target{&critic_target(k).parameters(), config_.tau};
+  critic_optimizer(k).StepAndClear(critic(k).parameters(), critic(k).mutable_gradients(),
+                                   with_targets ? &target : nullptr);
 }
 
 template <typename S>
@@ -125,34 +151,68 @@ Td3UpdateStats Td3<S>::Update(const TransitionBatch<S>& batch, UpdatePhases* pha
   // The VM's cores may have moved since the pool last looked (LanePool, SharedLines).
   if (updates_ > 0 && updates_ % kSharedLinesRemeasure == 0) lanes_->MeasureSharedLines();
   ComputeTargets(batch);
-  stats.critic_loss = CriticLoss(batch, targets_);
-  lap(UpdatePhases::kCritic);
   ++updates_;
   const bool actor_update = updates_ % config_.policy_delay == 0;
-  // The critics' targets follow after an actor update (Algorithm 1); the actor loss reads the
-  // online critics only, so the averaging is done here, in the same pass as the Adam step.
-  lanes_->Run([&](int k) {
-    const PolyakTarget<S> target{&critic_target(k).parameters(), config_.tau};
-    critic_optimizer(k).StepAndClear(critic(k).parameters(), critic(k).mutable_gradients(),
-                                     actor_update ? &target : nullptr);
-  });
-  lap(UpdatePhases::kOptimizer);
-  if (actor_update) {
+  if (actor_update && OverlapsActorStep(batch.size())) {
+    // The actor step's passes run whole, beside critic 2's work: π(s) and critic 2's loss on
+    // lane 1 while lane 0 updates critic 1 (the actor loss reads the updated critic), then
+    // critic 1 on [s; π(s)] back to dQ1/da on lane 0 while lane 1 finishes critic 2. At small
+    // batches a pass split by samples scales poorly (each lane packs every weight matrix), and here
+    // critic 1 is read on its own lane only, so its next Adam step does not wait for the other
+    // core's copies. Phases: critic 1's Adam step and π(s) count as kCritic, critic 2's weight
+    // gradients and Adam step as kActor.
+    DrawSpatialNoise(batch.size());
+    SetCriticInputs(batch);
+    PrepareActorLoss(batch);
+    lanes_->Run([&](int lane) {
+      if (lane == 0) {
+        CriticLossLane(0, batch, targets_, true);
+        StepCritic(0, true);
+      } else {
+        actor_.ForwardSamples(actor_.LaneSamples(Mlp<S>::kAllSamples));
+        CriticLossLane(1, batch, targets_, /*with_weight_gradients=*/false);
+      }
+    });
+    stats.critic_loss = FinishCriticLoss(batch.size());
+    lap(UpdatePhases::kCritic);
+    lanes_->Run([&](int lane) {
+      if (lane == 0) {
+        CriticInputGradient(batch, critic1_.LaneSamples(Mlp<S>::kAllSamples));
+      } else {
+        critic2_.AccumulateParameterGradients(Mlp<S>::kAllSamples);
+        StepCritic(1, true);
+      }
+    });
+    // dL/dθ_π with whole products too: the δ of the actor's first hidden layer on one lane
+    // beside the upper layers' weight gradients on the other.
+    const double caps_loss = CapsLoss();
+    SetActorOutputGradient(actor_.LaneSamples(Mlp<S>::kAllSamples));
+    actor_.BackpropagateUpper();
+    lanes_->Run([&](int lane) { actor_.BackpropagateLowerLane(lane); });
+    stats.actor_loss = caps_loss - MeanActorQ();
+  } else {
+    stats.critic_loss = CriticLoss(batch, targets_);
+    lap(UpdatePhases::kCritic);
+    // The critics' targets follow after an actor update (Algorithm 1); the actor loss reads the
+    // online critics only, so the averaging is done here, in the same pass as the Adam step.
+    lanes_->Run([&](int k) { StepCritic(k, actor_update); });
+    lap(UpdatePhases::kOptimizer);
+    if (!actor_update) return stats;
     DrawSpatialNoise(batch.size());
     stats.actor_loss = ActorLoss(batch);
-    stats.actor_q = last_actor_q_;
-    lap(UpdatePhases::kActor);
-    actor_adam_.BeginStep();
-    const PolyakTarget<S> target{&actor_target_.parameters(), config_.tau};
-    lanes_->Run([&](int lane) {
-      // Both lanes have read the actor in this step and its target in the last targets.
-      EvictShared(actor_, lane);
-      EvictShared(actor_target_, lane);
-      actor_adam_.StepLane(actor_.parameters(), actor_.mutable_gradients(), lane, &target);
-    });
-    lap(UpdatePhases::kOptimizer);
-    stats.actor_updated = true;
   }
+  stats.actor_q = last_actor_q_;
+  lap(UpdatePhases::kActor);
+  actor_adam_.BeginStep();
+  const PolyakTarget<S> target{&actor_target_.parameters(), config_.tau};
+  lanes_->Run([&](int lane) {
+    // Both lanes have read the actor in this step and its target in the last targets.
+    EvictShared(actor_, lane);
+    EvictShared(actor_target_, lane);
+    actor_adam_.StepLane(actor_.parameters(), actor_.mutable_gradients(), lane, &target);
+  });
+  lap(UpdatePhases::kOptimizer);
+  stats.actor_updated = true;
   return stats;
 }
 
@@ -170,65 +230,90 @@ void Td3<S>::DrawSpatialNoise(Eigen::Index batch) {
 }
 
 template <typename S>
-double Td3<S>::ActorLoss(const TransitionBatch<S>& batch) {
+void Td3<S>::PrepareActorLoss(const TransitionBatch<S>& batch) {
   const Eigen::Index b = batch.size();
-  const bool caps = config_.caps.enabled();
   actor_grad_q_.setConstant(1, b, S(-1.0 / static_cast<double>(b)));
-  if (caps) {
+  if (config_.caps.enabled()) {
     actor_.SetInput(caps_.Input(batch.observation,
                                 [&](Eigen::Index i) { return batch.next_observation.col(i); }));
   } else {
     actor_.SetInput(batch.observation);
   }
   critic1_.SetBatch(b);
-  // π on the lane's samples, and critic 1's input [s; π(s)] for those among the first B.
-  auto actor_forward = [&](LaneRange samples) {
-    actor_.ForwardSamples(samples);
-    const Eigen::Index end = std::min(samples.end, b);
-    if (end <= samples.begin) return;
-    auto input = critic1_.Input().middleCols(samples.begin, end - samples.begin);
-    input.topRows(obs_dim_) = batch.observation.middleCols(samples.begin, end - samples.begin);
-    input.bottomRows(act_dim_) = actor_.Output().middleCols(samples.begin, end - samples.begin);
-  };
-  // dQ1/da at a = π(s): the critic is only differentiated with respect to its input, never
-  // updated here.
-  auto critic_gradient = [&](LaneRange samples) {
-    critic1_.ForwardSamples(samples);
-    critic1_.SetOutputGradient(actor_grad_q_, samples);
-    critic1_.BackpropagateSamples(samples, 0);
-  };
-  auto actor_backward = [&](const auto& output_grad, LaneRange samples) {
-    actor_.SetOutputGradient(output_grad, samples);
-    actor_.BackpropagateSamples(samples, 1);
-  };
-  const auto dq_da = critic1_.InputGradient().bottomRows(act_dim_);
-  double caps_loss = 0.0;
-  if (!caps && SplitsAlike(actor_, critic1_)) {
+}
+
+template <typename S>
+void Td3<S>::CriticInputGradient(const TransitionBatch<S>& batch, LaneRange samples) {
+  // Critic 1's input [s; π(s)] for the samples among the first B (with CAPS the actor's batch
+  // is 3B), then dQ1/da at a = π(s): the critic is only differentiated with respect to its
+  // input, never updated here.
+  const Eigen::Index end = std::min(samples.end, critic1_.batch());
+  if (end <= samples.begin) return;
+  const LaneRange own{samples.begin, end};
+  auto input = critic1_.Input().middleCols(own.begin, own.size());
+  input.topRows(obs_dim_) = batch.observation.middleCols(own.begin, own.size());
+  input.bottomRows(act_dim_) = actor_.Output().middleCols(own.begin, own.size());
+  critic1_.ForwardSamples(own);
+  critic1_.SetOutputGradient(actor_grad_q_, own);
+  critic1_.BackpropagateSamples(own, 0);
+}
+
+template <typename S>
+void Td3<S>::SetActorOutputGradient(LaneRange samples) {
+  if (config_.caps.enabled()) {
+    actor_.SetOutputGradient(caps_.output_gradient(), samples);
+  } else {
+    actor_.SetOutputGradient(critic1_.InputGradient().bottomRows(act_dim_), samples);
+  }
+}
+
+template <typename S>
+void Td3<S>::BackpropagateActor(LaneRange samples) {
+  SetActorOutputGradient(samples);
+  actor_.BackpropagateSamples(samples, 1);
+}
+
+template <typename S>
+double Td3<S>::CapsLoss() {
+  if (!config_.caps.enabled()) return 0.0;
+  return caps_.Loss(config_.caps, actor_.Output(), critic1_.InputGradient().bottomRows(act_dim_));
+}
+
+template <typename S>
+double Td3<S>::MeanActorQ() {
+  last_actor_q_ =
+      static_cast<double>(critic1_.Output().sum()) / static_cast<double>(critic1_.batch());
+  return last_actor_q_;
+}
+
+template <typename S>
+double Td3<S>::ActorLoss(const TransitionBatch<S>& batch) {
+  PrepareActorLoss(batch);
+  if (!config_.caps.enabled() && SplitsAlike(actor_, critic1_)) {
     // Without CAPS each sample's way from s to dL/dθ_π is its own: a lane goes all of it
     // without waiting for the other between the networks.
     RunOnSamples(actor_, [&](LaneRange samples) {
-      actor_forward(samples);
-      critic_gradient(samples);
-      actor_backward(dq_da, samples);
+      actor_.ForwardSamples(samples);
+      CriticInputGradient(batch, samples);
+      BackpropagateActor(samples);
     });
-  } else {
-    RunOnSamples(actor_, actor_forward);
-    RunOnSamples(critic1_, critic_gradient);
-    if (caps) {
-      caps_loss = caps_.Loss(config_.caps, actor_.Output(), dq_da);
-      RunOnSamples(actor_,
-                   [&](LaneRange samples) { actor_backward(caps_.output_gradient(), samples); });
-    } else {
-      RunOnSamples(actor_, [&](LaneRange samples) { actor_backward(dq_da, samples); });
-    }
+    return FinishActorLoss(SplitsSamples(critic1_));
   }
-  last_actor_q_ = static_cast<double>(critic1_.Output().sum()) / static_cast<double>(b);
+  RunOnSamples(actor_, [&](LaneRange samples) { actor_.ForwardSamples(samples); });
+  RunOnSamples(critic1_, [&](LaneRange samples) { CriticInputGradient(batch, samples); });
+  const double caps_loss = CapsLoss();
+  RunOnSamples(actor_, [&](LaneRange samples) { BackpropagateActor(samples); });
+  return caps_loss + FinishActorLoss(SplitsSamples(critic1_));
+}
+
+template <typename S>
+double Td3<S>::FinishActorLoss(bool critic1_shared) {
   lanes_->Run([&](int lane) {
     actor_.AccumulateParameterGradients(lane);
     // Both lanes have read critic 1 in this step; the next update's optimizer writes it on lane 0.
-    EvictShared(critic1_, lane);
+    if (critic1_shared) EvictShared(critic1_, lane);
   });
-  return caps_loss - last_actor_q_;
+  return -MeanActorQ();
 }
 
 template class Td3<float>;

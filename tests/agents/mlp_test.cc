@@ -173,5 +173,32 @@ TEST_CASE("MLP in two lanes computes the whole-batch forward and backward bit fo
   CHECK((lanes.gradients().array() == whole.gradients().array()).all());
 }
 
+// The backward pass with the first hidden layer's δ on one lane beside the weight gradients
+// above it on the other, for networks of one to three hidden layers (and none).
+TEST_CASE("MLP backward in lanes by layers gives Backward's parameter gradients bit for bit",
+          "[agents][mlp][lanes]") {
+  const HiddenNorm norm = GENERATE(HiddenNorm::kNone, HiddenNorm::kLayerNorm);
+  const std::vector<int> sizes =
+      GENERATE(std::vector<int>{22, 512, 256, 12}, std::vector<int>{7, 100, 3},
+               std::vector<int>{9, 64, 48, 32, 5}, std::vector<int>{6, 4});
+  const int batch = GENERATE(32, 1);
+  Rng rng(7);
+  Mlp<float> whole(sizes, OutputActivation::kTanh, norm);
+  whole.InitPyTorchDefault(rng);
+  Mlp<float> lanes = whole;
+  const Eigen::MatrixXf x = RandomMatrix(sizes.front(), batch, rng).cast<float>();
+  const Eigen::MatrixXf g = RandomMatrix(sizes.back(), batch, rng).cast<float>();
+  whole.Forward(x);
+  whole.Backward(g, Mlp<float>::Want::kParameters);
+  lanes.Forward(x);
+  lanes.SetOutputGradient(g, lanes.LaneSamples(Mlp<float>::kAllSamples));
+  lanes.BackpropagateUpper();
+  // Lane 1 first: it needs none of lane 0's δ.
+  lanes.BackpropagateLowerLane(1);
+  lanes.BackpropagateLowerLane(0);
+  CHECK(lanes.gradients().norm() > 0.0f);
+  CHECK((lanes.gradients().array() == whole.gradients().array()).all());
+}
+
 }  // namespace
 }  // namespace serl

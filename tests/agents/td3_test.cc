@@ -181,6 +181,68 @@ TEST_CASE("TD3 updates the actor and the targets every policy_delay critic updat
   CHECK(td3.td_errors().size() == 8);
 }
 
+// Update on one TD3, and the steps of the TD3 paper's Algorithm 1 one after the other through
+// the public pieces on another: at batch 32 Update runs the actor step beside critic 2's work
+// (whole passes), at batch 256 it splits the passes by samples; both must be the same bits.
+TEST_CASE("TD3 update is Algorithm 1's steps in order, bit for bit (paper sizes)",
+          "[agents][td3][lanes]") {
+  const int batch_size = GENERATE(32, 256);
+  const int threads = GENERATE(1, 2);
+  Td3Config config;
+  config.critic_layer_norm = GENERATE(false, true);  // and with it the CAPS terms
+  config.caps.temporal_weight = config.caps.spatial_weight = config.critic_layer_norm ? 0.5 : 0.0;
+  Td3<float> updated(22, 12, config, 21, threads), stepped(22, 12, config, 21, 1);
+  Rng rng(22);
+  TransitionBatch<float> batch;
+  batch.Resize(22, 12, batch_size);
+  for (int update = 1; update <= 4; ++update) {
+    for (auto* m : {&batch.observation, &batch.action, &batch.next_observation})
+      for (float& x : m->reshaped()) x = static_cast<float>(2 * Uniform01(rng) - 1);
+    for (Eigen::Index k = 0; k < batch_size; ++k) {
+      batch.reward[k] = static_cast<float>(-Uniform01(rng));
+      batch.weight[k] = static_cast<float>(0.5 + 0.5 * Uniform01(rng));
+      batch.terminated[k] = k % 5 == 0 ? 1.0f : 0.0f;
+    }
+    batch.horizon.setOnes();
+    const Td3UpdateStats stats = updated.Update(batch);
+    const bool actor_update = update % config.policy_delay == 0;
+    REQUIRE(stats.actor_updated == actor_update);
+    const double critic_loss = stepped.CriticLoss(batch, stepped.ComputeTargets(batch));
+    for (int k = 0; k < 2; ++k) {
+      const PolyakTarget<float> target{&stepped.critic_target(k).parameters(), config.tau};
+      stepped.critic_optimizer(k).StepAndClear(stepped.critic(k).parameters(),
+                                               stepped.critic(k).mutable_gradients(),
+                                               actor_update ? &target : nullptr);
+    }
+    REQUIRE(stats.critic_loss == critic_loss);
+    REQUIRE((updated.td_errors().array() == stepped.td_errors().array()).all());
+    if (!actor_update) continue;
+    stepped.DrawSpatialNoise(batch_size);
+    const double actor_loss = stepped.ActorLoss(batch);
+    const PolyakTarget<float> target{&stepped.actor_target().parameters(), config.tau};
+    stepped.actor_optimizer().StepAndClear(stepped.actor().parameters(),
+                                           stepped.actor().mutable_gradients(), &target);
+    REQUIRE(stats.actor_loss == actor_loss);
+    REQUIRE(stats.actor_q == stepped.last_actor_q());
+  }
+  auto same = [](Mlp<float>& x, Mlp<float>& y) {
+    return (x.parameters().array() == y.parameters().array()).all();
+  };
+  CHECK(same(updated.actor(), stepped.actor()));
+  CHECK(same(updated.actor_target(), stepped.actor_target()));
+  for (int k = 0; k < 2; ++k) {
+    CHECK(same(updated.critic(k), stepped.critic(k)));
+    CHECK(same(updated.critic_target(k), stepped.critic_target(k)));
+    CHECK((updated.critic_optimizer(k).first_moment().array() ==
+           stepped.critic_optimizer(k).first_moment().array())
+              .all());
+  }
+  CHECK((updated.actor_optimizer().second_moment().array() ==
+         stepped.actor_optimizer().second_moment().array())
+            .all());
+  CHECK(updated.critic(1).gradients().norm() == 0.0f);  // the optimizer cleared what it read
+}
+
 TEST_CASE("TD3 update does not allocate after its first call (paper sizes)", "[agents][td3]") {
   Td3Config config;
   config.critic_layer_norm = GENERATE(false, true);  // and with it the CAPS terms

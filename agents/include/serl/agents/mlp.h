@@ -96,6 +96,13 @@ class Mlp {
   void SetOutputGradient(const Eigen::MatrixBase<Derived>& grad_y, LaneRange samples);
   void BackpropagateSamples(LaneRange samples, int lowest);
   void AccumulateParameterGradients(int lane);
+  // The backward pass to dL/dθ (not dL/dx) on two lanes with every product whole: after
+  // SetOutputGradient for the whole batch, BackpropagateUpper() on the caller (δ down to
+  // layer 2's inputs), then BackpropagateLowerLane(lane) on both lanes at once: lane 0 the δ of
+  // layer 1's inputs and dL/dθ_0, lane 1 dL/dθ_l of every layer above, which needs no more δ.
+  // For two hidden layers the lanes' products are of a size; the bits are Backward's.
+  void BackpropagateUpper();
+  void BackpropagateLowerLane(int lane);
   // The `lane` of the pieces above that means "all of it" (what Forward and Backward use).
   static constexpr int kAllSamples = -1;
   // Multiply-adds of one sample through the affine maps of a forward pass.
@@ -121,6 +128,13 @@ class Mlp {
   void NormalizeLayer(int layer, LaneRange samples);
   // From δ of ReLU(g ⊙ ẑ + s)'s argument to δ of z (the layer-norm backward pass).
   void BackpropagateNorm(int layer, LaneRange samples);
+  // BackpropagateLayer, then BackpropagateNorm of the layer below where it is normalized.
+  void BackpropagateStep(int layer, LaneRange samples);
+  // dL/dW_l's columns `columns` (all samples), and with `with_bias` dL/db_l (and dL/dg_l,
+  // dL/ds_l), added to the gradients.
+  void AccumulateLayerGradients(int layer, LaneRange columns, bool with_bias);
+  // Lane `lane`'s part of layer `layer`'s parameter gradients (kAllSamples: all of them).
+  void AccumulateLayerLane(int layer, int lane);
 
   void PrepareBatch(Eigen::Index batch);
 

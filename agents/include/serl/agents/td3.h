@@ -66,9 +66,10 @@ struct Td3UpdateStats {
 // Actions are in [-1, 1] (tanh actor). Update() allocates nothing after its first call.
 //
 // Every step of an update runs as the two lanes of a LanePool (the twin critics side by side;
-// a pass of the actor, the target actor or critic 1 alone on each half of the batch's samples;
-// the optimizers' vectors in two halves), on `threads` threads. The result does not depend on
-// `threads`, and is bit for bit the one-thread, whole-batch computation.
+// a pass of the actor, the target actor or critic 1 alone on each half of the batch's samples,
+// or at small batches the actor step's passes whole beside critic 2's work; the optimizers'
+// vectors in two halves), on `threads` threads. The result does not depend on `threads`, and
+// is bit for bit the one-thread, whole-batch computation.
 template <typename S>
 class Td3 {
  public:
@@ -153,6 +154,38 @@ class Td3 {
       piece(net.LaneSamples(Mlp<S>::kAllSamples));
     }
   }
+
+  // Actor updates at batches whose actor pass is under kOverlapMacs multiply-adds run the
+  // actor step's passes whole, beside critic 2's work (Update); larger ones split each pass by
+  // samples (ActorLoss). Measured on AMD EPYC (2 cores, paper sizes): the overlap is faster at
+  // batch 32 and 64, even at 128, 3% slower at 256.
+  static constexpr double kOverlapMacs = 1.5e7;
+  bool OverlapsActorStep(Eigen::Index batch) const {
+    return actor_.MultiplyAddsPerSample() * static_cast<double>(batch) < kOverlapMacs;
+  }
+
+  // The pieces of CriticLoss: [s; a] into the critics' input; critic k's loss, its backward
+  // pass into its gradients and half its |δ| (lane k); the sum of both lanes' losses.
+  void SetCriticInputs(const TransitionBatch<S>& batch);
+  // Without `with_weight_gradients` the backward pass stops at the δ of critic k's layers
+  // (AccumulateParameterGradients adds the rest).
+  void CriticLossLane(int k, const TransitionBatch<S>& batch, const Vector& targets,
+                      bool with_weight_gradients);
+  double FinishCriticLoss(Eigen::Index batch);
+  // Critic k's Adam step, with its target's Polyak averaging when `with_targets`.
+  void StepCritic(int k, bool with_targets);
+  // The pieces of ActorLoss: the actor's input (and CAPS's) and critic 1's batch; critic 1's
+  // input [s; π(s)] and dQ1/da for `samples`; dL/dπ (dQ1/da, or the CAPS terms') into the
+  // actor's output δ, and with it the actor's backward pass, for `samples`; the CAPS terms'
+  // value (0 without them); mean Q1 (last_actor_q); the actor's parameter gradients and
+  // −mean Q1, `critic1_shared` when both lanes have read critic 1 in this step.
+  void PrepareActorLoss(const TransitionBatch<S>& batch);
+  void CriticInputGradient(const TransitionBatch<S>& batch, LaneRange samples);
+  void SetActorOutputGradient(LaneRange samples);
+  void BackpropagateActor(LaneRange samples);
+  double CapsLoss();
+  double MeanActorQ();
+  double FinishActorLoss(bool critic1_shared);
 
   // Lane `lane`'s part (as the optimizer splits it) of `net`'s parameters out of the caches,
   // when both lanes have read them in its last pass (split by samples) and the pool finds that
