@@ -38,6 +38,24 @@ TransitionBatch<double> RandomBatch(int obs, int act, int batch, Rng& rng) {
   return b;
 }
 
+// Every network and every optimizer moment of two TD3s, bit for bit.
+void CheckSameBits(Td3<float>& a, Td3<float>& b) {
+  auto same = [](const Eigen::VectorXf& x, const Eigen::VectorXf& y) {
+    return (x.array() == y.array()).all();
+  };
+  auto same_adam = [&](Adam<float>& x, Adam<float>& y) {
+    return same(x.first_moment(), y.first_moment()) && same(x.second_moment(), y.second_moment());
+  };
+  CHECK(same(a.actor().parameters(), b.actor().parameters()));
+  CHECK(same(a.actor_target().parameters(), b.actor_target().parameters()));
+  CHECK(same_adam(a.actor_optimizer(), b.actor_optimizer()));
+  for (int k = 0; k < 2; ++k) {
+    CHECK(same(a.critic(k).parameters(), b.critic(k).parameters()));
+    CHECK(same(a.critic_target(k).parameters(), b.critic_target(k).parameters()));
+    CHECK(same_adam(a.critic_optimizer(k), b.critic_optimizer(k)));
+  }
+}
+
 TEST_CASE("TD3 critic loss gradient agrees with finite differences", "[agents][td3]") {
   Rng rng(1);
   Td3Config config = Small();
@@ -225,21 +243,7 @@ TEST_CASE("TD3 update is Algorithm 1's steps in order, bit for bit (paper sizes)
     REQUIRE(stats.actor_loss == actor_loss);
     REQUIRE(stats.actor_q == stepped.last_actor_q());
   }
-  auto same = [](Mlp<float>& x, Mlp<float>& y) {
-    return (x.parameters().array() == y.parameters().array()).all();
-  };
-  CHECK(same(updated.actor(), stepped.actor()));
-  CHECK(same(updated.actor_target(), stepped.actor_target()));
-  for (int k = 0; k < 2; ++k) {
-    CHECK(same(updated.critic(k), stepped.critic(k)));
-    CHECK(same(updated.critic_target(k), stepped.critic_target(k)));
-    CHECK((updated.critic_optimizer(k).first_moment().array() ==
-           stepped.critic_optimizer(k).first_moment().array())
-              .all());
-  }
-  CHECK((updated.actor_optimizer().second_moment().array() ==
-         stepped.actor_optimizer().second_moment().array())
-            .all());
+  CheckSameBits(updated, stepped);
   CHECK(updated.critic(1).gradients().norm() == 0.0f);  // the optimizer cleared what it read
 }
 
@@ -295,21 +299,7 @@ TEST_CASE("TD3 updates on two threads are the bits of one thread (paper sizes)",
     REQUIRE((one.td_errors().array() == two.td_errors().array()).all());
     replay.UpdatePriorities(sample.indices, one.td_errors());
   }
-  auto same = [](Mlp<float>& x, Mlp<float>& y) {
-    return (x.parameters().array() == y.parameters().array()).all();
-  };
-  CHECK(same(one.actor(), two.actor()));
-  CHECK(same(one.actor_target(), two.actor_target()));
-  for (int k = 0; k < 2; ++k) {
-    CHECK(same(one.critic(k), two.critic(k)));
-    CHECK(same(one.critic_target(k), two.critic_target(k)));
-    CHECK((one.critic_optimizer(k).second_moment().array() ==
-           two.critic_optimizer(k).second_moment().array())
-              .all());
-  }
-  CHECK(
-      (one.actor_optimizer().first_moment().array() == two.actor_optimizer().first_moment().array())
-          .all());
+  CheckSameBits(one, two);
   CHECK(one.actor().gradients().norm() == 0.0f);  // the optimizer cleared what it read
 }
 
