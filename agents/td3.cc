@@ -166,7 +166,7 @@ Td3UpdateStats Td3<S>::Update(const TransitionBatch<S>& batch, UpdatePhases* pha
     PrepareActorLoss(batch);
     lanes_->Run([&](int lane) {
       if (lane == 0) {
-        CriticLossLane(0, batch, targets_, true);
+        CriticLossLane(0, batch, targets_, /*with_weight_gradients=*/true);
         StepCritic(0, true);
       } else {
         actor_.ForwardSamples(actor_.LaneSamples(Mlp<S>::kAllSamples));
@@ -297,21 +297,21 @@ double Td3<S>::ActorLoss(const TransitionBatch<S>& batch) {
       CriticInputGradient(batch, samples);
       BackpropagateActor(samples);
     });
-    return FinishActorLoss(SplitsSamples(critic1_));
+    return FinishActorLoss();
   }
   RunOnSamples(actor_, [&](LaneRange samples) { actor_.ForwardSamples(samples); });
   RunOnSamples(critic1_, [&](LaneRange samples) { CriticInputGradient(batch, samples); });
   const double caps_loss = CapsLoss();
   RunOnSamples(actor_, [&](LaneRange samples) { BackpropagateActor(samples); });
-  return caps_loss + FinishActorLoss(SplitsSamples(critic1_));
+  return caps_loss + FinishActorLoss();
 }
 
 template <typename S>
-double Td3<S>::FinishActorLoss(bool critic1_shared) {
+double Td3<S>::FinishActorLoss() {
   lanes_->Run([&](int lane) {
     actor_.AccumulateParameterGradients(lane);
     // Both lanes have read critic 1 in this step; the next update's optimizer writes it on lane 0.
-    if (critic1_shared) EvictShared(critic1_, lane);
+    EvictShared(critic1_, lane);
   });
   return -MeanActorQ();
 }

@@ -178,14 +178,14 @@ class Td3 {
   // input [s; π(s)] and dQ1/da for `samples`; dL/dπ (dQ1/da, or the CAPS terms') into the
   // actor's output δ, and with it the actor's backward pass, for `samples`; the CAPS terms'
   // value (0 without them); mean Q1 (last_actor_q); the actor's parameter gradients and
-  // −mean Q1, `critic1_shared` when both lanes have read critic 1 in this step.
+  // −mean Q1.
   void PrepareActorLoss(const TransitionBatch<S>& batch);
   void CriticInputGradient(const TransitionBatch<S>& batch, LaneRange samples);
   void SetActorOutputGradient(LaneRange samples);
   void BackpropagateActor(LaneRange samples);
   double CapsLoss();
   double MeanActorQ();
-  double FinishActorLoss(bool critic1_shared);
+  double FinishActorLoss();
 
   // Lane `lane`'s part (as the optimizer splits it) of `net`'s parameters out of the caches,
   // when both lanes have read them in its last pass (split by samples) and the pool finds that
