@@ -26,3 +26,7 @@ target_link_libraries(policy_search_bench PRIVATE serl::agents serl::dynamics se
 # Run: build/bench/mlp_pass_bench [repetitions]
 add_executable(mlp_pass_bench mlp_pass_bench.cc)
 target_link_libraries(mlp_pass_bench PRIVATE serl::agents serl_build_options)
+
+# Run: build/bench/controller_update_bench [updates per controller]
+add_executable(controller_update_bench controller_update_bench.cc)
+target_link_libraries(controller_update_bench PRIVATE serl::io serl::dynamics serl_build_options)

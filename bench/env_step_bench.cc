@@ -9,6 +9,7 @@
 
 #include "bench_args.h"
 #include "serl/agents/float_environment.h"
+#include "serl/control/action_codec.h"
 #include "serl/dynamics/kinematic_simulator.h"
 #include "serl/dynamics/ode_simulator.h"
 #include "serl/dynamics/pose_regulation_env.h"
@@ -81,10 +82,10 @@ int main(int argc, char** argv) {
     {
       // The bare simulator under the same commands: what the environment adds is the difference.
       OdeSimulator sim(robot);
-      PoseRegulationEnv decoder(std::make_unique<KinematicSimulator>(robot), robot, EnvConfig{});
       const auto actions = MakeActions(steps / 20 + 1, consistent, robot);
       std::vector<WheelCommands> commands;
-      for (const Action& a : actions) commands.push_back(decoder.DecodeAction(a));
+      for (const Action& a : actions)
+        commands.push_back(DecodeAction(a, robot, 1.0, WheelStates{}));
       const auto start = Clock::now();
       for (int k = 0; k < steps; ++k) {
         if (k % 400 == 0) sim.Reset(Pose2{}, k);

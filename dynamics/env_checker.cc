@@ -4,6 +4,7 @@
 #include <random>
 #include <sstream>
 
+#include "serl/control/action_codec.h"
 #include "serl/kinematics/angle.h"
 
 namespace serl {
@@ -80,7 +81,8 @@ std::vector<EnvCheck> CheckEnvironment(PoseRegulationEnv& env, const EnvCheckerO
     for (int k = 0; k < 200 && within; ++k) {
       Action a = RandomAction(rng);
       for (double& x : a) x *= 3.0;
-      const WheelCommands commands = env.DecodeAction(a);
+      const WheelCommands commands =
+          DecodeAction(a, robot, env.config().action_speed_gain, env.sensed_state().wheels);
       for (std::size_t i = 0; i < kNumWheels; ++i) {
         within = within &&
                  std::abs(commands[i].spin_rate_radps * robot.wheels[i].radius_m) <=

@@ -37,6 +37,9 @@ serl_test_suite(dynamics
           dynamics/pose_filter_test.cc dynamics/plant_randomization_test.cc
           support/allocation_counter.cc
   DEPS serl::dynamics Threads::Threads)
+serl_test_suite(control
+  SOURCES control/controller_test.cc support/allocation_counter.cc
+  DEPS serl::control serl::controller_io)
 serl_test_suite(agents
   SOURCES agents/mlp_test.cc agents/adam_test.cc agents/replay_buffer_test.cc
           agents/action_noise_test.cc agents/td3_test.cc agents/checkpoint_test.cc
@@ -65,6 +68,7 @@ serl_test_suite(experiments
   DEPS serl::experiments serl::figures serl::io serl::cli)
 serl_test_suite(cli
   SOURCES apps/cli/cli_test.cc apps/cli/calibration_cli_test.cc apps/cli/export_test.cc
+          apps/cli/controller_differential_test.cc
   DEPS serl::cli serl::figures serl::io)
 # The export test compiles an exported header with this compiler and, where scripts/setup.sh
 # installed it, runs an exported ONNX model in ONNX Runtime (npm onnxruntime-node, Node).
@@ -110,6 +114,7 @@ add_subdirectory(fuzz)
 add_test(NAME install_package
          COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DWORK=${PROJECT_BINARY_DIR}/install_test
-                 -DPOLICY=${PROJECT_SOURCE_DIR}/data/policies/ours.policy
+                 -DPOLICY=${PROJECT_SOURCE_DIR}/data/policies/ours_deploy.policy
+                 -DROBOT=${PROJECT_SOURCE_DIR}/data/robots/default.yaml
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake)
 set_tests_properties(install_package PROPERTIES LABELS "install")

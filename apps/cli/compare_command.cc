@@ -176,17 +176,15 @@ int RunCompare(const CommandArgs& args) {
       const Scenario s = scenarios[static_cast<std::size_t>(cell) % scenarios.size()];
       TrainConfig config = c.config;
       config.plant = {plant_robot_path, ScenarioPlant(s), PlantRandomization{}};  // fixed
-      PoseRegulationEnv env = MakeEnvironment(config, robot, sim_kind);
-      std::optional<ActorPolicy> actor;
-      PolicyFn policy;
+      ControlPolicy policy;
       if (c.learned) {
-        actor.emplace(c.learned->actor);
-        policy = actor->AsFunction();
+        policy = ConfigPolicy(config, c.learned->actor);
       } else {
-        policy = AnalyticPolicy(*c.analytic);
+        policy.analytic = c.analytic->gains();
       }
+      PoseRegulationEnv env = MakeEnvironment(config, robot, sim_kind, std::move(policy));
       ComparisonRow& row = rows[static_cast<std::size_t>(cell)];
-      row = MeasureController(env, goals, policy, config.Classifier());
+      row = MeasureController(env, goals, ControllerPolicy(), config.Classifier());
       row.controller = c.name;
       row.scenario = std::string(ToString(s));
       const std::lock_guard<std::mutex> lock(print_mutex);

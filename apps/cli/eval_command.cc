@@ -5,6 +5,7 @@
 #include "serl/agents/checkpoint.h"
 #include "serl/cli/cli_options.h"
 #include "serl/evaluation/actor_policy.h"
+#include "serl/evaluation/analytic_policy.h"
 #include "serl/evaluation/environment_factory.h"
 #include "serl/evaluation/test_protocol.h"
 #include "serl/io/atomic_file.h"
@@ -46,11 +47,11 @@ int RunEval(const CommandArgs& args) {
     const RobotParams robot =
         LoadRobotFile(values.count("robot") ? robot_path : ResolveDataPath(config.robot));
     const std::vector<Pose2> goals = LoadGoalFile(goals_path);
-    PoseRegulationEnv env = MakeEnvironment(config, robot, ParseSimKind(config.sim));
+    PoseRegulationEnv env = MakeEnvironment(config, robot, ParseSimKind(config.sim),
+                                            ConfigPolicy(config, policy.actor));
     CheckActorFits(policy.actor, env, policy_path);
-    ActorPolicy actor(policy.actor);
     const ClassifierConfig classifier = config.Classifier();
-    const TestReport report = RunTestProtocol(env, goals, actor.AsFunction(), classifier, true);
+    const TestReport report = RunTestProtocol(env, goals, ControllerPolicy(), classifier, true);
 
     std::printf("%s on %s (%zu goals, %s simulator)\n", policy_path.c_str(), goals_path.c_str(),
                 goals.size(), config.sim.c_str());

@@ -2,15 +2,15 @@
 
 namespace serl {
 
-WheelCommands AnalyticCommands(const AnalyticController& controller, const PoseRegulationEnv& env) {
-  const SimState& sensed = env.sensed_state();
-  return controller.Command(sensed.pose, env.goal(), sensed.wheels);
-}
-
 PolicyFn AnalyticPolicy(const AnalyticController& controller) {
   return [controller](const PoseRegulationEnv& env, Action* action) {
-    *action = env.EncodeAction(AnalyticCommands(controller, env));
+    const SimState& sensed = env.sensed_state();
+    *action = AnalyticAction(controller, env.config(), sensed.pose, env.goal(), sensed.wheels);
   };
+}
+
+PolicyFn ControllerPolicy() {
+  return [](const PoseRegulationEnv& env, Action* action) { env.ControllerAction(action); };
 }
 
 }  // namespace serl

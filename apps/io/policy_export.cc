@@ -5,10 +5,12 @@
 #include <cstring>
 #include <sstream>
 
+#include "serl/control/observation.h"
 #include "serl/dynamics/pose_regulation_env.h"
 #include "serl/io/config_error.h"
 #include "serl/io/csv_table.h"
 #include "serl/io/train_config.h"
+#include "serl/kinematics/ideal_reference.h"
 
 namespace serl {
 namespace {
@@ -33,37 +35,21 @@ std::vector<Layer> LayersOf(const Mlp<float>& actor) {
   return layers;
 }
 
-constexpr char kDecoding[] =
-    "per wheel (fl, fr, rl, rr) three values in [-1, 1]: speed, sin b, cos b. Each is clipped "
-    "to [-1, 1]; the wheel's contact speed is speed * max_wheel_speed, its spin rate that over "
-    "the wheel's radius (rad/s); its steering angle is atan2(sin b, cos b) minus the robot "
-    "file's steer_offset_rad of that wheel, wrapped to [-pi, pi) (the current angle is kept when "
-    "sin b and cos b are both ~0)";
-constexpr char kRigidDecoding[] =
-    "; then, since the policy was trained with rigid wheel commands (env.wheel_commands: "
-    "rigid), those four wheels' least-squares body twist (kinematics/README.md eq. K3, scaled "
-    "into the wheel limit by K4) is what the motors drive: its wheel commands (K2, each wheel "
-    "turned the short way from its measured steer) with each spin rate times the cosine of the "
-    "wheel's remaining steering error, as serl::SwerveKinematics::ToBodyTwist, "
-    "ToWheelCommandsFrom and serl::CompensateMisalignment compute them (serl::kinematics)";
-constexpr char kPacedDecoding[] =
-    "; paced (env.wheel_commands: rigid_paced): before that scaling the twist is scaled so that "
-    "its fastest wheel's contact speed equals the fastest of the four decoded contact speeds "
-    "(zero when the twist's fastest wheel is below 1e-9 m/s)";
+// The helpers of the exported header (the kinematic model and the analytic law in double).
+constexpr char kHeaderPrelude[] =
+#include "controller_header_prelude.inc"
+    ;
 
-// The steering deadbands (EnvConfig::steer_deadband_rad, steer_deadband_cross_speed), with their
-// values: they sit between the decoding and the steering motors.
-std::string SteerDeadbandDecoding(const EnvConfig& env) {
-  if (env.steer_deadband_rad <= 0.0 && env.steer_deadband_cross_speed <= 0.0) return "";
-  char text[512];
-  std::snprintf(text, sizeof text,
-                "; last, each wheel's steering setpoint keeps its previous value (the measured "
-                "steer after a reset) while the new one is within %.9g rad of it, the short way "
-                "round (env.steer_deadband_rad), or while the decoded contact velocity's "
-                "component across the kept direction is at most %.9g * max_wheel_speed "
-                "(env.steer_deadband_cross_speed; the whole velocity beyond 90 degrees); the "
-                "spin rate passes unchanged",
-                env.steer_deadband_rad, env.steer_deadband_cross_speed);
+// Provenance text as header comments: a backslash would continue a comment onto the next line.
+std::string CommentSafe(const std::string& line) {
+  std::string out;
+  for (const char c : line) out += c == '\\' ? std::string("(backslash)") : std::string(1, c);
+  return out;
+}
+
+std::string DoubleLiteral(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", v);
   return text;
 }
 
@@ -147,24 +133,205 @@ std::string FloatLiteral(float v) {
   return text;
 }
 
+// The stages of the policy's chain, as its controller builds them.
+std::vector<std::unique_ptr<ActionStage>> StagesOf(const PolicyExport& policy) {
+  const std::optional<AnalyticController> base =
+      policy.residual ? std::optional(AnalyticController(policy.robot, *policy.residual))
+                      : std::nullopt;
+  return MakeStages(
+      {policy.controller, policy.robot, base ? &*base : nullptr, policy.residual_scale});
+}
+
+// The rest of the header after the network: the measurement, the helpers and the controller.
+void ControllerHeaderText(const PolicyExport& policy, std::ostringstream* out) {
+  const ControllerConfig& c = policy.controller;
+  const RobotParams& robot = policy.robot;
+  std::string members, reset, apply;
+  for (const auto& stage : StagesOf(policy)) {
+    const std::optional<StageCpp> cpp = stage->Cpp();
+    if (!cpp)
+      throw ConfigError(policy.source + ": the controller's stage '" +
+                        std::string(stage->declaration().name) +
+                        "' has no C++ form for the exported header; export it as onnx or run "
+                        "the policy file in serl::Controller");
+    if (stage->shapes_policy_action() == false &&
+        apply.find("previous_action_") == std::string::npos)
+      apply +=
+          "    for (int j = 0; j < 12; ++j) previous_action_[j] = detail::Clamp(action[j], -1.0, "
+          "1.0);\n";
+    members += cpp->members;
+    reset += cpp->reset;
+    apply += cpp->apply;
+  }
+  const auto list = [](auto value) {
+    std::string text;
+    for (std::size_t i = 0; i < kNumWheels; ++i) text += (i ? ", " : "") + DoubleLiteral(value(i));
+    return text;
+  };
+  std::ostringstream& h = *out;
+  h << "// One reading of the robot (wheels fl, fr, rl, rr): the time, the pose as the pose "
+       "sensor\n"
+    << "// reads it, each wheel's steering angle and spin rate as its encoders read them.\n"
+    << "struct Measurement {\n  double time_s;\n  double x_m, y_m, theta_rad;\n"
+    << "  double steer_rad[4];\n  double spin_radps[4];\n};\n\n"
+    << "struct WheelCommand {\n  double steer_rad;   // steering angle\n"
+    << "  double spin_radps;  // wheel spin rate\n};\n\n"
+    << "namespace detail {\n"
+    << "constexpr double kPi = 3.14159265358979323846;\n"
+    << "constexpr double kWheelX[4] = {"
+    << list([&](std::size_t i) { return robot.wheels[i].position_m.x(); }) << "};\n"
+    << "constexpr double kWheelY[4] = {"
+    << list([&](std::size_t i) { return robot.wheels[i].position_m.y(); }) << "};\n"
+    << "constexpr double kRadius[4] = {"
+    << list([&](std::size_t i) { return robot.wheels[i].radius_m; }) << "};\n"
+    << "constexpr double kSteerOffset[4] = {"
+    << list([&](std::size_t i) { return robot.wheels[i].steer_offset_rad; }) << "};\n"
+    << "constexpr double kMaxWheelSpeed = " << DoubleLiteral(robot.limits.wheel_speed_mps) << ";\n"
+    << "constexpr double kMaxYawRate = " << DoubleLiteral(MaxYawRate(robot)) << ";\n"
+    << "constexpr double kSlowDownDistance = " << DoubleLiteral(c.ideal.slow_down_distance_m)
+    << ";\n"
+    << "constexpr double kSlowDownAngle = " << DoubleLiteral(c.ideal.slow_down_angle_rad) << ";\n"
+    << kHeaderPrelude << "}  // namespace detail\n\n";
+  const bool filtered = c.pose_estimate == PoseEstimate::kFiltered;
+  const bool steer_layout = c.observation == ObservationLayout::kPaperSteer;
+  const bool ik = c.wheel_reference == WheelReference::kIk;
+  h << "// The controller serl evaluated, whole: pose estimate, observation, policy, action "
+       "stages,\n"
+    << "// stop. Reset(goal), then Update once a period; false: it commanded a stop (spin 0,\n"
+    << "// steering held) because the goal is reached or the measurement is not usable.\n"
+    << "class Controller {\n public:\n"
+    << "  void Reset(double goal_x_m, double goal_y_m, double goal_theta_rad) {\n"
+    << "    goal_ = {goal_x_m, goal_y_m, goal_theta_rad};\n    started_ = false;\n  }\n\n"
+    << "  bool Update(const Measurement& m, WheelCommand commands[4]) {\n"
+    << "    double sum = m.time_s + m.x_m + m.y_m + m.theta_rad;\n"
+    << "    for (int i = 0; i < 4; ++i) sum += m.steer_rad[i] + m.spin_radps[i];\n"
+    << "    if (!std::isfinite(sum)) return Stop(commands);\n"
+    << "    if (started_ && !(m.time_s > last_time_s_)) return Stop(commands);\n"
+    << "    if (started_ && m.time_s - last_time_s_ > " << DoubleLiteral(5.0 * c.control_dt_s)
+    << ") {\n"
+    << "      const detail::Pose start = start_;\n      started_ = false;\n      Sense(m);\n"
+    << "      start_ = start;\n      return Stop(commands);\n    }\n"
+    << "    Sense(m);\n"
+    << "    if (std::hypot(goal_.x - estimate_.x, goal_.y - estimate_.y) < "
+    << DoubleLiteral(c.stop_tolerance_scale * c.success_distance_m) << " &&\n"
+    << "        std::fabs(detail::Wrap(goal_.theta - estimate_.theta)) < "
+    << DoubleLiteral(c.stop_tolerance_scale * c.success_angle_rad) << ")\n"
+    << "      return Stop(commands);\n"
+    << "    double action[12];\n";
+  {
+    h << "    float input[kObservationSize], output[kActionSize];\n"
+      << "    for (int k = 0; k < kObservationSize; ++k) input[k] = "
+         "static_cast<float>(observation_[k]);\n"
+      << "    Act(input, output);\n"
+      << "    bool finite = true;\n"
+      << "    for (int k = 0; k < kObservationSize; ++k) finite = finite && "
+         "std::isfinite(input[k]);\n"
+      << "    for (int j = 0; j < 12; ++j) {\n"
+      << "      action[j] = static_cast<double>(output[j]);\n"
+      << "      finite = finite && std::isfinite(output[j]);\n    }\n"
+      << "    if (!finite) return Stop(commands);\n";
+  }
+  h << apply << "    for (int i = 0; i < 4; ++i) held_steer_[i] = commands[i].steer_rad;\n"
+    << "    return true;\n  }\n\n private:\n"
+    << "  bool Stop(WheelCommand commands[4]) const {\n"
+    << "    for (int i = 0; i < 4; ++i) commands[i] = {held_steer_[i], 0.0};\n    return false;\n  "
+       "}\n\n"
+    << "  void Sense(const Measurement& m) {\n"
+    << "    const detail::Twist twist = detail::BodyTwist(m.steer_rad, m.spin_radps);\n"
+    << "    const detail::Pose measured{m.x_m, m.y_m, m.theta_rad};\n"
+    << "    if (!started_) {\n      estimate_ = measured;\n      last_twist_ = twist;\n"
+    << "      start_ = estimate_;\n"
+    << "      for (int i = 0; i < 4; ++i) held_steer_[i] = m.steer_rad[i];\n"
+    << "      for (double& a : previous_action_) a = 0.0;\n"
+    << reset << "      started_ = true;\n    } else {\n";
+  if (filtered) {
+    h << "      // K8: odometry (the step's mean encoder twist, K3 and K5) pulled toward the "
+         "sensor.\n"
+      << "      const detail::Twist mean{0.5 * (last_twist_.vx + twist.vx), 0.5 * (last_twist_.vy "
+         "+ twist.vy),\n"
+      << "                               0.5 * (last_twist_.omega + twist.omega)};\n"
+      << "      last_twist_ = twist;\n"
+      << "      const detail::Pose p = detail::Integrate(estimate_, mean, "
+      << DoubleLiteral(c.control_dt_s) << ");\n"
+      << "      const double g = " << DoubleLiteral(c.pose_filter_gain) << ";\n"
+      << "      estimate_ = {p.x + g * (measured.x - p.x), p.y + g * (measured.y - p.y),\n"
+      << "                   p.theta + g * detail::Wrap(measured.theta - p.theta)};\n";
+  } else {
+    h << "      estimate_ = measured;\n";
+  }
+  h << "    }\n    last_time_s_ = m.time_s;\n"
+    << "    // The observation (paper II-D), in serl::WriteObservation's order.\n"
+    << "    const detail::Twist ideal = detail::IdealTwist(estimate_, goal_);\n"
+    << "    const detail::Pose e = detail::Between(estimate_, goal_);\n"
+    << "    const double d0 = std::hypot(goal_.x - start_.x, goal_.y - start_.y);\n"
+    << "    const double a0 = std::fabs(detail::Wrap(goal_.theta - start_.theta));\n"
+    << "    double* o = observation_;\n"
+    << "    o[0] = std::hypot(goal_.x - estimate_.x, goal_.y - estimate_.y) / detail::Max(d0, "
+    << DoubleLiteral(c.success_distance_m) << ");\n"
+    << "    o[1] = e.theta / detail::Max(a0, " << DoubleLiteral(c.success_angle_rad) << ");\n"
+    << "    o[2] = ideal.vx / detail::kMaxWheelSpeed;\n    o[3] = ideal.vy / "
+       "detail::kMaxWheelSpeed;\n"
+    << "    for (int i = 0; i < 4; ++i) {\n      double ux, uy, rx = ideal.vx, ry = ideal.vy;\n"
+    << "      detail::MeasuredContact(i, m.steer_rad[i], m.spin_radps[i], &ux, &uy);\n"
+    << (ik ? "      detail::TwistContact(ideal, i, &rx, &ry);\n" : "")
+    << "      o[4 + 2 * i] = (ux - rx) / detail::kMaxWheelSpeed;\n"
+    << "      o[5 + 2 * i] = (uy - ry) / detail::kMaxWheelSpeed;\n    }\n"
+    << "    o[12] = ideal.omega / detail::kMaxYawRate;\n"
+    << "    o[13] = twist.omega / detail::kMaxYawRate;\n";
+  if (steer_layout)
+    h << "    for (int i = 0; i < 4; ++i) {\n      o[14 + 2 * i] = std::sin(m.steer_rad[i]);\n"
+      << "      o[15 + 2 * i] = std::cos(m.steer_rad[i]);\n    }\n";
+  if (c.previous_action)
+    h << "    for (int j = 0; j < 12; ++j) o[kObservationSize - 12 + j] = previous_action_[j];\n";
+  h << "    for (int k = 0; k < kObservationSize; ++k)\n"
+    << "      o[k] = detail::Clamp(o[k], -" << DoubleLiteral(c.observation_clip) << ", "
+    << DoubleLiteral(c.observation_clip) << ");\n  }\n\n"
+    << members
+    << "  detail::Pose goal_{0.0, 0.0, 0.0}, start_{0.0, 0.0, 0.0}, estimate_{0.0, 0.0, 0.0};\n"
+    << "  detail::Twist last_twist_{0.0, 0.0, 0.0};\n"
+    << "  double observation_[kObservationSize] = {};\n  double previous_action_[12] = {};\n"
+    << "  double held_steer_[4] = {};\n  double last_time_s_ = 0.0;\n  bool started_ = false;\n"
+    << "};\n\n}  // namespace serl_policy\n";
+}
+
 }  // namespace
+
+std::string ControllerChainJson(const PolicyExport& policy) {
+  const ControllerConfig& c = policy.controller;
+  std::ostringstream j;
+  j << "{\"control_dt_s\": " << DoubleLiteral(c.control_dt_s) << ", \"pose_estimate\": \""
+    << ToString(c.pose_estimate) << "\""
+    << ", \"pose_filter_gain\": " << DoubleLiteral(c.pose_filter_gain) << ", \"observation\": \""
+    << ToString(c.observation) << "\""
+    << ", \"wheel_reference\": \"" << ToString(c.wheel_reference) << "\""
+    << ", \"previous_action\": " << (c.previous_action ? "true" : "false")
+    << ", \"observation_clip\": " << DoubleLiteral(c.observation_clip)
+    << ", \"slow_down_distance_m\": " << DoubleLiteral(c.ideal.slow_down_distance_m)
+    << ", \"slow_down_angle_rad\": " << DoubleLiteral(c.ideal.slow_down_angle_rad)
+    << ", \"stop_distance_m\": " << DoubleLiteral(c.stop_tolerance_scale * c.success_distance_m)
+    << ", \"stop_angle_rad\": " << DoubleLiteral(c.stop_tolerance_scale * c.success_angle_rad)
+    << ", \"stages\": [";
+  bool first = true;
+  for (const auto& stage : StagesOf(policy)) {
+    j << (first ? "" : ", ") << "{\"name\": \"" << stage->declaration().name << "\"";
+    for (const StageParameter& p : stage->Parameters())
+      j << ", \"" << p.key << "\": " << DoubleLiteral(p.value);
+    j << "}";
+    first = false;
+  }
+  j << "]}";
+  return j.str();
+}
 
 PolicyExport DescribePolicy(const Policy& policy, const std::string& policy_path,
                             const TrainConfig& config, const RobotParams& robot,
                             const std::string& robot_text) {
-  if (config.residual.enabled) {
-    throw ConfigError(policy_path +
-                      ": a residual policy (residual.enabled) acts as the analytic controller's "
-                      "action plus its actor's; export and act run the actor alone");
-  }
-  std::string decoding = kDecoding;
-  if (config.env.wheel_commands != WheelCommandMode::kIndependent) decoding += kRigidDecoding;
-  if (config.env.wheel_commands == WheelCommandMode::kRigidPaced) decoding += kPacedDecoding;
-  decoding += SteerDeadbandDecoding(config.env);
   PolicyExport e{policy.actor,
+                 config.env,
+                 config.residual.enabled ? std::optional(config.analytic) : std::nullopt,
+                 config.residual.scale,
                  ObservationNames(config.env.observation, config.env.previous_action),
                  ActionNames(),
-                 std::move(decoding),
                  robot,
                  robot_text,
                  policy.provenance,
@@ -222,7 +389,7 @@ std::string OnnxModelBytes(const PolicyExport& policy) {
   const std::vector<std::pair<std::string, std::string>> metadata = {
       {"serl.observation", CsvRow(policy.observation_names)},
       {"serl.action", CsvRow(policy.action_names)},
-      {"serl.action_decoding", policy.action_decoding},
+      {"serl.controller", ControllerChainJson(policy)},
       {"serl.robot", policy.robot_text},
       {"serl.provenance", policy.provenance},
       {"serl.source", policy.source}};
@@ -243,9 +410,10 @@ std::string CppHeaderText(const PolicyExport& policy) {
     << "// Observation (kObservationSize floats, in this order):\n//   "
     << CsvRow(policy.observation_names) << "\n"
     << "// Action (kActionSize floats, in this order):\n//   " << CsvRow(policy.action_names)
-    << "\n// Decoding (DecodeAction): " << policy.action_decoding << ".\n//\n// Provenance:\n";
+    << "\n// Controller (class Controller, as serl::Controller runs it): "
+    << ControllerChainJson(policy) << "\n//\n// Provenance:\n";
   std::istringstream provenance(policy.provenance);
-  for (std::string line; std::getline(provenance, line);) h << "//   " << line << "\n";
+  for (std::string line; std::getline(provenance, line);) h << "//   " << CommentSafe(line) << "\n";
   h << "#pragma once\n\n#include <cmath>\n\nnamespace serl_policy {\n\n"
     << "constexpr int kObservationSize = " << policy.actor.inputs() << ";\n"
     << "constexpr int kActionSize = " << policy.actor.outputs() << ";\n"
@@ -278,9 +446,10 @@ std::string CppHeaderText(const PolicyExport& policy) {
        "x,\n"
     << "                  float* y) {\n"
     << "  for (int o = 0; o < outputs; ++o) {\n"
-    << "    float sum = b[o];\n"
-    << "    for (int i = 0; i < inputs; ++i) sum += w[o * inputs + i] * x[i];\n"
-    << "    y[o] = sum;\n  }\n}\n"
+    << "    double sum = b[o];  // in double: as close to exact as float weights allow\n"
+    << "    for (int i = 0; i < inputs; ++i) sum += static_cast<double>(w[o * inputs + i]) * "
+       "x[i];\n"
+    << "    y[o] = static_cast<float>(sum);\n  }\n}\n"
     << "inline void Relu(float* y, int n) {\n"
     << "  for (int k = 0; k < n; ++k) y[k] = y[k] > 0.0f ? y[k] : 0.0f;\n}\n"
     << "}  // namespace detail\n\n"
@@ -300,24 +469,8 @@ std::string CppHeaderText(const PolicyExport& policy) {
   }
   if (policy.actor.output_activation() == OutputActivation::kTanh)
     h << "  for (int k = 0; k < kActionSize; ++k) action[k] = std::tanh(action[k]);\n";
-  h << "}\n\n"
-    << "struct WheelCommand {\n  float steer_rad;   // steering angle\n"
-    << "  float spin_radps;  // wheel spin rate\n};\n\n"
-    << "// The wheel commands of an action; `current_steer_rad` (per wheel) is kept where an\n"
-    << "// action gives no direction.\n"
-    << "inline void DecodeAction(const float* action, const float* current_steer_rad,\n"
-    << "                         WheelCommand* commands) {\n"
-    << "  const float pi = 3.14159265358979f;\n"
-    << "  auto clip = [](float v) { return v < -1.0f ? -1.0f : (v > 1.0f ? 1.0f : v); };\n"
-    << "  for (int i = 0; i < kNumWheels; ++i) {\n"
-    << "    const float speed = clip(action[3 * i]) * kMaxWheelSpeed_mps;\n"
-    << "    const float sin_b = clip(action[3 * i + 1]), cos_b = clip(action[3 * i + 2]);\n"
-    << "    float steer = current_steer_rad[i];\n"
-    << "    if (std::hypot(sin_b, cos_b) > 1e-6f) {\n"
-    << "      steer = std::atan2(sin_b, cos_b) - kSteerOffset_rad[i];\n"
-    << "      steer -= 2.0f * pi * std::floor((steer + pi) / (2.0f * pi));\n    }\n"
-    << "    commands[i] = {steer, speed / kWheelRadius_m[i]};\n  }\n}\n\n"
-    << "}  // namespace serl_policy\n";
+  h << "}\n\n";
+  ControllerHeaderText(policy, &h);
   return h.str();
 }
 

@@ -1,6 +1,6 @@
 #include "serl/io/robot_file.h"
 
-#include "serl/io/config_visitor.h"
+#include "serl/base/config_visitor.h"
 #include "serl/io/yaml_config.h"
 
 namespace serl {

@@ -63,10 +63,6 @@ bool Parse(std::string_view name, Algorithm* algorithm) {
   return ValueOf(kAlgorithmNames, name, algorithm);
 }
 
-bool ResidualConfig::Validate(std::string* error) const {
-  return CheckInRange(error, "scale", scale, 1e-3, 2.0);
-}
-
 bool TrainingLoopConfig::Validate(std::string* error) const {
   return CheckInRange(error, "random_steps", static_cast<double>(random_steps), 0, 1e12) &&
          CheckInRange(error, "learning_starts", static_cast<double>(learning_starts), 1, 1e12) &&
@@ -140,38 +136,7 @@ void VisitTrainConfig(ConfigVisitor& v, TrainConfig* c) {
   c->seed = static_cast<std::uint64_t>(seed);
   v.Field("episodes", &c->episodes);
   v.Field("robot", &c->robot);
-  v.Section("env", [&] {
-    EnvConfig& e = c->env;
-    v.Field("control_dt_s", &e.control_dt_s);
-    v.Field("max_steps", &e.max_steps);
-    v.Field("success_distance_m", &e.success_distance_m);
-    v.Field("success_angle_rad", &e.success_angle_rad);
-    EnumField(v, "wheel_reference", &e.wheel_reference, "com, ik");
-    EnumField(v, "observation", &e.observation, "paper, paper_steer");
-    v.Field("observation_clip", &e.observation_clip);
-    v.Field("previous_action", &e.previous_action);
-    v.Field("steer_filter_gain", &e.steer_filter_gain);
-    v.Field("steer_average_steps", &e.steer_average_steps);
-    v.Field("steer_deadband_rad", &e.steer_deadband_rad);
-    v.Field("steer_deadband_cross_speed", &e.steer_deadband_cross_speed);
-    v.Field("action_speed_gain", &e.action_speed_gain);
-    EnumField(v, "wheel_commands", &e.wheel_commands, "independent, rigid, rigid_paced");
-    EnumField(v, "pose_estimate", &e.pose_estimate, "measured, filtered");
-    v.Field("pose_filter_gain", &e.pose_filter_gain);
-    v.Field("stop_tolerance_scale", &e.stop_tolerance_scale);
-    v.Section("reward", [&] {
-      v.Field("linear", &e.reward.linear);
-      v.Field("angular", &e.reward.angular);
-      v.Field("wheel_velocity", &e.reward.wheel_velocity);
-      v.Field("yaw_rate", &e.reward.yaw_rate);
-      v.Field("steer_change", &e.reward.steer_change);
-      v.Field("step_cost", &e.reward.step_cost);
-    });
-    v.Section("ideal", [&] {
-      v.Field("slow_down_distance_m", &e.ideal.slow_down_distance_m);
-      v.Field("slow_down_angle_rad", &e.ideal.slow_down_angle_rad);
-    });
-  });
+  v.Section("env", [&] { VisitEnvConfig(v, &c->env); });
   v.Section("plant", [&] {
     v.Field("robot", &c->plant.robot);
     VisitPlantOptions(v, &c->plant.options);
@@ -188,10 +153,7 @@ void VisitTrainConfig(ConfigVisitor& v, TrainConfig* c) {
     });
   });
   v.Section("analytic", [&] { VisitAnalyticGains(v, &c->analytic); });
-  v.Section("residual", [&] {
-    v.Field("enabled", &c->residual.enabled);
-    v.Field("scale", &c->residual.scale);
-  });
+  v.Section("residual", [&] { VisitResidualConfig(v, &c->residual); });
   v.Section("ode", [&] {
     OdeConfig& o = c->ode;
     v.Field("physics_dt_s", &o.physics_dt_s);

@@ -13,10 +13,12 @@
 #include "serl/agents/analytic_controller.h"
 #include "serl/agents/checkpoint.h"
 #include "serl/curriculum/goal_generator.h"
+#include "serl/evaluation/actor_policy.h"
 #include "serl/evaluation/analytic_policy.h"
 #include "serl/evaluation/environment_factory.h"
 #include "serl/io/atomic_file.h"
 #include "serl/io/config_error.h"
+#include "serl/io/controller_file.h"
 #include "serl/io/data_paths.h"
 #include "serl/io/gains_file.h"
 #include "serl/io/goal_file.h"
@@ -31,6 +33,19 @@ namespace {
 
 using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
 using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+// A file that cannot be read or parsed (std::runtime_error from ReadFile or ParsePolicyFile) as
+// the ConfigError every bad file raises in Python.
+template <typename F>
+auto FileErrorsAsConfigErrors(F&& load) {
+  try {
+    return load();
+  } catch (const ConfigError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw ConfigError(e.what());
+  }
+}
 
 RobotParams RobotOrDefault(const std::string& path) {
   return LoadRobotFile(path.empty() ? DataPath("robots/default.yaml") : path);
@@ -49,12 +64,23 @@ FloatArray ToArray(const Eigen::VectorXd& v) {
 // explicit one are the config's uniform, Difficulty-Manager-free goals.
 class Env {
  public:
-  Env(const std::string& sim, const std::string& robot, const std::string& config_path)
-      : config_(LoadPresetWithConfig("ours", false, config_path)),
-        robot_(RobotOrDefault(robot)),
-        env_(MakeEnvironment(config_, robot_, ParseSimKind(sim))),
+  Env(const std::string& sim, const std::string& robot, const std::string& config_path,
+      const std::string& policy_path)
+      : policy_(PolicyOrNone(policy_path)),
+        config_(policy_ ? PolicyTrainConfig(*policy_, policy_path)
+                        : LoadPresetWithConfig("ours", false, config_path)),
+        robot_(robot.empty() && policy_ ? LoadRobotFile(ResolveDataPath(config_.robot))
+                                        : RobotOrDefault(robot)),
+        env_(MakeEnvironment(
+            config_, robot_, ParseSimKind(sim),
+            ConfigPolicy(config_, policy_ ? std::optional(policy_->actor) : std::nullopt))),
         uniform_goals_(UniformGoals(config_)),
-        rng_(std::random_device{}()) {}
+        rng_(std::random_device{}()) {
+    if (policy_ && !config_path.empty())
+      throw ConfigError(
+          "config: give a policy (its training config decides) or a config, not both");
+    if (policy_) CheckActorFits(policy_->actor, env_, policy_path);
+  }
 
   py::tuple Reset(std::optional<std::uint64_t> seed,
                   std::optional<std::tuple<double, double, double>> goal) {
@@ -95,6 +121,16 @@ class Env {
     for (const WheelCommand& c : env_.applied_commands())
       wheels.append(py::make_tuple(c.steer_rad, c.spin_rate_radps));
     info["wheel_commands"] = wheels;
+    // What the controller read to compute them (serl.Controller.update's arguments).
+    const Measurement& m = env_.commanded_from();
+    py::list readings;
+    for (const WheelState& w : m.wheels)
+      readings.append(py::make_tuple(w.steer_rad, w.spin_rate_radps));
+    py::dict measurement;
+    measurement["time_s"] = m.time_s;
+    measurement["pose"] = py::make_tuple(m.pose.x_m, m.pose.y_m, m.pose.theta_rad);
+    measurement["wheels"] = readings;
+    info["measurement"] = measurement;
     return py::make_tuple(ToArray(env_.Observation()), r.reward, r.terminated, r.truncated, info);
   }
 
@@ -106,6 +142,15 @@ class Env {
     return {p.x_m, p.y_m, p.theta_rad};
   }
   const PoseRegulationEnv& env() const { return env_; }
+  // The action of the policy the environment was made with (ValueError without one).
+  FloatArray PolicyAction() const {
+    if (!policy_) throw py::value_error("policy_action: the environment was made without a policy");
+    Action a;
+    env_.ControllerAction(&a);
+    FloatArray out(kActionSize);
+    for (int k = 0; k < kActionSize; ++k) out.mutable_data()[k] = static_cast<float>(a[k]);
+    return out;
+  }
 
   static std::string Shape(const DoubleArray& a) {
     std::string s = "(";
@@ -114,11 +159,16 @@ class Env {
   }
 
  private:
+  static std::optional<Policy> PolicyOrNone(const std::string& path) {
+    if (path.empty()) return std::nullopt;
+    return FileErrorsAsConfigErrors([&] { return ParsePolicyFile(ReadFile(path), path); });
+  }
   static GoalGenerator UniformGoals(const TrainConfig& config) {
     GoalGeneratorConfig uniform = config.goals;
     uniform.difficulty_manager = false;
     return GoalGenerator(uniform);
   }
+  std::optional<Policy> policy_;
   TrainConfig config_;
   RobotParams robot_;
   PoseRegulationEnv env_;
@@ -129,7 +179,8 @@ class Env {
 // A policy file's actor: act(obs) for one observation (obs,) or a batch (N, obs).
 class PolicyActor {
  public:
-  explicit PolicyActor(const std::string& path) : policy_(ParsePolicyFile(ReadFile(path), path)) {}
+  explicit PolicyActor(const std::string& path)
+      : policy_(FileErrorsAsConfigErrors([&] { return ParsePolicyFile(ReadFile(path), path); })) {}
 
   FloatArray Act(const FloatArray& obs) {
     const int n_in = policy_.actor.inputs(), n_out = policy_.actor.outputs();
@@ -158,17 +209,74 @@ class Analytic {
       : controller_(RobotOrDefault(robot),
                     LoadGainsFile(gains.empty() ? DataPath("controllers/analytic.yaml") : gains)) {}
 
-  // The action that makes `env` send the controller's commands (from the measured state).
-  FloatArray Act(const Env& env) const {
+  // The action that makes `env` send the controller's commands (from the measured state), in
+  // double: float32 would move the commands it decodes to.
+  DoubleArray Act(const Env& env) const {
     const PoseRegulationEnv& e = env.env();
-    const Action a = e.EncodeAction(AnalyticCommands(controller_, e));
-    FloatArray out(kActionSize);
-    for (int k = 0; k < kActionSize; ++k) out.mutable_data()[k] = static_cast<float>(a[k]);
+    const SimState& sensed = e.sensed_state();
+    const Action a = AnalyticAction(controller_, e.config(), sensed.pose, e.goal(), sensed.wheels);
+    DoubleArray out(kActionSize);
+    for (int k = 0; k < kActionSize; ++k) out.mutable_data()[k] = a[k];
     return out;
   }
 
  private:
   AnalyticController controller_;
+};
+
+// The robot-side controller (serl::Controller) from a policy file or a gains file and a robot
+// file: reset(goal), then update(time_s, pose, wheels) each period.
+class PyController {
+ public:
+  PyController(const std::string& policy, const std::string& gains, const std::string& robot)
+      : controller_(FileErrorsAsConfigErrors([&] { return Load(policy, gains, robot); })) {
+    controller_.Activate();
+  }
+
+  void Reset(std::tuple<double, double, double> goal) {
+    const Pose2 X_WG{std::get<0>(goal), std::get<1>(goal), std::get<2>(goal)};
+    if (const std::string problem = GoalProblem(X_WG); !problem.empty())
+      throw py::value_error("goal: " + problem);
+    controller_.Reset(X_WG);
+  }
+
+  std::vector<std::tuple<double, double>> Update(
+      double time_s, std::tuple<double, double, double> pose,
+      const std::vector<std::tuple<double, double>>& wheels) {
+    if (wheels.size() != kNumWheels)
+      throw py::value_error("wheels: expected 4 (steer rad, spin rad/s) readings, fl, fr, rl, rr");
+    Measurement m{time_s, {std::get<0>(pose), std::get<1>(pose), std::get<2>(pose)}, {}};
+    for (std::size_t i = 0; i < kNumWheels; ++i)
+      m.wheels[i] = {std::get<0>(wheels[i]), std::get<1>(wheels[i])};
+    WheelCommands commands;
+    driving_ = controller_.Update(m, &commands);
+    std::vector<std::tuple<double, double>> out;
+    for (const WheelCommand& c : commands) out.emplace_back(c.steer_rad, c.spin_rate_radps);
+    return out;
+  }
+  bool driving() const { return driving_; }
+  std::string stop_reason() const { return std::string(ToString(controller_.stop_reason())); }
+  void Activate() { controller_.Activate(); }
+  void Deactivate() { controller_.Deactivate(); }
+
+ private:
+  static Controller Load(const std::string& policy, const std::string& gains,
+                         const std::string& robot) {
+    if (!policy.empty() && !gains.empty())
+      throw ConfigError("Controller: give a policy or gains, not both");
+    if (!policy.empty()) {
+      std::string robot_path = robot;
+      if (robot_path.empty()) {
+        const Policy p = ParsePolicyFile(ReadFile(policy), policy);
+        robot_path = ResolveDataPath(ReadPolicyControllerSpec(p, policy).robot);
+      }
+      return LoadPolicyController(policy, robot_path);
+    }
+    return LoadAnalyticController(gains.empty() ? DataPath("controllers/analytic.yaml") : gains,
+                                  robot.empty() ? DataPath("robots/default.yaml") : robot);
+  }
+  Controller controller_;
+  bool driving_{false};
 };
 
 }  // namespace
@@ -179,8 +287,10 @@ PYBIND11_MODULE(_serl, m) {
   m.doc() = "serl: pose regulation of a 4WS4WD robot (C++ core)";
   py::register_exception<ConfigError>(m, "ConfigError", PyExc_ValueError);
   py::class_<Env>(m, "Env")
-      .def(py::init<const std::string&, const std::string&, const std::string&>(), py::arg("sim"),
-           py::arg("robot"), py::arg("config"))
+      .def(py::init<const std::string&, const std::string&, const std::string&,
+                    const std::string&>(),
+           py::arg("sim"), py::arg("robot"), py::arg("config"), py::arg("policy"))
+      .def("policy_action", &Env::PolicyAction)
       .def("reset", &Env::Reset, py::arg("seed") = py::none(), py::arg("goal") = py::none())
       .def("step", &Env::Step, py::arg("action"))
       .def_property_readonly("observation_size", &Env::observation_size)
@@ -192,6 +302,15 @@ PYBIND11_MODULE(_serl, m) {
       .def("act", &PolicyActor::Act, py::arg("observation"))
       .def_property_readonly("observation_size", &PolicyActor::observation_size)
       .def_property_readonly("provenance", &PolicyActor::provenance);
+  py::class_<PyController>(m, "Controller")
+      .def(py::init<const std::string&, const std::string&, const std::string&>(),
+           py::arg("policy"), py::arg("gains"), py::arg("robot"))
+      .def("reset", &PyController::Reset, py::arg("goal"))
+      .def("update", &PyController::Update, py::arg("time_s"), py::arg("pose"), py::arg("wheels"))
+      .def("activate", &PyController::Activate)
+      .def("deactivate", &PyController::Deactivate)
+      .def_property_readonly("driving", &PyController::driving)
+      .def_property_readonly("stop_reason", &PyController::stop_reason);
   py::class_<Analytic>(m, "AnalyticController")
       .def(py::init<const std::string&, const std::string&>(), py::arg("robot") = "",
            py::arg("gains") = "")

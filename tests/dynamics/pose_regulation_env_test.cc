@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "serl/base/uniform_random.h"
+#include "serl/control/action_codec.h"
 #include "serl/dynamics/env_checker.h"
 #include "serl/dynamics/kinematic_simulator.h"
 #include "serl/dynamics/ode_simulator.h"
@@ -14,6 +15,15 @@
 
 namespace serl {
 namespace {
+
+// The env's decoding and encoding of actions, with its robot, speed gain and measured wheels.
+WheelCommands Decode(const PoseRegulationEnv& env, const Action& a) {
+  return DecodeAction(a, env.kinematics().robot(), env.config().action_speed_gain,
+                      env.sensed_state().wheels);
+}
+Action Encode(const PoseRegulationEnv& env, const WheelCommands& c) {
+  return EncodeAction(c, env.kinematics().robot(), env.config().action_speed_gain);
+}
 
 PoseRegulationEnv KinematicEnv(const EnvConfig& config = {}, const RobotParams& robot = {}) {
   return PoseRegulationEnv(std::make_unique<KinematicSimulator>(robot), robot, config);
@@ -111,7 +121,7 @@ TEST_CASE("Actions decode to steer atan2(sin, cos) and speed times the limit", "
   a[9] = 2.0;  // beyond the bound: clipped to 1
   a[10] = 0.0;
   a[11] = 0.0;  // no direction: keep the current steer
-  const WheelCommands c = env.DecodeAction(a);
+  const WheelCommands c = Decode(env, a);
   CHECK(c[0].steer_rad == Approx(0.3));
   CHECK(c[0].spin_rate_radps == Approx(5.0));
   CHECK(c[1].steer_rad == Approx(0.2));
@@ -124,14 +134,14 @@ TEST_CASE("Actions decode to steer atan2(sin, cos) and speed times the limit", "
   gained.action_speed_gain = 1.6;
   PoseRegulationEnv fast = KinematicEnv(gained, robot);
   fast.Reset(Pose2{1, 0, 0}, 0);
-  const WheelCommands g = fast.DecodeAction(a);
+  const WheelCommands g = Decode(fast, a);
   CHECK(g[0].spin_rate_radps == Approx(1.6 * 5.0));
   CHECK(g[0].steer_rad == Approx(c[0].steer_rad));
   CHECK(g[3].spin_rate_radps == Approx(10.0));  // 1.6 · 2 clipped to the limit
   a[0] = 1.0 / 1.6;
-  CHECK(fast.DecodeAction(a)[0].spin_rate_radps == Approx(10.0));
+  CHECK(Decode(fast, a)[0].spin_rate_radps == Approx(10.0));
   a[0] = -1.0;
-  CHECK(fast.DecodeAction(a)[0].spin_rate_radps == Approx(-10.0));
+  CHECK(Decode(fast, a)[0].spin_rate_radps == Approx(-10.0));
 }
 
 // Eq. (1) by hand: −d_lin − d_ang − Σ_i ‖u_i − V_ref_i‖² − |ω − ω^i|, weights w.
@@ -392,7 +402,7 @@ TEST_CASE("EncodeAction is DecodeAction's inverse, flips and steering offsets in
   PoseRegulationEnv env(std::make_unique<KinematicSimulator>(robot), robot, config);
   env.Reset({1.0, 0.0, 0.0}, 0);
   const WheelCommands commands{{{0.3, 4.0}, {-2.0, -6.0}, {3.0, 9.0}, {0.0, 0.0}}};
-  const WheelCommands decoded = env.DecodeAction(env.EncodeAction(commands));
+  const WheelCommands decoded = Decode(env, Encode(env, commands));
   for (std::size_t i = 0; i < kNumWheels; ++i) {
     CHECK(decoded[i].steer_rad == Approx(commands[i].steer_rad).margin(1e-12));
     CHECK(decoded[i].spin_rate_radps == Approx(commands[i].spin_rate_radps).margin(1e-12));
@@ -699,9 +709,9 @@ TEST_CASE("Rigid wheel commands drive one twist: a rigid command passes, a tug o
   // The commands of one twist, once the wheels point along them, pass unchanged.
   const Twist2 V{0.4, -0.2, 0.6};
   for (int k = 0; k < 10; ++k)
-    env.Step(env.EncodeAction(kinematics.ToWheelCommandsFrom(V, env.sensed_state().wheels)));
+    env.Step(Encode(env, kinematics.ToWheelCommandsFrom(V, env.sensed_state().wheels)));
   const WheelCommands rigid = kinematics.ToWheelCommandsFrom(V, env.sensed_state().wheels);
-  env.Step(env.EncodeAction(rigid));
+  env.Step(Encode(env, rigid));
   for (std::size_t i = 0; i < kNumWheels; ++i) {
     CHECK(env.applied_commands()[i].steer_rad == Approx(rigid[i].steer_rad).margin(1e-9));
     CHECK(env.applied_commands()[i].spin_rate_radps ==

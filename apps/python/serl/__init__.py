@@ -52,12 +52,16 @@ class PoseRegulationEnv(_Base):
     sections decide the environment). ``reset(seed=s)`` seeds the goals and the
     episode (the same seed and actions give the same trajectory); ``options={"goal": (x, y,
     theta)}`` fixes the goal, otherwise it is drawn uniformly (no Difficulty Manager).
+    policy: a policy file instead of a config: the environment it was trained in, as
+    ``serl eval`` sets it up (robot default: the policy's); ``policy_action()`` is then its
+    action for the current observation. ``step``'s info holds ``wheel_commands`` and the
+    ``measurement`` {"time_s", "pose", "wheels"} the controller computed them from.
     """
 
     metadata = {"render_modes": []}
 
-    def __init__(self, sim="ode", robot=None, config=None):
-        self._env = _serl.Env(sim, robot or "", config or "")
+    def __init__(self, sim="ode", robot=None, config=None, policy=None):
+        self._env = _serl.Env(sim, robot or "", config or "", str(policy or ""))
         clip = self._env.observation_clip
         self.observation_space = _Box(-clip, clip, (self._env.observation_size,), np.float32)
         self.action_space = _Box(-1.0, 1.0, (ACTION_SIZE,), np.float32)
@@ -77,10 +81,51 @@ class PoseRegulationEnv(_Base):
             raise ValueError(f"action: expected shape ({ACTION_SIZE},), got {action.shape}")
         return self._env.step(action)
 
+    def policy_action(self):
+        """The action of the policy the environment was made with."""
+        return self._env.policy_action()
+
     @property
     def true_pose(self):
         """The simulated robot's true pose (x, y, theta) (observations use the measured one)."""
         return self._env.true_pose
+
+
+class Controller:
+    """The controller a robot runs (serl::Controller): the whole chain serl evaluates.
+
+    Built from a policy file serl wrote (residual ones included; ``robot`` defaults to the
+    robot file it was trained with) or from a gains file of the analytic law (``gains``).
+    ``reset(goal)`` with goal = (x, y, theta), then each period
+    ``update(time_s, pose, wheels) -> [(steer_rad, spin_radps)] * 4``, pose = (x, y, theta) as
+    the pose sensor reads it, wheels = four (steer_rad, spin_radps) encoder readings (fl, fr,
+    rl, rr). After a stop (``driving`` False) ``stop_reason`` says why: goal_reached,
+    non_finite_reading, not_newer, stale, policy_fault, inactive.
+    """
+
+    def __init__(self, policy=None, robot=None, gains=None):
+        self._controller = _serl.Controller(str(policy or ""), str(gains or ""), str(robot or ""))
+
+    def reset(self, goal):
+        self._controller.reset(tuple(float(v) for v in goal))
+
+    def update(self, time_s, pose, wheels):
+        return self._controller.update(float(time_s), tuple(float(v) for v in pose),
+                                       [tuple(float(v) for v in w) for w in wheels])
+
+    def activate(self):
+        self._controller.activate()
+
+    def deactivate(self):
+        self._controller.deactivate()
+
+    @property
+    def driving(self):
+        return self._controller.driving
+
+    @property
+    def stop_reason(self):
+        return self._controller.stop_reason
 
 
 class Policy:
@@ -112,6 +157,7 @@ class AnalyticController:
 
 __all__ = [
     "AnalyticController",
+    "Controller",
     "ConfigError",
     "Policy",
     "PoseRegulationEnv",

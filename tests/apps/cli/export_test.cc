@@ -140,13 +140,6 @@ TEST_CASE("serl export refuses a policy the environment cannot run, and unknown 
   CHECK(RunExport({"--policy", odd, "--format", "onnx", "--out", out}) == 1);
   CHECK_FALSE(fs::exists(out));
   CHECK(RunExport({"--policy", kShippedPolicy, "--format", "tflite", "--out", out}) == 1);
-  // A residual policy acts on top of the analytic controller, which the export does not hold.
-  Mlp<float> residual_actor({22, 8, kActionSize}, OutputActivation::kTanh);
-  const std::string residual = (dir / "residual.policy").string();
-  WriteFileAtomically(residual, PolicyFileBytes(residual_actor,
-                                                "config:\n  env:\n    observation: paper_steer\n"
-                                                "  residual:\n    enabled: true\n"));
-  CHECK(RunExport({"--policy", residual, "--format", "onnx", "--out", out}) == 1);
   CHECK(RunExport({"--policy", kShippedPolicy, "--out", out}) == 2);  // --format is required
   CHECK_FALSE(fs::exists(out));
 }
@@ -201,8 +194,7 @@ TEST_CASE("serl export --env changes a policy's environment after training, and 
   }
 }
 
-TEST_CASE("an export of a policy trained with rigid wheel commands says what the robot adds",
-          "[apps][export]") {
+TEST_CASE("an exported header holds exactly the stages of its policy's chain", "[apps][export]") {
   const fs::path dir = testing::FreshTempDir("export_rigid");
   Mlp<float> actor({14, 8, kActionSize}, OutputActivation::kTanh);
   const auto header_of = [&](const std::string& name, const std::string& env) {
@@ -218,14 +210,17 @@ TEST_CASE("an export of a policy trained with rigid wheel commands says what the
   const std::string independent = header_of("independent", "");
   const std::string banded =
       header_of("banded", "    steer_deadband_rad: 0.2\n    steer_deadband_cross_speed: 0.1\n");
-  CHECK_THAT(rigid, Catch::Contains("least-squares body twist") &&
-                        Catch::Contains("CompensateMisalignment") && !Catch::Contains("paced"));
-  CHECK_THAT(paced, Catch::Contains("least-squares body twist") &&
-                        Catch::Contains("fastest of the four decoded contact speeds"));
-  CHECK_THAT(independent,
-             !Catch::Contains("least-squares body twist") && !Catch::Contains("steer_deadband"));
-  CHECK_THAT(banded, Catch::Contains("within 0.2 rad of it") &&
-                         Catch::Contains("at most 0.1 * max_wheel_speed"));
+  const std::string residual =
+      header_of("residual", "  residual:\n    enabled: true\n    scale: 0.25\n");
+  CHECK_THAT(rigid, Catch::Contains("// rigid_twist") && !Catch::Contains("fastest_ask"));
+  CHECK_THAT(paced, Catch::Contains("// rigid_twist") && Catch::Contains("fastest_ask"));
+  CHECK_THAT(independent, !Catch::Contains("// rigid_twist") &&
+                              !Catch::Contains("// steer_deadband") &&
+                              !Catch::Contains("// residual_base") && Catch::Contains("// decode"));
+  CHECK_THAT(banded, Catch::Contains("// steer_deadband") &&
+                         Catch::Contains("move <= 0.20000000000000001") &&
+                         Catch::Contains("cross <= 0.10000000000000001"));
+  CHECK_THAT(residual, Catch::Contains("// residual_base") && Catch::Contains("0.25 * action[j]"));
 }
 
 TEST_CASE("the exported C++ header compiles with -Werror and acts and decodes as serl does",
@@ -246,18 +241,8 @@ TEST_CASE("the exported C++ header compiles with -Werror and acts and decodes as
                ObservationNames(ObservationLayout::kPaperSteer, /*previous_action=*/false), x));
   REQUIRE(std::system((driver + " < " + obs + " > " + out).c_str()) == 0);
   const std::vector<std::vector<double>> rows = Rows(out, false);
-  REQUIRE(rows.size() == 1001);
+  REQUIRE(rows.size() == 1000);
   CHECK(MaxDifference(policy.actor, x, rows) <= 1e-5);
-  // The driver's last row decodes a fixed action (policy_header_actions.cc) with the shipped
-  // robot file: r = 0.1 m, v_max = 1 m/s, no steering offsets.
-  const RobotParams robot = LoadRobotFile(std::string(SERL_TEST_DATA_DIR) + "/robots/default.yaml");
-  const std::vector<double>& decoded = rows.back();
-  const double r = robot.wheels[0].radius_m, v = robot.limits.wheel_speed_mps;
-  CHECK(decoded[0] == Approx(M_PI / 2 - robot.wheels[0].steer_offset_rad));
-  CHECK(decoded[1] == Approx(0.5 * v / r));
-  CHECK(decoded[3] == Approx(-v / robot.wheels[1].radius_m));
-  CHECK(decoded[4] == Approx(0.3));    // no direction given: the current steer is kept
-  CHECK(decoded[6] == Approx(-M_PI));  // atan2(0, -1) wrapped to [-π, π)
 }
 
 #ifdef SERL_ONNXRUNTIME_NODE_MODULES

@@ -1,6 +1,6 @@
 // Compiled by tests/apps/cli/export_test.cc against a header from `serl export --format cpp`
 // (-include it): reads observation rows (CSV with a header) on stdin, writes the actions of
-// serl_policy::Act as CSV rows on stdout, then one decoded wheel command as a last row.
+// serl_policy::Act as CSV rows on stdout.
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -20,13 +20,5 @@ int main() {
     for (int k = 0; k < serl_policy::kActionSize; ++k)
       std::printf("%.9g%c", action[k], k + 1 < serl_policy::kActionSize ? ',' : '\n');
   }
-  const float decode[serl_policy::kActionSize] = {0.5f, 1.0f, 0.0f, -1.0f, 0.0f, 1.0f,
-                                                  0.2f, 0.0f, 0.0f, 0.0f,  0.0f, -1.0f};
-  const float current[serl_policy::kNumWheels] = {0.0f, 0.0f, 0.3f, 0.0f};
-  serl_policy::WheelCommand commands[serl_policy::kNumWheels];
-  serl_policy::DecodeAction(decode, current, commands);
-  for (int i = 0; i < serl_policy::kNumWheels; ++i)
-    std::printf("%.9g,%.9g%c", commands[i].steer_rad, commands[i].spin_radps,
-                i + 1 < serl_policy::kNumWheels ? ',' : '\n');
   return 0;
 }

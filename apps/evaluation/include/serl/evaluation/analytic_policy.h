@@ -5,11 +5,11 @@
 
 namespace serl {
 
-// The analytic controller's motor commands in `env`: from the measured pose and wheels, toward
-// the environment's goal.
-WheelCommands AnalyticCommands(const AnalyticController& controller, const PoseRegulationEnv& env);
-
-// The analytic controller as a PolicyFn: the action that makes the environment send them.
+// The analytic controller as a PolicyFn: the action that makes the environment's chain send its
+// commands (AnalyticAction), from the controller's estimate and the measured wheels.
 PolicyFn AnalyticPolicy(const AnalyticController& controller);
+
+// The environment's controller's own policy (its actor or analytic law) as a PolicyFn.
+PolicyFn ControllerPolicy();
 
 }  // namespace serl

@@ -3,7 +3,7 @@
 #include <string>
 
 #include "serl/agents/analytic_controller.h"
-#include "serl/io/config_visitor.h"
+#include "serl/base/config_visitor.h"
 
 namespace serl {
 

@@ -3,7 +3,7 @@
 #include <string>
 
 #include "serl/dynamics/plant_options.h"
-#include "serl/io/config_visitor.h"
+#include "serl/base/config_visitor.h"
 
 namespace serl {
 

@@ -11,12 +11,12 @@
 #include "serl/agents/replay_buffer.h"
 #include "serl/agents/ssrl.h"
 #include "serl/agents/td3.h"
+#include "serl/base/config_visitor.h"
+#include "serl/control/env_config.h"
 #include "serl/curriculum/difficulty_evaluator.h"
 #include "serl/curriculum/episode_classifier.h"
 #include "serl/curriculum/goal_generator.h"
-#include "serl/dynamics/env_config.h"
 #include "serl/dynamics/plant_randomization.h"
-#include "serl/io/config_visitor.h"
 #include "serl/io/sim_kind.h"
 
 namespace serl {
@@ -60,15 +60,6 @@ struct PlantConfig {
   std::string robot;  // under data/, or a path
   PlantOptions options;
   PlantRandomization randomize;  // per training episode; evaluations keep `options`
-};
-
-// Residual RL (docs/control.md "Residual RL"): the agent's action is added, times `scale`, to the
-// analytic controller's (the config's `analytic` gains, the run's robot file).
-struct ResidualConfig {
-  bool enabled{false};
-  double scale{0.3};
-
-  bool Validate(std::string* error) const;
 };
 
 // Goal relabeling (Andrychowicz et al. 2017, HER; docs/algorithms.md "Goal relabeling"): at an

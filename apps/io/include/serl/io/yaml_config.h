@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "serl/io/config_visitor.h"
+#include "serl/base/config_visitor.h"
 #include "serl/io/yaml_reader.h"
 
 namespace serl {

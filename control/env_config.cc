@@ -1,26 +1,20 @@
-#include "serl/dynamics/env_config.h"
+#include "serl/control/env_config.h"
 
 #include "serl/base/enum_names.h"
 #include "serl/base/validate.h"
+#include "serl/control/action_stage.h"
 
 namespace serl {
 
-bool EnvConfig::Validate(std::string* error) const {
+bool ControllerConfig::Validate(std::string* error) const {
   std::string ideal_error;
   if (!ideal.Validate(&ideal_error)) {
     if (error != nullptr) *error = "ideal." + ideal_error;
     return false;
   }
   return CheckInRange(error, "control_dt_s", control_dt_s, 1e-3, 1.0) &&
-         CheckInRange(error, "max_steps", max_steps, 1, 1e6) &&
          CheckPositive(error, "success_distance_m", success_distance_m) &&
          CheckPositive(error, "success_angle_rad", success_angle_rad) &&
-         CheckNonNegative(error, "reward.linear", reward.linear) &&
-         CheckNonNegative(error, "reward.angular", reward.angular) &&
-         CheckNonNegative(error, "reward.wheel_velocity", reward.wheel_velocity) &&
-         CheckNonNegative(error, "reward.yaw_rate", reward.yaw_rate) &&
-         CheckNonNegative(error, "reward.steer_change", reward.steer_change) &&
-         CheckNonNegative(error, "reward.step_cost", reward.step_cost) &&
          CheckInRange(error, "observation_clip", observation_clip, 1.0, 1e3) &&
          CheckPositive(error, "pose_filter_gain", pose_filter_gain) &&
          CheckInRange(error, "pose_filter_gain", pose_filter_gain, 0.0, 1.0) &&
@@ -35,6 +29,58 @@ bool EnvConfig::Validate(std::string* error) const {
          CheckInRange(error, "action_speed_gain", action_speed_gain, 1.0, kMaxActionSpeedGain) &&
          CheckPositive(error, "stop_tolerance_scale", stop_tolerance_scale) &&
          CheckInRange(error, "stop_tolerance_scale", stop_tolerance_scale, 0.0, 1.0);
+}
+
+bool EnvConfig::Validate(std::string* error) const {
+  return ControllerConfig::Validate(error) && CheckInRange(error, "max_steps", max_steps, 1, 1e6) &&
+         CheckNonNegative(error, "reward.linear", reward.linear) &&
+         CheckNonNegative(error, "reward.angular", reward.angular) &&
+         CheckNonNegative(error, "reward.wheel_velocity", reward.wheel_velocity) &&
+         CheckNonNegative(error, "reward.yaw_rate", reward.yaw_rate) &&
+         CheckNonNegative(error, "reward.steer_change", reward.steer_change) &&
+         CheckNonNegative(error, "reward.step_cost", reward.step_cost);
+}
+
+bool ResidualConfig::Validate(std::string* error) const {
+  return CheckInRange(error, "scale", scale, 1e-3, 2.0);
+}
+
+void VisitControllerConfig(ConfigVisitor& v, ControllerConfig* c) {
+  v.Field("control_dt_s", &c->control_dt_s);
+  v.Field("success_distance_m", &c->success_distance_m);
+  v.Field("success_angle_rad", &c->success_angle_rad);
+  EnumField(v, "wheel_reference", &c->wheel_reference, "com, ik");
+  EnumField(v, "observation", &c->observation, "paper, paper_steer");
+  v.Field("observation_clip", &c->observation_clip);
+  v.Field("previous_action", &c->previous_action);
+  EnumField(v, "pose_estimate", &c->pose_estimate, "measured, filtered");
+  v.Field("pose_filter_gain", &c->pose_filter_gain);
+  v.Field("stop_tolerance_scale", &c->stop_tolerance_scale);
+  v.Section("ideal", [&] {
+    v.Field("slow_down_distance_m", &c->ideal.slow_down_distance_m);
+    v.Field("slow_down_angle_rad", &c->ideal.slow_down_angle_rad);
+  });
+  // Each action stage names its own keys (control/stages/).
+  for (const StageDeclaration* stage : StageList())
+    if (stage->visit_keys != nullptr) stage->visit_keys(v, c);
+}
+
+void VisitEnvConfig(ConfigVisitor& v, EnvConfig* c) {
+  VisitControllerConfig(v, c);
+  v.Field("max_steps", &c->max_steps);
+  v.Section("reward", [&] {
+    v.Field("linear", &c->reward.linear);
+    v.Field("angular", &c->reward.angular);
+    v.Field("wheel_velocity", &c->reward.wheel_velocity);
+    v.Field("yaw_rate", &c->reward.yaw_rate);
+    v.Field("steer_change", &c->reward.steer_change);
+    v.Field("step_cost", &c->reward.step_cost);
+  });
+}
+
+void VisitResidualConfig(ConfigVisitor& v, ResidualConfig* c) {
+  v.Field("enabled", &c->enabled);
+  v.Field("scale", &c->scale);
 }
 
 namespace {

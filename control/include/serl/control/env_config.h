@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "serl/base/config_visitor.h"
 #include "serl/kinematics/ideal_reference.h"
 
 namespace serl {
@@ -56,12 +57,13 @@ inline constexpr double kMaxSteerDeadbandCrossSpeed = 0.5;
 // limit.
 inline constexpr double kMaxActionSpeedGain = 2.0;
 
-struct EnvConfig {
+// What the controller on the robot runs with (serl::Controller): its rate, the tolerance it
+// normalizes and stops by, the observation, the pose estimate and the action stages
+// (control/stages/). Every key is in the env: section of a config, as the robot-side half of it.
+struct ControllerConfig {
   double control_dt_s{0.05};        // 20 Hz
-  int max_steps{400};               // 20 s at 20 Hz, then truncated
   double success_distance_m{0.05};  // ε_lin
   double success_angle_rad{0.05};   // ε_ang
-  RewardWeights reward;
   WheelReference wheel_reference{WheelReference::kCom};
   ObservationLayout observation{ObservationLayout::kPaper};
   IdealReferenceConfig ideal;
@@ -112,6 +114,30 @@ struct EnvConfig {
 
   bool Validate(std::string* error) const;
 };
+
+// The environment's config: the controller's, and what only a simulated episode has, its
+// length and eq. (1)'s reward.
+struct EnvConfig : ControllerConfig {
+  int max_steps{400};  // 20 s at 20 Hz, then truncated
+  RewardWeights reward;
+
+  bool Validate(std::string* error) const;
+};
+
+// Residual RL (docs/control.md "Residual RL"): the policy's action is added, times `scale`, to
+// the analytic controller's (the config's `analytic` gains, the robot file it believes).
+struct ResidualConfig {
+  bool enabled{false};
+  double scale{0.3};
+
+  bool Validate(std::string* error) const;
+};
+
+// The keys of the env: section (the controller's, then the episode's and the reward's) and of
+// the residual: section, named once for reading and writing (ConfigVisitor).
+void VisitControllerConfig(ConfigVisitor& v, ControllerConfig* config);
+void VisitEnvConfig(ConfigVisitor& v, EnvConfig* config);
+void VisitResidualConfig(ConfigVisitor& v, ResidualConfig* config);
 
 std::string_view ToString(WheelReference reference);
 std::string_view ToString(ObservationLayout layout);

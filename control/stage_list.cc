@@ -1,0 +1,24 @@
+#include <vector>
+
+#include "stages/stages.h"
+
+namespace serl {
+
+const std::vector<const StageDeclaration*>& StageList() {
+  // The chain's order: a new stage is its file in control/stages/ and one line here.
+  static const std::vector<const StageDeclaration*> list = {
+      &kSteerAverageStage, &kSteerFilterStage, &kResidualBaseStage,
+      &kDecodeStage,       &kRigidTwistStage,  &kSteerDeadbandStage,
+  };
+  return list;
+}
+
+std::vector<std::unique_ptr<ActionStage>> MakeStages(const StageSetup& setup) {
+  std::vector<std::unique_ptr<ActionStage>> stages;
+  for (const StageDeclaration* declaration : StageList())
+    if (std::unique_ptr<ActionStage> stage = declaration->make(setup))
+      stages.push_back(std::move(stage));
+  return stages;
+}
+
+}  // namespace serl

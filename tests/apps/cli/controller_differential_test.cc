@@ -1,0 +1,164 @@
+// The controller a robot runs is the controller serl compare evaluated: serl compare's episodes
+// (the environment's chain), the installed serl::Controller loaded from the same files, and the
+// exported header's serl_policy::Controller, fed the same measurements, step by step.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "serl/evaluation/analytic_policy.h"
+#include "serl/evaluation/comparison.h"
+#include "serl/evaluation/environment_factory.h"
+#include "serl/io/atomic_file.h"
+#include "serl/io/controller_file.h"
+#include "serl/io/gains_file.h"
+#include "serl/io/goal_file.h"
+#include "serl/io/policy_export.h"
+#include "serl/io/robot_file.h"
+#include "support/temp_paths.h"
+
+namespace serl {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kData = SERL_TEST_DATA_DIR;
+constexpr int kGoals = 20;
+
+struct Step {
+  Measurement measurement;
+  WheelCommands commands;
+};
+struct Episode {
+  Pose2 goal;
+  std::vector<Step> steps;
+};
+
+// serl compare's episodes of one cell: the first kGoals goals of test200, episode seed k.
+std::vector<Episode> CompareEpisodes(const TrainConfig& trained, ControlPolicy policy,
+                                     Scenario scenario) {
+  TrainConfig config = trained;
+  config.plant = {"", ScenarioPlant(scenario), PlantRandomization{}};
+  const RobotParams robot = LoadRobotFile(kData + "/robots/default.yaml");
+  PoseRegulationEnv env = MakeEnvironment(config, robot, SimKind::kOde, std::move(policy));
+  const std::vector<Pose2> goals = LoadGoalFile(kData + "/goals/test200.csv");
+  std::vector<Episode> episodes;
+  for (int g = 0; g < kGoals; ++g) {
+    Episode episode{goals[static_cast<std::size_t>(g)], {}};
+    RunEpisode(env, episode.goal, static_cast<std::uint64_t>(g), ControllerPolicy(),
+               config.Classifier(), nullptr, [&](const PoseRegulationEnv& e) {
+                 episode.steps.push_back({e.commanded_from(), e.applied_commands()});
+               });
+    episodes.push_back(std::move(episode));
+  }
+  return episodes;
+}
+
+void CheckReplaysBitForBit(Controller& controller, const std::vector<Episode>& episodes) {
+  controller.Activate();
+  REQUIRE(controller.active());
+  for (const Episode& episode : episodes) {
+    controller.Reset(episode.goal);
+    for (const Step& step : episode.steps) {
+      WheelCommands commands;
+      REQUIRE(controller.Update(step.measurement, &commands));
+      for (std::size_t i = 0; i < kNumWheels; ++i) {
+        REQUIRE(commands[i].steer_rad == step.commands[i].steer_rad);
+        REQUIRE(commands[i].spin_rate_radps == step.commands[i].spin_rate_radps);
+      }
+    }
+  }
+}
+
+// The header's commands for the episodes' measurements, through the compiled driver.
+void CheckHeaderAgrees(const std::string& policy_path, const std::vector<Episode>& episodes,
+                       const fs::path& dir, double tolerance) {
+  const std::string header = (dir / "policy.h").string(), driver = (dir / "driver").string();
+  const Policy policy = ParsePolicyFile(ReadFile(policy_path), policy_path);
+  const TrainConfig config = PolicyTrainConfig(policy, policy_path);
+  const std::string robot_path = kData + "/robots/default.yaml";
+  WriteFileAtomically(
+      header, CppHeaderText(DescribePolicy(policy, policy_path, config, LoadRobotFile(robot_path),
+                                           ReadFile(robot_path))));
+  const std::string compile =
+      std::string(SERL_CXX_COMPILER) + " -std=c++17 -O1 -Wall -Wextra -Werror -include " + header +
+      " " + SERL_TEST_SOURCE_DIR + "/apps/cli/policy_header_controller.cc -o " + driver;
+  REQUIRE(std::system(compile.c_str()) == 0);
+  std::ostringstream stream;
+  stream.precision(17);
+  for (const Episode& e : episodes) {
+    stream << "R " << e.goal.x_m << " " << e.goal.y_m << " " << e.goal.theta_rad << "\n";
+    for (const Step& s : e.steps) {
+      const Measurement& m = s.measurement;
+      stream << "M " << m.time_s << " " << m.pose.x_m << " " << m.pose.y_m << " "
+             << m.pose.theta_rad;
+      for (const WheelState& w : m.wheels) stream << " " << w.steer_rad;
+      for (const WheelState& w : m.wheels) stream << " " << w.spin_rate_radps;
+      stream << "\n";
+    }
+  }
+  const std::string in = (dir / "measurements.txt").string(), out = (dir / "commands.csv").string();
+  WriteFileAtomically(in, stream.str());
+  REQUIRE(std::system((driver + " < " + in + " > " + out).c_str()) == 0);
+  std::ifstream rows(out);
+  double worst = 0.0;
+  for (const Episode& e : episodes) {
+    for (const Step& s : e.steps) {
+      std::string line;
+      REQUIRE(std::getline(rows, line));
+      std::istringstream cells(line);
+      std::string cell;
+      std::getline(cells, cell, ',');
+      REQUIRE(cell == "1");
+      for (const WheelCommand& c : s.commands) {
+        for (const double expected : {c.steer_rad, c.spin_rate_radps}) {
+          std::getline(cells, cell, ',');
+          worst = std::max(
+              worst, std::abs(std::stod(cell) - expected) / std::max(1.0, std::abs(expected)));
+        }
+      }
+    }
+  }
+  CHECK(worst <= tolerance);
+}
+
+}  // namespace
+
+TEST_CASE("every shipped policy's controller, installed and exported, drives as serl compare did") {
+  const fs::path dir = testing::FreshTempDir("controller_differential");
+  for (const std::string name : {"ours", "ours_deploy", "residual_deploy"}) {
+    const std::string path = kData + "/policies/" + name + ".policy";
+    const Policy policy = ParsePolicyFile(ReadFile(path), path);
+    const TrainConfig config = PolicyTrainConfig(policy, path);
+    for (const Scenario scenario :
+         {Scenario::kNominal, Scenario::kMismatch, Scenario::kWheelFault, Scenario::kNoise}) {
+      INFO(name << " " << ToString(scenario));
+      const std::vector<Episode> episodes =
+          CompareEpisodes(config, ConfigPolicy(config, policy.actor), scenario);
+      Controller installed = LoadPolicyController(path, kData + "/robots/default.yaml");
+      CheckReplaysBitForBit(installed, episodes);
+      // Relative to max(1, |command|). The header's network sums in double, Eigen's in float
+      // (FMA, its own order): the paper-sized `ours` actor (400-300, unsmoothed independent
+      // wheels) amplifies that to 3e-5 at worst (measured); the deploy policies stay within 1e-5.
+      CheckHeaderAgrees(path, episodes, dir, name == "ours" ? 1e-4 : 1e-5);
+    }
+  }
+}
+
+TEST_CASE("the analytic controller from its gains file drives as serl compare did") {
+  const std::string gains = kData + "/controllers/analytic.yaml";
+  ControlPolicy policy;
+  policy.analytic = LoadGainsFile(gains);
+  for (const Scenario scenario :
+       {Scenario::kNominal, Scenario::kMismatch, Scenario::kWheelFault, Scenario::kNoise}) {
+    INFO(ToString(scenario));
+    Controller installed = LoadAnalyticController(gains, kData + "/robots/default.yaml");
+    CheckReplaysBitForBit(installed, CompareEpisodes(TrainConfig{}, policy, scenario));
+  }
+}
+
+}  // namespace serl
