@@ -34,6 +34,7 @@ class AnalyticController {
   WheelCommands Command(const Pose2& X_WR, const Pose2& X_WG, const WheelStates& measured) const;
 
   const AnalyticGains& gains() const { return gains_; }
+  const RobotParams& robot() const { return kinematics_.robot(); }
 
  private:
   SwerveKinematics kinematics_;
