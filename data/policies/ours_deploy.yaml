@@ -18,7 +18,7 @@ after_training: "serl export --policy runs/ours_deploy_s1/best.model --format po
 source_revision: a28d68a
 model: models/ep000069_level1.policy
 test200_success: 0.99       # serl eval --policy data/policies/ours_deploy.policy (ODE, goals/test200.csv)
-compare_test200: "99.0 / 99.5 / 97.0 / 99.5% nominal / mismatch / wheel-fault / noise, median 3.45 s, 17.8 steering reversals per episode (56.7 before the deadbands)"
+compare_test200: "99.0 / 99.0 / 97.0 / 100% nominal / mismatch / wheel-fault / noise, median 3.50 s, 18.4 steering reversals per episode, with the encoders' yaw rate in the observation (serl::Controller); 99.0 / 99.5 / 97.0 / 99.5%, 3.45 s, 17.8 on the chassis yaw rate it was trained on (docs/results.md)"
 seeds_compare_test200_median_s: [3.45, 3.70, 3.70]   # seeds 1, 2, 3 (best model of each, with ours_deploy_env.yaml)
 seeds_compare_test200_reversals: [17.8, 19.3, 32.7]   # the same runs
 seeds_test200_success: [1.0, 1.0, 1.0]   # seeds 1, 2, 3 (the test protocol's, best model of each)
