@@ -18,9 +18,6 @@ constexpr EnumNames<StopReason, 7> kStopReasonNames{{{StopReason::kNone, "none"}
                                                      {StopReason::kStale, "stale"},
                                                      {StopReason::kPolicyFault, "policy_fault"}}};
 
-// The default timeout in control periods: a few lost measurements, not a stalled sensor.
-constexpr double kTimeoutPeriods = 5.0;
-
 bool Finite(const Measurement& m) {
   double sum = m.time_s + m.pose.x_m + m.pose.y_m + m.pose.theta_rad;
   for (const WheelState& w : m.wheels) sum += w.steer_rad + w.spin_rate_radps;

@@ -1,8 +1,15 @@
+#include <cstdio>
 #include <vector>
 
 #include "stages/stages.h"
 
 namespace serl {
+
+std::string CppDouble(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
+}
 
 const std::vector<const StageDeclaration*>& StageList() {
   // The chain's order: a new stage is its file in control/stages/ and one line here.

@@ -33,15 +33,18 @@ PolicyControllerSpec ReadPolicyControllerSpec(const Policy& policy, const std::s
 }
 
 Controller LoadPolicyController(const std::string& policy_path, const std::string& robot_path) {
-  Policy policy = ParsePolicyFile(ReadFile(policy_path), policy_path);
-  const PolicyControllerSpec spec = ReadPolicyControllerSpec(policy, policy_path);
-  const RobotParams robot = LoadRobotFile(robot_path);
+  return PolicyController(ParsePolicyFile(ReadFile(policy_path), policy_path), policy_path,
+                          LoadRobotFile(robot_path));
+}
+
+Controller PolicyController(Policy policy, const std::string& name, const RobotParams& robot) {
+  const PolicyControllerSpec spec = ReadPolicyControllerSpec(policy, name);
   ControlPolicy control;
   control.actor = std::move(policy.actor);
   if (spec.residual.enabled) control.analytic = spec.analytic;
   control.residual = spec.residual.enabled;
   control.residual_scale = spec.residual.scale;
-  return Configured(Controller(robot, spec.env, std::move(control)), policy_path);
+  return Configured(Controller(robot, spec.env, std::move(control)), name);
 }
 
 Controller LoadAnalyticController(const std::string& gains_path, const std::string& robot_path) {

@@ -47,12 +47,6 @@ std::string CommentSafe(const std::string& line) {
   return out;
 }
 
-std::string DoubleLiteral(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", v);
-  return text;
-}
-
 // Protocol Buffers' wire format, as much of it as an ONNX model needs: varints and
 // length-delimited fields (https://protobuf.dev/programming-guides/encoding/).
 class ProtoWriter {
@@ -147,6 +141,7 @@ void ControllerHeaderText(const PolicyExport& policy, std::ostringstream* out) {
   const ControllerConfig& c = policy.controller;
   const RobotParams& robot = policy.robot;
   std::string members, reset, apply;
+  bool recorded = false;
   for (const auto& stage : StagesOf(policy)) {
     const std::optional<StageCpp> cpp = stage->Cpp();
     if (!cpp)
@@ -154,18 +149,19 @@ void ControllerHeaderText(const PolicyExport& policy, std::ostringstream* out) {
                         std::string(stage->declaration().name) +
                         "' has no C++ form for the exported header; export it as onnx or run "
                         "the policy file in serl::Controller");
-    if (stage->shapes_policy_action() == false &&
-        apply.find("previous_action_") == std::string::npos)
+    if (!recorded && !stage->shapes_policy_action()) {  // as Controller::Command records it
       apply +=
           "    for (int j = 0; j < 12; ++j) previous_action_[j] = detail::Clamp(action[j], -1.0, "
           "1.0);\n";
+      recorded = true;
+    }
     members += cpp->members;
     reset += cpp->reset;
     apply += cpp->apply;
   }
   const auto list = [](auto value) {
     std::string text;
-    for (std::size_t i = 0; i < kNumWheels; ++i) text += (i ? ", " : "") + DoubleLiteral(value(i));
+    for (std::size_t i = 0; i < kNumWheels; ++i) text += (i ? ", " : "") + CppDouble(value(i));
     return text;
   };
   std::ostringstream& h = *out;
@@ -186,11 +182,10 @@ void ControllerHeaderText(const PolicyExport& policy, std::ostringstream* out) {
     << list([&](std::size_t i) { return robot.wheels[i].radius_m; }) << "};\n"
     << "constexpr double kSteerOffset[4] = {"
     << list([&](std::size_t i) { return robot.wheels[i].steer_offset_rad; }) << "};\n"
-    << "constexpr double kMaxWheelSpeed = " << DoubleLiteral(robot.limits.wheel_speed_mps) << ";\n"
-    << "constexpr double kMaxYawRate = " << DoubleLiteral(MaxYawRate(robot)) << ";\n"
-    << "constexpr double kSlowDownDistance = " << DoubleLiteral(c.ideal.slow_down_distance_m)
-    << ";\n"
-    << "constexpr double kSlowDownAngle = " << DoubleLiteral(c.ideal.slow_down_angle_rad) << ";\n"
+    << "constexpr double kMaxWheelSpeed = " << CppDouble(robot.limits.wheel_speed_mps) << ";\n"
+    << "constexpr double kMaxYawRate = " << CppDouble(MaxYawRate(robot)) << ";\n"
+    << "constexpr double kSlowDownDistance = " << CppDouble(c.ideal.slow_down_distance_m) << ";\n"
+    << "constexpr double kSlowDownAngle = " << CppDouble(c.ideal.slow_down_angle_rad) << ";\n"
     << kHeaderPrelude << "}  // namespace detail\n\n";
   const bool filtered = c.pose_estimate == PoseEstimate::kFiltered;
   const bool steer_layout = c.observation == ObservationLayout::kPaperSteer;
@@ -207,30 +202,28 @@ void ControllerHeaderText(const PolicyExport& policy, std::ostringstream* out) {
     << "    for (int i = 0; i < 4; ++i) sum += m.steer_rad[i] + m.spin_radps[i];\n"
     << "    if (!std::isfinite(sum)) return Stop(commands);\n"
     << "    if (started_ && !(m.time_s > last_time_s_)) return Stop(commands);\n"
-    << "    if (started_ && m.time_s - last_time_s_ > " << DoubleLiteral(5.0 * c.control_dt_s)
-    << ") {\n"
+    << "    if (started_ && m.time_s - last_time_s_ > "
+    << CppDouble(kTimeoutPeriods * c.control_dt_s) << ") {\n"
     << "      const detail::Pose start = start_;\n      started_ = false;\n      Sense(m);\n"
     << "      start_ = start;\n      return Stop(commands);\n    }\n"
     << "    Sense(m);\n"
     << "    if (std::hypot(goal_.x - estimate_.x, goal_.y - estimate_.y) < "
-    << DoubleLiteral(c.stop_tolerance_scale * c.success_distance_m) << " &&\n"
+    << CppDouble(c.stop_tolerance_scale * c.success_distance_m) << " &&\n"
     << "        std::fabs(detail::Wrap(goal_.theta - estimate_.theta)) < "
-    << DoubleLiteral(c.stop_tolerance_scale * c.success_angle_rad) << ")\n"
+    << CppDouble(c.stop_tolerance_scale * c.success_angle_rad) << ")\n"
     << "      return Stop(commands);\n"
-    << "    double action[12];\n";
-  {
-    h << "    float input[kObservationSize], output[kActionSize];\n"
-      << "    for (int k = 0; k < kObservationSize; ++k) input[k] = "
-         "static_cast<float>(observation_[k]);\n"
-      << "    Act(input, output);\n"
-      << "    bool finite = true;\n"
-      << "    for (int k = 0; k < kObservationSize; ++k) finite = finite && "
-         "std::isfinite(input[k]);\n"
-      << "    for (int j = 0; j < 12; ++j) {\n"
-      << "      action[j] = static_cast<double>(output[j]);\n"
-      << "      finite = finite && std::isfinite(output[j]);\n    }\n"
-      << "    if (!finite) return Stop(commands);\n";
-  }
+    << "    double action[12];\n"
+    << "    float input[kObservationSize], output[kActionSize];\n"
+    << "    for (int k = 0; k < kObservationSize; ++k) input[k] = "
+       "static_cast<float>(observation_[k]);\n"
+    << "    Act(input, output);\n"
+    << "    bool finite = true;\n"
+    << "    for (int k = 0; k < kObservationSize; ++k) finite = finite && "
+       "std::isfinite(input[k]);\n"
+    << "    for (int j = 0; j < 12; ++j) {\n"
+    << "      action[j] = static_cast<double>(output[j]);\n"
+    << "      finite = finite && std::isfinite(output[j]);\n    }\n"
+    << "    if (!finite) return Stop(commands);\n";
   h << apply << "    for (int i = 0; i < 4; ++i) held_steer_[i] = commands[i].steer_rad;\n"
     << "    return true;\n  }\n\n private:\n"
     << "  bool Stop(WheelCommand commands[4]) const {\n"
@@ -252,8 +245,8 @@ void ControllerHeaderText(const PolicyExport& policy, std::ostringstream* out) {
       << "                               0.5 * (last_twist_.omega + twist.omega)};\n"
       << "      last_twist_ = twist;\n"
       << "      const detail::Pose p = detail::Integrate(estimate_, mean, "
-      << DoubleLiteral(c.control_dt_s) << ");\n"
-      << "      const double g = " << DoubleLiteral(c.pose_filter_gain) << ";\n"
+      << CppDouble(c.control_dt_s) << ");\n"
+      << "      const double g = " << CppDouble(c.pose_filter_gain) << ";\n"
       << "      estimate_ = {p.x + g * (measured.x - p.x), p.y + g * (measured.y - p.y),\n"
       << "                   p.theta + g * detail::Wrap(measured.theta - p.theta)};\n";
   } else {
@@ -267,8 +260,8 @@ void ControllerHeaderText(const PolicyExport& policy, std::ostringstream* out) {
     << "    const double a0 = std::fabs(detail::Wrap(goal_.theta - start_.theta));\n"
     << "    double* o = observation_;\n"
     << "    o[0] = std::hypot(goal_.x - estimate_.x, goal_.y - estimate_.y) / detail::Max(d0, "
-    << DoubleLiteral(c.success_distance_m) << ");\n"
-    << "    o[1] = e.theta / detail::Max(a0, " << DoubleLiteral(c.success_angle_rad) << ");\n"
+    << CppDouble(c.success_distance_m) << ");\n"
+    << "    o[1] = e.theta / detail::Max(a0, " << CppDouble(c.success_angle_rad) << ");\n"
     << "    o[2] = ideal.vx / detail::kMaxWheelSpeed;\n    o[3] = ideal.vy / "
        "detail::kMaxWheelSpeed;\n"
     << "    for (int i = 0; i < 4; ++i) {\n      double ux, uy, rx = ideal.vx, ry = ideal.vy;\n"
@@ -284,8 +277,8 @@ void ControllerHeaderText(const PolicyExport& policy, std::ostringstream* out) {
   if (c.previous_action)
     h << "    for (int j = 0; j < 12; ++j) o[kObservationSize - 12 + j] = previous_action_[j];\n";
   h << "    for (int k = 0; k < kObservationSize; ++k)\n"
-    << "      o[k] = detail::Clamp(o[k], -" << DoubleLiteral(c.observation_clip) << ", "
-    << DoubleLiteral(c.observation_clip) << ");\n  }\n\n"
+    << "      o[k] = detail::Clamp(o[k], -" << CppDouble(c.observation_clip) << ", "
+    << CppDouble(c.observation_clip) << ");\n  }\n\n"
     << members
     << "  detail::Pose goal_{0.0, 0.0, 0.0}, start_{0.0, 0.0, 0.0}, estimate_{0.0, 0.0, 0.0};\n"
     << "  detail::Twist last_twist_{0.0, 0.0, 0.0};\n"
@@ -299,23 +292,23 @@ void ControllerHeaderText(const PolicyExport& policy, std::ostringstream* out) {
 std::string ControllerChainJson(const PolicyExport& policy) {
   const ControllerConfig& c = policy.controller;
   std::ostringstream j;
-  j << "{\"control_dt_s\": " << DoubleLiteral(c.control_dt_s) << ", \"pose_estimate\": \""
+  j << "{\"control_dt_s\": " << CppDouble(c.control_dt_s) << ", \"pose_estimate\": \""
     << ToString(c.pose_estimate) << "\""
-    << ", \"pose_filter_gain\": " << DoubleLiteral(c.pose_filter_gain) << ", \"observation\": \""
+    << ", \"pose_filter_gain\": " << CppDouble(c.pose_filter_gain) << ", \"observation\": \""
     << ToString(c.observation) << "\""
     << ", \"wheel_reference\": \"" << ToString(c.wheel_reference) << "\""
     << ", \"previous_action\": " << (c.previous_action ? "true" : "false")
-    << ", \"observation_clip\": " << DoubleLiteral(c.observation_clip)
-    << ", \"slow_down_distance_m\": " << DoubleLiteral(c.ideal.slow_down_distance_m)
-    << ", \"slow_down_angle_rad\": " << DoubleLiteral(c.ideal.slow_down_angle_rad)
-    << ", \"stop_distance_m\": " << DoubleLiteral(c.stop_tolerance_scale * c.success_distance_m)
-    << ", \"stop_angle_rad\": " << DoubleLiteral(c.stop_tolerance_scale * c.success_angle_rad)
+    << ", \"observation_clip\": " << CppDouble(c.observation_clip)
+    << ", \"slow_down_distance_m\": " << CppDouble(c.ideal.slow_down_distance_m)
+    << ", \"slow_down_angle_rad\": " << CppDouble(c.ideal.slow_down_angle_rad)
+    << ", \"stop_distance_m\": " << CppDouble(c.stop_tolerance_scale * c.success_distance_m)
+    << ", \"stop_angle_rad\": " << CppDouble(c.stop_tolerance_scale * c.success_angle_rad)
     << ", \"stages\": [";
   bool first = true;
   for (const auto& stage : StagesOf(policy)) {
     j << (first ? "" : ", ") << "{\"name\": \"" << stage->declaration().name << "\"";
     for (const StageParameter& p : stage->Parameters())
-      j << ", \"" << p.key << "\": " << DoubleLiteral(p.value);
+      j << ", \"" << p.key << "\": " << CppDouble(p.value);
     j << "}";
     first = false;
   }

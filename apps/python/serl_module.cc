@@ -265,12 +265,10 @@ class PyController {
     if (!policy.empty() && !gains.empty())
       throw ConfigError("Controller: give a policy or gains, not both");
     if (!policy.empty()) {
-      std::string robot_path = robot;
-      if (robot_path.empty()) {
-        const Policy p = ParsePolicyFile(ReadFile(policy), policy);
-        robot_path = ResolveDataPath(ReadPolicyControllerSpec(p, policy).robot);
-      }
-      return LoadPolicyController(policy, robot_path);
+      Policy p = ParsePolicyFile(ReadFile(policy), policy);
+      const RobotParams believed = LoadRobotFile(
+          robot.empty() ? ResolveDataPath(ReadPolicyControllerSpec(p, policy).robot) : robot);
+      return PolicyController(std::move(p), policy, believed);
     }
     return LoadAnalyticController(gains.empty() ? DataPath("controllers/analytic.yaml") : gains,
                                   robot.empty() ? DataPath("robots/default.yaml") : robot);

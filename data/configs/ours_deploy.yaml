@@ -1,6 +1,6 @@
 # ours_plus (TD3 + Difficulty Manager + Episodic Noise, goal relabeling, 4 updates per step,
-# the 0.25 m reference, rigid wheel commands, the paper's observation; learning rates 3e-4, as
-# ours_plus had when this preset was measured, not its 1e-3 of now) with
+# the 0.25 m reference, rigid wheel commands, the paper's observation; learning rates 3e-4
+# rather than ours_plus's 1e-3) with
 # what a robot needs on top of the paper (docs/control.md "Deploy presets"): the policy sees the
 # pose filter's estimate (wheel odometry fused with the pose sensor, eq. K8) instead of the raw
 # sensor, and its own previous action; it stops at 0.6 of the tolerance on that estimate; it
@@ -14,7 +14,7 @@
 # output reaches the wheel-speed limit at 0.8 (docs/control.md "Time"). Eq. (1) prices the
 # commanded steering's change at 0.1 per radian (env.reward.steer_change), and its ideal
 # reference slows down over 0.1 m and 0.2 rad, as residual_deploy's (docs/results.md
-# "Controllers to deploy": the first preset whose best seed meets every target of issue 18).
+# "Controllers to deploy" has its seeds against the deploy targets).
 preset: ours_deploy
 description: "ours_plus on the filtered pose with the previous action, stopping at 0.6 of the tolerance, randomized robot, steering averaged and priced, CAPS, paced rigid wheels with a speed gain"
 episodes: 400

@@ -6,12 +6,8 @@
 # driven as their least-squares twist, so that they cannot lock the robot by pushing against
 # each other (docs/paper.md "Action"). With rigid wheels the paper's own 14-value observation
 # learns best, so this preset uses it, not the default paper_steer (docs/results.md "Rigid wheel
-# commands"). data/sweeps/sample_efficiency.yaml leaves each piece out in turn.
-# Measured on ODE, seeds 1-5, 200 episodes (AMD EPYC family 26, AVX-512): first passed
-# evaluation at episode 43, 48, 43, 61, 49 (median 48), best test200 100% on every seed.
-# Until 22 December 2026 ours_plus was ours + relabeling + 4 updates alone (the 0.5 m reference,
-# Table I's rates, independent wheels, paper_steer; 52.6 +- 10.5% in 200 episodes) and this
-# preset was called ours_plus_fast.
+# commands"). data/sweeps/sample_efficiency.yaml leaves each piece out in turn; docs/results.md
+# "The sample-efficiency sweep" has what it measured.
 preset: ours_plus
 description: "ours + goal relabeling + 4 updates per step, the 0.25 m reference, learning rates 1e-3, rigid wheel commands, the paper's observation"
 episodes: 200

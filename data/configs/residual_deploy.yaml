@@ -1,5 +1,4 @@
-# residual with what a robot needs on top of the paper (issue 18; docs/control.md "Deploy
-# presets"): every controller in it — the analytic base and the learned residual — sees the
+# residual with what a robot needs on top of the paper (docs/control.md "Deploy presets"): every controller in it — the analytic base and the learned residual — sees the
 # pose filter's estimate (wheel odometry fused with the pose sensor, eq. K8) instead of the raw
 # sensor, and stops at 0.6 of the tolerance on that estimate, so that a few mm of estimate error
 # still leave the true pose inside the tolerance. The ideal reference slows down over 0.1 m and

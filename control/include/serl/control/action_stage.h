@@ -50,6 +50,10 @@ struct StageParameter {
   double value;
 };
 
+// A double as a C++ literal that reads back to the same bits (17 significant digits): the
+// constants of the exported header.
+std::string CppDouble(double value);
+
 // The C++17 a stage adds to the exported header's serl_policy::Controller (docs/export.md):
 // member declarations, their reset, and the statements of its step. The statements see
 // `action` (double[12]), `commands` (WheelCommand[4]), `m` (the Measurement), `estimate_`,

@@ -16,6 +16,9 @@
 
 namespace serl {
 
+// The default timeout in control periods: a few lost measurements, not a stalled sensor.
+inline constexpr double kTimeoutPeriods = 5.0;
+
 // Why the controller commanded a stop (spin 0, steering held) instead of driving.
 enum class StopReason {
   kNone,         // it drove

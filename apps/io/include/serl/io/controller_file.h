@@ -25,6 +25,8 @@ PolicyControllerSpec ReadPolicyControllerSpec(const Policy& policy, const std::s
 // file for the analytic law (the env: keys' defaults). ConfigError naming the file when one does
 // not read or the actor does not fit its config.
 Controller LoadPolicyController(const std::string& policy_path, const std::string& robot_path);
+// The same from a policy file already read (`name`: its path, for messages).
+Controller PolicyController(Policy policy, const std::string& name, const RobotParams& robot);
 Controller LoadAnalyticController(const std::string& gains_path, const std::string& robot_path);
 
 }  // namespace serl
