@@ -1,5 +1,7 @@
 #include "serl/control/env_config.h"
 
+#include <algorithm>
+
 #include "serl/base/enum_names.h"
 #include "serl/base/validate.h"
 #include "serl/control/action_stage.h"
@@ -16,8 +18,7 @@ bool ControllerConfig::Validate(std::string* error) const {
          CheckPositive(error, "success_distance_m", success_distance_m) &&
          CheckPositive(error, "success_angle_rad", success_angle_rad) &&
          CheckInRange(error, "observation_clip", observation_clip, 1.0, 1e3) &&
-         CheckPositive(error, "pose_filter_gain", pose_filter_gain) &&
-         CheckInRange(error, "pose_filter_gain", pose_filter_gain, 0.0, 1.0) &&
+         CheckInRange(error, "pose_filter_gain", pose_filter_gain, kMinPoseFilterGain, 1.0) &&
          CheckPositive(error, "steer_filter_gain", steer_filter_gain) &&
          CheckInRange(error, "steer_filter_gain", steer_filter_gain, 0.0, 1.0) &&
          CheckInRange(error, "steer_average_steps", steer_average_steps, 1,
@@ -27,8 +28,8 @@ bool ControllerConfig::Validate(std::string* error) const {
          CheckInRange(error, "steer_deadband_cross_speed", steer_deadband_cross_speed, 0.0,
                       kMaxSteerDeadbandCrossSpeed) &&
          CheckInRange(error, "action_speed_gain", action_speed_gain, 1.0, kMaxActionSpeedGain) &&
-         CheckPositive(error, "stop_tolerance_scale", stop_tolerance_scale) &&
-         CheckInRange(error, "stop_tolerance_scale", stop_tolerance_scale, 0.0, 1.0);
+         CheckInRange(error, "stop_tolerance_scale", stop_tolerance_scale, kMinStopToleranceScale,
+                      1.0);
 }
 
 bool EnvConfig::Validate(std::string* error) const {
@@ -76,6 +77,20 @@ void VisitEnvConfig(ConfigVisitor& v, EnvConfig* c) {
     v.Field("steer_change", &c->reward.steer_change);
     v.Field("step_cost", &c->reward.step_cost);
   });
+}
+
+bool TunableAfterTraining(std::string_view key) {
+  // The stop, the estimate and the episode's length surround the policy; none of them changes
+  // what an observation value or an action value means.
+  for (const std::string_view tunable :
+       {"stop_tolerance_scale", "pose_estimate", "pose_filter_gain", "max_steps"})
+    if (key == tunable) return true;
+  KeyNames names;
+  ControllerConfig config;
+  for (const StageDeclaration* stage : StageList())
+    if (stage->tunable_after_training && stage->visit_keys != nullptr)
+      stage->visit_keys(names, &config);
+  return std::find(names.keys.begin(), names.keys.end(), key) != names.keys.end();
 }
 
 void VisitResidualConfig(ConfigVisitor& v, ResidualConfig* c) {

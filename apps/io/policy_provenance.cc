@@ -31,6 +31,17 @@ std::vector<std::pair<std::string, std::string>> KeyedLines(const std::string& t
   return out;
 }
 
+// The keyed lines of `after`'s config text that differ from `before`'s (sections left out).
+std::vector<std::pair<std::string, std::string>> ChangedLines(const TrainConfig& before,
+                                                              const TrainConfig& after) {
+  std::map<std::string, std::string> old_lines;
+  for (auto& [key, line] : KeyedLines(TrainConfigText(before))) old_lines[key] = std::move(line);
+  std::vector<std::pair<std::string, std::string>> changed;
+  for (auto& [key, line] : KeyedLines(TrainConfigText(after)))
+    if (line.back() != ':' && old_lines[key] != line) changed.emplace_back(key, std::move(line));
+  return changed;
+}
+
 }  // namespace
 
 std::string PolicyProvenanceText(const ProvenanceFacts& facts, const TrainConfig& config) {
@@ -76,17 +87,22 @@ void ApplyEnvAfterTraining(const std::string& file, TrainConfig* config) {
     reader.Fail("env.success_distance_m", kScoring);
   if (config->env.success_angle_rad != before.success_angle_rad)
     reader.Fail("env.success_angle_rad", kScoring);
+  TrainConfig trained = *config;
+  trained.env = before;
+  constexpr std::string_view kEnv = "env.";
+  for (const auto& [key, line] : ChangedLines(trained, *config)) {
+    if (!TunableAfterTraining(std::string_view(key).substr(kEnv.size())))
+      reader.Fail(key,
+                  "changes what the actor was trained to read or what its action means; after "
+                  "training only the stop tolerance, the pose estimate, the episode's length and "
+                  "the steering smoothing (average, filter, deadbands) may change");
+  }
 }
 
 std::string ChangedKeys(const TrainConfig& before, const TrainConfig& after) {
-  std::map<std::string, std::string> old_lines;
-  for (auto& [key, line] : KeyedLines(TrainConfigText(before))) old_lines[key] = std::move(line);
   std::string changed;
-  for (const auto& [key, line] : KeyedLines(TrainConfigText(after))) {
-    const bool is_section = line.back() == ':';
-    if (!is_section && old_lines[key] != line)
-      changed += (changed.empty() ? "" : "; ") + key + line.substr(line.find(':'));
-  }
+  for (const auto& [key, line] : ChangedLines(before, after))
+    changed += (changed.empty() ? "" : "; ") + key + line.substr(line.find(':'));
   return changed;
 }
 

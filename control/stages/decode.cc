@@ -39,6 +39,7 @@ const StageDeclaration kDecodeStage{
     },
     [](const StageSetup& s) -> std::unique_ptr<ActionStage> {
       return std::make_unique<Decode>(s.config.action_speed_gain);
-    }};
+    },
+    false};
 
 }  // namespace serl

@@ -64,6 +64,7 @@ const StageDeclaration kResidualBaseStage{
       if (s.residual_base == nullptr) return nullptr;
       return std::make_unique<ResidualBase>(*s.residual_base, s.residual_scale,
                                             s.config.action_speed_gain);
-    }};
+    },
+    false};
 
 }  // namespace serl

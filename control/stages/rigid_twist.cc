@@ -88,6 +88,7 @@ const StageDeclaration kRigidTwistStage{
     [](const StageSetup& s) -> std::unique_ptr<ActionStage> {
       if (s.config.wheel_commands == WheelCommandMode::kIndependent) return nullptr;
       return std::make_unique<RigidTwist>(s.config.wheel_commands == WheelCommandMode::kRigidPaced);
-    }};
+    },
+    false};
 
 }  // namespace serl

@@ -100,6 +100,7 @@ const StageDeclaration kSteerAverageStage{
     [](const StageSetup& s) -> std::unique_ptr<ActionStage> {
       if (s.config.steer_average_steps <= 1) return nullptr;
       return std::make_unique<SteerAverage>(s.config.steer_average_steps);
-    }};
+    },
+    true};
 
 }  // namespace serl

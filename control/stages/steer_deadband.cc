@@ -72,6 +72,7 @@ const StageDeclaration kSteerDeadbandStage{
       const double cross_mps = s.config.steer_deadband_cross_speed * s.robot.limits.wheel_speed_mps;
       if (s.config.steer_deadband_rad <= 0.0 && cross_mps <= 0.0) return nullptr;
       return std::make_unique<SteerDeadband>(s.config.steer_deadband_rad, cross_mps);
-    }};
+    },
+    true};
 
 }  // namespace serl

@@ -57,6 +57,7 @@ const StageDeclaration kSteerFilterStage{
     [](const StageSetup& s) -> std::unique_ptr<ActionStage> {
       if (s.config.steer_filter_gain >= 1.0) return nullptr;
       return std::make_unique<SteerFilter>(s.config.steer_filter_gain);
-    }};
+    },
+    true};
 
 }  // namespace serl

@@ -127,23 +127,12 @@ TEST_CASE("Configure refuses a controller whose actor does not fit its config, o
 }
 
 TEST_CASE("every stage's keys are env: keys, each named once") {
-  struct KeyCollector final : ConfigVisitor {
-    std::vector<std::string> keys;
-    void Field(std::string_view k, double*) override { keys.emplace_back(k); }
-    void Field(std::string_view k, int*) override { keys.emplace_back(k); }
-    void Field(std::string_view k, std::int64_t*) override { keys.emplace_back(k); }
-    void Field(std::string_view k, bool*) override { keys.emplace_back(k); }
-    void Field(std::string_view k, std::string*) override { keys.emplace_back(k); }
-    void Field(std::string_view k, std::vector<int>*) override { keys.emplace_back(k); }
-    void Section(std::string_view, const std::function<void()>& body) override { body(); }
-    void Fail(std::string_view, const std::string& m) override { throw std::runtime_error(m); }
-  };
-  KeyCollector all;
+  KeyNames all;
   ControllerConfig config;
   VisitControllerConfig(all, &config);
   for (const StageDeclaration* stage : StageList()) {
     if (stage->visit_keys == nullptr) continue;
-    KeyCollector own;
+    KeyNames own;
     stage->visit_keys(own, &config);
     for (const std::string& key : own.keys)
       CHECK(std::count(all.keys.begin(), all.keys.end(), key) == 1);

@@ -265,7 +265,7 @@ TEST_CASE("stop_tolerance_scale ends the episode that far inside the tolerance",
     CHECK(last.distance_m >= scale * 0.05 - 0.0101);  // the first step inside, not later
   }
   EnvConfig config;
-  for (const double bad : {0.0, -0.5, 1.5}) {
+  for (const double bad : {0.0, -0.5, 1.5, 1e-300, 0.09}) {  // below 0.1: no sensor resolves it
     config.stop_tolerance_scale = bad;
     CHECK_THAT(ValidationError(config), Catch::StartsWith("stop_tolerance_scale"));
   }

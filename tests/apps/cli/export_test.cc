@@ -182,11 +182,17 @@ TEST_CASE("serl export --env changes a policy's environment after training, and 
   // What is not the policy's surroundings, or would score it differently, or no longer fits
   // its actor is refused, and nothing is written.
   const std::string refused = (dir / "refused.policy").string();
-  for (const std::string& bad : {env_file("training.yaml", "td3:\n  actor_lr: 0.1\n"),
-                                 env_file("tolerance.yaml", "env:\n  success_angle_rad: 0.1\n"),
-                                 env_file("wider.yaml", "env:\n  observation: paper_steer\n"),
-                                 env_file("nonsense.yaml", "env:\n  steer_deadband_rad: -1\n"),
-                                 (dir / "absent.yaml").string()}) {
+  for (const std::string& bad :
+       {env_file("training.yaml", "td3:\n  actor_lr: 0.1\n"),
+        env_file("tolerance.yaml", "env:\n  success_angle_rad: 0.1\n"),
+        env_file("wider.yaml", "env:\n  observation: paper_steer\n"),
+        env_file("nonsense.yaml", "env:\n  steer_deadband_rad: -1\n"),
+        env_file("rate.yaml", "env:\n  control_dt_s: 1\n"),
+        env_file("rigid.yaml", "env:\n  wheel_commands: rigid\n"),
+        env_file("reference.yaml", "env:\n  ideal:\n    slow_down_distance_m: 1\n"),
+        env_file("reward.yaml", "env:\n  reward:\n    linear: 2\n"),
+        env_file("stop.yaml", "env:\n  stop_tolerance_scale: 1e-300\n"),
+        (dir / "absent.yaml").string()}) {
     CAPTURE(bad);
     CHECK(RunExport({"--policy", trained, "--format", "policy", "--env", bad, "--out", refused}) ==
           1);

@@ -316,9 +316,14 @@ TEST_CASE("serl compare --env changes one controller's environment, and refuses 
   const std::string wide = write("wide.yaml", "env:\n  steer_deadband_rad: 0.5\n");
   const std::string paper = write("paper.yaml", "env:\n  observation: paper\n");
   const std::string tolerance = write("tolerance.yaml", "env:\n  success_distance_m: 0.1\n");
+  // What the actor was trained on (its rate, what a speed means), and a stop no sensor resolves.
+  const std::string rate = write("rate.yaml", "env:\n  control_dt_s: 1\n");
+  const std::string gain = write("gain.yaml", "env:\n  action_speed_gain: 2\n");
+  const std::string stop = write("stop.yaml", "env:\n  stop_tolerance_scale: 1e-300\n");
   for (const std::string& bad :
        {std::string("tiny"), "nobody=" + inside, "tiny=" + training, "tiny=" + wide,
-        "tiny=" + paper, "tiny=" + tolerance, "tiny=" + (dir / "absent.yaml").string()}) {
+        "tiny=" + paper, "tiny=" + tolerance, "tiny=" + rate, "tiny=" + gain, "tiny=" + stop,
+        "tiny=" + (dir / "absent.yaml").string()}) {
     CAPTURE(bad);
     CHECK(compare("refused", {"--env", bad}) == 1);
     CHECK_FALSE(fs::exists(dir / "refused"));

@@ -73,6 +73,9 @@ struct StageDeclaration {
   std::string_view summary;
   void (*visit_keys)(ConfigVisitor& v, ControllerConfig* config);  // null: none of env:
   std::unique_ptr<ActionStage> (*make)(const StageSetup& setup);
+  // Whether its keys may change on a trained policy (TunableAfterTraining): a smoothing of the
+  // actor's steering, which leaves what an action means as it was trained.
+  bool tunable_after_training;
 };
 
 // One transform of the action on its way to the motors. Apply neither throws nor allocates.

@@ -53,6 +53,13 @@ inline constexpr double kMaxSteerDeadband_rad = 0.2;
 // The largest EnvConfig::steer_deadband_cross_speed: a wheel told to move at half the limit or
 // less may then never steer, which leaves too little of the wheels to turn the robot.
 inline constexpr double kMaxSteerDeadbandCrossSpeed = 0.5;
+// The smallest EnvConfig::stop_tolerance_scale: a stop within a tenth of the tolerance (5 mm
+// of the paper's 5 cm) is already at what a pose sensor resolves; below it a robot may never
+// stop.
+inline constexpr double kMinStopToleranceScale = 0.1;
+// The smallest EnvConfig::pose_filter_gain: below it the estimate is odometry alone, corrected
+// by the sensor over more than 100 steps (5 s at 20 Hz), and drifts with every slip.
+inline constexpr double kMinPoseFilterGain = 0.01;
 // The largest EnvConfig::action_speed_gain: beyond it, half the policy's range would mean the
 // limit.
 inline constexpr double kMaxActionSpeedGain = 2.0;
@@ -138,6 +145,12 @@ struct ResidualConfig {
 void VisitControllerConfig(ConfigVisitor& v, ControllerConfig* config);
 void VisitEnvConfig(ConfigVisitor& v, EnvConfig* config);
 void VisitResidualConfig(ConfigVisitor& v, ResidualConfig* config);
+
+// Whether the env: key `key` ("steer_deadband_rad", "ideal.slow_down_distance_m") may change on
+// a trained policy (serl export --env, serl compare --env): the keys of the stages declared
+// tunable after training, the stop tolerance, the pose estimate and the episode's length. Every
+// other key changes what the actor was trained to read or what its action means.
+bool TunableAfterTraining(std::string_view key);
 
 std::string_view ToString(WheelReference reference);
 std::string_view ToString(ObservationLayout layout);

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <cstdint>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -22,6 +24,35 @@ class ConfigVisitor {
   virtual void Section(std::string_view key, const std::function<void()>& body) = 0;
   // Reports a value that does not parse (e.g. an unknown enum name) at `key`.
   [[noreturn]] virtual void Fail(std::string_view key, const std::string& message) = 0;
+};
+
+// The dotted names of the keys a Visit function names ("ideal.slow_down_distance_m"), values
+// untouched: for lists of keys (docs, checks of which keys may change).
+class KeyNames final : public ConfigVisitor {
+ public:
+  std::vector<std::string> keys;
+  void Field(std::string_view key, double*) override { Add(key); }
+  void Field(std::string_view key, int*) override { Add(key); }
+  void Field(std::string_view key, std::int64_t*) override { Add(key); }
+  void Field(std::string_view key, bool*) override { Add(key); }
+  void Field(std::string_view key, std::string*) override { Add(key); }
+  void Field(std::string_view key, std::vector<int>*) override { Add(key); }
+  void Section(std::string_view key, const std::function<void()>& body) override {
+    prefix_.push_back(std::string(key) + ".");
+    body();
+    prefix_.pop_back();
+  }
+  [[noreturn]] void Fail(std::string_view, const std::string& message) override {
+    throw std::logic_error(message);  // a value read back as written cannot fail
+  }
+
+ private:
+  void Add(std::string_view key) {
+    std::string name;
+    for (const std::string& p : prefix_) name += p;
+    keys.push_back(name + std::string(key));
+  }
+  std::vector<std::string> prefix_;
 };
 
 // An enum field spelled as text: ToString/Parse must exist for E.
