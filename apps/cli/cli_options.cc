@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "serl/base/validate.h"
+#include "serl/io/atomic_file.h"
 #include "serl/io/config_error.h"
 
 namespace serl {
@@ -78,9 +79,8 @@ void RequireOutputFile(const std::string& option, const std::string& path,
                        OutputParent parent_rule) {
   namespace fs = std::filesystem;
   std::error_code error;
-  if (fs::is_directory(path, error))
-    throw ConfigError("--" + option + ": " + path +
-                      ": is a directory, where a file is to be written");
+  if (const std::string problem = OutputFileProblem(path); !problem.empty())
+    throw ConfigError("--" + option + ": " + path + ": " + problem);
   const fs::path parent = fs::path(path).parent_path();
   if (parent_rule == OutputParent::kCreated) {
     // Its nearest existing ancestor must be a directory for the command to make the rest.

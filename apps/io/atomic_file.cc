@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -21,9 +22,27 @@ namespace {
 
 }  // namespace
 
+std::string OutputFileProblem(const std::string& path) {
+  struct stat status;
+  if (::lstat(path.c_str(), &status) != 0) return "";  // absent: it will be made
+  if (S_ISLNK(status.st_mode))
+    return "is a symbolic link; serl replaces only regular files (remove it or write elsewhere)";
+  if (S_ISREG(status.st_mode)) return "";
+  const char* kind = S_ISDIR(status.st_mode)                              ? "a directory"
+                     : S_ISFIFO(status.st_mode)                           ? "a FIFO"
+                     : S_ISSOCK(status.st_mode)                           ? "a socket"
+                     : S_ISCHR(status.st_mode) || S_ISBLK(status.st_mode) ? "a device"
+                                                                          : "not a regular file";
+  return std::string("is ") + kind +
+         ", where a file is to be written; serl replaces only "
+         "regular files";
+}
+
 void WriteFileAtomically(const std::string& path, std::string_view contents) {
+  if (const std::string problem = OutputFileProblem(path); !problem.empty())
+    throw std::runtime_error(path + ": " + problem);
   const std::string temp = path + ".tmp." + std::to_string(::getpid());
-  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC | O_NOFOLLOW, 0644);
   if (fd < 0) Throw(path, "cannot create its temporary " + temp);
   std::size_t written = 0;
   while (written < contents.size()) {

@@ -6,9 +6,14 @@
 
 namespace serl {
 
+// Why `path` may not be written: it exists and is not a regular file (a device, FIFO, socket or
+// directory) or is a symbolic link, which a rename would replace; empty when it may.
+std::string OutputFileProblem(const std::string& path);
+
 // Writes `contents` to `path` so that a reader (or a crash) sees either the old file or the whole
 // new one: write to "path.tmp.<pid>", flush to disk, rename over `path`. Throws
-// std::runtime_error naming the file on failure.
+// std::runtime_error naming the file on failure, and before writing anything when
+// OutputFileProblem(path) says it may not be replaced.
 void WriteFileAtomically(const std::string& path, std::string_view contents);
 
 // Removes from `directory` the "*.tmp.<pid>" files that WriteFileAtomically left when their
