@@ -20,6 +20,7 @@
 #include "serl/figures/gnuplot.h"
 #include "serl/io/atomic_file.h"
 #include "serl/io/data_paths.h"
+#include "serl/io/directory_lock.h"
 #include "serl/io/gains_file.h"
 #include "serl/io/goal_file.h"
 #include "serl/io/policy_provenance.h"
@@ -165,6 +166,7 @@ int RunCompare(const CommandArgs& args) {
       if (c.learned)
         CheckActorFits(c.learned->actor, MakeEnvironment(c.config, robot, sim_kind), c.name);
 
+    const DirectoryLock lock(out);  // one comparison per output directory
     // Every (controller, scenario) cell is its own environment and episodes: the cells run
     // `threads` at a time, each line printed as its cell ends, the table in the given order.
     const std::size_t cells = contenders.size() * scenarios.size();

@@ -1,6 +1,7 @@
 // serl eval: run a policy file on a goal set and report the test protocol's metrics.
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "serl/agents/checkpoint.h"
 #include "serl/cli/cli_options.h"
@@ -10,6 +11,7 @@
 #include "serl/evaluation/test_protocol.h"
 #include "serl/io/atomic_file.h"
 #include "serl/io/data_paths.h"
+#include "serl/io/directory_lock.h"
 #include "serl/io/goal_file.h"
 #include "serl/io/robot_file.h"
 
@@ -51,6 +53,8 @@ int RunEval(const CommandArgs& args) {
                                             ConfigPolicy(config, policy.actor));
     CheckActorFits(policy.actor, env, policy_path);
     const ClassifierConfig classifier = config.Classifier();
+    std::optional<DirectoryLock> lock;  // one evaluation per output directory
+    if (!out.empty()) lock.emplace(out);
     const TestReport report = RunTestProtocol(env, goals, ControllerPolicy(), classifier, true);
 
     std::printf("%s on %s (%zu goals, %s simulator)\n", policy_path.c_str(), goals_path.c_str(),

@@ -16,6 +16,7 @@
 #include "serl/io/config_error.h"
 #include "serl/io/csv_table.h"
 #include "serl/io/data_paths.h"
+#include "serl/io/directory_lock.h"
 #include "serl/io/train_config.h"
 #include "serl/io/yaml_reader.h"
 #include "sweep_scheduler.h"
@@ -235,6 +236,7 @@ void RecordRun(const fs::path& out, const FinishedRun& run, int finished, std::s
 
 int RunSweepLocally(const std::vector<SweepRun>& runs, const fs::path& out,
                     const std::string& serl_binary, int jobs, std::ostream& progress) {
+  const DirectoryLock lock(out.string());  // one local sweep per directory (MPI ranks share it)
   const std::vector<const SweepRun*> queue = PendingRuns(runs, out, progress);
   const std::string host = HostName();
   struct Running {

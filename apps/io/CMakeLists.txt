@@ -8,7 +8,7 @@ set(serl_controller_io_sources
 serl_library(controller_io SOURCES ${serl_controller_io_sources}
   PUBLIC_DEPS serl::control yaml-cpp)
 set(serl_io_sources
-  csv_table.cc data_paths.cc plant_file.cc goal_file.cc motion_log_file.cc sim_kind.cc
+  csv_table.cc data_paths.cc directory_lock.cc plant_file.cc goal_file.cc motion_log_file.cc sim_kind.cc
   train_config.cc run_files.cc policy_export.cc policy_provenance.cc config_reference.cc)
 serl_library(io SOURCES ${serl_io_sources}
   PUBLIC_DEPS serl::controller_io serl::kinematics serl::dynamics serl::agents serl::curriculum

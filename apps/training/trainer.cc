@@ -22,6 +22,7 @@
 #include "serl/io/atomic_file.h"
 #include "serl/io/config_error.h"
 #include "serl/io/data_paths.h"
+#include "serl/io/directory_lock.h"
 #include "serl/io/goal_file.h"
 #include "serl/io/policy_provenance.h"
 #include "serl/io/robot_file.h"
@@ -83,6 +84,8 @@ class TrainingRun {
   }
 
   double Run() {
+    // One process per run directory, from its first byte (the inputs are checked by now).
+    const DirectoryLock lock(dir_.string());
     const bool resumed = CheckRunDirectory();
     fs::create_directories(dir_ / "models");
     std::uint64_t sizes[3] = {0, 0, 0};

@@ -10,6 +10,7 @@
 
 #include "serl/cli/command.h"
 #include "serl/io/atomic_file.h"
+#include "serl/io/directory_lock.h"
 #include "support/temp_paths.h"
 
 namespace serl {
@@ -174,4 +175,18 @@ TEST_CASE("Temporaries of writers that died are removed, others are left alone",
 }
 
 }  // namespace
+}  // namespace serl
+
+namespace serl {
+
+TEST_CASE("a command on an output directory another process owns is refused before it writes",
+          "[apps][cli]") {
+  const std::filesystem::path dir = testing::FreshTempDir("cli_locked") / "eval";
+  const DirectoryLock other(dir.string());
+  const std::string data = SERL_TEST_DATA_DIR;
+  CHECK(RunEval({"--policy", data + "/policies/ours.policy", "--goals", data + "/goals/tune20.csv",
+                 "--sim", "kinematic", "--out", dir.string()}) == 1);
+  CHECK_FALSE(std::filesystem::exists(dir / "summary.json"));
+}
+
 }  // namespace serl
