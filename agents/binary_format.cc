@@ -56,7 +56,9 @@ std::map<std::string, std::string> UnpackSections(std::string_view bytes, std::s
   std::map<std::string, std::string> sections;
   for (std::uint32_t k = 0; k < count; ++k) {
     std::string tag = r.GetString("section tag");
-    sections[tag] = r.GetString("section '" + tag + "'");
+    std::string payload = r.GetString("section '" + tag + "'");
+    if (!sections.emplace(tag, std::move(payload)).second)
+      r.Fail("section '" + tag + "' appears twice");
   }
   if (!r.AtEnd()) r.Fail("trailing bytes after the last section");
   return sections;

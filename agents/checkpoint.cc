@@ -177,7 +177,9 @@ Policy ParsePolicyFile(std::string_view bytes, const std::string& name) {
     n = r.Get<std::int32_t>("layer size");
     if (n <= 0 || n > (1 << 16)) r.Fail("implausible layer size " + std::to_string(n));
   }
-  const bool tanh = r.Get<std::uint8_t>("output") == 1;
+  const auto output = r.Get<std::uint8_t>("output");
+  if (output > 1) r.Fail("unknown output activation flag " + std::to_string(output));
+  const bool tanh = output == 1;
   // The parameters the sizes declare must fit in the section before anything is allocated:
   // a 57-byte file declaring 22-65536-65536-12 would ask for 17 GB.
   std::uint64_t parameters = 0;
@@ -193,6 +195,19 @@ Policy ParsePolicyFile(std::string_view bytes, const std::string& name) {
   // Re-read from the start so that the shared shape check applies.
   ByteReader again(SectionOf(sections, name, "actor"), name + ": section 'actor'");
   policy.actor.parameters() = GetMlpParameters(again, policy.actor, "actor");
+  if (!again.AtEnd()) again.Fail("trailing bytes after the actor's parameters");
+  // Finite weights can still overflow float32 in a layer's sum: such an actor would send NaN to
+  // the motors, so it is refused here, on observations across the observation's clip range.
+  Eigen::MatrixXf samples(sizes.front(), 5);
+  samples.col(0).setZero();
+  samples.col(1).setConstant(1.0f);
+  samples.col(2).setConstant(-1.0f);
+  samples.col(3).setConstant(5.0f);
+  samples.col(4).setConstant(-5.0f);
+  if (!policy.actor.Forward(samples).allFinite())
+    r.Fail(
+        "the actor's actions are not finite on sample observations (all 0, ±1, ±5): a weight "
+        "overflows float32");
   return policy;
 }
 

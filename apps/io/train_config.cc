@@ -11,6 +11,7 @@
 #include "serl/io/data_paths.h"
 #include "serl/io/gains_file.h"
 #include "serl/io/plant_file.h"
+#include "serl/io/policy_provenance.h"
 #include "serl/io/yaml_config.h"
 
 namespace serl {
@@ -276,6 +277,14 @@ void ApplyTrainConfigSection(const std::string& text, const std::string& name,
 }
 
 TrainConfig PolicyTrainConfig(const Policy& policy, const std::string& policy_path) {
+  // The counts of how it was made are whole numbers, as serl writes them.
+  for (const auto& [key, value] : PolicyProvenanceFacts(policy.provenance)) {
+    const bool count = key == "episode" || key == "env_steps" || key == "level" || key == "seed";
+    if (count && (value.empty() || value.size() > 19 ||
+                  value.find_first_not_of("0123456789") != std::string::npos))
+      throw ConfigError(policy_path + " (provenance): serl_policy." + key +
+                        ": expected a whole number below 10^19, got '" + value + "'");
+  }
   TrainConfig config;
   ApplyTrainConfigSection(policy.provenance, policy_path + " (provenance)", "config", &config);
   return config;

@@ -1,7 +1,10 @@
 #include "serl/agents/checkpoint.h"
 
+#include <boost/crc.hpp>
 #include <catch2/catch.hpp>
 #include <limits>
+
+#include "serl/agents/binary_format.h"
 
 namespace serl {
 namespace {
@@ -294,4 +297,49 @@ TEST_CASE("Truncated, corrupt or mismatched PPO and SSRL checkpoints are rejecte
 }
 
 }  // namespace
+}  // namespace serl
+
+namespace serl {
+
+TEST_CASE("a CRC-valid policy file that lies is refused at load, naming what", "[agents]") {
+  Mlp<float> actor({14, 8, 12}, OutputActivation::kTanh);
+  const std::string good = PolicyFileBytes(actor, "p");
+  REQUIRE_NOTHROW(ParsePolicyFile(good, "good.policy"));
+  // One finite weight near float32's limit: the layer sums overflow to inf - inf = NaN.
+  Mlp<float> huge = actor;
+  huge.parameters().setConstant(3e38f);
+  huge.parameters()[0] = -3e38f;
+  CHECK_THROWS_WITH(ParsePolicyFile(PolicyFileBytes(huge, "p"), "huge.policy"),
+                    Catch::Contains("huge.policy") && Catch::Contains("not finite"));
+  // A second actor section, an unknown output flag, bytes after the parameters.
+  const auto repack = [](const std::map<std::string, std::string>& s) {
+    return PackSections("PLCY", s);
+  };
+  std::map<std::string, std::string> sections = UnpackSections(good, "PLCY", "good");
+  std::string flagged = sections["actor"];
+  flagged[4 + 3 * 4] = 7;  // layer count, three sizes, then the output flag
+  CHECK_THROWS_WITH(ParsePolicyFile(repack({{"actor", flagged}, {"provenance", "p"}}), "f"),
+                    Catch::Contains("unknown output activation flag 7"));
+  CHECK_THROWS_WITH(
+      ParsePolicyFile(repack({{"actor", sections["actor"] + "x"}, {"provenance", "p"}}), "t"),
+      Catch::Contains("trailing bytes after the actor"));
+  // The same section twice, framed and CRC'd as PackSections does.
+  ByteWriter w;
+  w.bytes().append("SERLPLCY");
+  w.Put<std::uint32_t>(kBinaryFormatVersion);
+  w.Put<std::uint32_t>(3);
+  for (const auto& [tag, payload] :
+       {std::pair<std::string, std::string>{"actor", sections["actor"]},
+        {"actor", sections["actor"]},
+        {"provenance", "p"}}) {
+    w.PutString(tag);
+    w.PutString(payload);
+  }
+  boost::crc_32_type crc;
+  crc.process_bytes(w.bytes().data(), w.bytes().size());
+  w.Put<std::uint32_t>(crc.checksum());
+  CHECK_THROWS_WITH(ParsePolicyFile(w.bytes(), "twice.policy"),
+                    Catch::Contains("section 'actor' appears twice"));
+}
+
 }  // namespace serl
