@@ -138,10 +138,16 @@ bool Controller::InStopSet() const {
                          AngularDistance(estimate_, goal_));
 }
 
-bool Controller::Stop(StopReason reason, WheelCommands* commands) {
+const WheelCommands& Controller::Halt(StopReason reason) {
   stop_reason_ = reason;
-  for (std::size_t i = 0; i < kNumWheels; ++i) (*commands)[i] = {held_steer_rad_[i], 0.0};
-  return false;
+  for (std::size_t i = 0; i < kNumWheels; ++i) commands_[i] = {held_steer_rad_[i], 0.0};
+  return commands_;
+}
+
+bool Controller::FiniteAction(const Action& action) {
+  for (const double a : action)
+    if (!std::isfinite(static_cast<float>(a))) return false;
+  return true;
 }
 
 bool Controller::Update(const Measurement& m, WheelCommands* commands) noexcept {
@@ -160,8 +166,7 @@ bool Controller::Update(const Measurement& m, WheelCommands* commands) noexcept 
   if (InStopSet()) return Stop(StopReason::kGoalReached, commands);
   Action action;
   Act(&action);
-  bool finite = true;
-  for (const double a : action) finite = finite && std::isfinite(static_cast<float>(a));
+  bool finite = FiniteAction(action);
   for (Eigen::Index k = 0; k < observation_.size(); ++k)
     finite = finite && std::isfinite(static_cast<float>(observation_[k]));
   if (!finite) return Stop(StopReason::kPolicyFault, commands);

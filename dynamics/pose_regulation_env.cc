@@ -18,9 +18,11 @@ double SteerChange(const std::array<double, kNumWheels>& before,
   return total;
 }
 
-constexpr EnumNames<Truncation, 3> kTruncationNames{{{Truncation::kNone, "none"},
-                                                     {Truncation::kTimeLimit, "time_limit"},
-                                                     {Truncation::kUnhealthy, "unhealthy"}}};
+constexpr EnumNames<Truncation, 4> kTruncationNames{
+    {{Truncation::kNone, "none"},
+     {Truncation::kTimeLimit, "time_limit"},
+     {Truncation::kUnhealthy, "unhealthy"},
+     {Truncation::kControllerFault, "controller_fault"}}};
 
 }  // namespace
 
@@ -67,7 +69,9 @@ const StepResult& PoseRegulationEnv::Step(const Action& policy_action) {
   const Twist2 ideal_before = controller_.ideal_twist();
   const std::array<double, kNumWheels> commanded_before = controller_.held_steer_rad();
   commanded_from_ = measurement_;
-  simulator_->Command(controller_.Command(policy_action));
+  const bool fault = !Controller::FiniteAction(policy_action);
+  simulator_->Command(fault ? controller_.Halt(StopReason::kPolicyFault)
+                            : controller_.Command(policy_action));
   simulator_->Advance(config_.control_dt_s);
   ++steps_;
 
@@ -88,6 +92,11 @@ const StepResult& PoseRegulationEnv::Step(const Action& policy_action) {
                                     : simulator_->UnhealthyReason();
     result_.terminated = false;
     result_.reward = 0.0;  // the state is meaningless; do not feed NaN to the learner
+  } else if (fault) {
+    result_.truncation = Truncation::kControllerFault;
+    result_.truncation_reason = "the controller's action was not finite: it stopped the robot";
+    result_.terminated = false;
+    result_.reward = 0.0;
   } else if (!result_.terminated && steps_ >= config_.max_steps) {
     result_.truncation = Truncation::kTimeLimit;
   }

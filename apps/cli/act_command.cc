@@ -55,8 +55,7 @@ int RunAct(const CommandArgs& args) {
     Eigen::MatrixXf batch(p.actor.inputs(), static_cast<Eigen::Index>(table.rows()));
     for (std::size_t r = 0; r < table.rows(); ++r)
       for (int j = 0; j < p.actor.inputs(); ++j)
-        batch(j, static_cast<Eigen::Index>(r)) =
-            static_cast<float>(table.FiniteNumber(r, p.observation_names[j]));
+        batch(j, static_cast<Eigen::Index>(r)) = table.FiniteFloat(r, p.observation_names[j]);
     Mlp<float> actor = p.actor;
     const auto actions = actor.Forward(batch);
     std::ostringstream text;

@@ -81,4 +81,12 @@ double CsvTable::FiniteNumber(std::size_t row, const std::string& column) const 
                     ": expected a finite number, got '" + Text(row, column) + "'");
 }
 
+float CsvTable::FiniteFloat(std::size_t row, const std::string& column) const {
+  const auto value = static_cast<float>(FiniteNumber(row, column));
+  if (std::isfinite(value)) return value;
+  throw ConfigError(path_ + ":" + std::to_string(Line(row)) + ": " + column +
+                    ": expected a number within float32's range (±3.4e38), got '" +
+                    Text(row, column) + "'");
+}
+
 }  // namespace serl

@@ -809,3 +809,29 @@ TEST_CASE("Wheels that push different ways lock the ODE robot, and rigid command
 
 }  // namespace
 }  // namespace serl
+
+namespace serl {
+
+TEST_CASE("an action that is not finite stops the robot and ends the episode as a fault",
+          "[dynamics][env]") {
+  PoseRegulationEnv env(std::make_unique<KinematicSimulator>(RobotParams{}), RobotParams{},
+                        EnvConfig{});
+  env.Reset(Pose2{1.0, 0.0, 0.0}, 0);
+  env.Step(Action{0.5, 0.0, 1.0, 0.5, 0.0, 1.0, 0.5, 0.0, 1.0, 0.5, 0.0, 1.0});
+  Action bad{};
+  bad[4] = 1e39;  // finite as a double, infinite as the float32 the actor computes in
+  const StepResult& step = env.Step(bad);
+  CHECK(step.truncated);
+  CHECK_FALSE(step.terminated);
+  CHECK(step.truncation == Truncation::kControllerFault);
+  CHECK(ToString(step.truncation) == "controller_fault");
+  CHECK(step.reward == 0.0);
+  for (const WheelCommand& c : env.applied_commands()) {
+    CHECK(c.spin_rate_radps == 0.0);
+    CHECK(std::isfinite(c.steer_rad));
+  }
+  CHECK(std::isfinite(env.simulator().TruePose().x_m));
+  CHECK(env.Observation().allFinite());
+}
+
+}  // namespace serl

@@ -83,6 +83,10 @@ class Controller {
   // The action through every stage; the commands the motors are told.
   const WheelCommands& Command(const Action& policy_action);
   bool InStopSet() const;
+  // Commands the safe stop (spin 0, steering held) for `reason`; the commands it sets.
+  const WheelCommands& Halt(StopReason reason);
+  // Whether an action is finite as the float32 the actor computes in.
+  static bool FiniteAction(const Action& action);
 
   const ControllerConfig& config() const { return config_; }
   const SwerveKinematics& kinematics() const { return kinematics_; }
@@ -104,7 +108,10 @@ class Controller {
   const WheelCommands& commands() const { return commands_; }
 
  private:
-  bool Stop(StopReason reason, WheelCommands* commands);
+  bool Stop(StopReason reason, WheelCommands* commands) {
+    *commands = Halt(reason);
+    return false;
+  }
 
   SwerveKinematics kinematics_;
   ControllerConfig config_;

@@ -18,8 +18,11 @@
 
 namespace serl {
 
-enum class Truncation { kNone, kTimeLimit, kUnhealthy };
-std::string_view ToString(Truncation truncation);  // "none", "time_limit", "unhealthy"
+// Why an episode was cut short: its time ran out, the simulator became unhealthy, or the
+// controller gave an action that is not finite (it then commanded the safe stop instead).
+enum class Truncation { kNone, kTimeLimit, kUnhealthy, kControllerFault };
+// "none", "time_limit", "unhealthy", "controller_fault"
+std::string_view ToString(Truncation truncation);
 
 struct StepResult {
   double reward{0.0};
