@@ -47,6 +47,12 @@ auto FileErrorsAsConfigErrors(F&& load) {
   }
 }
 
+// ValueError naming `what` unless every value is finite.
+void RequireFinite(std::initializer_list<double> values, const char* what) {
+  for (const double v : values)
+    if (!std::isfinite(v)) throw py::value_error(std::string(what) + ": expected finite numbers");
+}
+
 RobotParams RobotOrDefault(const std::string& path) {
   return LoadRobotFile(path.empty() ? DataPath("robots/default.yaml") : path);
 }
@@ -316,6 +322,7 @@ PYBIND11_MODULE(_serl, m) {
   m.def(
       "to_wheel_commands",
       [](std::tuple<double, double, double> twist, const std::string& robot) {
+        RequireFinite({std::get<0>(twist), std::get<1>(twist), std::get<2>(twist)}, "twist");
         const SwerveKinematics k(RobotOrDefault(robot));
         const WheelCommands c = k.ToWheelCommands(
             {std::get<0>(twist), std::get<1>(twist), std::get<2>(twist)}, {0.0, 0.0, 0.0, 0.0});
@@ -332,8 +339,10 @@ PYBIND11_MODULE(_serl, m) {
           throw py::value_error("wheels: expected 4 (steer rad, spin rad/s) pairs");
         const SwerveKinematics k(RobotOrDefault(robot));
         WheelStates states;
-        for (std::size_t i = 0; i < kNumWheels; ++i)
+        for (std::size_t i = 0; i < kNumWheels; ++i) {
           states[i] = {std::get<0>(wheels[i]), std::get<1>(wheels[i])};
+          RequireFinite({states[i].steer_rad, states[i].spin_rate_radps}, "wheels");
+        }
         const Twist2 t = k.ToBodyTwist(states).twist;
         return std::make_tuple(t.vx_mps, t.vy_mps, t.omega_radps);
       },

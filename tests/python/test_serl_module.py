@@ -152,3 +152,18 @@ def test_a_config_naming_a_shipped_preset_builds_on_it(tmp_path):
         if terminated or truncated:
             break
     assert terminated and not truncated
+
+
+def test_non_finite_inputs_and_unknown_options_are_refused():
+    for bad in [(float("nan"), 0.0, 0.0), (0.0, float("inf"), 0.0)]:
+        with pytest.raises(ValueError):
+            serl.to_wheel_commands(bad)
+    with pytest.raises(ValueError):
+        serl.to_body_twist([(0.0, float("inf"))] + [(0.0, 0.0)] * 3)
+    env = serl.PoseRegulationEnv(sim="kinematic")
+    with pytest.raises(ValueError, match="unknown key"):
+        env.reset(options={"goall": (1.0, 0.0, 0.0)})
+    with pytest.raises(ValueError, match="expected a dict"):
+        env.reset(options=[1])
+    with pytest.raises(serl.ConfigError):
+        serl.Policy(os.path.join(os.path.dirname(__file__), "test_serl_module.py"))

@@ -69,6 +69,11 @@ class PoseRegulationEnv(_Base):
 
     def reset(self, seed=None, options=None):
         goal = None
+        if options is not None and not isinstance(options, dict):
+            raise ValueError(f"options: expected a dict, got {type(options).__name__}")
+        unknown = sorted(set(options or {}) - {"goal"})
+        if unknown:
+            raise ValueError(f"options: unknown key(s) {unknown}; the only option is 'goal'")
         if options is not None and "goal" in options:
             goal = tuple(float(v) for v in options["goal"])
             if len(goal) != 3:
