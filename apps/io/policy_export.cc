@@ -40,10 +40,19 @@ constexpr char kHeaderPrelude[] =
 #include "controller_header_prelude.inc"
     ;
 
-// Provenance text as header comments: a backslash would continue a comment onto the next line.
+// Provenance text as header comments: a backslash would continue a comment onto the next line,
+// and "??" begins a trigraph where a compiler still reads them (C++14 and before).
 std::string CommentSafe(const std::string& line) {
   std::string out;
-  for (const char c : line) out += c == '\\' ? std::string("(backslash)") : std::string(1, c);
+  for (const char c : line) {
+    if (c == '\\') {
+      out += "(backslash)";
+    } else if (c == '?' && !out.empty() && out.back() == '?') {
+      out += " ?";
+    } else {
+      out += c;
+    }
+  }
   return out;
 }
 
@@ -449,7 +458,9 @@ std::string CppHeaderText(const PolicyExport& policy) {
     << "// The action for one observation: ReLU hidden layers, "
     << (policy.actor.output_activation() == OutputActivation::kTanh ? "tanh" : "linear")
     << " output.\ninline void Act(const float* observation, float* action) {\n"
-    << "  float a[" << widest << "], b[" << widest << "];\n";
+    << "  float a[" << widest << "]"
+    << (layers.size() > 2 ? ", b[" + std::to_string(widest) + "]" : "")
+    << ";  // hidden activations, alternating\n";
   const char* buffers[2] = {"a", "b"};
   std::string x = "observation";
   for (std::size_t l = 0; l < layers.size(); ++l) {

@@ -1,3 +1,6 @@
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
@@ -118,15 +121,19 @@ TEST_CASE("serl act names the file, line and column of what it cannot read", "[a
     return r;
   };
   CHECK(error_of(good) == 0);
-  CHECK(error_of("e_lin,e_ang\n0,0\n") == 1);        // another header
-  CHECK(error_of(header + "0,0,0\n") == 1);          // wrong width
-  CHECK(error_of(header + row("nan") + "\n") == 1);  // NaN
-  CHECK(error_of(header + row("x") + "\n") == 1);    // not a number
+  CHECK(error_of("e_lin,e_ang\n0,0\n") == 1);         // another header
+  CHECK(error_of(header + "0,0,0\n") == 1);           // wrong width
+  CHECK(error_of(header + row("nan") + "\n") == 1);   // NaN
+  CHECK(error_of(header + row("x") + "\n") == 1);     // not a number
+  CHECK(error_of(header + row("1e39") + "\n") == 1);  // finite, but infinite as float32
   // The messages themselves, through the table the command reads with.
   WriteFileAtomically((dir / "nan.csv").string(), header + row("0") + "\n" + row("nan"));
   const CsvTable t = CsvTable::Read((dir / "nan.csv").string());
   CHECK_THROWS_WITH(t.FiniteNumber(1, "e_lin"),
                     Catch::Contains("nan.csv:3: e_lin: expected a finite number, got 'nan'"));
+  WriteFileAtomically((dir / "big.csv").string(), header + row("-1e39"));
+  CHECK_THROWS_WITH(CsvTable::Read((dir / "big.csv").string()).FiniteFloat(0, "e_lin"),
+                    Catch::Contains("big.csv:2: e_lin: expected a number within float32's range"));
   CHECK(RunAct({"--policy", kShippedPolicy}) == 1);  // neither --print-header nor files
 }
 
@@ -299,4 +306,60 @@ TEST_CASE("the exported ONNX model runs in ONNX Runtime as serl's actor does",
 #endif
 
 }  // namespace
+}  // namespace serl
+
+namespace serl {
+
+TEST_CASE("no command replaces an output that is not a regular file", "[apps][export]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = testing::FreshTempDir("export_special");
+  const std::string policy = std::string(SERL_TEST_DATA_DIR) + "/policies/ours.policy";
+  const std::string fifo = (dir / "fifo").string(), link = (dir / "link").string();
+  const std::string device = (dir / "null").string(), target = (dir / "target.h").string();
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  WriteFileAtomically(target, "kept\n");
+  fs::create_symlink(target, link);
+  std::vector<std::string> outputs = {fifo, link, dir.string()};
+  if (::mknod(device.c_str(), S_IFCHR | 0600, makedev(1, 3)) == 0) outputs.push_back(device);
+  for (const std::string& out : outputs) {
+    CAPTURE(out);
+    CHECK(RunExport({"--policy", policy, "--format", "cpp", "--out", out}) == 1);
+  }
+  CHECK(fs::is_fifo(fifo));
+  CHECK(fs::is_symlink(link));
+  CHECK(ReadFile(target) == "kept\n");
+  if (fs::exists(device)) CHECK(fs::is_character_file(device));
+  CHECK_THAT(OutputFileProblem(link), Catch::Contains("symbolic link"));
+  CHECK_THROWS_WITH(WriteFileAtomically(fifo, "x"), Catch::Contains("is a FIFO"));
+  CHECK(OutputFileProblem((dir / "absent.h").string()).empty());
+  fs::remove_all(dir);
+}
+
+}  // namespace serl
+
+namespace serl {
+
+TEST_CASE("provenance text cannot break the exported header's code", "[apps][export]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = testing::FreshTempDir("export_provenance");
+  Mlp<float> actor({14, 8, kActionSize}, OutputActivation::kTanh);
+  const std::string policy = (dir / "odd.policy").string();
+  WriteFileAtomically(policy, PolicyFileBytes(actor,
+                                              "serl_policy:\n  note: a line ending in \\\n"
+                                              "  other: a trigraph ?\?/ and ?\?\?= here\n"
+                                              "config:\n  env:\n    observation: paper\n"));
+  const std::string header = (dir / "odd.h").string();
+  REQUIRE(RunExport({"--policy", policy, "--format", "cpp", "--out", header}) == 0);
+  const std::string text = ReadFile(header);
+  CHECK(text.find("??") == std::string::npos);
+  CHECK(text.find("\\\n") == std::string::npos);
+  // With trigraphs read, as a C++14 compiler would: still warning-free code.
+  const std::string compile =
+      std::string(SERL_CXX_COMPILER) +
+      " -std=c++17 -trigraphs -Wall -Wextra -Werror -fsyntax-only -include " + header + " " +
+      SERL_TEST_SOURCE_DIR + "/apps/cli/policy_header_controller.cc";
+  CHECK(std::system(compile.c_str()) == 0);
+  fs::remove_all(dir);
+}
+
 }  // namespace serl
