@@ -65,10 +65,12 @@ bool Parse(std::string_view name, Algorithm* algorithm) {
 }
 
 bool TrainingLoopConfig::Validate(std::string* error) const {
-  return CheckInRange(error, "random_steps", static_cast<double>(random_steps), 0, 1e12) &&
-         CheckInRange(error, "learning_starts", static_cast<double>(learning_starts), 1, 1e12) &&
+  // A run's steps are at most what the largest replay buffer holds (1e8); more than 64 updates
+  // per environment step would spend hours on a handful of transitions.
+  return CheckInRange(error, "random_steps", static_cast<double>(random_steps), 0, 1e8) &&
+         CheckInRange(error, "learning_starts", static_cast<double>(learning_starts), 1, 1e8) &&
          CheckInRange(error, "train_every_steps", train_every_steps, 1, 1e6) &&
-         CheckInRange(error, "gradient_steps", gradient_steps, 0, 1e6) &&
+         CheckInRange(error, "gradient_steps", gradient_steps, 0, 64) &&
          CheckInRange(error, "checkpoint_every_episodes", checkpoint_every_episodes, 1, 1e9) &&
          CheckInRange(error, "save_every_episodes", save_every_episodes, 1, 1e9) &&
          CheckInRange(error, "progress_every_episodes", progress_every_episodes, 1, 1e9) &&

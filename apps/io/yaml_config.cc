@@ -23,8 +23,13 @@ void YamlConfigReader::Field(std::string_view key, int* value) {
 void YamlConfigReader::Field(std::string_view key, std::int64_t* value) {
   double number = static_cast<double>(*value);
   current().Read(key, &number, presence_);
-  if (number != std::floor(number) || std::abs(number) > 9e15)
-    current().Fail(current().Path(key), "expected an integer");
+  // Doubles hold every whole number up to 2^53 exactly; beyond, "an integer" would round.
+  if (!(number == std::floor(number)) || std::abs(number) > 9e15) {
+    std::ostringstream shown;
+    shown << number;
+    current().Fail(current().Path(key),
+                   "expected a whole number of magnitude at most 9e15, got " + shown.str());
+  }
   *value = static_cast<std::int64_t>(number);
 }
 void YamlConfigReader::Field(std::string_view key, bool* value) {

@@ -1,6 +1,9 @@
 #include "serl/io/yaml_reader.h"
 
+#include <algorithm>
 #include <set>
+#include <string_view>
+#include <vector>
 
 #include "serl/io/atomic_file.h"
 #include "serl/io/config_error.h"
@@ -40,6 +43,53 @@ void RejectRepeatedKeys(const YAML::Node& node, const std::string& name,
   }
 }
 
+// The deepest nesting any serl file has is a handful of levels; yaml-cpp recurses per level and
+// gives up deep down with only "bad file".
+constexpr int kMaxNesting = 64;
+
+// Refuses text nested deeper than kMaxNesting, by flow brackets ([ {) or by block structure
+// (indentation, "- " items), naming the line where it first gets there.
+void RejectDeepNesting(const std::string& text, const std::string& name) {
+  const auto too_deep = [&](int line) {
+    throw ConfigError(name + ":" + std::to_string(line) + ": nested more than " +
+                      std::to_string(kMaxNesting) +
+                      " levels deep; no serl file nests that far (is it the right file?)");
+  };
+  std::vector<std::size_t> indents;  // the open block levels' indentation
+  int flow = 0, line = 1;
+  std::size_t at = 0;
+  while (at <= text.size()) {
+    const std::size_t end = std::min(text.find('\n', at), text.size());
+    const std::string_view row(text.data() + at, end - at);
+    std::size_t indent = row.find_first_not_of(' ');
+    if (indent != std::string_view::npos && row[indent] != '#' && flow == 0) {
+      while (!indents.empty() && indents.back() >= indent) indents.pop_back();
+      indents.push_back(indent);
+      for (std::size_t k = indent; k + 1 < row.size() && row[k] == '-' && row[k + 1] == ' ';
+           k = row.find_first_not_of(' ', k + 1))
+        indents.push_back(k + 1);  // "- - x" opens a level per dash
+    }
+    char quote = 0;
+    for (const char c : row) {
+      if (quote != 0) {
+        if (c == quote) quote = 0;
+      } else if (c == '"' || c == '\'') {
+        quote = c;
+      } else if (c == '#') {
+        break;
+      } else if (c == '[' || c == '{') {
+        ++flow;
+      } else if ((c == ']' || c == '}') && flow > 0) {
+        --flow;
+      }
+      if (flow + static_cast<int>(indents.size()) > kMaxNesting) too_deep(line);
+    }
+    if (static_cast<int>(indents.size()) > kMaxNesting) too_deep(line);
+    at = end + 1;
+    ++line;
+  }
+}
+
 // What a value that is not of the expected type looked like, for the message.
 std::string Shown(const YAML::Node& node) {
   if (node.IsNull()) return "an empty value";
@@ -60,6 +110,7 @@ YamlReader::YamlReader(YAML::Node node, std::shared_ptr<const std::string> file,
 
 YamlReader YamlReader::FromString(const std::string& text, const std::string& name) {
   auto file = std::make_shared<const std::string>(name);
+  RejectDeepNesting(text, name);
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -128,7 +179,7 @@ void YamlReader::Read(std::string_view key, double* value, Presence presence) {
   ReadScalar(key, value, presence, "a number");
 }
 void YamlReader::Read(std::string_view key, int* value, Presence presence) {
-  ReadScalar(key, value, presence, "an integer");
+  ReadScalar(key, value, presence, "an integer in [-2147483648, 2147483647]");
 }
 void YamlReader::Read(std::string_view key, bool* value, Presence presence) {
   ReadScalar(key, value, presence, "true or false");

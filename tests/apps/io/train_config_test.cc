@@ -239,3 +239,28 @@ TEST_CASE("Goal relabeling and n-step keys are validated", "[apps][config]") {
 }
 
 }  // namespace serl
+
+namespace serl {
+
+TEST_CASE("absurd but representable values are refused with the range a user could mean", "[io]") {
+  const auto error_of = [](const std::string& text) {
+    TrainConfig config;
+    try {
+      ApplyTrainConfigText(text, "absurd.yaml", &config);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK_THAT(error_of("training:\n  gradient_steps: 1000000\n"),
+             Catch::Contains("training.gradient_steps: expected a number in [0, 64]"));
+  CHECK_THAT(error_of("replay:\n  capacity: 9223372036854775807\n"),
+             Catch::Contains("replay.capacity: expected a whole number of magnitude at most 9e15"));
+  CHECK_THAT(error_of("training:\n  random_steps: .nan\n"),
+             Catch::Contains("training.random_steps: expected a whole number") &&
+                 Catch::Contains("got nan"));
+  CHECK_THAT(error_of("training:\n  learning_starts: 1e12\n"),
+             Catch::Contains("training.learning_starts: expected a number in [1, 1e+08]"));
+}
+
+}  // namespace serl

@@ -36,7 +36,7 @@ TEST_CASE("YamlReader rejects wrong types and leftovers with file, line and key"
   YamlReader sub = yaml.Map("sub");
   int n = 0;
   CHECK_THROWS_WITH(sub.Read("n", &n, Presence::kRequired),
-                    "c.yaml:3: sub.n: expected an integer, got '2.5'");
+                    "c.yaml:3: sub.n: expected an integer in [-2147483648, 2147483647], got '2.5'");
   CHECK_THROWS_WITH(sub.Finish(), "c.yaml:4: sub.typo: unknown key");
   CHECK_THROWS_WITH(YamlReader::FromString("- 1\n- 2\n", "list.yaml"),
                     Catch::Contains("list.yaml") && Catch::Contains("mapping"));
@@ -86,4 +86,25 @@ TEST_CASE("YamlReader says what a wrong value was: empty, a mapping, a list, or 
 }
 
 }  // namespace
+}  // namespace serl
+
+namespace serl {
+
+TEST_CASE("YAML nested deeper than any serl file is refused naming file, line and limit", "[io]") {
+  const std::string flow = "a: 1\nb: " + std::string(3000, '[') + std::string(3000, ']') + "\n";
+  CHECK_THROWS_WITH(YamlReader::FromString(flow, "deep.yaml"),
+                    Catch::Contains("deep.yaml:2: nested more than 64 levels deep"));
+  std::string block;
+  for (int k = 0; k < 100; ++k) block += std::string(2 * k, ' ') + "k" + std::to_string(k) + ":\n";
+  CHECK_THROWS_WITH(YamlReader::FromString(block, "block.yaml"),
+                    Catch::Contains("block.yaml:65: nested more than 64"));
+  std::string dashes = "a:\n  ";
+  for (int k = 0; k < 70; ++k) dashes += "- ";
+  CHECK_THROWS_WITH(YamlReader::FromString(dashes + "1\n", "dashes.yaml"),
+                    Catch::Contains("dashes.yaml:2: nested more than 64"));
+  // The deepest shipped files pass (a config nests three levels).
+  CHECK_NOTHROW(YamlReader::FromString("env:\n  ideal:\n    slow_down_distance_m: 0.2\n", "ok"));
+  CHECK_NOTHROW(YamlReader::FromString("a: [[1, 2], {b: '[[[['}]  # [[[[\n", "quoted"));
+}
+
 }  // namespace serl
