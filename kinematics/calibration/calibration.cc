@@ -282,7 +282,9 @@ bool Parse(std::string_view name, CalibrationResidual* residual) {
 }
 
 bool CalibrationOptions::Validate(std::string* error) const {
-  return CheckPositive(error, "window_s", window_s) &&
+  // A window compares odometry with the pose sensor; beyond a minute odometry's own drift is
+  // what it would measure.
+  return CheckInRange(error, "window_s", window_s, 1e-3, 60.0) &&
          CheckPositive(error, "position_scale_m", position_scale_m) &&
          CheckPositive(error, "angle_scale_rad", angle_scale_rad) &&
          CheckPositive(error, "huber_threshold", huber_threshold) &&
@@ -544,6 +546,18 @@ CalibrationReport Calibrate(const RobotParams& start, const std::vector<MotionLo
   if (!options.Validate(&error)) throw std::invalid_argument("calibration options: " + error);
   const std::string sources = Sources(logs);
   const std::vector<MotionWindow> windows = calibration::CutWindows(logs, options.window_s);
+  if (windows.empty()) {
+    double longest_s = 0.0;
+    for (const MotionLog& log : logs)
+      if (!log.samples.empty())
+        longest_s = std::max(longest_s, log.samples.back().t_s - log.samples.front().t_s);
+    char message[200];
+    std::snprintf(message, sizeof message,
+                  ": no window of %.3g s fits in the logs (the longest lasts %.3g s); shorten "
+                  "the window or log longer",
+                  options.window_s, longest_s);
+    throw std::invalid_argument(sources + message);
+  }
   RequireMotion(windows, sources);
   RequireDrivenWindows(windows, sources);
   CalibrationOptions resolved = options;

@@ -12,6 +12,7 @@
 #include "serl/io/plant_file.h"
 #include "serl/io/robot_file.h"
 #include "serl/kinematics/angle.h"
+#include "serl/kinematics/calibration.h"
 #include "support/temp_paths.h"
 
 namespace serl {
@@ -436,6 +437,33 @@ TEST_CASE("serl calibrate warns about parameters a log does not excite, and refu
   CHECK(RunCalibrate({"--out", out}) == 2);
   CHECK(RunLog({"--excitation", "chirp", "--out", log}) == 1);
   CHECK(RunLog({"--seconds", "-1", "--out", log}) == 1);
+  fs::remove_all(dir);
+}
+
+}  // namespace serl
+
+namespace serl {
+
+TEST_CASE("a calibration window the logs cannot hold is refused naming the limit",
+          "[apps][calibration]") {
+  const fs::path dir = TempPath("calibrate_window");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string log = (dir / "log.csv").string();
+  REQUIRE(RunLog({"--sim", "kinematic", "--excitation", "random", "--seconds", "20", "--seed", "1",
+                  "--out", log}) == 0);
+  const std::string out = (dir / "calibrated.yaml").string();
+  for (const char* window : {"1e308", "61", "-1"})
+    CHECK(RunCalibrate({"--log", log, "--window", window, "--out", out}) == 1);
+  CHECK(RunCalibrate({"--log", log, "--window", "40", "--out", out}) == 1);  // longer than 20 s
+  CHECK_FALSE(fs::exists(out));
+  CalibrationOptions options;
+  options.window_s = 40.0;
+  CHECK_THROWS_WITH(Calibrate(RobotParams{}, {LoadMotionLog(log)}, options),
+                    Catch::Contains("no window of 40 s fits in the logs (the longest lasts"));
+  options.window_s = 1e308;
+  CHECK_THROWS_WITH(Calibrate(RobotParams{}, {LoadMotionLog(log)}, options),
+                    Catch::Contains("window_s: expected a number in [0.001, 60]"));
   fs::remove_all(dir);
 }
 
