@@ -99,27 +99,32 @@ int RunCalibrate(const CommandArgs& args) {
     if (fs::path(out).has_parent_path()) fs::create_directories(fs::path(out).parent_path());
     RobotParams calibrated = report.calibrated;
     calibrated.name = start.name + "_calibrated";
-    WriteFileAtomically(out, RobotFileText(calibrated));
     const std::string stem = (fs::path(out).parent_path() / fs::path(out).stem()).string();
+    // The robot file, its report and its tables appear together or not at all; the figures are
+    // drawn from them after.
+    std::vector<OutputFile> files = {{out, RobotFileText(calibrated)}};
     std::string text;
     if (held_out) {
       const OdometryDrift& before = *drift_before;
       const OdometryDrift after = DriftOf(report.calibrated, *held_out);
       text = ValidationText(*held_out, before, after);
-      WriteFileAtomically(stem + ".validation.csv", ValidationCsv(*held_out, before, after));
+      files.push_back({stem + ".validation.csv", ValidationCsv(*held_out, before, after)});
+    }
+    text += CalibrationReportText(report, robot_path, logs, fit_seconds);
+    files.push_back({stem + ".report.txt", text});
+    files.push_back({stem + ".residuals.csv", ResidualCsv(report)});
+    if (!report.coasting_tracks.empty())
+      files.push_back({stem + ".coasting.csv", CoastingCsv(report)});
+    WriteFilesAtomically(files);
+    if (held_out)
       RenderWithGnuplot(stem + ".validation.gp",
                         ValidationPlotScript(stem + ".validation.csv", stem + ".validation.png"),
                         stem + ".gnuplot.log");
-    }
-    text += CalibrationReportText(report, robot_path, logs, fit_seconds);
-    WriteFileAtomically(stem + ".report.txt", text);
-    WriteFileAtomically(stem + ".residuals.csv", ResidualCsv(report));
     RenderWithGnuplot(stem + ".residuals.gp",
                       ResidualPlotScript(stem + ".residuals.csv", stem + ".residuals.png"),
                       stem + ".gnuplot.log");
     std::string coasting_figure;
     if (!report.coasting_tracks.empty()) {
-      WriteFileAtomically(stem + ".coasting.csv", CoastingCsv(report));
       RenderWithGnuplot(stem + ".coasting.gp",
                         CoastingPlotScript(stem + ".coasting.csv", stem + ".coasting.png"),
                         stem + ".gnuplot.log");

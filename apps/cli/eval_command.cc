@@ -73,12 +73,11 @@ int RunEval(const CommandArgs& args) {
     std::printf("  %-28s %8.1f\n", "steering reversals/episode",
                 report.steering_reversals_per_episode);
     if (!out.empty()) {
-      std::filesystem::create_directories(out);
-      WriteFileAtomically(out + "/summary.json",
-                          SummaryJson(report, "  \"policy\": \"" + policy_path + "\""));
-      WriteFileAtomically(out + "/goals.csv", TestEpisodesCsv(report, classifier));
-      WriteFileAtomically(out + "/ccdf.csv", CcdfCsv(report, classifier));
-      WriteFileAtomically(out + "/trajectories.csv", TrajectoriesCsv(report));
+      WriteFilesAtomically(
+          {{out + "/summary.json", SummaryJson(report, "  \"policy\": \"" + policy_path + "\"")},
+           {out + "/goals.csv", TestEpisodesCsv(report, classifier)},
+           {out + "/ccdf.csv", CcdfCsv(report, classifier)},
+           {out + "/trajectories.csv", TrajectoriesCsv(report)}});
       std::printf("results in %s/\n", out.c_str());
     }
     return 0;

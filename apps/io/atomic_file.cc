@@ -39,29 +39,56 @@ std::string OutputFileProblem(const std::string& path) {
 }
 
 void WriteFileAtomically(const std::string& path, std::string_view contents) {
-  if (const std::string problem = OutputFileProblem(path); !problem.empty())
-    throw std::runtime_error(path + ": " + problem);
-  const std::string temp = path + ".tmp." + std::to_string(::getpid());
-  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC | O_NOFOLLOW, 0644);
-  if (fd < 0) Throw(path, "cannot create its temporary " + temp);
-  std::size_t written = 0;
-  while (written < contents.size()) {
-    const ssize_t n = ::write(fd, contents.data() + written, contents.size() - written);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      ::close(fd);
-      ::unlink(temp.c_str());
-      Throw(temp, "cannot write");
+  WriteFilesAtomically({{path, std::string(contents)}});
+}
+
+void WriteFilesAtomically(const std::vector<OutputFile>& files) {
+  for (const OutputFile& file : files)
+    if (const std::string problem = OutputFileProblem(file.path); !problem.empty())
+      throw std::runtime_error(file.path + ": " + problem);
+  const std::string suffix = ".tmp." + std::to_string(::getpid());
+  std::vector<std::string> temps;
+  const auto discard = [&] {
+    for (const std::string& temp : temps) ::unlink(temp.c_str());
+  };
+  for (const OutputFile& file : files) {
+    const std::string temp = file.path + suffix;
+    const int fd =
+        ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC | O_NOFOLLOW, 0644);
+    if (fd < 0) {
+      const int saved = errno;
+      discard();
+      errno = saved;
+      Throw(file.path, "cannot create its temporary " + temp);
     }
-    written += static_cast<std::size_t>(n);
+    temps.push_back(temp);
+    std::size_t written = 0;
+    while (written < file.contents.size()) {
+      const ssize_t n = ::write(fd, file.contents.data() + written, file.contents.size() - written);
+      if (n < 0) {
+        if (errno == EINTR) continue;
+        const int saved = errno;
+        ::close(fd);
+        discard();
+        errno = saved;
+        Throw(temp, "cannot write");
+      }
+      written += static_cast<std::size_t>(n);
+    }
+    if (::fsync(fd) != 0 || ::close(fd) != 0) {
+      const int saved = errno;
+      discard();
+      errno = saved;
+      Throw(temp, "cannot flush");
+    }
   }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    ::unlink(temp.c_str());
-    Throw(temp, "cannot flush");
-  }
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    ::unlink(temp.c_str());
-    Throw(path, "cannot rename " + temp + " over it");
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    if (std::rename(temps[k].c_str(), files[k].path.c_str()) != 0) {
+      const int saved = errno;
+      for (std::size_t rest = k; rest < temps.size(); ++rest) ::unlink(temps[rest].c_str());
+      errno = saved;
+      Throw(files[k].path, "cannot rename " + temps[k] + " over it");
+    }
   }
 }
 

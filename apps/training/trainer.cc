@@ -107,9 +107,19 @@ class TrainingRun {
                 << env_steps_ << " steps)\n";
     } else {
       // A checkpoint at episode 0 before config.yaml marks the run as started, so that a
-      // directory with config.yaml always has a checkpoint to resume from.
-      SaveCheckpoint();
-      WriteRunFiles();
+      // directory with config.yaml always has a checkpoint to resume from. Should either fail
+      // (a full disk), the new logs go too: nothing is left that looks like a run.
+      try {
+        SaveCheckpoint();
+        WriteRunFiles();
+      } catch (...) {
+        episodes_log_.reset();
+        evaluations_log_.reset();
+        models_log_.reset();
+        for (const char* log : {"episodes.csv", "evaluations.csv", "models.csv"})
+          fs::remove(dir_ / log);
+        throw;
+      }
     }
     if (options_.time_split) {
       learner_->SetTimeSplit(options_.time_split);

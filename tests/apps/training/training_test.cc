@@ -124,7 +124,8 @@ TEST_CASE("A short training writes every file of its run directory", "[apps][tra
 
 // Starts `serl train ARGS...` as a child process, its output (stdout and stderr) to `log`, with
 // SIGXFSZ ignored so that a lowered file-size limit makes writes fail instead of killing it.
-pid_t StartTraining(const std::vector<std::string>& args, const fs::path& log) {
+pid_t StartTraining(const std::vector<std::string>& args, const fs::path& log,
+                    rlim_t file_size_limit = RLIM_INFINITY) {
   std::vector<std::string> argv{SERL_BINARY, "train"};
   argv.insert(argv.end(), args.begin(), args.end());
   std::vector<char*> pointers;
@@ -137,6 +138,8 @@ pid_t StartTraining(const std::vector<std::string>& args, const fs::path& log) {
     std::freopen(log.c_str(), "w", stdout);
     std::freopen(log.c_str(), "a", stderr);
     signal(SIGXFSZ, SIG_IGN);
+    const rlimit fsize{file_size_limit, file_size_limit};  // as a disk that fills up
+    setrlimit(RLIMIT_FSIZE, &fsize);
     execv(SERL_BINARY, pointers.data());
     _exit(127);
   }
@@ -223,6 +226,29 @@ TEST_CASE("A disk that fails mid-checkpoint loses nothing: the previous checkpoi
     INFO(file);
     CHECK(ReadFile((run / file).string()) == ReadFile((whole / file).string()));
   }
+}
+
+// A disk too full for the first checkpoint: the run stops with an error naming it and leaves
+// nothing a later command would take for a run (no logs without a checkpoint and config).
+TEST_CASE("A run whose first checkpoint cannot be written leaves no run behind",
+          "[apps][training]") {
+  const fs::path dir = Scratch("disk_full_at_start");
+  const fs::path config = SmallConfig(dir, "kinematic", 2);
+  const fs::path run = dir / "run";
+  const pid_t child = StartTraining({"--config", config.string(), "--out", run.string()},
+                                    dir / "child.log", 16 * 1024);
+  int status = 0;
+  waitpid(child, &status, 0);
+  const std::string log = ReadFile((dir / "child.log").string());
+  INFO(log);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 1);
+  CHECK_THAT(log, Catch::Contains("checkpoint.ckpt"));
+  for (const char* file :
+       {"episodes.csv", "evaluations.csv", "models.csv", "config.yaml", "checkpoint.ckpt"})
+    CHECK_FALSE(fs::exists(run / file));
+  // With room again it starts over, as a fresh run.
+  CHECK(Run({"train", "--config", config.string(), "--out", run.string()}) == 0);
 }
 
 // Fault injection: SIGKILL while the checkpoint is being written. The test watches for the

@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace serl {
 
@@ -15,6 +16,15 @@ std::string OutputFileProblem(const std::string& path);
 // std::runtime_error naming the file on failure, and before writing anything when
 // OutputFileProblem(path) says it may not be replaced.
 void WriteFileAtomically(const std::string& path, std::string_view contents);
+
+// One output file of a command: its path and whole contents.
+struct OutputFile {
+  std::string path;
+  std::string contents;
+};
+// A command's outputs together or not at all: every file's temporary is written and flushed
+// first (a full disk then leaves none of them), then each is renamed over its path.
+void WriteFilesAtomically(const std::vector<OutputFile>& files);
 
 // Removes from `directory` the "*.tmp.<pid>" files that WriteFileAtomically left when their
 // process was killed mid-write (no process with that pid runs); returns how many.
