@@ -195,7 +195,7 @@ int RunCompare(const CommandArgs& args) {
                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       std::fflush(stdout);
     });
-    fs::create_directories(out);
+    CompareWithFirst(&rows);
     const std::vector<double> bounds =
         TimeBoundsS(robot, goals, contenders.front().config.Classifier());
     char bound_line[256];
@@ -206,8 +206,8 @@ int RunCompare(const CommandArgs& args) {
     const std::string text = ComparisonTableText(rows) + bound_line;
     std::printf("\n%s on %s, %s simulator\n%s", out.c_str(), goals_path.c_str(), sim.c_str(),
                 text.c_str());
-    WriteFileAtomically((fs::path(out) / "table.csv").string(), ComparisonTableCsv(rows));
-    WriteFileAtomically((fs::path(out) / "table.txt").string(), text);
+    WriteFilesAtomically({{(fs::path(out) / "table.csv").string(), ComparisonTableCsv(rows)},
+                          {(fs::path(out) / "table.txt").string(), text}});
     RenderWithGnuplot((fs::path(out) / "figures.gp").string(),
                       ComparisonFigures(rows, names, scenario_names, goals, plot_goals, robot, out),
                       (fs::path(out) / "gnuplot.log").string());

@@ -77,6 +77,8 @@ ComparisonRow MeasureController(PoseRegulationEnv& env, const std::vector<Pose2>
         RunEpisode(env, goals[g], g, policy, classifier, &trajectory, measure_step);
     row.final_lin_m.push_back(result.distances.final_linear_m);
     row.final_ang_rad.push_back(result.distances.final_angular_rad);
+    row.reached.push_back(result.label == EpisodeLabel::kSuccess);
+    row.time_s.push_back(result.steps * env.config().control_dt_s);
     if (result.label == EpisodeLabel::kSuccess) {
       ++successes;
       times.push_back(result.steps * env.config().control_dt_s);
@@ -86,6 +88,7 @@ ComparisonRow MeasureController(PoseRegulationEnv& env, const std::vector<Pose2>
   }
   const double n = static_cast<double>(goals.size());
   row.success_rate = successes / n;
+  row.success_interval = WilsonInterval(successes, row.goals);
   row.time_median_s = Quantile(times, 0.5);
   row.time_p95_s = Quantile(times, 0.95);
   row.time_over_bound_median = Quantile(times_over_bound, 0.5);
@@ -99,18 +102,47 @@ ComparisonRow MeasureController(PoseRegulationEnv& env, const std::vector<Pose2>
   return row;
 }
 
+void CompareWithFirst(std::vector<ComparisonRow>* rows) {
+  constexpr int kResamples = 2000;
+  constexpr std::uint64_t kBootstrapSeed = 1;  // the same interval every run
+  for (ComparisonRow& row : *rows) {
+    const auto first = std::find_if(rows->begin(), rows->end(), [&](const ComparisonRow& r) {
+      return r.scenario == row.scenario;
+    });
+    if (&*first == &row || first->reached.size() != row.reached.size()) continue;
+    int only_first = 0, only_this = 0;
+    std::vector<double> differences;
+    for (std::size_t g = 0; g < row.reached.size(); ++g) {
+      only_first += first->reached[g] && !row.reached[g];
+      only_this += !first->reached[g] && row.reached[g];
+      if (first->reached[g] && row.reached[g])
+        differences.push_back(row.time_s[g] - first->time_s[g]);
+    }
+    row.mcnemar_p = McNemarExactP(only_first, only_this);
+    row.paired_goals = static_cast<int>(differences.size());
+    if (differences.empty()) continue;
+    row.time_difference_median_s = Quantile(differences, 0.5);
+    row.time_difference_interval = BootstrapMedianInterval(differences, kResamples, kBootstrapSeed);
+  }
+}
+
 std::string ComparisonTableCsv(const std::vector<ComparisonRow>& rows) {
   std::string text =
       "controller,scenario,goals,success_rate,time_median_s,time_p95_s,time_over_bound_median,"
       "path_mean_m,final_lin_median_m,final_lin_p95_m,final_ang_median_rad,final_ang_p95_rad,"
-      "effort,steering_reversals\n";
-  char line[512];
+      "effort,steering_reversals,success_low,success_high,mcnemar_p,paired_goals,"
+      "time_difference_median_s,time_difference_low_s,time_difference_high_s\n";
+  char line[640];
   for (const ComparisonRow& r : rows) {
-    std::snprintf(
-        line, sizeof line, "%s,%s,%d,%.4f,%.3f,%.3f,%.3f,%.3f,%.4f,%.4f,%.4f,%.4f,%.4f,%.2f\n",
-        r.controller.c_str(), r.scenario.c_str(), r.goals, r.success_rate, r.time_median_s,
-        r.time_p95_s, r.time_over_bound_median, r.path_mean_m, r.lin_median_m, r.lin_p95_m,
-        r.ang_median_rad, r.ang_p95_rad, r.effort, r.reversals);
+    std::snprintf(line, sizeof line,
+                  "%s,%s,%d,%.4f,%.3f,%.3f,%.3f,%.3f,%.4f,%.4f,%.4f,%.4f,%.4f,%.2f,%.4f,%.4f,%.4g,"
+                  "%d,%.3f,%.3f,%.3f\n",
+                  r.controller.c_str(), r.scenario.c_str(), r.goals, r.success_rate,
+                  r.time_median_s, r.time_p95_s, r.time_over_bound_median, r.path_mean_m,
+                  r.lin_median_m, r.lin_p95_m, r.ang_median_rad, r.ang_p95_rad, r.effort,
+                  r.reversals, r.success_interval.low, r.success_interval.high, r.mcnemar_p,
+                  r.paired_goals, r.time_difference_median_s, r.time_difference_interval.low,
+                  r.time_difference_interval.high);
     text += line;
   }
   return text;
@@ -119,19 +151,27 @@ std::string ComparisonTableCsv(const std::vector<ComparisonRow>& rows) {
 std::string ComparisonTableText(const std::vector<ComparisonRow>& rows) {
   std::string text;
   char line[512];
-  std::snprintf(line, sizeof line, "%-14s %-12s %8s %8s %8s %7s %7s %16s %16s %7s %6s\n",
-                "controller", "scenario", "success", "t med", "t p95", "t/bound", "path",
-                "lin med/p95 (m)", "ang med/p95", "effort", "rev");
+  std::snprintf(line, sizeof line,
+                "%-14s %-12s %8s %13s %8s %8s %7s %7s %16s %16s %7s %6s %8s %22s\n", "controller",
+                "scenario", "success", "(95%)", "t med", "t p95", "t/bound", "path",
+                "lin med/p95 (m)", "ang med/p95", "effort", "rev", "McNemar", "dt vs first (95%)");
   text += line;
   for (const ComparisonRow& r : rows) {
-    std::snprintf(
-        line, sizeof line,
-        "%-14s %-12s %7.1f%% %7.3fs %7.3fs %7.2f %6.2fm %7.3f / %6.3f %7.3f / %6.3f %7.3f %6.1f\n",
-        r.controller.c_str(), r.scenario.c_str(), 100.0 * r.success_rate, r.time_median_s,
-        r.time_p95_s, r.time_over_bound_median, r.path_mean_m, r.lin_median_m, r.lin_p95_m,
-        r.ang_median_rad, r.ang_p95_rad, r.effort, r.reversals);
+    std::snprintf(line, sizeof line,
+                  "%-14s %-12s %7.1f%% [%5.1f, %5.1f] %7.3fs %7.3fs %7.2f %6.2fm %7.3f / %6.3f "
+                  "%7.3f / %6.3f %7.3f %6.1f %8.3g %+7.3fs [%+6.3f, %+6.3f]\n",
+                  r.controller.c_str(), r.scenario.c_str(), 100.0 * r.success_rate,
+                  100.0 * r.success_interval.low, 100.0 * r.success_interval.high, r.time_median_s,
+                  r.time_p95_s, r.time_over_bound_median, r.path_mean_m, r.lin_median_m,
+                  r.lin_p95_m, r.ang_median_rad, r.ang_p95_rad, r.effort, r.reversals, r.mcnemar_p,
+                  r.time_difference_median_s, r.time_difference_interval.low,
+                  r.time_difference_interval.high);
     text += line;
   }
+  text +=
+      "McNemar: exact p of the paired successes against the scenario's first controller; "
+      "dt: median per-goal time difference against it over goals both reached, bootstrap "
+      "95% interval\n";
   return text;
 }
 

@@ -364,3 +364,35 @@ TEST_CASE("tables use one quantile: linear interpolation between order statistic
 }
 
 }  // namespace serl
+
+namespace serl {
+
+TEST_CASE("each controller is paired with its scenario's first over the same goals",
+          "[apps][compare]") {
+  const auto row = [](std::string controller, std::string scenario, std::vector<bool> reached,
+                      std::vector<double> time_s) {
+    ComparisonRow r;
+    r.controller = std::move(controller);
+    r.scenario = std::move(scenario);
+    r.reached = std::move(reached);
+    r.time_s = std::move(time_s);
+    return r;
+  };
+  std::vector<ComparisonRow> rows = {
+      row("a", "nominal", {true, true, true, false}, {3.0, 4.0, 5.0, 20.0}),
+      row("a", "noise", {true, true, true, true}, {3.0, 3.0, 3.0, 3.0}),
+      row("b", "nominal", {true, false, true, true}, {2.5, 20.0, 4.5, 6.0}),
+      row("b", "noise", {true, true, true, true}, {3.5, 3.5, 3.5, 3.5})};
+  CompareWithFirst(&rows);
+  CHECK(rows[0].mcnemar_p == 1.0);
+  CHECK(rows[0].time_difference_median_s == 0.0);
+  CHECK(rows[2].mcnemar_p == McNemarExactP(1, 1));  // each lost one goal the other reached
+  CHECK(rows[2].paired_goals == 2);
+  CHECK(rows[2].time_difference_median_s == Approx(-0.5));
+  CHECK(rows[3].paired_goals == 4);
+  CHECK(rows[3].time_difference_median_s == Approx(0.5));  // against noise's own first
+  CHECK(rows[3].time_difference_interval.low == Approx(0.5));
+  CHECK(rows[3].time_difference_interval.high == Approx(0.5));
+}
+
+}  // namespace serl

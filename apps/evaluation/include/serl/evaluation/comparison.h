@@ -5,6 +5,7 @@
 
 #include "serl/dynamics/plant_options.h"
 #include "serl/evaluation/episode_runner.h"
+#include "serl/evaluation/statistics.h"
 #include "serl/kinematics/minimum_time_bound.h"
 
 namespace serl {
@@ -27,6 +28,15 @@ struct ComparisonRow {
   std::string scenario;
   int goals{0};
   double success_rate{0.0};
+  Interval success_interval;  // Wilson's 95% interval
+  // Against the first controller in the same scenario, over the same goals (docs/control.md
+  // "Comparisons"): McNemar's exact p of the successes, and the median of the per-goal time
+  // differences (this one's less the first's, over goals both reached) with its bootstrap 95%
+  // interval. The first controller itself: p 1, difference 0.
+  double mcnemar_p{1.0};
+  int paired_goals{0};  // goals both reached
+  double time_difference_median_s{0.0};
+  Interval time_difference_interval;
   double time_median_s{0.0}, time_p95_s{0.0};  // over the reached goals
   // Median over the reached goals of the time over its lower bound (eq. K10): how far from
   // what the wheel speed limit allows at all.
@@ -37,6 +47,8 @@ struct ComparisonRow {
   double effort{0.0};     // mean over steps of Σ_i (commanded wheel speed / v_max)²
   double reversals{0.0};  // steering reversals per episode, summed over the wheels
   std::vector<double> final_lin_m, final_ang_rad;  // per goal, for the CCDFs
+  std::vector<bool> reached;                       // per goal: success
+  std::vector<double> time_s;                      // per goal: the episode's length
   std::vector<std::vector<Pose2>> trajectories;    // per goal (true poses)
 };
 
@@ -48,6 +60,9 @@ std::vector<double> TimeBoundsS(const RobotParams& robot, const std::vector<Pose
 // Runs `policy` from (0, 0, 0) to every goal (episode seed k for goal k) and measures it.
 ComparisonRow MeasureController(PoseRegulationEnv& env, const std::vector<Pose2>& goals,
                                 const PolicyFn& policy, const ClassifierConfig& classifier);
+
+// Fills each row's paired comparison against the first row of its scenario.
+void CompareWithFirst(std::vector<ComparisonRow>* rows);
 
 std::string ComparisonTableCsv(const std::vector<ComparisonRow>& rows);
 std::string ComparisonTableText(const std::vector<ComparisonRow>& rows);
