@@ -82,8 +82,11 @@ std::string CalibrationReportText(const CalibrationReport& report, const std::st
   if (report.residual == CalibrationResidual::kCoast) {
     std::snprintf(line, sizeof line,
                   "fit quality: the logs' pose noise (%.2f mm per reading) explains %.2f mm per "
-                  "coasting track: %s\n",
-                  1e3 * report.pose_noise.position_m, 1e3 * report.coasting_explained_m, verdict);
+                  "coasting track (%.1fx allowed), a tyre's compliance %.2f mm (%.1f%% of the "
+                  "tracks): %s\n",
+                  1e3 * report.pose_noise.position_m, 1e3 * report.coasting_explained_m,
+                  kUnexplainedFactor, 1e3 * report.coasting_compliance_m,
+                  100.0 * kComplianceFraction, verdict);
   } else {
     std::snprintf(line, sizeof line,
                   "fit quality: the logs' pose noise (%.2f mm, %.2f mrad per reading) explains "

@@ -199,8 +199,9 @@ std::vector<CoastingTrackError> CoastingErrors(const std::vector<MotionWindow>& 
         double rb[2], ra[2];
         residual(before.data(), rb);
         residual(after.data(), ra);
+        const double radius_m = calibration::UnpackWheels(after.data())[wheel].radius_m;
         errors.push_back({w.log->source, w.CentreTime(), wheel, rb[0] * options.position_scale_m,
-                          ra[0] * options.position_scale_m});
+                          ra[0] * options.position_scale_m, residual.rolled_rad() * radius_m});
       });
   return errors;
 }
@@ -514,12 +515,22 @@ void JudgeFit(const std::vector<MotionLog>& logs, const std::string& sources,
     // What was fitted is the coasting tracks: one component, two noisy ends.
     report->coasting_explained_m =
         std::max(std::sqrt(2.0) * report->pose_noise.position_m, kExplainedFloor_m);
-    const double ratio = report->coasting_after_m / report->coasting_explained_m;
-    report->explains_logs = ratio <= kUnexplainedFactor;
+    double length_sum = 0.0;
+    for (const CoastingTrackError& e : report->coasting_tracks)
+      length_sum += e.length_m * e.length_m;
+    report->coasting_compliance_m =
+        kComplianceFraction *
+        std::sqrt(length_sum / std::max<std::size_t>(1, report->coasting_tracks.size()));
+    const double allowed_m =
+        std::max(kUnexplainedFactor * report->coasting_explained_m, report->coasting_compliance_m);
+    report->explains_logs = report->coasting_after_m <= allowed_m;
     std::snprintf(remains, sizeof remains,
-                  "the coasting wheels' tracks are %.2f mm off per window, %.1fx what the logs' "
-                  "pose noise (%.2f mm per reading) explains; a coasting wheel slips",
-                  1e3 * report->coasting_after_m, ratio, 1e3 * report->pose_noise.position_m);
+                  "the coasting wheels' tracks are %.2f mm off per window, beyond %.1fx what the "
+                  "logs' pose noise (%.2f mm per reading) explains and beyond a tyre's compliance "
+                  "(%.2f mm, %.1f%% of the tracks); a coasting wheel slips",
+                  1e3 * report->coasting_after_m, kUnexplainedFactor,
+                  1e3 * report->pose_noise.position_m, 1e3 * report->coasting_compliance_m,
+                  100.0 * kComplianceFraction);
   } else {
     const double position_ratio = report->after.position_m / report->explained.position_m;
     const double heading_ratio = report->after.heading_rad / report->explained.heading_rad;

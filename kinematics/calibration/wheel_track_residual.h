@@ -57,6 +57,7 @@ class WheelTrackResidual {
       periods_.push_back({s[k].t_s - s[k - 1].t_s, heading});
       const WheelState& w = s[k].measured[wheel];
       const double travel = periods_.back().dt_s * w.spin_rate_radps;
+      rolled_rad_ += std::abs(travel);
       sum_x += travel * std::cos(heading + w.steer_rad);
       sum_y += travel * std::sin(heading + w.steer_rad);
     }
@@ -104,6 +105,10 @@ class WheelTrackResidual {
     return true;
   }
 
+  // How far the wheel turned over the window (rad, either way): times its radius, the track's
+  // length.
+  double rolled_rad() const { return rolled_rad_; }
+
  private:
   struct Period {
     double dt_s;
@@ -119,6 +124,7 @@ class WheelTrackResidual {
   std::vector<Period> periods_;
   std::vector<RelativePose> relative_poses_;
   double rolling_direction_rad_{0.0};
+  double rolled_rad_{0.0};
 };
 
 }  // namespace serl::calibration

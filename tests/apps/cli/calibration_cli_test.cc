@@ -468,3 +468,65 @@ TEST_CASE("a calibration window the logs cannot hold is refused naming the limit
 }
 
 }  // namespace serl
+
+namespace serl {
+
+// The fit-quality check on both sides (docs/calibration.md "Fit quality"): made-up ODE robots
+// with radii and steering offsets off calibrate under --strict to their truth, while a log read
+// from the wrong column and a robot file whose offsets are not fitted are refused.
+TEST_CASE("the fit-quality check passes a robot's compliance and refuses a wrong model",
+          "[apps][calibration]") {
+  const fs::path dir = TempPath("calibrate_quality");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string mismatch = (dir / "mismatch.yaml").string();
+  WriteFileAtomically(
+      mismatch, "radius_scale: {fl: 0.96, rr: 1.03}\nsteer_offset_rad: {fr: 0.05, rl: -0.04}\n");
+  RobotParams light = LoadRobotFile(DataPath("robots/default.yaml"));
+  light.name = "light";
+  light.chassis.mass_kg = 22.0;
+  for (WheelGeometry& w : light.wheels) w.radius_m = 0.11;
+  RobotParams heavy = LoadRobotFile(DataPath("robots/default.yaml"));
+  heavy.name = "heavy";
+  heavy.chassis.mass_kg = 80.0;
+  for (WheelGeometry& w : heavy.wheels) {
+    w.radius_m = 0.08;
+    w.position_m.y() *= 1.3;
+  }
+  for (const RobotParams& robot : {light, heavy}) {
+    INFO(robot.name);
+    const std::string file = (dir / (robot.name + ".yaml")).string();
+    WriteFileAtomically(file, RobotFileText(robot));
+    const std::string log = (dir / (robot.name + ".csv")).string();
+    REQUIRE(RunLog({"--robot", file, "--mismatch", mismatch, "--excitation", "trail", "--out",
+                    log}) == 0);
+    const std::string out = (dir / (robot.name + "_cal.yaml")).string();
+    REQUIRE(RunCalibrate({"--log", log, "--robot", file, "--strict", "--out", out}) == 0);
+    const RobotParams calibrated = LoadRobotFile(out);
+    const double r = robot.wheels[0].radius_m;
+    CHECK(calibrated.wheels[0].radius_m == Approx(0.96 * r).epsilon(1e-3));
+    CHECK(calibrated.wheels[3].radius_m == Approx(1.03 * r).epsilon(1e-3));
+    CHECK(calibrated.wheels[1].steer_offset_rad == Approx(0.05).margin(1e-3));
+    CHECK(calibrated.wheels[2].steer_offset_rad == Approx(-0.04).margin(1e-3));
+    // The offsets left out of the fit: the tracks stay centimetres off.
+    const std::string refused = (dir / (robot.name + "_refused.yaml")).string();
+    CHECK(RunCalibrate({"--log", log, "--robot", file, "--fit", "radius", "--strict", "--out",
+                        refused}) == 1);
+    CHECK_FALSE(fs::exists(refused));
+  }
+  // fl's spin read from rl's column.
+  const std::string log = (dir / "light.csv").string(), swapped = (dir / "swapped.csv").string();
+  std::string text = ReadFile(log);
+  const std::size_t header_end = text.find('\n');
+  std::string header = text.substr(0, header_end);
+  const std::size_t fl = header.find("fl_spin_radps"), rl = header.find("rl_spin_radps");
+  header.replace(rl, 13, "fl_spin_radps").replace(fl, 13, "rl_spin_radps");
+  WriteFileAtomically(swapped, header + text.substr(header_end));
+  const std::string refused = (dir / "swapped_cal.yaml").string();
+  CHECK(RunCalibrate({"--log", swapped, "--robot", (dir / "light.yaml").string(), "--strict",
+                      "--out", refused}) == 1);
+  CHECK_FALSE(fs::exists(refused));
+  fs::remove_all(dir);
+}
+
+}  // namespace serl

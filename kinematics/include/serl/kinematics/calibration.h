@@ -92,6 +92,7 @@ struct CoastingTrackError {
   double t_s{0.0};  // window centre
   std::size_t wheel{0};
   double before_m{0.0}, after_m{0.0};
+  double length_m{0.0};  // how far the wheel rolled in the window (the calibrated radius)
 };
 
 struct CalibrationReport {
@@ -113,11 +114,20 @@ struct CalibrationReport {
   std::vector<std::string> warnings;
   std::vector<WindowError> windows;  // (K7), windows in which all four wheels drive
   // Every (window, wheel) in which the wheel coasts throughout, and the RMS of their errors
-  // before and after; with kCoast the fit quality is judged on it, against what the pose noise
-  // explains (√2 σ: two noisy ends).
+  // before and after; with kCoast the fit quality is judged on it, against the larger of what
+  // the pose noise explains (√2 σ: two noisy ends) and what a real tyre's compliance leaves
+  // (kComplianceFraction of the tracks' RMS length).
   std::vector<CoastingTrackError> coasting_tracks;
   double coasting_before_m{0.0}, coasting_after_m{0.0}, coasting_explained_m{0.0};
+  double coasting_compliance_m{0.0};
 };
+
+// The share of a coasting wheel's travel that a model with the right parameters may still miss
+// it by: a tyre that gives under the load (its rolling radius shifting with load and speed) and
+// scrubs a little. 0.2% of the track, 2 mm per metre: a radius wrong by 0.2% (0.2 mm on a 0.1 m
+// wheel) or a fitted wheel read from the wrong column leaves far more; measured on ODE robots
+// calibrated to 0.01%, what remains is 0.02-0.07% of the track (docs/calibration.md).
+inline constexpr double kComplianceFraction = 2e-3;
 
 // A fit whose residual exceeds what the logs' noise explains by more than this does not explain
 // the logs.
