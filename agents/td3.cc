@@ -35,7 +35,7 @@ Td3<S>::Td3(int obs_dim, int act_dim, const Td3Config& config, std::uint64_t see
                config.critic_layer_norm ? HiddenNorm::kLayerNorm : HiddenNorm::kNone),
       critic2_(critic1_),
       critic1_target_(critic1_),
-      critic2_target_(critic1_),
+      critic2_target_(critic2_),
       actor_adam_(actor_.parameter_count(), config.actor_optimizer),
       critic1_adam_(critic1_.parameter_count(), config.critic_optimizer),
       critic2_adam_(critic1_.parameter_count(), config.critic_optimizer),

@@ -33,7 +33,7 @@ struct RobotParams {
   std::string name{"default"};
   ChassisParams chassis;
   WheelBodyParams wheel_body;
-  // Indexed by Wheel: front-left, front-right, rear-left, rear-right at (±0.30, ±0.25) m.
+  // Front-left, front-right, rear-left, rear-right (kWheelNames) at (±0.30, ±0.25) m.
   std::array<WheelGeometry, kNumWheels> wheels{{{{0.30, 0.25}, 0.10, 0.0},
                                                 {{0.30, -0.25}, 0.10, 0.0},
                                                 {{-0.30, 0.25}, 0.10, 0.0},

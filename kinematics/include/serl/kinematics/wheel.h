@@ -7,8 +7,8 @@
 
 namespace serl {
 
-// Wheels are indexed 0..3 in this order everywhere (arrays, observation, CSV columns).
-enum class Wheel { kFrontLeft = 0, kFrontRight = 1, kRearLeft = 2, kRearRight = 3 };
+// Wheels are indexed 0..3 as front-left, front-right, rear-left, rear-right everywhere (arrays,
+// observation, CSV columns).
 inline constexpr std::size_t kNumWheels = 4;
 
 // Short names used as YAML keys and CSV column prefixes.
