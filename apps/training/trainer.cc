@@ -153,6 +153,13 @@ class TrainingRun {
       throw ConfigError(dir +
                         ": holds checkpoint.ckpt but no config.yaml, the run's own "
                         "config; move the directory away to start the run again");
+    if (options_.resume && !has_checkpoint && !has_config)
+      for (const char* log : {"episodes.csv", "evaluations.csv", "models.csv"})
+        if (fs::exists(dir_ / log))
+          throw ConfigError(dir + ": holds " + log +
+                            " but neither checkpoint.ckpt nor config.yaml (the run stopped "
+                            "before its first checkpoint): nothing to resume; move the "
+                            "directory away to start the run again");
     return has_checkpoint;
   }
 

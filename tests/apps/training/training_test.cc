@@ -247,7 +247,10 @@ TEST_CASE("A run whose first checkpoint cannot be written leaves no run behind",
   for (const char* file :
        {"episodes.csv", "evaluations.csv", "models.csv", "config.yaml", "checkpoint.ckpt"})
     CHECK_FALSE(fs::exists(run / file));
-  // With room again it starts over, as a fresh run.
+  // A resume of a directory holding only a log says what is missing; a fresh run starts over.
+  WriteFileAtomically((run / "episodes.csv").string(), "episode\n");
+  CHECK(Run({"train", "--out", run.string(), "--resume"}) == 1);
+  fs::remove(run / "episodes.csv");
   CHECK(Run({"train", "--config", config.string(), "--out", run.string()}) == 0);
 }
 
