@@ -54,7 +54,7 @@ serl_test_suite(curriculum
 serl_test_suite(io
   SOURCES apps/io/robot_file_test.cc apps/io/yaml_reader_test.cc apps/io/train_config_test.cc
           apps/io/config_reference_test.cc apps/io/directory_lock_test.cc
-          apps/io/atomic_file_test.cc
+          apps/io/atomic_file_test.cc apps/io/run_files_test.cc
   DEPS serl::io)
 serl_test_suite(evaluation
   SOURCES apps/evaluation/analytic_controller_test.cc apps/evaluation/comparison_test.cc

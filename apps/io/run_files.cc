@@ -12,8 +12,8 @@ namespace serl {
 CsvLog::CsvLog(std::string path, const std::string& header, bool resume, std::uint64_t resume_size)
     : path_(std::move(path)) {
   namespace fs = std::filesystem;
-  if (resume) {
-    CheckResumable(path_, resume_size);
+  if (resume && (fs::exists(path_) || resume_size != header.size() + 1)) {
+    CheckResumable(path_, header, resume_size, false);
     fs::resize_file(path_, resume_size);
     out_.open(path_, std::ios::app);
     size_ = resume_size;
@@ -26,9 +26,12 @@ CsvLog::CsvLog(std::string path, const std::string& header, bool resume, std::ui
   out_.flush();
 }
 
-void CsvLog::CheckResumable(const std::string& path, std::uint64_t resume_size) {
+void CsvLog::CheckResumable(const std::string& path, const std::string& header,
+                            std::uint64_t resume_size, bool first_checkpoint) {
   namespace fs = std::filesystem;
   const bool exists = fs::exists(path);
+  // Killed between its first checkpoint and its first log: the log was never written.
+  if (!exists && first_checkpoint && resume_size == header.size() + 1) return;
   if (!exists || fs::file_size(path) < resume_size)
     throw std::runtime_error(path + ": " + (exists ? "shorter than" : "missing, unlike") +
                              " at the last checkpoint (" + std::to_string(resume_size) +

@@ -96,6 +96,11 @@ class TrainingRun {
       // the old or the new one, whole).
       RemoveStaleTemporaries(dir_.string());
       RemoveStaleTemporaries((dir_ / "models").string());
+    } else {
+      // The first checkpoint and the run's files before any log: a directory with a log always
+      // has them, and one with config.yaml a checkpoint to resume from.
+      SaveCheckpoint();
+      WriteRunFiles();
     }
     episodes_log_.emplace((dir_ / "episodes.csv").string(), EpisodesHeader(Randomized()), resumed,
                           sizes[0]);
@@ -105,21 +110,6 @@ class TrainingRun {
     if (resumed) {
       progress_ << "resuming " << dir_.string() << " after episode " << episode_ << " ("
                 << env_steps_ << " steps)\n";
-    } else {
-      // A checkpoint at episode 0 before config.yaml marks the run as started, so that a
-      // directory with config.yaml always has a checkpoint to resume from. Should either fail
-      // (a full disk), the new logs go too: nothing is left that looks like a run.
-      try {
-        SaveCheckpoint();
-        WriteRunFiles();
-      } catch (...) {
-        episodes_log_.reset();
-        evaluations_log_.reset();
-        models_log_.reset();
-        for (const char* log : {"episodes.csv", "evaluations.csv", "models.csv"})
-          fs::remove(dir_ / log);
-        throw;
-      }
     }
     if (options_.time_split) {
       learner_->SetTimeSplit(options_.time_split);
@@ -368,9 +358,13 @@ class TrainingRun {
     w.Put<std::int32_t>(evaluator_.level());
     w.Put<std::uint32_t>(static_cast<std::uint32_t>(evaluator_.window().size()));
     for (EpisodeLabel l : evaluator_.window()) w.Put<std::uint8_t>(static_cast<std::uint8_t>(l));
-    w.Put<std::uint64_t>(episodes_log_->size());
-    w.Put<std::uint64_t>(evaluations_log_->size());
-    w.Put<std::uint64_t>(models_log_->size());
+    // Before the logs exist (the first checkpoint), each is recorded as its header alone.
+    const auto size = [](const std::optional<CsvLog>& log, const std::string& header) {
+      return log ? log->size() : static_cast<std::uint64_t>(header.size() + 1);
+    };
+    w.Put<std::uint64_t>(size(episodes_log_, EpisodesHeader(Randomized())));
+    w.Put<std::uint64_t>(size(evaluations_log_, kEvaluationsHeader));
+    w.Put<std::uint64_t>(size(models_log_, kModelsHeader));
     sections["trainer"] = w.bytes();
     WriteFileAtomically(CheckpointPath().string(), PackSections("CKPT", sections));
   }
@@ -417,7 +411,10 @@ class TrainingRun {
   // is cut back to its checkpointed size.
   void CheckLogsHold(const std::uint64_t sizes[3]) const {
     const char* names[3] = {"episodes.csv", "evaluations.csv", "models.csv"};
-    for (int k = 0; k < 3; ++k) CsvLog::CheckResumable((dir_ / names[k]).string(), sizes[k]);
+    const std::string headers[3] = {EpisodesHeader(Randomized()), kEvaluationsHeader,
+                                    kModelsHeader};
+    for (int k = 0; k < 3; ++k)
+      CsvLog::CheckResumable((dir_ / names[k]).string(), headers[k], sizes[k], episode_ == 0);
   }
 
   // ---- the test protocol on every saved model ----

@@ -15,9 +15,12 @@ namespace serl {
 class CsvLog {
  public:
   CsvLog(std::string path, const std::string& header, bool resume, std::uint64_t resume_size);
-  // Throws unless `path` exists and holds at least `resume_size` bytes: the check a resume
-  // makes for every log before any is cut back.
-  static void CheckResumable(const std::string& path, std::uint64_t resume_size);
+  // Throws unless `path` exists and holds at least `resume_size` bytes, or, with
+  // `first_checkpoint` (the run's first, which comes before any log), is absent and was
+  // recorded as its header alone: the check a resume makes for every log before any is cut
+  // back.
+  static void CheckResumable(const std::string& path, const std::string& header,
+                             std::uint64_t resume_size, bool first_checkpoint);
   void Append(const std::string& row);
   std::uint64_t size() const { return size_; }
   const std::string& path() const { return path_; }
