@@ -23,12 +23,14 @@ set(serl_fuzz_corpus_goals ${serl_data}/goals)
 set(serl_fuzz_corpus_calibration_log ${serl_corpus}/calibration_log)
 set(serl_fuzz_corpus_policy ${serl_fuzz_seed_dir}/policy)
 set(serl_fuzz_corpus_checkpoint ${serl_fuzz_seed_dir}/checkpoint)
+set(serl_fuzz_corpus_controller ${serl_fuzz_seed_dir}/policy ${serl_data}/policies)
 set(serl_fuzz_deps_robot serl::io serl::dynamics)
 set(serl_fuzz_deps_sweep serl::experiments)
 
 # Mutants per harness under CTest: a few seconds each on the development machine.
 set(SERL_FUZZ_RUNS 3000 CACHE STRING "mutants per fuzz harness in a CTest run")
-foreach(harness robot mismatch gains train_config sweep goals calibration_log policy checkpoint)
+foreach(harness robot mismatch gains train_config sweep goals calibration_log policy checkpoint
+                controller)
   set(target fuzz_${harness})
   add_executable(${target} fuzz_${harness}.cc)
   target_link_libraries(${target} PRIVATE serl::io ${serl_fuzz_deps_${harness}} serl_build_options)
