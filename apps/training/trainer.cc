@@ -110,7 +110,12 @@ class TrainingRun {
     if (resumed) {
       progress_ << "resuming " << dir_.string() << " after episode " << episode_ << " ("
                 << env_steps_ << " steps)\n";
+    } else {
+      progress_ << "[" << config_.preset << "] training " << dir_.string() << ": "
+                << config_.episodes << " episodes on the " << config_.sim << " simulator, seed "
+                << config_.seed << "\n";
     }
+    progress_ << std::flush;
     if (options_.time_split) {
       learner_->SetTimeSplit(options_.time_split);
       options_.time_split->Start();
@@ -311,8 +316,10 @@ class TrainingRun {
   }
 
   void ShowProgress(double elapsed, std::int64_t steps, int episodes) {
-    const bool line_due =
-        episode_ % config_.training.progress_every_episodes == 0 || episode_ == config_.episodes;
+    // The first episode of this process too: long work shows its pace at once.
+    const bool line_due = episodes == 1 ||
+                          episode_ % config_.training.progress_every_episodes == 0 ||
+                          episode_ == config_.episodes;
     if (!interactive_ && !line_due) return;
     const double rate = elapsed > 0 ? steps / elapsed : 0.0;
     const double eta = episodes > 0 ? elapsed / episodes * (config_.episodes - episode_) : 0.0;
