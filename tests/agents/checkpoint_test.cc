@@ -197,9 +197,6 @@ TEST_CASE("A policy file holds the actor and its provenance", "[agents][checkpoi
 }
 
 }  // namespace
-}  // namespace serl
-
-namespace serl {
 namespace {
 
 // PPO and SSRL agents fed the same environment-free steps; `Step(n)` stops mid-rollout so
@@ -297,9 +294,6 @@ TEST_CASE("Truncated, corrupt or mismatched PPO and SSRL checkpoints are rejecte
 }
 
 }  // namespace
-}  // namespace serl
-
-namespace serl {
 
 TEST_CASE("a CRC-valid policy file that lies is refused at load, naming what", "[agents]") {
   Mlp<float> actor({14, 8, 12}, OutputActivation::kTanh);

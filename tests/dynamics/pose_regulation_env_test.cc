@@ -354,9 +354,6 @@ TEST_CASE("EnvConfig validation names the bad key", "[dynamics][env]") {
 }
 
 }  // namespace
-}  // namespace serl
-
-namespace serl {
 namespace {
 
 TEST_CASE("An environment step allocates nothing on either simulator", "[dynamics][env][ode]") {
@@ -388,9 +385,6 @@ TEST_CASE("An environment step allocates nothing on either simulator", "[dynamic
 }
 
 }  // namespace
-}  // namespace serl
-
-namespace serl {
 
 TEST_CASE("EncodeAction is DecodeAction's inverse, flips and steering offsets included",
           "[dynamics][env]") {
@@ -409,9 +403,6 @@ TEST_CASE("EncodeAction is DecodeAction's inverse, flips and steering offsets in
   }
 }
 
-}  // namespace serl
-
-namespace serl {
 namespace {
 
 // Goal relabeling's contract: Relabel(before, after, goal) is what the env returns when the
@@ -471,9 +462,6 @@ TEST_CASE("A relabeled step equals the step taken toward that goal", "[dynamics]
 }
 
 }  // namespace
-}  // namespace serl
-
-namespace serl {
 namespace {
 
 // Fault injection: a simulator whose readings turn NaN mid-episode while it still calls itself
@@ -529,9 +517,6 @@ TEST_CASE("A simulator whose readings turn NaN mid-episode ends it unhealthy, no
 }
 
 }  // namespace
-}  // namespace serl
-
-namespace serl {
 namespace {
 
 // The commanded steer of wheel 0 (as the simulator is told) after each of `steps` steps of a
@@ -808,9 +793,6 @@ TEST_CASE("Wheels that push different ways lock the ODE robot, and rigid command
 }
 
 }  // namespace
-}  // namespace serl
-
-namespace serl {
 
 TEST_CASE("an action that is not finite stops the robot and ends the episode as a fault",
           "[dynamics][env]") {

@@ -440,15 +440,9 @@ TEST_CASE("serl calibrate warns about parameters a log does not excite, and refu
   fs::remove_all(dir);
 }
 
-}  // namespace serl
-
-namespace serl {
-
 TEST_CASE("a calibration window the logs cannot hold is refused naming the limit",
           "[apps][calibration]") {
-  const fs::path dir = TempPath("calibrate_window");
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = testing::FreshTempDir("calibrate_window");
   const std::string log = (dir / "log.csv").string();
   REQUIRE(RunLog({"--sim", "kinematic", "--excitation", "random", "--seconds", "20", "--seed", "1",
                   "--out", log}) == 0);
@@ -467,18 +461,12 @@ TEST_CASE("a calibration window the logs cannot hold is refused naming the limit
   fs::remove_all(dir);
 }
 
-}  // namespace serl
-
-namespace serl {
-
 // The fit-quality check on both sides (docs/calibration.md "Fit quality"): made-up ODE robots
 // with radii and steering offsets off calibrate under --strict to their truth, while a log read
 // from the wrong column and a robot file whose offsets are not fitted are refused.
 TEST_CASE("the fit-quality check passes a robot's compliance and refuses a wrong model",
           "[apps][calibration]") {
-  const fs::path dir = TempPath("calibrate_quality");
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = testing::FreshTempDir("calibrate_quality");
   const std::string mismatch = (dir / "mismatch.yaml").string();
   WriteFileAtomically(
       mismatch, "radius_scale: {fl: 0.96, rr: 1.03}\nsteer_offset_rad: {fr: 0.05, rl: -0.04}\n");

@@ -175,9 +175,6 @@ TEST_CASE("Temporaries of writers that died are removed, others are left alone",
 }
 
 }  // namespace
-}  // namespace serl
-
-namespace serl {
 
 TEST_CASE("a command on an output directory another process owns is refused before it writes",
           "[apps][cli]") {

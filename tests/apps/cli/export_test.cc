@@ -306,9 +306,6 @@ TEST_CASE("the exported ONNX model runs in ONNX Runtime as serl's actor does",
 #endif
 
 }  // namespace
-}  // namespace serl
-
-namespace serl {
 
 TEST_CASE("no command replaces an output that is not a regular file", "[apps][export]") {
   namespace fs = std::filesystem;
@@ -334,10 +331,6 @@ TEST_CASE("no command replaces an output that is not a regular file", "[apps][ex
   CHECK(OutputFileProblem((dir / "absent.h").string()).empty());
   fs::remove_all(dir);
 }
-
-}  // namespace serl
-
-namespace serl {
 
 TEST_CASE("provenance text cannot break the exported header's code", "[apps][export]") {
   namespace fs = std::filesystem;

@@ -351,10 +351,6 @@ TEST_CASE("each shipped policy rebuilds its environment from its provenance and 
   CHECK(report.success_rate >= 0.8);
 }
 
-}  // namespace serl
-
-namespace serl {
-
 TEST_CASE("tables use one quantile: linear interpolation between order statistics",
           "[apps][compare]") {
   CHECK(Quantile({4.0, 1.0, 3.0, 2.0}, 0.5) == Approx(2.5));
@@ -362,10 +358,6 @@ TEST_CASE("tables use one quantile: linear interpolation between order statistic
   CHECK(Quantile({7.0}, 0.95) == 7.0);
   CHECK(Quantile({}, 0.5) == 0.0);
 }
-
-}  // namespace serl
-
-namespace serl {
 
 TEST_CASE("each controller is paired with its scenario's first over the same goals",
           "[apps][compare]") {

@@ -25,9 +25,6 @@ TEST_CASE("the empirical CCDF is sorted and falls from (n-1)/n to 0", "[apps][st
 }
 
 }  // namespace
-}  // namespace serl
-
-namespace serl {
 
 TEST_CASE("Wilson's interval holds the rate, stays in [0, 1] and matches known values",
           "[evaluation]") {

@@ -238,10 +238,6 @@ TEST_CASE("Goal relabeling and n-step keys are validated", "[apps][config]") {
              Catch::Contains("relabel.strategy") && Catch::Contains("td3"));
 }
 
-}  // namespace serl
-
-namespace serl {
-
 TEST_CASE("absurd but representable values are refused with the range a user could mean", "[io]") {
   const auto error_of = [](const std::string& text) {
     TrainConfig config;

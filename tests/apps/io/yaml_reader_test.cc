@@ -86,9 +86,6 @@ TEST_CASE("YamlReader says what a wrong value was: empty, a mapping, a list, or 
 }
 
 }  // namespace
-}  // namespace serl
-
-namespace serl {
 
 TEST_CASE("YAML nested deeper than any serl file is refused naming file, line and limit", "[io]") {
   const std::string flow = "a: 1\nb: " + std::string(3000, '[') + std::string(3000, ']') + "\n";
