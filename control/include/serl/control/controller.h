@@ -66,8 +66,6 @@ class Controller {
   void Activate();
   void Deactivate();
   bool active() const { return active_; }
-  // A measurement more than this after the previous one stops the robot (default: 5 periods).
-  void set_timeout_s(double timeout_s) { timeout_s_ = timeout_s; }
 
   // A new goal: the next measurement starts the approach (estimate, start pose, stages).
   void Reset(const Pose2& goal);
@@ -126,7 +124,7 @@ class Controller {
 
   bool configured_{false}, active_{false};
   bool started_{false};  // the approach has had its first measurement
-  double timeout_s_;
+  double timeout_s_;  // kTimeoutPeriods control periods: a later measurement stops the robot
   double last_time_s_{0.0};
   StopReason stop_reason_{StopReason::kInactive};
   Pose2 goal_, start_, estimate_;
