@@ -21,17 +21,19 @@ namespace po = boost::program_options;
 constexpr char kUsage[] =
     "usage: serl export --policy FILE --format onnx|cpp|policy --out FILE [--env ENV.yaml]\n"
     "                   [--robot FILE]\n"
-    "Writes the policy's actor for use outside serl (docs/export.md):\n"
-    "  onnx    an ONNX model (opset 13, Gemm/Relu/Tanh): input 'observation' [N, obs] float32,\n"
-    "          output 'action' [N, 12] float32; layouts, decoding, robot file and provenance\n"
-    "          in its metadata_props\n"
-    "  cpp     one C++17 header without dependencies: namespace serl_policy, Act() and\n"
-    "          DecodeAction(), the weights as constexpr float arrays\n"
+    "Writes the policy for use outside serl (docs/export.md):\n"
+    "  onnx    an ONNX model of the actor (opset 13, Gemm/Relu/Tanh): input 'observation'\n"
+    "          [N, obs] float32, output 'action' [N, 12] float32; layouts, the controller's\n"
+    "          chain (serl.controller), robot file and provenance in its metadata_props\n"
+    "  cpp     one C++17 header without dependencies: namespace serl_policy, the whole\n"
+    "          controller (class Controller: Reset, Update) and Act(), the weights as\n"
+    "          constexpr float arrays\n"
     "  policy  a serl policy file: the same actor, its provenance's environment changed by --env\n"
     "--env ENV.yaml puts the env: section of ENV.yaml on top of the policy's environment before\n"
-    "writing (e.g. a steering deadband or a stop tolerance for the robot, without retraining);\n"
-    "the provenance names the keys changed (serl_policy.env_after_training).\n"
-    "The robot file (default: the policy's) gives the decoding's radii, offsets and speed.";
+    "writing (the stop tolerance, the pose estimate, the steering smoothing; the keys that\n"
+    "change what the actor was trained on are refused); the provenance names the keys changed\n"
+    "(serl_policy.env_after_training).\n"
+    "The robot file (default: the policy's) gives the controller's kinematic model.";
 
 // The provenance of a policy whose config went from `trained` to `deployed` after training: its
 // serl_policy block extended by the keys that changed, the config section the deployed one.
