@@ -63,6 +63,10 @@ bool Controller::Configure(std::string* error) {
                std::to_string(observation_size()) + " and " + std::to_string(kActionSize);
     return false;
   }
+  if (analytic_ && !analytic_->gains().Validate(&why)) {
+    if (error != nullptr) *error = "analytic." + why;
+    return false;
+  }
   if (!actor_ && (!analytic_ || residual_)) {
     if (error != nullptr)
       *error = "the controller has no policy: neither an actor nor analytic gains";
@@ -155,7 +159,8 @@ bool Controller::Update(const Measurement& m, WheelCommands* commands) noexcept 
   if (!Finite(m)) return Stop(StopReason::kNonFinite, commands);
   if (started_ && !(m.time_s > last_time_s_)) return Stop(StopReason::kNotNewer, commands);
   if (started_ && m.time_s - last_time_s_ > timeout_s_) {
-    // The estimate cannot be carried over the gap: the next measurement starts afresh.
+    // The estimate cannot be carried over the gap: it starts afresh from this measurement (the
+    // approach's start pose, which normalizes the observation, is kept).
     const Pose2 start = start_;
     started_ = false;
     Sense(m);

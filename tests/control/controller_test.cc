@@ -123,6 +123,16 @@ TEST_CASE("Configure refuses a controller whose actor does not fit its config, o
   Controller empty(RobotParams{}, ControllerConfig{}, ControlPolicy{});
   CHECK_FALSE(empty.Configure(&why));
   CHECK(why.find("no policy") != std::string::npos);
+  ControlPolicy wild;
+  wild.analytic = AnalyticGains{1e6, 1.0};
+  Controller untuned(RobotParams{}, ControllerConfig{}, wild);
+  CHECK_FALSE(untuned.Configure(&why));
+  CHECK(why.find("analytic.position_gain_per_s") == 0);
+  ControllerConfig bad;
+  bad.control_dt_s = 5.0;
+  Controller slow(RobotParams{}, bad, ControlPolicy{});
+  CHECK_FALSE(slow.Configure(&why));
+  CHECK(why.find("env.control_dt_s") == 0);
   CHECK_THROWS_AS(LoadPolicyController(kData + "/robots/default.yaml", kRobot), std::exception);
 }
 
