@@ -1,7 +1,8 @@
 # "Ours" of the paper (§IV): TD3 + Difficulty Manager + Episodic Noise, with Table I's values.
 # These are also serl's built-in defaults (apps/io/include/serl/io/train_config.h and
-# control/include/serl/control/env_config.h); a test keeps this file and the defaults equal. Keys absent here keep their defaults; the resolved config
-# of a run is written to its directory as config.yaml.
+# control/include/serl/control/env_config.h); a test keeps this file and the defaults equal.
+# Keys absent here keep their defaults; the resolved config of a run is written to its
+# directory as config.yaml.
 #
 # Table I's "actor update rate 125" is read here as TD3's usual schedule: one gradient update
 # per environment step, the actor and targets updated every policy_delay = 2 critic updates.
