@@ -12,6 +12,12 @@ serl_library(kinematics
           pose_filter.cc odometry_drift.cc minimum_time_bound.cc
   PUBLIC_DEPS serl::base Eigen3::Eigen)
 
+# The minimum time to a goal (eq. K11): a direct transcription solved with NLopt's SLSQP.
+serl_library(kinematics_minimum_time
+  SOURCES minimum_time/minimum_time.cc minimum_time/transcription.cc
+  PUBLIC_DEPS serl::kinematics
+  PRIVATE_DEPS NLopt::nlopt)
+
 # Calibration (eq. K7): the kinematic model fitted to logs with Ceres, NLopt for a global start.
 # A target of its own so that the libraries needing only the model do not pull in the solvers.
 serl_library(kinematics_calibration

@@ -29,7 +29,11 @@ serl_test_suite(kinematics
           kinematics/ideal_reference_test.cc kinematics/calibration_test.cc
           kinematics/coasting_calibration_test.cc
           kinematics/steer_then_drive_test.cc kinematics/minimum_time_bound_test.cc
-  DEPS serl::kinematics serl::kinematics_calibration serl::dynamics Ceres::ceres)
+          kinematics/minimum_time_test.cc
+  DEPS serl::kinematics serl::kinematics_calibration serl::kinematics_minimum_time serl::dynamics
+       Ceres::ceres)
+# The minimum-time test checks the transcription's gradients, internal to its library.
+target_include_directories(kinematics_tests PRIVATE ${PROJECT_SOURCE_DIR}/kinematics)
 serl_test_suite(dynamics
   SOURCES dynamics/ode_simulator_test.cc dynamics/ode_agreement_test.cc
           dynamics/kinematic_simulator_test.cc dynamics/pose_regulation_env_test.cc

@@ -43,9 +43,10 @@ constexpr char kUsage[] =
     "gains and env keys of a preset or config file, e.g. a residual preset's base alone), or\n"
     "NAME=POLICY (a trained policy file; its environment comes from its provenance). Every\n"
     "controller believes the robot file; each scenario changes the simulated robot (default:\n"
-    "all four). Prints the table and writes DIR/table.csv, DIR/ccdf.png, DIR/trajectories.png,\n"
-    "DIR/success.png. --env NAME=ENV.yaml puts the env: section of ENV.yaml on top of controller\n"
-    "NAME's environment (e.g. a steering deadband or a stop tolerance tried on a trained policy).";
+    "all four). Prints the table and writes DIR/table.csv, DIR/goals.csv (per goal: time, eq.\n"
+    "K10's bound, eq. K11's minimum time), DIR/ccdf.png, DIR/trajectories.png, DIR/success.png.\n"
+    "--env NAME=ENV.yaml puts the env: section of ENV.yaml on top of controller NAME's\n"
+    "environment (e.g. a steering deadband or a stop tolerance tried on a trained policy).";
 
 // A controller to compare: its name, its environment config and its policy.
 struct Contender {
@@ -196,18 +197,35 @@ int RunCompare(const CommandArgs& args) {
       std::fflush(stdout);
     });
     CompareWithFirst(&rows);
-    const std::vector<double> bounds =
-        TimeBoundsS(robot, goals, contenders.front().config.Classifier());
-    char bound_line[256];
+    const ClassifierConfig classifier = contenders.front().config.Classifier();
+    const std::vector<double> bounds = TimeBoundsS(robot, goals, classifier);
+    std::printf("minimum time to each goal (eq. K11) ...\n");
+    std::fflush(stdout);
+    const MinimumTimes optimum = ComputeMinimumTimes(robot, goals, classifier, rows,
+                                                     threads > 0 ? threads : HardwareThreads());
+    AddMinimumTimes(optimum.time_s, &rows);
+    int beaten = 0;  // (controller, scenario, goal) cells faster than the optimum
+    for (const ComparisonRow& row : rows)
+      for (std::size_t g = 0; g < goals.size(); ++g)
+        beaten += row.reached[g] && row.time_s[g] < optimum.time_s[g];
+    char bound_line[768];
     std::snprintf(bound_line, sizeof bound_line,
                   "lower bound on the time to goal (eq. K10: every wheel's contact point at most "
-                  "at the wheel speed limit): median %.2f s, p95 %.2f s\n",
-                  Quantile(bounds, 0.5), Quantile(bounds, 0.95));
+                  "at the wheel speed limit): median %.2f s, p95 %.2f s\n"
+                  "minimum time of the kinematic model (eq. K11: speed and steering-rate limits, "
+                  "from rest with the wheels straight): median %.2f s, p95 %.2f s; the optimizer "
+                  "converged on %d of %zu goals, %.2f s per goal; %d reached goals faster than "
+                  "it\n",
+                  Quantile(bounds, 0.5), Quantile(bounds, 0.95), Quantile(optimum.time_s, 0.5),
+                  Quantile(optimum.time_s, 0.95), optimum.converged, goals.size(),
+                  optimum.solve_s_mean, beaten);
     const std::string text = ComparisonTableText(rows) + bound_line;
     std::printf("\n%s on %s, %s simulator\n%s", out.c_str(), goals_path.c_str(), sim.c_str(),
                 text.c_str());
-    WriteFilesAtomically({{(fs::path(out) / "table.csv").string(), ComparisonTableCsv(rows)},
-                          {(fs::path(out) / "table.txt").string(), text}});
+    WriteFilesAtomically(
+        {{(fs::path(out) / "table.csv").string(), ComparisonTableCsv(rows)},
+         {(fs::path(out) / "goals.csv").string(), GoalsCsv(rows, goals, bounds, optimum.time_s)},
+         {(fs::path(out) / "table.txt").string(), text}});
     RenderWithGnuplot((fs::path(out) / "figures.gp").string(),
                       ComparisonFigures(rows, names, scenario_names, goals, plot_goals, robot, out),
                       (fs::path(out) / "gnuplot.log").string());

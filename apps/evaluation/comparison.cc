@@ -1,9 +1,11 @@
 #include "serl/evaluation/comparison.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
+#include "serl/agents/lane_pool.h"
 #include "serl/base/enum_names.h"
 #include "serl/evaluation/control_smoothness.h"
 #include "serl/evaluation/statistics.h"
@@ -55,10 +57,72 @@ std::vector<double> TimeBoundsS(const RobotParams& robot, const std::vector<Pose
   return bounds;
 }
 
+MinimumTimes ComputeMinimumTimes(const RobotParams& robot, const std::vector<Pose2>& goals,
+                                 const ClassifierConfig& classifier,
+                                 const std::vector<ComparisonRow>& rows, int threads) {
+  const GoalTolerance tolerance{classifier.success_distance_m, classifier.success_angle_rad};
+  MinimumTimes out;
+  out.time_s.assign(goals.size(), 0.0);
+  std::vector<char> converged(goals.size(), 0);
+  const auto start = std::chrono::steady_clock::now();
+  ParallelFor(static_cast<int>(goals.size()), threads, [&](int g) {
+    // The fastest two trajectories that reached the goal, whichever rows they are in: those are
+    // the ones the answer must not be slower than.
+    std::vector<const ComparisonRow*> reached;
+    for (const ComparisonRow& row : rows)
+      if (row.reached.size() == goals.size() && row.reached[g] && !row.trajectories.empty())
+        reached.push_back(&row);
+    std::sort(reached.begin(), reached.end(), [g](const ComparisonRow* a, const ComparisonRow* b) {
+      return a->time_s[g] < b->time_s[g];
+    });
+    std::vector<PosePath> warm_starts;
+    for (std::size_t r = 0; r < std::min<std::size_t>(reached.size(), 2); ++r)
+      warm_starts.push_back({reached[r]->trajectories[g], reached[r]->control_dt_s});
+    const MinimumTimeResult result =
+        SolveMinimumTime(robot, Pose2{}, goals[g], tolerance, {}, warm_starts);
+    out.time_s[g] = result.trajectory.time_s;
+    converged[g] = result.found;
+  });
+  out.converged = static_cast<int>(std::count(converged.begin(), converged.end(), 1));
+  out.solve_s_mean =
+      goals.empty()
+          ? 0.0
+          : std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() *
+                std::max(threads, 1) / goals.size();
+  return out;
+}
+
+void AddMinimumTimes(const std::vector<double>& optimum_s, std::vector<ComparisonRow>* rows) {
+  for (ComparisonRow& row : *rows) {
+    std::vector<double> ratios;
+    for (std::size_t g = 0; g < row.reached.size() && g < optimum_s.size(); ++g)
+      if (row.reached[g] && optimum_s[g] > 0.0) ratios.push_back(row.time_s[g] / optimum_s[g]);
+    row.time_over_optimum_median = Quantile(ratios, 0.5);
+    row.time_over_optimum_p95 = Quantile(ratios, 0.95);
+  }
+}
+
+std::string GoalsCsv(const std::vector<ComparisonRow>& rows, const std::vector<Pose2>& goals,
+                     const std::vector<double>& bound_s, const std::vector<double>& optimum_s) {
+  std::string text = "controller,scenario,goal,x,y,theta,success,time_s,bound_s,optimum_s\n";
+  char line[320];
+  for (const ComparisonRow& row : rows) {
+    for (std::size_t g = 0; g < goals.size() && g < row.reached.size(); ++g) {
+      std::snprintf(line, sizeof line, "%s,%s,%zu,%.17g,%.17g,%.17g,%d,%.3f,%.4f,%.4f\n",
+                    row.controller.c_str(), row.scenario.c_str(), g, goals[g].x_m, goals[g].y_m,
+                    goals[g].theta_rad, row.reached[g] ? 1 : 0, row.time_s[g], bound_s[g],
+                    optimum_s[g]);
+      text += line;
+    }
+  }
+  return text;
+}
+
 ComparisonRow MeasureController(PoseRegulationEnv& env, const std::vector<Pose2>& goals,
                                 const PolicyFn& policy, const ClassifierConfig& classifier) {
   ComparisonRow row;
   row.goals = static_cast<int>(goals.size());
+  row.control_dt_s = env.config().control_dt_s;
   SmoothnessMeter smoothness(env.kinematics().robot());
   const std::vector<double> bounds = TimeBoundsS(env.kinematics().robot(), goals, classifier);
   std::vector<double> times, times_over_bound;
@@ -131,18 +195,20 @@ std::string ComparisonTableCsv(const std::vector<ComparisonRow>& rows) {
       "controller,scenario,goals,success_rate,time_median_s,time_p95_s,time_over_bound_median,"
       "path_mean_m,final_lin_median_m,final_lin_p95_m,final_ang_median_rad,final_ang_p95_rad,"
       "effort,steering_reversals,success_low,success_high,mcnemar_p,paired_goals,"
-      "time_difference_median_s,time_difference_low_s,time_difference_high_s\n";
+      "time_difference_median_s,time_difference_low_s,time_difference_high_s,"
+      "time_over_optimum_median,time_over_optimum_p95\n";
   char line[640];
   for (const ComparisonRow& r : rows) {
     std::snprintf(line, sizeof line,
                   "%s,%s,%d,%.4f,%.3f,%.3f,%.3f,%.3f,%.4f,%.4f,%.4f,%.4f,%.4f,%.2f,%.4f,%.4f,%.4g,"
-                  "%d,%.3f,%.3f,%.3f\n",
+                  "%d,%.3f,%.3f,%.3f,%.3f,%.3f\n",
                   r.controller.c_str(), r.scenario.c_str(), r.goals, r.success_rate,
                   r.time_median_s, r.time_p95_s, r.time_over_bound_median, r.path_mean_m,
                   r.lin_median_m, r.lin_p95_m, r.ang_median_rad, r.ang_p95_rad, r.effort,
                   r.reversals, r.success_interval.low, r.success_interval.high, r.mcnemar_p,
                   r.paired_goals, r.time_difference_median_s, r.time_difference_interval.low,
-                  r.time_difference_interval.high);
+                  r.time_difference_interval.high, r.time_over_optimum_median,
+                  r.time_over_optimum_p95);
     text += line;
   }
   return text;
@@ -151,19 +217,21 @@ std::string ComparisonTableCsv(const std::vector<ComparisonRow>& rows) {
 std::string ComparisonTableText(const std::vector<ComparisonRow>& rows) {
   std::string text;
   char line[512];
-  std::snprintf(line, sizeof line,
-                "%-14s %-12s %8s %13s %8s %8s %7s %7s %16s %16s %7s %6s %8s %22s\n", "controller",
-                "scenario", "success", "(95%)", "t med", "t p95", "t/bound", "path",
-                "lin med/p95 (m)", "ang med/p95", "effort", "rev", "McNemar", "dt vs first (95%)");
+  std::snprintf(
+      line, sizeof line, "%-14s %-12s %8s %13s %8s %8s %7s %11s %7s %16s %16s %7s %6s %8s %22s\n",
+      "controller", "scenario", "success", "(95%)", "t med", "t p95", "t/bound", "t/opt m/p95",
+      "path", "lin med/p95 (m)", "ang med/p95", "effort", "rev", "McNemar", "dt vs first (95%)");
   text += line;
   for (const ComparisonRow& r : rows) {
     std::snprintf(line, sizeof line,
-                  "%-14s %-12s %7.1f%% [%5.1f, %5.1f] %7.3fs %7.3fs %7.2f %6.2fm %7.3f / %6.3f "
+                  "%-14s %-12s %7.1f%% [%5.1f, %5.1f] %7.3fs %7.3fs %7.2f %5.2f/%5.2f %6.2fm "
+                  "%7.3f / %6.3f "
                   "%7.3f / %6.3f %7.3f %6.1f %8.3g %+7.3fs [%+6.3f, %+6.3f]\n",
                   r.controller.c_str(), r.scenario.c_str(), 100.0 * r.success_rate,
                   100.0 * r.success_interval.low, 100.0 * r.success_interval.high, r.time_median_s,
-                  r.time_p95_s, r.time_over_bound_median, r.path_mean_m, r.lin_median_m,
-                  r.lin_p95_m, r.ang_median_rad, r.ang_p95_rad, r.effort, r.reversals, r.mcnemar_p,
+                  r.time_p95_s, r.time_over_bound_median, r.time_over_optimum_median,
+                  r.time_over_optimum_p95, r.path_mean_m, r.lin_median_m, r.lin_p95_m,
+                  r.ang_median_rad, r.ang_p95_rad, r.effort, r.reversals, r.mcnemar_p,
                   r.time_difference_median_s, r.time_difference_interval.low,
                   r.time_difference_interval.high);
     text += line;

@@ -237,6 +237,22 @@ TEST_CASE("serl compare on two controllers and two goals writes the table and ev
   CHECK(table.Number(4, "time_median_s") > table.Number(0, "time_median_s"));
   CHECK(table.Number(0, "time_over_bound_median") > 1.0);
   CHECK_THAT(ReadFile(out + "/table.txt"), Catch::Contains("lower bound on the time to goal"));
+  CHECK_THAT(ReadFile(out + "/table.txt"), Catch::Contains("minimum time of the kinematic model"));
+  // One row per controller, scenario and goal; the optimum between the bound and every time
+  // taken (eq. K11 on the simulator it is the exact model of).
+  const CsvTable per_goal = CsvTable::Read(out + "/goals.csv");
+  REQUIRE(per_goal.rows() == 12);
+  CHECK(per_goal.Text(2, "controller") == "analytic");
+  CHECK(per_goal.Text(2, "scenario") == "wheel-fault");
+  CHECK(per_goal.Number(3, "goal") == 1.0);
+  CHECK(per_goal.Number(1, "theta") == -1.0);
+  for (std::size_t r = 0; r < per_goal.rows(); ++r) {
+    CHECK(per_goal.Number(r, "optimum_s") >= per_goal.Number(r, "bound_s"));
+    if (per_goal.Number(r, "success") == 1.0)
+      CHECK(per_goal.Number(r, "time_s") >= per_goal.Number(r, "optimum_s"));
+  }
+  CHECK(table.Number(0, "time_over_optimum_median") >= 1.0);
+  CHECK(table.Number(0, "time_over_optimum_p95") >= table.Number(0, "time_over_optimum_median"));
   // The cells ran at once on every core (the default); on one thread, the same table.
   REQUIRE(RunCompare({"--controller", "analytic",
                       "--controller", "tiny=" + policy,

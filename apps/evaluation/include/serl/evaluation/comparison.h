@@ -6,6 +6,7 @@
 #include "serl/dynamics/plant_options.h"
 #include "serl/evaluation/episode_runner.h"
 #include "serl/evaluation/statistics.h"
+#include "serl/kinematics/minimum_time.h"
 #include "serl/kinematics/minimum_time_bound.h"
 
 namespace serl {
@@ -41,6 +42,9 @@ struct ComparisonRow {
   // Median over the reached goals of the time over its lower bound (eq. K10): how far from
   // what the wheel speed limit allows at all.
   double time_over_bound_median{0.0};
+  // Median and p95 over the reached goals of the time over the goal's minimum time (eq. K11):
+  // how far from the fastest motion the kinematic model allows. Filled by AddMinimumTimes.
+  double time_over_optimum_median{0.0}, time_over_optimum_p95{0.0};
   double path_mean_m{0.0};                   // CoM path length, mean over episodes
   double lin_median_m{0.0}, lin_p95_m{0.0};  // final distances
   double ang_median_rad{0.0}, ang_p95_rad{0.0};
@@ -50,12 +54,34 @@ struct ComparisonRow {
   std::vector<bool> reached;                       // per goal: success
   std::vector<double> time_s;                      // per goal: the episode's length
   std::vector<std::vector<Pose2>> trajectories;    // per goal (true poses)
+  double control_dt_s{0.0};                        // between a trajectory's poses
 };
 
 // Eq. (K10)'s lower bound on the time to each goal from (0, 0, 0) at rest, for the robot file
 // and the scoring tolerance.
 std::vector<double> TimeBoundsS(const RobotParams& robot, const std::vector<Pose2>& goals,
                                 const ClassifierConfig& classifier);
+
+// Eq. (K11)'s minimum time to each goal from (0, 0, 0) at rest, for the robot file and the
+// scoring tolerance, solved `threads` goals at a time; each goal's optimizer also starts from
+// the two fastest trajectories of `rows` that reached it, so that no controller it saw is faster
+// than the answer unless the optimizer finds nothing near it.
+struct MinimumTimes {
+  std::vector<double> time_s;
+  int converged{0};          // goals whose optimizer found a feasible trajectory
+  double solve_s_mean{0.0};  // per goal, wall
+};
+MinimumTimes ComputeMinimumTimes(const RobotParams& robot, const std::vector<Pose2>& goals,
+                                 const ClassifierConfig& classifier,
+                                 const std::vector<ComparisonRow>& rows, int threads);
+
+// Fills each row's time over the minimum time.
+void AddMinimumTimes(const std::vector<double>& optimum_s, std::vector<ComparisonRow>* rows);
+
+// One row per controller, scenario and goal: controller,scenario,goal,x,y,theta,success,
+// time_s,bound_s,optimum_s (docs/file-formats.md "goals.csv").
+std::string GoalsCsv(const std::vector<ComparisonRow>& rows, const std::vector<Pose2>& goals,
+                     const std::vector<double>& bound_s, const std::vector<double>& optimum_s);
 
 // Runs `policy` from (0, 0, 0) to every goal (episode seed k for goal k) and measures it.
 ComparisonRow MeasureController(PoseRegulationEnv& env, const std::vector<Pose2>& goals,

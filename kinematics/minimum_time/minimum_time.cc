@@ -1,0 +1,244 @@
+#include "serl/kinematics/minimum_time.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <nlopt.hpp>
+
+#include "transcription.h"
+
+namespace serl {
+namespace {
+
+using minimum_time::ContactMotion;
+using minimum_time::Log;
+using minimum_time::RollingDirection;
+using minimum_time::Transcription;
+
+// A start for the optimizer: the interval displacements, the duration and the total turn.
+struct Start {
+  std::vector<Eigen::Vector3d> xi;
+  std::vector<std::array<double, kNumWheels>> beta;
+  double time_s{0.0};
+  double turn_rad{0.0};
+};
+
+// The constant twist that ends at the goal turning by `turn_rad`, held for `duration_s`
+// (infeasible at first: the wheels start straight).
+Start StraightStart(const Pose2& X_SG, double turn_rad, double duration_s, int n) {
+  Start start;
+  start.xi.assign(n, Log(X_SG, turn_rad) / n);
+  start.time_s = std::max(duration_s, 1e-3);
+  start.turn_rad = turn_rad;
+  return start;
+}
+
+// The CoM along the straight line to the goal at a constant speed while the heading turns
+// by `turn_rad` at a constant rate (the analytic law's shape, eq. K6), over `duration_s`.
+Start LineStart(const Pose2& X_SG, double turn_rad, double duration_s, int n) {
+  Start start;
+  start.time_s = std::max(duration_s, 1e-3);
+  start.turn_rad = turn_rad;
+  auto at = [&](int k) {
+    const double f = static_cast<double>(k) / n;
+    return Pose2{f * X_SG.x_m, f * X_SG.y_m, f * turn_rad};
+  };
+  for (int k = 0; k < n; ++k) start.xi.push_back(Log(Between(at(k), at(k + 1)), turn_rad / n));
+  return start;
+}
+
+// Two durations for the straight start: as long as its fastest wheel needs at the speed
+// limit, and that plus the time to steer every wheel to its direction first.
+std::array<double, 2> StraightDurations(const RobotParams& robot, const Pose2& X_SG,
+                                        double turn_rad) {
+  const Eigen::Vector3d total = Log(X_SG, turn_rad);
+  double drive_s = 0.0, steer_s = 0.0;
+  for (const WheelGeometry& w : robot.wheels) {
+    const Eigen::Vector2d u = ContactMotion(w.position_m, total);
+    drive_s = std::max(drive_s, u.norm() / robot.limits.wheel_speed_mps);
+    steer_s = std::max(steer_s, std::abs(RollingDirection(u, 0.0)) / robot.limits.steer_rate_radps);
+  }
+  return {drive_s, drive_s + steer_s};
+}
+
+// Each interval's wheel directions as the start rolls, each within a quarter turn of the last.
+void FollowDirections(const RobotParams& robot, Start* start) {
+  std::array<double, kNumWheels> previous{};
+  start->beta.clear();
+  for (const Eigen::Vector3d& xi : start->xi) {
+    for (std::size_t i = 0; i < kNumWheels; ++i)
+      previous[i] = RollingDirection(ContactMotion(robot.wheels[i].position_m, xi), previous[i]);
+    start->beta.push_back(previous);
+  }
+}
+
+// A recorded path resampled at N + 1 instants, its headings unwrapped.
+Start PathStart(const PosePath& path, const Pose2& X_WS, int n) {
+  std::vector<Pose2> poses;
+  double unwrapped = 0.0;
+  for (std::size_t k = 0; k < path.poses.size(); ++k) {
+    Pose2 X = Between(X_WS, path.poses[k]);
+    if (k > 0) unwrapped += WrapAngle(X.theta_rad - poses.back().theta_rad);
+    X.theta_rad = unwrapped;
+    poses.push_back(X);
+  }
+  Start start;
+  start.time_s = path.period_s * static_cast<double>(poses.size() - 1);
+  auto at = [&](double t) {
+    const double s = std::clamp(t / path.period_s, 0.0, static_cast<double>(poses.size() - 1));
+    const std::size_t k = std::min(static_cast<std::size_t>(s), poses.size() - 2);
+    const double f = s - static_cast<double>(k);
+    const Pose2& a = poses[k];
+    const Pose2& b = poses[k + 1];
+    return Pose2{a.x_m + f * (b.x_m - a.x_m), a.y_m + f * (b.y_m - a.y_m),
+                 a.theta_rad + f * (b.theta_rad - a.theta_rad)};
+  };
+  Pose2 previous = at(0.0);
+  for (int k = 1; k <= n; ++k) {
+    const Pose2 next = at(start.time_s * k / n);
+    Pose2 step = Between(previous, next);
+    start.xi.push_back(Log(step, next.theta_rad - previous.theta_rad));
+    previous = next;
+  }
+  start.turn_rad = unwrapped;
+  return start;
+}
+
+struct Attempt {
+  bool feasible{false};
+  std::vector<double> x;
+  MinimumTimeTrajectory trajectory;
+  double violation{0.0};
+  int evaluations{0};
+};
+
+Attempt Solve(const RobotParams& robot, const Pose2& X_SG, const GoalTolerance& tolerance,
+              const MinimumTimeOptions& options, const Start& start) {
+  const int n = static_cast<int>(start.xi.size());
+  // The goal's heading, by whole turns nearest to where the start ends: a start from a recorded
+  // path ends anywhere inside the goal set, and the goal set is centred on the goal.
+  const double target_rad =
+      X_SG.theta_rad + 2.0 * kPi * std::round((start.turn_rad - X_SG.theta_rad) / (2.0 * kPi));
+  const Transcription problem(robot, X_SG, tolerance, n, target_rad, start.time_s);
+  Attempt attempt;
+  attempt.x.assign(problem.size(), 0.0);
+  attempt.x[0] = start.time_s;
+  for (int k = 0; k < n; ++k) {
+    for (int j = 0; j < 3; ++j) attempt.x[problem.xi(k) + j] = start.xi[k][j];
+    for (std::size_t i = 0; i < kNumWheels; ++i) attempt.x[problem.beta(k, i)] = start.beta[k][i];
+  }
+  nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(problem.size()));
+  int evaluations = 0;
+  struct Context {
+    const Transcription* problem;
+    int* evaluations;
+  } context{&problem, &evaluations};
+  opt.set_min_objective(
+      [](unsigned, const double* x, double* grad, void* data) {
+        auto* c = static_cast<Context*>(data);
+        ++*c->evaluations;
+        if (grad != nullptr) {
+          std::fill(grad, grad + c->problem->size(), 0.0);
+          grad[0] = 1.0;
+        }
+        return x[0];
+      },
+      &context);
+  opt.add_equality_mconstraint(
+      [](unsigned, double* result, unsigned, const double* x, double* grad, void* data) {
+        static_cast<Context*>(data)->problem->Rolling(result, x, grad);
+      },
+      &context, std::vector<double>(problem.equalities(), options.tolerance));
+  opt.add_inequality_mconstraint(
+      [](unsigned, double* result, unsigned, const double* x, double* grad, void* data) {
+        static_cast<Context*>(data)->problem->Limits(result, x, grad);
+      },
+      &context, std::vector<double>(problem.inequalities(), options.tolerance));
+  std::vector<double> lower(problem.size(), -std::numeric_limits<double>::infinity());
+  lower[0] = 1e-6;
+  opt.set_lower_bounds(lower);
+  opt.set_xtol_rel(options.tolerance);
+  opt.set_maxeval(options.max_evaluations);
+  double time_s = 0.0;
+  try {
+    opt.optimize(attempt.x, time_s);
+  } catch (const std::exception&) {
+    // SLSQP stops by throwing when round-off limits it; its last point is judged below.
+  }
+  attempt.evaluations = evaluations;
+  bool finite = true;
+  for (double value : attempt.x) finite = finite && std::isfinite(value);
+  attempt.violation =
+      finite ? problem.Violation(attempt.x) : std::numeric_limits<double>::infinity();
+  attempt.feasible = finite && attempt.violation <= 1e-6;
+  if (attempt.feasible) attempt.trajectory = problem.Trajectory(attempt.x);
+  return attempt;
+}
+
+}  // namespace
+
+MinimumTimeResult SolveMinimumTime(const RobotParams& robot, const Pose2& X_WS, const Pose2& X_WG,
+                                   const GoalTolerance& tolerance,
+                                   const MinimumTimeOptions& options,
+                                   const std::vector<PosePath>& warm_starts) {
+  MinimumTimeResult result;
+  if (!(tolerance.distance_m > 0.0 && tolerance.angle_rad > 0.0) || options.intervals < 2) {
+    result.failure = "the goal tolerance must be positive and the intervals at least 2";
+    return result;
+  }
+  const Pose2 X_SG = Between(X_WS, X_WG);
+  // Every start on a grid of half the intervals (a quarter of the cost per iteration), then the
+  // best answer refined on the full grid.
+  const int coarse = std::max(4, options.intervals / 2);
+  // The short way round; where the heading is more than a quarter turn off, the long way too (a
+  // wheel's chord is the same either way, and which path is faster depends on the goal).
+  const double other_way = X_SG.theta_rad - std::copysign(2.0 * kPi, X_SG.theta_rad);
+  std::vector<Start> starts;
+  for (const double turn : {X_SG.theta_rad, other_way}) {
+    if (turn == other_way && std::abs(X_SG.theta_rad) <= kPi / 2.0) continue;
+    const std::array<double, 2> durations = StraightDurations(robot, X_SG, turn);
+    for (const double duration_s : durations)
+      starts.push_back(LineStart(X_SG, turn, duration_s, coarse));
+    starts.push_back(StraightStart(X_SG, turn, durations[1], coarse));
+  }
+  for (const PosePath& path : warm_starts)
+    if (path.poses.size() >= 2 && path.period_s > 0.0)
+      starts.push_back(PathStart(path, X_WS, coarse));
+  double least_violation = std::numeric_limits<double>::infinity();
+  auto attempt_from = [&](Start start) {
+    FollowDirections(robot, &start);
+    const Attempt attempt = Solve(robot, X_SG, tolerance, options, start);
+    result.evaluations += attempt.evaluations;
+    least_violation = std::min(least_violation, attempt.violation);
+    if (attempt.feasible &&
+        (!result.found || attempt.trajectory.time_s < result.trajectory.time_s)) {
+      result.found = true;
+      result.trajectory = attempt.trajectory;
+      result.max_violation = attempt.violation;
+    }
+  };
+  for (const Start& start : starts) attempt_from(start);
+  if (result.found && options.intervals > coarse) {
+    PosePath best{{Pose2{}}, result.trajectory.interval_s()};
+    for (const Twist2& V : result.trajectory.twists)
+      best.poses.push_back(Integrate(best.poses.back(), V, best.period_s));
+    attempt_from(PathStart(best, Pose2{}, options.intervals));
+  }
+  if (!result.found) {
+    char reason[160];
+    std::snprintf(reason, sizeof reason,
+                  "no start converged to a feasible trajectory (least violation %.3g of a bound)",
+                  least_violation);
+    result.failure = reason;
+  }
+  return result;
+}
+
+Pose2 EndPose(const MinimumTimeTrajectory& trajectory, const Pose2& X_WS) {
+  Pose2 X = X_WS;
+  for (const Twist2& V : trajectory.twists) X = Integrate(X, V, trajectory.interval_s());
+  return X;
+}
+
+}  // namespace serl

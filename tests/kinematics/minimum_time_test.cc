@@ -1,0 +1,157 @@
+// The minimum time to a goal (kinematics/README.md eq. K11): the transcription's gradients, the
+// cases with a closed form, and that the optimum is one: above eq. (K10)'s bound, feasible, and
+// reached by driving it open loop on the kinematic simulator.
+#include "serl/kinematics/minimum_time.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+
+#include "minimum_time/transcription.h"
+#include "serl/dynamics/kinematic_simulator.h"
+#include "support/gradient_check.h"
+
+namespace serl {
+namespace {
+
+constexpr GoalTolerance kTolerance{0.05, 0.05};
+
+// The rows of `constraint` at x, and the numerical Jacobian of each against its analytic one.
+template <typename Constraint>
+double WorstGradientError(const minimum_time::Transcription& problem, int rows, Eigen::VectorXd x,
+                          const Constraint& constraint) {
+  std::vector<double> grad(static_cast<std::size_t>(rows * problem.size()));
+  std::vector<double> values(static_cast<std::size_t>(rows));
+  constraint(values.data(), x.data(), grad.data());
+  double worst = 0.0;
+  for (int r = 0; r < rows; ++r) {
+    const Eigen::VectorXd analytic =
+        Eigen::Map<const Eigen::VectorXd>(grad.data() + r * problem.size(), problem.size());
+    const Eigen::VectorXd numeric = testing::NumericalGradient(x, [&] {
+      constraint(values.data(), x.data(), nullptr);
+      return values[static_cast<std::size_t>(r)];
+    });
+    if (analytic.norm() + numeric.norm() > 1e-8)
+      worst = std::max(worst, testing::RelativeError(analytic, numeric));
+  }
+  return worst;
+}
+
+// Drives the trajectory open loop on the kinematic simulator: each wheel's steering target runs
+// through its directions at the intervals' middles (straight at the start; the simulator's rate
+// limit then follows it), its spin is the interval's rolling speed. Returns the first time the
+// true pose is in the goal set (or a large value).
+double FeedForwardArrival(const RobotParams& robot, const MinimumTimeTrajectory& trajectory,
+                          const Pose2& goal) {
+  constexpr double kPeriod = 0.005;
+  KinematicSimulator sim(robot, {}, kPeriod);
+  sim.Reset(Pose2{}, 0);
+  const double h = trajectory.interval_s();
+  const int intervals = static_cast<int>(trajectory.twists.size());
+  for (int step = 0; step * kPeriod < trajectory.time_s + 0.5; ++step) {
+    const double t = step * kPeriod;
+    const int k = std::min(static_cast<int>(t / h), intervals - 1);
+    WheelCommands commands;
+    for (std::size_t i = 0; i < kNumWheels; ++i) {
+      // Directions at the middles: linear between them, from 0 at t = 0.
+      const double s = t / h - 0.5;
+      const int a = static_cast<int>(std::floor(s));
+      const double f = s - a;
+      auto direction = [&](int j) {
+        return j < 0 ? 0.0 : trajectory.directions_rad[std::min(j, intervals - 1)][i];
+      };
+      const double before = a < 0 ? 0.0 : direction(a);
+      const double target =
+          a < 0 ? direction(0) * (t / (h / 2.0)) : before + f * (direction(a + 1) - before);
+      commands[i] = {WrapAngle(target), trajectory.speeds_mps[k][i] / robot.wheels[i].radius_m};
+    }
+    sim.Command(commands);
+    sim.Advance(kPeriod);
+    const Pose2 X = sim.TruePose();
+    if (std::hypot(X.x_m - goal.x_m, X.y_m - goal.y_m) < kTolerance.distance_m &&
+        std::abs(WrapAngle(X.theta_rad - goal.theta_rad)) < kTolerance.angle_rad)
+      return t + kPeriod;
+  }
+  return 1e9;
+}
+
+}  // namespace
+
+TEST_CASE("The minimum-time constraints' gradients match finite differences", "[kinematics]") {
+  const RobotParams robot;
+  const Pose2 goal{1.2, -0.7, 2.0};
+  const minimum_time::Transcription problem(robot, goal, kTolerance, 6, goal.theta_rad, 2.5);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  Eigen::VectorXd x(problem.size());
+  for (Eigen::Index k = 0; k < x.size(); ++k) x[k] = u(rng);
+  x[0] = 2.5;
+  CHECK(WorstGradientError(
+            problem, problem.equalities(), x,
+            [&](double* c, const double* v, double* g) { problem.Rolling(c, v, g); }) < 1e-6);
+  CHECK(WorstGradientError(
+            problem, problem.inequalities(), x,
+            [&](double* c, const double* v, double* g) { problem.Limits(c, v, g); }) < 1e-6);
+}
+
+TEST_CASE("Straight ahead the wheels need not steer: the minimum time is (d − ε_lin) / v_max",
+          "[kinematics]") {
+  const RobotParams robot;
+  const Pose2 goal{2.0, 0.0, 0.0};
+  const MinimumTimeResult result = SolveMinimumTime(robot, Pose2{}, goal, kTolerance);
+  REQUIRE(result.found);
+  CHECK(result.trajectory.time_s ==
+        Approx((2.0 - kTolerance.distance_m) / robot.limits.wheel_speed_mps).epsilon(1e-4));
+  // Eq. (K10) also lets each wheel save the ε_ang turn, which no rigid motion gives all four at
+  // once here: the bound is below.
+  CHECK(MinimumTimeBoundS(robot, Pose2{}, goal, kTolerance) < result.trajectory.time_s);
+}
+
+TEST_CASE("Sideways the wheels must steer a quarter turn first, so the optimum exceeds the bound",
+          "[kinematics]") {
+  const RobotParams robot;
+  const Pose2 goal{0.0, 1.5, 0.0};
+  const MinimumTimeResult result = SolveMinimumTime(robot, Pose2{}, goal, kTolerance);
+  REQUIRE(result.found);
+  const double bound = MinimumTimeBoundS(robot, Pose2{}, goal, kTolerance);
+  // Rolling ahead while steering saves part of the 0.39 s a quarter turn takes, not all of it.
+  CHECK(result.trajectory.time_s > bound + 0.05);
+  CHECK(result.trajectory.time_s < bound + kPi / 2.0 / robot.limits.steer_rate_radps);
+}
+
+TEST_CASE("The minimum time is feasible, above the bound, and driven open loop it arrives on time",
+          "[kinematics]") {
+  const RobotParams robot;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> position(-2.5, 2.5), heading(-kPi, kPi);
+  for (int trial = 0; trial < 6; ++trial) {
+    const Pose2 goal{position(rng), position(rng), heading(rng)};
+    CAPTURE(goal.x_m, goal.y_m, goal.theta_rad);
+    const MinimumTimeResult result = SolveMinimumTime(robot, Pose2{}, goal, kTolerance);
+    REQUIRE(result.found);
+    const MinimumTimeTrajectory& trajectory = result.trajectory;
+    CHECK(trajectory.time_s >= MinimumTimeBoundS(robot, Pose2{}, goal, kTolerance) - 1e-9);
+    const Pose2 end = EndPose(trajectory, Pose2{});
+    CHECK(std::hypot(end.x_m - goal.x_m, end.y_m - goal.y_m) <= kTolerance.distance_m + 1e-6);
+    CHECK(std::abs(WrapAngle(end.theta_rad - goal.theta_rad)) <= kTolerance.angle_rad + 1e-6);
+    const double h = trajectory.interval_s();
+    for (std::size_t k = 0; k < trajectory.twists.size(); ++k)
+      for (std::size_t i = 0; i < kNumWheels; ++i) {
+        CHECK(std::abs(trajectory.speeds_mps[k][i]) <= robot.limits.wheel_speed_mps * (1 + 1e-6));
+        const double before = k == 0 ? 0.0 : trajectory.directions_rad[k - 1][i];
+        const double allowed = robot.limits.steer_rate_radps * h * (k == 0 ? 0.5 : 1.0);
+        CHECK(std::abs(trajectory.directions_rad[k][i] - before) <= allowed * (1 + 1e-6));
+      }
+    // Within two 50 ms control periods of the optimum.
+    CHECK(FeedForwardArrival(robot, trajectory, goal) <= trajectory.time_s + 0.1);
+  }
+}
+
+TEST_CASE("The minimum time refuses a goal set of zero size", "[kinematics]") {
+  const MinimumTimeResult result =
+      SolveMinimumTime(RobotParams{}, Pose2{}, Pose2{1.0, 0.0, 0.0}, {0.0, 0.05});
+  CHECK_FALSE(result.found);
+  CHECK(result.failure.find("tolerance") != std::string::npos);
+}
+
+}  // namespace serl
