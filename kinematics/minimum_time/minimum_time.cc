@@ -6,6 +6,7 @@
 #include <limits>
 #include <nlopt.hpp>
 
+#include "serl/kinematics/ideal_reference.h"
 #include "transcription.h"
 
 namespace serl {
@@ -20,6 +21,7 @@ using minimum_time::Transcription;
 struct Start {
   std::vector<Eigen::Vector3d> xi;
   std::vector<std::array<double, kNumWheels>> beta;
+  std::vector<std::array<double, kNumWheels>> speed;  // empty: each wheel's speed along ξ
   double time_s{0.0};
   double turn_rad{0.0};
 };
@@ -60,6 +62,26 @@ std::array<double, 2> StraightDurations(const RobotParams& robot, const Pose2& X
     steer_s = std::max(steer_s, std::abs(RollingDirection(u, 0.0)) / robot.limits.steer_rate_radps);
   }
   return {drive_s, drive_s + steer_s};
+}
+
+// The motion of eq. (K6)'s ideal reference (the CoM straight at the goal at full speed, turning
+// at the most the wheels allow), integrated until it is in the goal set; the analytic law's
+// shape without its steering.
+PosePath IdealReferencePath(const RobotParams& robot, const Pose2& X_SG,
+                            const GoalTolerance& tolerance) {
+  constexpr double kPeriod = 0.01, kLongest = 60.0;
+  // Slowing down within a tenth of the tolerance only: the reference then ends where it must.
+  const IdealReferenceConfig config{tolerance.distance_m / 10.0, tolerance.angle_rad / 10.0};
+  const SwerveKinematics kinematics(robot);
+  PosePath path{{Pose2{}}, kPeriod};
+  for (double t = 0.0; t < kLongest; t += kPeriod) {
+    const Pose2& X = path.poses.back();
+    if (std::hypot(X.x_m - X_SG.x_m, X.y_m - X_SG.y_m) < tolerance.distance_m &&
+        std::abs(WrapAngle(X.theta_rad - X_SG.theta_rad)) < tolerance.angle_rad)
+      break;
+    path.poses.push_back(Integrate(X, IdealTwist(X, X_SG, kinematics, config), kPeriod));
+  }
+  return path;
 }
 
 // Each interval's wheel directions as the start rolls, each within a quarter turn of the last.
@@ -105,6 +127,42 @@ Start PathStart(const PosePath& path, const Pose2& X_WS, int n) {
   return start;
 }
 
+// `coarse` resampled on `n` intervals (more than it has): each fine interval holds the coarse
+// twist at its middle, and each wheel's direction is interpolated between the coarse intervals'
+// middles (straight at the start), so that the steering stays within the finer grid's limit.
+Start RefinedStart(const MinimumTimeTrajectory& coarse, int n) {
+  const int m = static_cast<int>(coarse.directions_rad.size());
+  const double H = coarse.interval_s();
+  const double h = coarse.time_s / n;
+  Start start;
+  start.time_s = coarse.time_s;
+  for (const Twist2& V : coarse.step_twists) start.turn_rad += V.omega_radps * coarse.step_s();
+  for (int j = 0; j < n; ++j) {
+    const double s = (j + 0.5) * h / H;  // the fine middle, in coarse intervals
+    const int interval = std::min(static_cast<int>(s), m - 1);
+    start.xi.emplace_back(Eigen::Vector3d::Zero());  // unused: speeds and directions are given
+    start.speed.push_back(coarse.speeds_mps[interval]);
+    const double from_middle = s - 0.5;
+    const int k = static_cast<int>(std::floor(from_middle));
+    const double f = from_middle - k;
+    std::array<double, kNumWheels> beta{};
+    for (std::size_t i = 0; i < kNumWheels; ++i) {
+      const double after = coarse.directions_rad[std::min(k + 1, m - 1)][i];
+      // Before the first middle: from straight at t = 0 to the first direction.
+      beta[i] = k < 0 ? 2.0 * s * after
+                      : coarse.directions_rad[k][i] + f * (after - coarse.directions_rad[k][i]);
+    }
+    start.beta.push_back(beta);
+  }
+  return start;
+}
+
+// The most an answer is slowed down to meet the limits (SlowedDown); beyond it the optimizer is
+// judged not to have converged.
+constexpr double kSlowDownAtMost = 1e-3;
+// How far inside the goal set the optimizer aims, relative to the tolerance.
+constexpr double kGoalMargin = 1e-3;
+
 struct Attempt {
   bool feasible{false};
   std::vector<double> x;
@@ -120,13 +178,29 @@ Attempt Solve(const RobotParams& robot, const Pose2& X_SG, const GoalTolerance& 
   // path ends anywhere inside the goal set, and the goal set is centred on the goal.
   const double target_rad =
       X_SG.theta_rad + 2.0 * kPi * std::round((start.turn_rad - X_SG.theta_rad) / (2.0 * kPi));
-  const Transcription problem(robot, X_SG, tolerance, n, target_rad, start.time_s);
+  // The optimizer aims a hair inside the goal set (it ends about 1e-5 of a tolerance off its
+  // boundary); the answer is judged against the set itself.
+  const GoalTolerance aim{tolerance.distance_m * (1.0 - kGoalMargin),
+                          tolerance.angle_rad * (1.0 - kGoalMargin)};
+  const Transcription problem(robot, X_SG, aim, n, target_rad, start.time_s);
+  const Transcription judge(robot, X_SG, tolerance, n, target_rad, start.time_s);
   Attempt attempt;
   attempt.x.assign(problem.size(), 0.0);
   attempt.x[0] = start.time_s;
+  const double v_max = robot.limits.wheel_speed_mps;
+  const double h = start.time_s / n;
   for (int k = 0; k < n; ++k) {
-    for (int j = 0; j < 3; ++j) attempt.x[problem.xi(k) + j] = start.xi[k][j];
-    for (std::size_t i = 0; i < kNumWheels; ++i) attempt.x[problem.beta(k, i)] = start.beta[k][i];
+    for (std::size_t i = 0; i < kNumWheels; ++i) {
+      const double b = start.beta[k][i];
+      attempt.x[problem.beta(k, i)] = b;
+      // The start's speed, or the wheel's motion along its direction.
+      const double along = start.speed.empty()
+                               ? ContactMotion(robot.wheels[i].position_m, start.xi[k])
+                                         .dot(Eigen::Vector2d(std::cos(b), std::sin(b))) /
+                                     h
+                               : start.speed[k][i];
+      attempt.x[problem.speed(k, i)] = std::clamp(along, -v_max, v_max);
+    }
   }
   nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(problem.size()));
   int evaluations = 0;
@@ -145,20 +219,24 @@ Attempt Solve(const RobotParams& robot, const Pose2& X_SG, const GoalTolerance& 
         return x[0];
       },
       &context);
-  opt.add_equality_mconstraint(
-      [](unsigned, double* result, unsigned, const double* x, double* grad, void* data) {
-        static_cast<Context*>(data)->problem->Rolling(result, x, grad);
-      },
-      &context, std::vector<double>(problem.equalities(), options.tolerance));
   opt.add_inequality_mconstraint(
       [](unsigned, double* result, unsigned, const double* x, double* grad, void* data) {
-        static_cast<Context*>(data)->problem->Limits(result, x, grad);
+        static_cast<Context*>(data)->problem->Constraints(result, x, grad);
       },
-      &context, std::vector<double>(problem.inequalities(), options.tolerance));
+      &context, std::vector<double>(problem.constraints(), options.tolerance));
+  // T > 0; the wheels' rolling speeds within the limit; the directions free.
   std::vector<double> lower(problem.size(), -std::numeric_limits<double>::infinity());
+  std::vector<double> upper(problem.size(), std::numeric_limits<double>::infinity());
   lower[0] = 1e-6;
+  for (int k = 0; k < n; ++k)
+    for (std::size_t i = 0; i < kNumWheels; ++i) {
+      lower[problem.speed(k, i)] = -v_max;
+      upper[problem.speed(k, i)] = v_max;
+    }
   opt.set_lower_bounds(lower);
+  opt.set_upper_bounds(upper);
   opt.set_xtol_rel(options.tolerance);
+  opt.set_ftol_rel(1e-7);
   opt.set_maxeval(options.max_evaluations);
   double time_s = 0.0;
   try {
@@ -169,10 +247,19 @@ Attempt Solve(const RobotParams& robot, const Pose2& X_SG, const GoalTolerance& 
   attempt.evaluations = evaluations;
   bool finite = true;
   for (double value : attempt.x) finite = finite && std::isfinite(value);
-  attempt.violation =
-      finite ? problem.Violation(attempt.x) : std::numeric_limits<double>::infinity();
+  attempt.violation = std::numeric_limits<double>::infinity();
+  if (finite) {
+    // SLSQP ends a hair outside the limits (about 1e-5 of a bound where the solution is not
+    // unique, as the wheels' slip makes it); slowing the whole motion down by that much puts it
+    // inside them, and keeps the path.
+    const Transcription::Violation outside = judge.Violations(attempt.x);
+    if (outside.limits > 0.0 && outside.limits < kSlowDownAtMost)
+      judge.SlowedDown(1.0 + outside.limits, &attempt.x);
+    const Transcription::Violation after = judge.Violations(attempt.x);
+    attempt.violation = std::max(after.limits, after.goal);
+  }
   attempt.feasible = finite && attempt.violation <= 1e-6;
-  if (attempt.feasible) attempt.trajectory = problem.Trajectory(attempt.x);
+  if (attempt.feasible) attempt.trajectory = judge.Trajectory(attempt.x);
   return attempt;
 }
 
@@ -188,9 +275,11 @@ MinimumTimeResult SolveMinimumTime(const RobotParams& robot, const Pose2& X_WS, 
     return result;
   }
   const Pose2 X_SG = Between(X_WS, X_WG);
-  // Every start on a grid of half the intervals (a quarter of the cost per iteration), then the
-  // best answer refined on the full grid.
-  const int coarse = std::max(4, options.intervals / 2);
+  // Every start on a coarse grid of 4 intervals, then the best answer refined on grids of twice
+  // as many until the full one. Started on a fine grid, SLSQP stops in local optima a coarse one
+  // does not have: for a short move with a large turn, the steering done in a single interval
+  // (T growing with N, ρ T/N the whole turn) rather than spread over several.
+  const int coarse = std::min(4, options.intervals);
   // The short way round; where the heading is more than a quarter turn off, the long way too (a
   // wheel's chord is the same either way, and which path is faster depends on the goal).
   const double other_way = X_SG.theta_rad - std::copysign(2.0 * kPi, X_SG.theta_rad);
@@ -202,12 +291,13 @@ MinimumTimeResult SolveMinimumTime(const RobotParams& robot, const Pose2& X_WS, 
       starts.push_back(LineStart(X_SG, turn, duration_s, coarse));
     starts.push_back(StraightStart(X_SG, turn, durations[1], coarse));
   }
+  starts.push_back(PathStart(IdealReferencePath(robot, X_SG, tolerance), Pose2{}, coarse));
   for (const PosePath& path : warm_starts)
     if (path.poses.size() >= 2 && path.period_s > 0.0)
       starts.push_back(PathStart(path, X_WS, coarse));
   double least_violation = std::numeric_limits<double>::infinity();
   auto attempt_from = [&](Start start) {
-    FollowDirections(robot, &start);
+    if (start.beta.empty()) FollowDirections(robot, &start);
     const Attempt attempt = Solve(robot, X_SG, tolerance, options, start);
     result.evaluations += attempt.evaluations;
     least_violation = std::min(least_violation, attempt.violation);
@@ -219,11 +309,18 @@ MinimumTimeResult SolveMinimumTime(const RobotParams& robot, const Pose2& X_WS, 
     }
   };
   for (const Start& start : starts) attempt_from(start);
-  if (result.found && options.intervals > coarse) {
-    PosePath best{{Pose2{}}, result.trajectory.interval_s()};
-    for (const Twist2& V : result.trajectory.twists)
-      best.poses.push_back(Integrate(best.poses.back(), V, best.period_s));
-    attempt_from(PathStart(best, Pose2{}, options.intervals));
+  for (int n = coarse; result.found && n < options.intervals;) {
+    n = std::min(2 * n, options.intervals);
+    // The finer grid's answer replaces the coarser one (it is the better model) where feasible.
+    const MinimumTimeResult coarser = result;
+    result.found = false;
+    attempt_from(RefinedStart(coarser.trajectory, n));
+    if (!result.found) {
+      const int evaluations = result.evaluations;
+      result = coarser;
+      result.evaluations = evaluations;
+      break;
+    }
   }
   if (!result.found) {
     char reason[160];
@@ -237,7 +334,7 @@ MinimumTimeResult SolveMinimumTime(const RobotParams& robot, const Pose2& X_WS, 
 
 Pose2 EndPose(const MinimumTimeTrajectory& trajectory, const Pose2& X_WS) {
   Pose2 X = X_WS;
-  for (const Twist2& V : trajectory.twists) X = Integrate(X, V, trajectory.interval_s());
+  for (const Twist2& V : trajectory.step_twists) X = Integrate(X, V, trajectory.step_s());
   return X;
 }
 

@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 
+#include "serl/kinematics/forward_kinematics.h"
+
 namespace serl::minimum_time {
 namespace {
 
@@ -70,54 +72,91 @@ Transcription::Transcription(const RobotParams& robot, const Pose2& X_SG,
       target_theta_(target_theta_rad),
       tolerance_(tolerance),
       n_(intervals) {
-  const double h0 = start_time_s / n_;
-  roll_scale_ = robot.limits.wheel_speed_mps * h0;
-  speed_scale_ = roll_scale_ * roll_scale_;
-  steer_scale_ = std::pow(robot.limits.steer_rate_radps * h0, 2);
-}
-
-Eigen::Vector3d Transcription::Xi(const double* x, int k) const {
-  return {x[xi(k)], x[xi(k) + 1], x[xi(k) + 2]};
-}
-
-void Transcription::Rolling(double* c, const double* x, double* grad) const {
-  const int n = size();
-  if (grad != nullptr) std::fill(grad, grad + equalities() * n, 0.0);
-  for (int k = 0; k < n_; ++k) {
-    const Eigen::Vector3d xi_k = Xi(x, k);
-    for (std::size_t i = 0; i < kNumWheels; ++i) {
-      const Eigen::Matrix<double, 2, 3> A = ContactJacobian(robot_.wheels[i].position_m);
-      const Eigen::Vector2d u = A * xi_k;
-      const double b = x[beta(k, i)], s = std::sin(b), co = std::cos(b);
-      const int row = static_cast<int>(kNumWheels) * k + static_cast<int>(i);
-      c[row] = (u.x() * s - u.y() * co) / roll_scale_;
-      if (grad == nullptr) continue;
-      double* g = grad + row * n;
-      const Eigen::RowVector3d du = Eigen::RowVector2d(s, -co) * A;
-      for (int j = 0; j < 3; ++j) g[xi(k) + j] = du[j] / roll_scale_;
-      g[beta(k, i)] = (u.x() * co + u.y() * s) / roll_scale_;  // the signed speed
+  // L's columns: eq. (K3) itself, applied to one unit contact velocity at a time (radius 1, no
+  // offset, so that a wheel's spin is its contact speed).
+  WheelParamSet<double> unit = WheelParamsOf(robot);
+  for (WheelParamsT<double>& w : unit) {
+    w.radius_m = 1.0;
+    w.steer_offset_rad = 0.0;
+  }
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    for (int axis = 0; axis < 2; ++axis) {
+      WheelStates states{};
+      states[i] = {axis == 0 ? 0.0 : kPi / 2.0, 1.0};
+      const Twist2 t = LeastSquaresTwist(unit, states);
+      L_.col(2 * static_cast<int>(i) + axis) << t.vx_mps, t.vy_mps, t.omega_radps;
     }
+  }
+  // Step m of interval k has its middle at (k + (m + ½)/M) h; the directions' knots are the
+  // intervals' middles (k + ½) h, with straight (knot −1) at t = 0.
+  for (int k = 0; k < n_; ++k) {
+    for (int m = 0; m < kSubSteps; ++m) {
+      const double t = k + (m + 0.5) / kSubSteps;  // in intervals
+      if (t < 0.5) {
+        steps_.push_back({k, -1, 0, 1.0 - 2.0 * t, 2.0 * t});
+        continue;
+      }
+      const int a = std::min(static_cast<int>(std::floor(t - 0.5)), n_ - 1);
+      const int b = std::min(a + 1, n_ - 1);
+      const double f = b == a ? 0.0 : t - 0.5 - a;
+      steps_.push_back({k, a, b, 1.0 - f, f});
+    }
+  }
+  speed_scale_ = std::pow(robot.limits.wheel_speed_mps, 2);
+  steer_scale_ = std::pow(robot.limits.steer_rate_radps * start_time_s / n_, 2);
+  scratch_.twist.resize(steps_.size());
+  scratch_.jacobian.resize(steps_.size());
+  scratch_.position.assign(steps_.size() + 1, Eigen::Vector2d::Zero());
+  scratch_.displacement.resize(steps_.size());
+  scratch_.heading.assign(steps_.size() + 1, 0.0);
+}
+
+Eigen::Vector3d Transcription::Twist(const double* x, const Step& step,
+                                     Eigen::Matrix<double, 3, 12>* jacobian) const {
+  Eigen::Vector3d t = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    const double b_a = step.a < 0 ? 0.0 : x[beta(step.a, i)];
+    const double b = step.w_a * b_a + step.w_b * x[beta(step.b, i)];
+    const double s = x[speed(step.interval, i)];
+    const Eigen::Vector2d along(std::cos(b), std::sin(b));
+    const auto L_i = L_.middleCols<2>(2 * static_cast<int>(i));
+    t += L_i * (s * along);
+    if (jacobian == nullptr) continue;
+    const Eigen::Vector3d turn = L_i * (s * Eigen::Vector2d(-along.y(), along.x()));
+    const int col = static_cast<int>(i);
+    jacobian->col(col) = step.w_a * turn;
+    jacobian->col(col + 4) = step.w_b * turn;
+    jacobian->col(col + 8) = L_i * along;
+  }
+  return t;
+}
+
+void Transcription::Scatter(const Step& step, const Eigen::Matrix<double, 1, 12>& row,
+                            double* g) const {
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    const int col = static_cast<int>(i);
+    if (step.a >= 0) g[beta(step.a, i)] += row[col];
+    g[beta(step.b, i)] += row[col + 4];
+    g[speed(step.interval, i)] += row[col + 8];
   }
 }
 
-void Transcription::Limits(double* c, const double* x, double* grad) const {
+void Transcription::Constraints(double* c, const double* x, double* grad) const {
   const int n = size();
-  if (grad != nullptr) std::fill(grad, grad + inequalities() * n, 0.0);
+  if (grad != nullptr) std::fill(grad, grad + constraints() * n, 0.0);
   const double T = x[0];
-  const double v_step = robot_.limits.wheel_speed_mps / n_;
+  const double v2 = robot_.limits.wheel_speed_mps * robot_.limits.wheel_speed_mps;
   const double rho_step = robot_.limits.steer_rate_radps / n_;
   int row = 0;
-  for (int k = 0; k < n_; ++k) {
-    const Eigen::Vector3d xi_k = Xi(x, k);
-    for (std::size_t i = 0; i < kNumWheels; ++i, ++row) {
-      const Eigen::Matrix<double, 2, 3> A = ContactJacobian(robot_.wheels[i].position_m);
-      const Eigen::Vector2d u = A * xi_k;
-      c[row] = (u.squaredNorm() - std::pow(v_step * T, 2)) / speed_scale_;
-      if (grad == nullptr) continue;
-      double* g = grad + row * n;
-      const Eigen::RowVector3d du = 2.0 * u.transpose() * A;
-      for (int j = 0; j < 3; ++j) g[xi(k) + j] = du[j] / speed_scale_;
-      g[0] = -2.0 * v_step * v_step * T / speed_scale_;
+  Eigen::Matrix<double, 3, 12> J;
+  for (const Step& step : steps_) {
+    const Eigen::Vector3d t = Twist(x, step, &J);
+    for (std::size_t j = 0; j < kNumWheels; ++j, ++row) {
+      const Eigen::Matrix<double, 2, 3> A = ContactJacobian(robot_.wheels[j].position_m);
+      const Eigen::Vector2d a = A * t;
+      c[row] = (a.squaredNorm() - v2) / speed_scale_;
+      if (grad != nullptr)
+        Scatter(step, 2.0 * a.transpose() * A * J / speed_scale_, grad + row * n);
     }
   }
   for (int k = 0; k < n_; ++k) {
@@ -135,20 +174,26 @@ void Transcription::Limits(double* c, const double* x, double* grad) const {
   GoalRows(c + row, x, grad == nullptr ? nullptr : grad + row * n);
 }
 
-// ‖p_N − p_G‖² ≤ ε_lin² and (θ_N − θ*)² ≤ ε_ang². With p_{k+1} = p_k + R(θ_k) d(ξ_k) and
-// θ_{k+1} = θ_k + φ_k: ∂p_N/∂ξ_j = R(θ_j) ∂d/∂ξ_j, plus J (p_N − p_{j+1}) in the φ_j column
-// (every later step turns with θ; J the quarter turn).
+// ‖p_N − p_G‖² ≤ ε_lin² and (θ_N − θ*)² ≤ ε_ang², over the steps j with ξ_j = t̂_j τ (τ = T/(N M)).
+// With p_{j+1} = p_j + R(θ_j) d(ξ_j) and θ_{j+1} = θ_j + φ_j: ∂p/∂ξ_j = R(θ_j) ∂d/∂ξ_j, plus
+// J (p_end − p_{j+1}) in the φ_j column (every later step turns with θ; J the quarter turn);
+// then ∂ξ_j/∂(β, s) = τ ∂t̂_j and ∂ξ_j/∂T = t̂_j / (N M).
 void Transcription::GoalRows(double* c, const double* x, double* grad) const {
-  std::vector<Eigen::Vector2d> p(n_ + 1, Eigen::Vector2d::Zero());
-  std::vector<Displacement> d(n_);
-  std::vector<double> theta(n_ + 1, 0.0);
-  for (int k = 0; k < n_; ++k) {
-    d[k] = Exp(Xi(x, k));
-    p[k + 1] = p[k] + Rotation(theta[k]) * d[k].d;
-    theta[k + 1] = theta[k] + x[xi(k) + 2];
+  const std::size_t count = steps_.size();
+  const double tau = x[0] / static_cast<double>(count);
+  std::vector<Eigen::Vector3d>& twist = scratch_.twist;
+  std::vector<Eigen::Matrix<double, 3, 12>>& jacobian = scratch_.jacobian;
+  std::vector<Eigen::Vector2d>& p = scratch_.position;
+  std::vector<Displacement>& d = scratch_.displacement;
+  std::vector<double>& theta = scratch_.heading;
+  for (std::size_t j = 0; j < count; ++j) {
+    twist[j] = Twist(x, steps_[j], grad == nullptr ? nullptr : &jacobian[j]);
+    d[j] = Exp(twist[j] * tau);
+    p[j + 1] = p[j] + Rotation(theta[j]) * d[j].d;
+    theta[j + 1] = theta[j] + twist[j].z() * tau;
   }
-  const Eigen::Vector2d miss = p[n_] - goal_;
-  const double turn_miss = theta[n_] - target_theta_;
+  const Eigen::Vector2d miss = p[count] - goal_;
+  const double turn_miss = theta[count] - target_theta_;
   const double lin2 = tolerance_.distance_m * tolerance_.distance_m;
   const double ang2 = tolerance_.angle_rad * tolerance_.angle_rad;
   c[0] = miss.squaredNorm() / lin2 - 1.0;
@@ -156,52 +201,61 @@ void Transcription::GoalRows(double* c, const double* x, double* grad) const {
   if (grad == nullptr) return;
   double* g_lin = grad;
   double* g_ang = grad + size();
-  for (int j = 0; j < n_; ++j) {
+  for (std::size_t j = 0; j < count; ++j) {
     Eigen::Matrix<double, 2, 3> dp = Rotation(theta[j]) * d[j].jacobian;
-    const Eigen::Vector2d later = p[n_] - p[j + 1];
+    const Eigen::Vector2d later = p[count] - p[j + 1];
     dp.col(2) += Eigen::Vector2d(-later.y(), later.x());
-    const Eigen::RowVector3d row = 2.0 * miss.transpose() * dp / lin2;
-    for (int m = 0; m < 3; ++m) g_lin[xi(j) + m] = row[m];
-    g_ang[xi(j) + 2] = 2.0 * turn_miss / ang2;
+    const Eigen::RowVector3d lin_xi = 2.0 * miss.transpose() * dp / lin2;
+    const Eigen::RowVector3d ang_xi(0.0, 0.0, 2.0 * turn_miss / ang2);
+    Scatter(steps_[j], tau * lin_xi * jacobian[j], g_lin);
+    Scatter(steps_[j], tau * ang_xi * jacobian[j], g_ang);
+    g_lin[0] += lin_xi.dot(twist[j]) / static_cast<double>(count);
+    g_ang[0] += ang_xi.dot(twist[j]) / static_cast<double>(count);
   }
 }
 
-double Transcription::Violation(const std::vector<double>& x) const {
+Transcription::Violation Transcription::Violations(const std::vector<double>& x) const {
   const double h = x[0] / n_;
-  const double v_h = robot_.limits.wheel_speed_mps * h;
-  double worst = 0.0;
+  const double v = robot_.limits.wheel_speed_mps;
+  Violation worst;
+  for (const Step& step : steps_) {
+    const Eigen::Vector3d t = Twist(x.data(), step, nullptr);
+    for (const WheelGeometry& w : robot_.wheels)
+      worst.limits = std::max(worst.limits, ContactMotion(w.position_m, t).norm() / v - 1.0);
+  }
   for (int k = 0; k < n_; ++k) {
-    const Eigen::Vector3d xi_k = Xi(x.data(), k);
     const double step = robot_.limits.steer_rate_radps * h * (k == 0 ? 0.5 : 1.0);
     for (std::size_t i = 0; i < kNumWheels; ++i) {
-      const Eigen::Vector2d u = ContactMotion(robot_.wheels[i].position_m, xi_k);
-      const double b = x[beta(k, i)];
-      worst = std::max(worst, u.norm() / v_h - 1.0);
-      worst = std::max(worst, std::abs(u.x() * std::sin(b) - u.y() * std::cos(b)) / v_h);
-      const double change = b - (k == 0 ? 0.0 : x[beta(k - 1, i)]);
-      worst = std::max(worst, std::abs(change) / step - 1.0);
+      worst.limits = std::max(worst.limits, std::abs(x[speed(k, i)]) / v - 1.0);
+      const double change = x[beta(k, i)] - (k == 0 ? 0.0 : x[beta(k - 1, i)]);
+      worst.limits = std::max(worst.limits, std::abs(change) / step - 1.0);
     }
   }
   double goal[2];
   GoalRows(goal, x.data(), nullptr);
-  worst = std::max(worst, std::sqrt(std::max(goal[0] + 1.0, 0.0)) - 1.0);
-  worst = std::max(worst, std::sqrt(std::max(goal[1] + 1.0, 0.0)) - 1.0);
+  worst.goal = std::max({0.0, std::sqrt(std::max(goal[0] + 1.0, 0.0)) - 1.0,
+                         std::sqrt(std::max(goal[1] + 1.0, 0.0)) - 1.0});
   return worst;
+}
+
+void Transcription::SlowedDown(double factor, std::vector<double>* x) const {
+  (*x)[0] *= factor;
+  for (int k = 0; k < n_; ++k)
+    for (std::size_t i = 0; i < kNumWheels; ++i) (*x)[speed(k, i)] /= factor;
 }
 
 MinimumTimeTrajectory Transcription::Trajectory(const std::vector<double>& x) const {
   MinimumTimeTrajectory out;
   out.time_s = x[0];
-  const double h = x[0] / n_;
+  for (const Step& step : steps_) {
+    const Eigen::Vector3d t = Twist(x.data(), step, nullptr);
+    out.step_twists.push_back({t.x(), t.y(), t.z()});
+  }
   for (int k = 0; k < n_; ++k) {
-    const Eigen::Vector3d xi_k = Xi(x.data(), k);
-    out.twists.push_back({xi_k.x() / h, xi_k.y() / h, xi_k.z() / h});
     std::array<double, kNumWheels> directions{}, speeds{};
     for (std::size_t i = 0; i < kNumWheels; ++i) {
-      const double b = x[beta(k, i)];
-      const Eigen::Vector2d u = ContactMotion(robot_.wheels[i].position_m, xi_k);
-      directions[i] = b;  // unwrapped: consecutive entries differ by the steering done
-      speeds[i] = (u.x() * std::cos(b) + u.y() * std::sin(b)) / h;
+      directions[i] = x[beta(k, i)];
+      speeds[i] = x[speed(k, i)];
     }
     out.directions_rad.push_back(directions);
     out.speeds_mps.push_back(speeds);

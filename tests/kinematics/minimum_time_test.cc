@@ -47,7 +47,7 @@ double FeedForwardArrival(const RobotParams& robot, const MinimumTimeTrajectory&
   KinematicSimulator sim(robot, {}, kPeriod);
   sim.Reset(Pose2{}, 0);
   const double h = trajectory.interval_s();
-  const int intervals = static_cast<int>(trajectory.twists.size());
+  const int intervals = static_cast<int>(trajectory.directions_rad.size());
   for (int step = 0; step * kPeriod < trajectory.time_s + 0.5; ++step) {
     const double t = step * kPeriod;
     const int k = std::min(static_cast<int>(t / h), intervals - 1);
@@ -87,11 +87,8 @@ TEST_CASE("The minimum-time constraints' gradients match finite differences", "[
   for (Eigen::Index k = 0; k < x.size(); ++k) x[k] = u(rng);
   x[0] = 2.5;
   CHECK(WorstGradientError(
-            problem, problem.equalities(), x,
-            [&](double* c, const double* v, double* g) { problem.Rolling(c, v, g); }) < 1e-6);
-  CHECK(WorstGradientError(
-            problem, problem.inequalities(), x,
-            [&](double* c, const double* v, double* g) { problem.Limits(c, v, g); }) < 1e-6);
+            problem, problem.constraints(), x,
+            [&](double* c, const double* v, double* g) { problem.Constraints(c, v, g); }) < 1e-6);
 }
 
 TEST_CASE("Straight ahead the wheels need not steer: the minimum time is (d − ε_lin) / v_max",
@@ -135,7 +132,12 @@ TEST_CASE("The minimum time is feasible, above the bound, and driven open loop i
     CHECK(std::hypot(end.x_m - goal.x_m, end.y_m - goal.y_m) <= kTolerance.distance_m + 1e-6);
     CHECK(std::abs(WrapAngle(end.theta_rad - goal.theta_rad)) <= kTolerance.angle_rad + 1e-6);
     const double h = trajectory.interval_s();
-    for (std::size_t k = 0; k < trajectory.twists.size(); ++k)
+    for (const Twist2& V : trajectory.step_twists)
+      for (const WheelGeometry& w : robot.wheels)
+        CHECK(std::hypot(V.vx_mps - V.omega_radps * w.position_m.y(),
+                         V.vy_mps + V.omega_radps * w.position_m.x()) <=
+              robot.limits.wheel_speed_mps * (1 + 1e-6));
+    for (std::size_t k = 0; k < trajectory.directions_rad.size(); ++k)
       for (std::size_t i = 0; i < kNumWheels; ++i) {
         CHECK(std::abs(trajectory.speeds_mps[k][i]) <= robot.limits.wheel_speed_mps * (1 + 1e-6));
         const double before = k == 0 ? 0.0 : trajectory.directions_rad[k - 1][i];
