@@ -134,12 +134,23 @@ TEST_CASE("the test CSV's normalized distances agree with its labels", "[apps][e
 
 // Eq. (K10) claims that no controller gets there sooner; the tuned analytic controller, on both
 // simulators, takes longer on every goal it reaches, but not by much: the bound is informative.
-TEST_CASE("no controller reaches a goal sooner than the time bound", "[apps][compare]") {
+TEST_CASE("no controller reaches a goal sooner than the time bound or the minimum time",
+          "[apps][compare]") {
   const RobotParams robot;
   const TrainConfig config;
   std::vector<Pose2> goals = LoadGoalFile(std::string(SERL_TEST_DATA_DIR) + "/goals/test200.csv");
   goals.resize(40);
   const std::vector<double> bounds = TimeBoundsS(robot, goals, config.Classifier());
+  // Eq. (K11) from its own starts alone (no controller's trajectory to warm-start it).
+  const GoalTolerance tolerance{config.Classifier().success_distance_m,
+                                config.Classifier().success_angle_rad};
+  std::vector<double> optimum;
+  for (const Pose2& goal : goals) {
+    const MinimumTimeResult result = SolveMinimumTime(robot, Pose2{}, goal, tolerance);
+    REQUIRE(result.found);
+    optimum.push_back(result.trajectory.time_s);
+    CHECK(optimum.back() >= bounds[optimum.size() - 1]);
+  }
   const AnalyticController analytic(
       robot, LoadGainsFile(std::string(SERL_TEST_DATA_DIR) + "/controllers/analytic.yaml"));
   for (SimKind sim : {SimKind::kKinematic, SimKind::kOde}) {
@@ -151,6 +162,7 @@ TEST_CASE("no controller reaches a goal sooner than the time bound", "[apps][com
       if (result.label != EpisodeLabel::kSuccess) continue;
       const double seconds = result.steps * config.env.control_dt_s;
       CHECK(seconds >= bounds[g]);
+      CHECK(seconds >= optimum[g]);
       ratios.push_back(seconds / bounds[g]);
     }
     REQUIRE(ratios.size() >= 39);
