@@ -1,13 +1,9 @@
 // serl calibrate: fit the kinematic model's wheel parameters to logs (Ceres, NLopt --global).
-#include <chrono>
 #include <cstdio>
-#include <filesystem>
-#include <optional>
 
 #include "serl/cli/cli_options.h"
+#include "serl/cli/command_steps.h"
 #include "serl/figures/calibration_report.h"
-#include "serl/figures/gnuplot.h"
-#include "serl/io/atomic_file.h"
 #include "serl/io/data_paths.h"
 #include "serl/io/motion_log_file.h"
 #include "serl/io/robot_file.h"
@@ -16,7 +12,6 @@ namespace serl {
 namespace {
 
 namespace po = boost::program_options;
-namespace fs = std::filesystem;
 
 constexpr char kUsage[] =
     "usage: serl calibrate --log FILE [--log FILE ...] [--robot FILE] --out CALIBRATED.yaml\n"
@@ -76,64 +71,16 @@ int RunCalibrate(const CommandArgs& args) {
       throw ConfigError("--residual: expected auto, coast, wheel, body or both, got '" +
                         residual_text + "'");
 
+    CalibrationStep step;
+    step.start_path = robot_path;
+    step.options = calibration;
+    step.strict = strict;
+    step.out = out;
     const RobotParams start = LoadRobotFile(robot_path);
-    std::vector<MotionLog> logs;
     const LogColumnMap columns = ParseLogColumnMap(columns_text, "--columns");
-    for (const std::string& path : log_paths) logs.push_back(LoadMotionLog(path, columns));
-    const std::optional<MotionLog> held_out =
-        validate_path.empty() ? std::nullopt : std::optional(LoadMotionLog(validate_path, columns));
-    const auto t0 = std::chrono::steady_clock::now();
-    CalibrationReport report;
-    std::optional<OdometryDrift> drift_before;
-    try {
-      if (held_out) drift_before = DriftOf(start, *held_out);  // checks it before the fit
-      report = Calibrate(start, logs, calibration);
-    } catch (const std::invalid_argument& e) {
-      throw ConfigError(e.what());
-    }
-    const double fit_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (strict && !report.explains_logs)
-      throw ConfigError(report.warnings.back() + " (--strict: nothing written)");
-
-    if (fs::path(out).has_parent_path()) fs::create_directories(fs::path(out).parent_path());
-    RobotParams calibrated = report.calibrated;
-    calibrated.name = start.name + "_calibrated";
-    const std::string stem = (fs::path(out).parent_path() / fs::path(out).stem()).string();
-    // The robot file, its report and its tables appear together or not at all; the figures are
-    // drawn from them after.
-    std::vector<OutputFile> files = {{out, RobotFileText(calibrated)}};
-    std::string text;
-    if (held_out) {
-      const OdometryDrift& before = *drift_before;
-      const OdometryDrift after = DriftOf(report.calibrated, *held_out);
-      text = ValidationText(*held_out, before, after);
-      files.push_back({stem + ".validation.csv", ValidationCsv(*held_out, before, after)});
-    }
-    text += CalibrationReportText(report, robot_path, logs, fit_seconds);
-    files.push_back({stem + ".report.txt", text});
-    files.push_back({stem + ".residuals.csv", ResidualCsv(report)});
-    if (!report.coasting_tracks.empty())
-      files.push_back({stem + ".coasting.csv", CoastingCsv(report)});
-    WriteFilesAtomically(files);
-    if (held_out)
-      RenderWithGnuplot(stem + ".validation.gp",
-                        ValidationPlotScript(stem + ".validation.csv", stem + ".validation.png"),
-                        stem + ".gnuplot.log");
-    RenderWithGnuplot(stem + ".residuals.gp",
-                      ResidualPlotScript(stem + ".residuals.csv", stem + ".residuals.png"),
-                      stem + ".gnuplot.log");
-    std::string coasting_figure;
-    if (!report.coasting_tracks.empty()) {
-      RenderWithGnuplot(stem + ".coasting.gp",
-                        CoastingPlotScript(stem + ".coasting.csv", stem + ".coasting.png"),
-                        stem + ".gnuplot.log");
-      coasting_figure = ", coasting wheels: " + stem + ".coasting.png";
-    }
-    std::printf(
-        "%s\ncalibrated robot file: %s\nreport: %s.report.txt, residuals: "
-        "%s.residuals.png%s\n",
-        text.c_str(), out.c_str(), stem.c_str(), stem.c_str(), coasting_figure.c_str());
+    for (const std::string& path : log_paths) step.logs.push_back(LoadMotionLog(path, columns));
+    if (!validate_path.empty()) step.held_out = LoadMotionLog(validate_path, columns);
+    RunCalibrationStep(start, step);
     return 0;
   });
 }

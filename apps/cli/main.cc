@@ -23,6 +23,8 @@ constexpr Subcommand kSubcommands[] = {
     {"sweep", serl::RunSweep, "many training runs (presets x seeds) from a sweep file, a table"},
     {"compare", serl::RunCompare,
      "learned vs analytic controllers on the same goals, in robustness scenarios"},
+    {"commission", serl::RunCommission,
+     "a new robot from its logs: calibrate, tune, train in the model, verify on ODE, report"},
     {"tune", serl::RunTune, "tune the analytic controller's gains on a goal set (NLopt)"},
     {"log", serl::RunLog,
      "drive a simulated robot with exciting commands, record a calibration log"},

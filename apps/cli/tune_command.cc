@@ -2,14 +2,11 @@
 #include <cstdio>
 
 #include "serl/cli/cli_options.h"
-#include "serl/evaluation/environment_factory.h"
-#include "serl/evaluation/gain_tuning.h"
-#include "serl/io/atomic_file.h"
+#include "serl/cli/command_steps.h"
 #include "serl/io/data_paths.h"
 #include "serl/io/gains_file.h"
 #include "serl/io/goal_file.h"
 #include "serl/io/robot_file.h"
-#include "serl/io/train_config.h"
 
 namespace serl {
 namespace {
@@ -51,23 +48,10 @@ int RunTune(const CommandArgs& args) {
       throw ConfigError("--evaluations: expected at least " +
                         std::to_string(kMinTuningEvaluations) +
                         " (the start, the grid and one more), got " + std::to_string(evaluations));
-    const RobotParams robot = LoadRobotFile(robot_path);
-    const std::vector<Pose2> goals = LoadGoalFile(goals_path);
-    const AnalyticGains start = start_path.empty() ? AnalyticGains{} : LoadGainsFile(start_path);
-    TrainConfig config;
-    config.sim = sim;
-    PoseRegulationEnv env = MakeEnvironment(config, robot, ParseSimKind(sim));
-    const TuningResult result =
-        TuneAnalyticGains(env, goals, config.Classifier(), start, evaluations);
-    char comment[400];
-    std::snprintf(comment, sizeof comment,
-                  "# Analytic controller gains (eq. A1), from: serl tune --goals %s --sim %s "
-                  "--robot %s\n# cost %.4f s -> %.4f s over %zu goals in %d evaluations\n",
-                  goals_path.c_str(), sim.c_str(), robot_path.c_str(), result.start_cost,
-                  result.best_cost, goals.size(), result.evaluations);
-    WriteFileAtomically(out, GainsFileText(result.gains, comment));
-    std::printf("%sposition_gain_per_s %.4f, heading_gain_per_s %.4f -> %s\n", comment,
-                result.gains.position_gain_per_s, result.gains.heading_gain_per_s, out.c_str());
+    TuningStep step{robot_path,  goals_path,
+                    sim,         start_path.empty() ? AnalyticGains{} : LoadGainsFile(start_path),
+                    evaluations, out};
+    RunTuningStep(LoadRobotFile(robot_path), LoadGoalFile(goals_path), step);
     return 0;
   });
 }

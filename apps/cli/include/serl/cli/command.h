@@ -19,6 +19,7 @@ int RunLog(const CommandArgs& args);
 int RunCalibrate(const CommandArgs& args);
 int RunTune(const CommandArgs& args);
 int RunCompare(const CommandArgs& args);
+int RunCommission(const CommandArgs& args);
 int RunSweep(const CommandArgs& args);
 int RunExport(const CommandArgs& args);
 int RunAct(const CommandArgs& args);

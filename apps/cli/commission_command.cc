@@ -1,0 +1,287 @@
+// serl commission: a new robot from its logs to a verified controller, in five stages
+// (docs/commissioning.md): calibrate, tune the analytic law, train in the calibrated model,
+// compare both on the ODE plant, write the report.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "serl/cli/cli_options.h"
+#include "serl/cli/command_steps.h"
+#include "serl/cli/commission_report.h"
+#include "serl/figures/run_figures.h"
+#include "serl/io/atomic_file.h"
+#include "serl/io/data_paths.h"
+#include "serl/io/directory_lock.h"
+#include "serl/io/gains_file.h"
+#include "serl/io/goal_file.h"
+#include "serl/io/motion_log_file.h"
+#include "serl/io/robot_file.h"
+#include "serl/io/run_files.h"
+#include "serl/io/train_config.h"
+#include "serl/training/trainer.h"
+
+namespace serl {
+namespace {
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+
+constexpr char kUsage[] =
+    "usage: serl commission --log LOG.csv [--log LOG.csv ...] --robot START.yaml --out DIR\n"
+    "                       [--resume] [--preset NAME] [--seed N] [--episodes N]\n"
+    "                       [--goals FILE] [--tune-goals FILE] [--threads N]\n"
+    "                       [--columns serl=theirs[*factor],...]\n"
+    "Takes a new robot from its calibration logs (serl log --excitation trail, or a real\n"
+    "robot's, docs/commissioning.md) to a verified controller, a line per stage:\n"
+    "  1 calibrate  the start robot file to the logs (as serl calibrate --strict: a fit the\n"
+    "               logs do not bear out stops here) -> DIR/robot.yaml and its report\n"
+    "  2 tune       the analytic controller on the calibrated robot (ODE) -> DIR/analytic.yaml\n"
+    "  3 train      the preset in the calibrated kinematic model only, the robot randomized\n"
+    "               within the calibration's sigma and with the logs' sensor noise\n"
+    "               (DIR/train.yaml) -> DIR/train/, DIR/controller.policy\n"
+    "  4 compare    both on the ODE robot of DIR/robot.yaml, four scenarios -> DIR/compare/\n"
+    "  5 report     DIR/report.md with its figures\n"
+    "--resume continues a commission that was stopped, skipping the stages it finished.";
+
+// The least a log must span: calibration compares motion over 1 s windows, and a log much
+// shorter than the 120 s the docs ask for cannot show every wheel coasting both ways.
+constexpr double kShortestLogS = 20.0;
+// The randomization drawn around the calibrated robot: three of its σ, within these bounds.
+constexpr double kSigmas = 3.0;
+constexpr double kLeastRadiusSpread = 0.005, kMostRadiusSpread = 0.1;
+constexpr double kLeastOffsetSpread = 0.005, kMostOffsetSpread = 0.1;
+
+// ours_deploy in the kinematic model has its first 100% model of test200 at about episode 80
+// (docs/commissioning.md); its 400 would take most of the three minutes a commission may.
+constexpr int kDefaultEpisodes = 80;
+
+struct Stage {
+  const char* name;
+  const char* summary;
+};
+constexpr Stage kStages[] = {{"calibrate", "the robot file to the logs"},
+                             {"tune", "the analytic controller on the calibrated robot (ODE)"},
+                             {"train", "in the calibrated kinematic model"},
+                             {"compare", "both controllers on the ODE plant"},
+                             {"report", "DIR/report.md"}};
+constexpr int kStageCount = static_cast<int>(std::size(kStages));
+
+double LogSeconds(const MotionLog& log) {
+  return log.samples.size() < 2 ? 0.0 : log.samples.back().t_s - log.samples.front().t_s;
+}
+
+// The training config of stage 3: the preset on the kinematic simulator of the calibrated
+// robot, its radii and offsets drawn within kSigmas of the calibration's σ, its pose noise up
+// to twice the logs' own; never less than the preset's own spreads (which cover the fixed
+// perturbations of serl compare's scenarios).
+std::string TrainingConfigText(const std::string& preset, const CalibrationReport& report,
+                               const std::string& robot_path, std::uint64_t seed, int episodes) {
+  const TrainConfig base = LoadPreset(preset);
+  double radius = 0.0, offset = 0.0;
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    const CalibratedParameter& r = report.parameters[i * 4 + 2];
+    const CalibratedParameter& d = report.parameters[i * 4 + 3];
+    radius = std::max(radius, kSigmas * r.stddev / std::max(r.calibrated, 1e-9));
+    offset = std::max(offset, kSigmas * d.stddev);
+  }
+  radius = std::clamp(std::max(radius, base.plant.randomize.radius_scale), kLeastRadiusSpread,
+                      kMostRadiusSpread);
+  offset = std::clamp(std::max(offset, base.plant.randomize.steer_offset_rad), kLeastOffsetSpread,
+                      kMostOffsetSpread);
+  const double pose_m =
+      std::max(base.plant.randomize.pose_noise_m, 2.0 * report.pose_noise.position_m);
+  const double pose_rad =
+      std::max(base.plant.randomize.pose_noise_rad, 2.0 * report.pose_noise.heading_rad);
+  char text[1600];
+  std::snprintf(
+      text, sizeof text,
+      "# serl commission's stage 3: preset %s on the calibrated robot's kinematic model.\n"
+      "# Radii and steering offsets are drawn within %.0f sigma of the calibration\n"
+      "# (robot.report.txt), the pose noise up to twice the logs' own estimate\n"
+      "# (%.4f m, %.4f rad); none less than the preset's own.\n"
+      "preset: %s\nsim: kinematic\nrobot: %s\nseed: %llu\n%s"
+      "plant:\n  randomize:\n    radius_scale: %.4f\n    steer_offset_rad: %.4f\n"
+      "    pose_noise_m: %.4f\n    pose_noise_rad: %.4f\n",
+      preset.c_str(), kSigmas, report.pose_noise.position_m, report.pose_noise.heading_rad,
+      preset.c_str(), robot_path.c_str(), static_cast<unsigned long long>(seed),
+      episodes > 0 ? ("episodes: " + std::to_string(episodes) + "\n").c_str() : "", radius, offset,
+      pose_m, pose_rad);
+  return text;
+}
+
+// DIR/commission.yaml: what this commission was started with, so that --resume continues the
+// same one.
+std::string InputsText(const std::vector<std::string>& logs, const std::string& robot,
+                       const std::string& preset, std::uint64_t seed, int episodes,
+                       const std::string& goals, const std::string& tune_goals,
+                       const std::string& columns) {
+  std::string text = "# serl commission's inputs; --resume requires the same.\nlogs:\n";
+  for (const std::string& log : logs) text += "  - " + fs::absolute(log).string() + "\n";
+  text += "robot: " + fs::absolute(robot).string() + "\npreset: " + preset +
+          "\nseed: " + std::to_string(seed) + "\nepisodes: " + std::to_string(episodes) +
+          "\ngoals: " + fs::absolute(goals).string() +
+          "\ntune_goals: " + fs::absolute(tune_goals).string() + "\ncolumns: \"" + columns + "\"\n";
+  return text;
+}
+
+}  // namespace
+
+int RunCommission(const CommandArgs& args) {
+  return RunGuarded("commission", [&] {
+    std::vector<std::string> log_paths;
+    std::string robot_path, out, preset, goals_path, tune_goals_path, columns_text;
+    std::uint64_t seed = 1;
+    int episodes = 0;
+    int threads = 0;
+    bool resume = false;
+    po::options_description options("options");
+    options.add_options()("log", po::value(&log_paths)->required(),
+                          "calibration log (CSV); repeat for several")(
+        "robot", po::value(&robot_path)->required(), "start robot file")(
+        "out", po::value(&out)->required(), "commission directory")(
+        "resume", po::bool_switch(&resume), "continue a stopped commission in DIR")(
+        "preset", po::value(&preset)->default_value("ours_deploy"), "training preset (stage 3)")(
+        "seed", po::value(&seed)->default_value(1), "training seed")(
+        "episodes", po::value(&episodes)->default_value(kDefaultEpisodes),
+        "training episodes (0: the preset's)")(
+        "goals", po::value(&goals_path)->default_value(DataPath("goals/test200.csv")),
+        "goals of the comparison (stage 4)")(
+        "tune-goals", po::value(&tune_goals_path)->default_value(DataPath("goals/tune20.csv")),
+        "goals of the analytic controller's tuning (stage 2)")(
+        "threads", po::value(&threads)->default_value(0),
+        "threads of training and comparison (0: all cores)")(
+        "columns", po::value(&columns_text), "column map of the logs: serl=theirs[*factor],...");
+    po::variables_map values;
+    if (!ParseCommandLine(args, options, kUsage, &values)) return 0;
+    RequireOptionInRange("episodes", episodes, 0, 1e8);
+    RequireOptionInRange("threads", threads, 0, 1024);
+
+    // Every input is read and checked before DIR is touched.
+    const RobotParams start = LoadRobotFile(robot_path);
+    const LogColumnMap columns = ParseLogColumnMap(columns_text, "--columns");
+    CalibrationStep calibration;
+    calibration.start_path = robot_path;
+    calibration.strict = true;
+    std::vector<double> log_seconds;
+    for (const std::string& path : log_paths) {
+      calibration.logs.push_back(LoadMotionLog(path, columns));
+      log_seconds.push_back(LogSeconds(calibration.logs.back()));
+      if (log_seconds.back() < kShortestLogS) {
+        char message[400];
+        std::snprintf(message, sizeof message,
+                      "%s: %.1f s of samples; commissioning needs at least %.0f s of excitation "
+                      "per log (serl log --excitation trail --seconds 120, docs/commissioning.md)",
+                      path.c_str(), log_seconds.back(), kShortestLogS);
+        throw ConfigError(message);
+      }
+    }
+    const std::vector<Pose2> tune_goals = LoadGoalFile(tune_goals_path);
+    LoadGoalFile(goals_path);
+    LoadPreset(preset);  // a preset that does not exist is said now, not after calibration
+    const std::string inputs = InputsText(log_paths, robot_path, preset, seed, episodes, goals_path,
+                                          tune_goals_path, columns_text);
+
+    fs::create_directories(out);
+    const DirectoryLock lock(out);
+    const fs::path dir = fs::absolute(out);
+    const std::string inputs_path = (dir / "commission.yaml").string();
+    if (fs::exists(inputs_path)) {
+      if (!resume)
+        throw ConfigError(out + " already holds a commission (" + inputs_path +
+                          "); --resume continues it, or choose another --out");
+      if (ReadFile(inputs_path) != inputs)
+        throw ConfigError(
+            "--resume: the logs, robot, preset, seed, episodes or goals differ "
+            "from those " +
+            out + " was started with (" + inputs_path + ")");
+    } else {
+      WriteFileAtomically(inputs_path, inputs);
+    }
+
+    const std::string robot_out = (dir / "robot.yaml").string();
+    const std::string train_config = (dir / "train.yaml").string();
+    const std::string gains_out = (dir / "analytic.yaml").string();
+    const std::string policy_out = (dir / "controller.policy").string();
+    const std::string train_dir = (dir / "train").string();
+    const std::string compare_dir = (dir / "compare").string();
+    const std::string report_out = (dir / "report.md").string();
+    std::vector<double> seconds(kStageCount, 0.0);
+    auto run_stage = [&](int k, bool done, const auto& body) {
+      if (done) {
+        std::printf("[commission %d/%d %s] done before, kept\n", k + 1, kStageCount,
+                    kStages[k].name);
+        return;
+      }
+      std::printf("[commission %d/%d %s] %s ...\n", k + 1, kStageCount, kStages[k].name,
+                  kStages[k].summary);
+      std::fflush(stdout);
+      const auto t0 = std::chrono::steady_clock::now();
+      body();
+      seconds[k] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::printf("[commission %d/%d %s] done in %.1f s\n", k + 1, kStageCount, kStages[k].name,
+                  seconds[k]);
+      std::fflush(stdout);
+    };
+
+    // 1: the robot file and, from its σ and the logs' noise, the training config, which marks
+    // the stage done (a commission stopped between the two calibrates again: it is
+    // deterministic).
+    run_stage(0, fs::exists(train_config), [&] {
+      calibration.out = robot_out;
+      const CalibrationReport report = RunCalibrationStep(start, calibration);
+      WriteFileAtomically(train_config,
+                          TrainingConfigText(preset, report, robot_out, seed, episodes));
+    });
+    const RobotParams calibrated = LoadRobotFile(robot_out);
+    run_stage(1, fs::exists(gains_out), [&] {
+      RunTuningStep(calibrated, tune_goals,
+                    {robot_out, tune_goals_path, "ode",
+                     LoadGainsFile(DataPath("controllers/analytic.yaml")), 60, gains_out});
+    });
+    run_stage(2, fs::exists(policy_out), [&] {
+      if (!fs::exists(fs::path(train_dir) / "best.model")) {
+        const bool started = fs::exists(fs::path(train_dir) / "config.yaml");
+        TrainConfig config =
+            started ? LoadRunConfig(train_dir) : LoadPresetWithConfig(preset, false, train_config);
+        if (threads > 0) config.training.threads = threads;
+        Train(config, calibrated, {train_dir, started, "serl commission (stage 3)"}, std::cout);
+      }
+      WriteFileAtomically(policy_out, ReadFile((fs::path(train_dir) / "best.model").string()));
+    });
+    run_stage(3, fs::exists(fs::path(compare_dir) / "table.csv"), [&] {
+      CommandArgs compare = {"--controller", "analytic=" + gains_out,
+                             "--controller", "learned=" + policy_out,
+                             "--robot",      robot_out,
+                             "--goals",      goals_path,
+                             "--out",        compare_dir,
+                             "--threads",    std::to_string(threads)};
+      if (RunCompare(compare) != 0) throw ConfigError("stage 4 (compare) failed; see above");
+    });
+    run_stage(4, false, [&] {
+      RenderRunFigures({train_dir}, (dir / "figures").string(), 20);
+      CommissionSummary summary;
+      summary.robot_name = calibrated.name;
+      summary.logs = log_paths;
+      summary.log_seconds = log_seconds;
+      summary.start_robot = robot_path;
+      summary.calibration_report = ReadFile((dir / "robot.report.txt").string());
+      summary.analytic_gains = ReadFile(gains_out);
+      summary.training_config = ReadFile(train_config);
+      summary.comparison_table = ReadFile((fs::path(compare_dir) / "table.txt").string());
+      summary.comparison_csv = ReadFile((fs::path(compare_dir) / "table.csv").string());
+      for (int k = 0; k + 1 < kStageCount; ++k) {  // the report's own time is not yet known
+        summary.stage_names.push_back(kStages[k].name);
+        summary.stage_seconds.push_back(seconds[k]);
+      }
+      WriteFileAtomically(report_out, CommissionReportMarkdown(summary));
+    });
+    std::printf("commissioned: %s (robot.yaml, analytic.yaml, controller.policy, compare/)\n",
+                report_out.c_str());
+    return 0;
+  });
+}
+
+}  // namespace serl

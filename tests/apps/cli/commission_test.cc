@@ -1,0 +1,114 @@
+// serl commission (docs/commissioning.md): its stages end to end on a small budget, resuming,
+// and every input refused before anything is written.
+#include <catch2/catch.hpp>
+#include <filesystem>
+
+#include "serl/cli/command.h"
+#include "serl/io/atomic_file.h"
+#include "serl/io/csv_table.h"
+#include "serl/io/robot_file.h"
+#include "support/temp_paths.h"
+
+namespace serl {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::FreshTempDir;
+using testing::WriteTestFile;
+
+const std::string kDefaultRobot = std::string(SERL_TEST_DATA_DIR) + "/robots/default.yaml";
+
+// A trail log of an ODE robot whose front-left wheel is 3% larger than its file says.
+std::string TrailLog(const fs::path& dir, double seconds) {
+  const std::string mismatch = WriteTestFile(dir, "mismatch.yaml", "radius_scale: {fl: 1.03}\n");
+  const std::string log = (dir / "trail.csv").string();
+  REQUIRE(RunLog({"--sim", "ode", "--mismatch", mismatch, "--excitation", "trail", "--seconds",
+                  std::to_string(seconds), "--out", log}) == 0);
+  return log;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "serl commission calibrates, tunes, trains in the model, compares and reports, and "
+    "--resume keeps what is done",
+    "[apps][commission]") {
+  const fs::path dir = FreshTempDir("commission");
+  const std::string log = TrailLog(dir, 40.0);
+  const std::string goals =
+      WriteTestFile(dir, "goals.csv", "x,y,theta\n1.0,0.5,0.5\n-0.5,1.0,-1.0\n");
+  const std::string out = (dir / "robot1").string();
+  const CommandArgs args = {"--log",      log, "--robot", kDefaultRobot, "--out",        out,
+                            "--episodes", "3", "--goals", goals,         "--tune-goals", goals};
+  REQUIRE(RunCommission(args) == 0);
+  // The calibrated file has the wheel the log showed.
+  const RobotParams calibrated = LoadRobotFile(out + "/robot.yaml");
+  CHECK(calibrated.wheels[0].radius_m == Approx(0.103).margin(0.0005));
+  for (const char* file : {"analytic.yaml", "controller.policy", "train.yaml", "report.md",
+                           "robot.report.txt", "robot.residuals.png", "compare/table.csv",
+                           "compare/goals.csv", "figures/learning_curve.png"})
+    CHECK(fs::exists(fs::path(out) / file));
+  // Trained in the kinematic model of the calibrated file, randomized at least as the preset.
+  const std::string training = ReadFile(out + "/train.yaml");
+  CHECK_THAT(training, Catch::Contains("sim: kinematic"));
+  CHECK_THAT(training, Catch::Contains("robot: " + fs::absolute(out + "/robot.yaml").string()));
+  const std::size_t spread = training.find("radius_scale: ");
+  REQUIRE(spread != std::string::npos);
+  CHECK(std::stod(training.substr(spread + 14)) >= 0.03);  // ours_deploy's own
+  CHECK_THAT(ReadFile(out + "/train/config.yaml"), Catch::Contains("sim: \"kinematic\""));
+  const CsvTable table = CsvTable::Read(out + "/compare/table.csv");
+  REQUIRE(table.rows() == 8);  // two controllers, four scenarios
+  CHECK(table.Text(0, "controller") == "analytic");
+  CHECK(table.Text(4, "controller") == "learned");
+  const std::string report = ReadFile(out + "/report.md");
+  for (const char* part : {"## 1. What was fitted", "wheels.fl.radius_m", "## 3. What was trained",
+                           "| nominal |", "robot.residuals.png", "figures/learning_curve.png"})
+    CHECK_THAT(report, Catch::Contains(part));
+
+  // Stopped after training: the comparison and the report are made again, nothing before.
+  const std::string policy = ReadFile(out + "/controller.policy");
+  const std::string gains = ReadFile(out + "/analytic.yaml");
+  fs::remove_all(out + "/compare");
+  fs::remove(out + "/report.md");
+  CommandArgs resumed = args;
+  resumed.push_back("--resume");
+  REQUIRE(RunCommission(resumed) == 0);
+  CHECK(ReadFile(out + "/controller.policy") == policy);
+  CHECK(ReadFile(out + "/analytic.yaml") == gains);
+  CHECK(fs::exists(out + "/compare/table.csv"));
+  CHECK(fs::exists(out + "/report.md"));
+  // Without --resume the directory is refused; with other inputs, --resume is.
+  CHECK(RunCommission(args) == 1);
+  CommandArgs other = resumed;
+  other[7] = "4";  // --episodes
+  CHECK(RunCommission(other) == 1);
+}
+
+TEST_CASE("serl commission refuses a short log, a missing one and a bad preset before writing",
+          "[apps][commission]") {
+  const fs::path dir = FreshTempDir("commission_refused");
+  const std::string short_log = TrailLog(dir, 8.0);
+  const std::string out = (dir / "out").string();
+  CHECK(RunCommission({"--log", short_log, "--robot", kDefaultRobot, "--out", out}) == 1);
+  CHECK(RunCommission({"--log", (dir / "missing.csv").string(), "--robot", kDefaultRobot, "--out",
+                       out}) == 1);
+  const std::string log = TrailLog(dir, 30.0);
+  CHECK(RunCommission({"--log", log, "--robot", kDefaultRobot, "--out", out, "--preset",
+                       "no_such_preset"}) == 1);
+  CHECK(RunCommission({"--log", log, "--robot", kDefaultRobot, "--out", out, "--episodes", "-1"}) ==
+        1);
+  CHECK_FALSE(fs::exists(out));
+}
+
+TEST_CASE("serl commission stops at a calibration the logs do not bear out", "[apps][commission]") {
+  const fs::path dir = FreshTempDir("commission_unexplained");
+  // The pose sensor's x and y read swapped (a mirrored frame): no wheel parameters explain it.
+  const std::string log = TrailLog(dir, 40.0);
+  const std::string out = (dir / "out").string();
+  CHECK(RunCommission({"--log", log, "--robot", kDefaultRobot, "--out", out, "--columns",
+                       "x_m=y_m,y_m=x_m"}) == 1);
+  CHECK_FALSE(fs::exists(out + "/robot.yaml"));
+  CHECK_FALSE(fs::exists(out + "/train"));
+}
+
+}  // namespace serl
