@@ -11,6 +11,7 @@
 #include "serl/cli/cli_options.h"
 #include "serl/cli/command_steps.h"
 #include "serl/cli/commission_report.h"
+#include "serl/control/env_config.h"
 #include "serl/figures/run_figures.h"
 #include "serl/io/atomic_file.h"
 #include "serl/io/data_paths.h"
@@ -33,6 +34,7 @@ constexpr char kUsage[] =
     "usage: serl commission --log LOG.csv [--log LOG.csv ...] --robot START.yaml --out DIR\n"
     "                       [--resume] [--preset NAME] [--seed N] [--episodes N]\n"
     "                       [--goals FILE] [--tune-goals FILE] [--threads N]\n"
+    "                       [--steer-deadband RAD]\n"
     "                       [--columns serl=theirs[*factor],...]\n"
     "Takes a new robot from its calibration logs (serl log --excitation trail, or a real\n"
     "robot's, docs/commissioning.md) to a verified controller, a line per stage:\n"
@@ -78,7 +80,8 @@ double LogSeconds(const MotionLog& log) {
 // to twice the logs' own; never less than the preset's own spreads (which cover the fixed
 // perturbations of serl compare's scenarios).
 std::string TrainingConfigText(const std::string& preset, const CalibrationReport& report,
-                               const std::string& robot_path, std::uint64_t seed, int episodes) {
+                               const std::string& robot_path, std::uint64_t seed, int episodes,
+                               double steer_deadband_rad) {
   const TrainConfig base = LoadPreset(preset);
   double radius = 0.0, offset = 0.0;
   for (std::size_t i = 0; i < kNumWheels; ++i) {
@@ -95,6 +98,10 @@ std::string TrainingConfigText(const std::string& preset, const CalibrationRepor
       std::max(base.plant.randomize.pose_noise_m, 2.0 * report.pose_noise.position_m);
   const double pose_rad =
       std::max(base.plant.randomize.pose_noise_rad, 2.0 * report.pose_noise.heading_rad);
+  const std::string deadband =
+      steer_deadband_rad > 0.0
+          ? "env:\n  steer_deadband_rad: " + std::to_string(steer_deadband_rad) + "\n"
+          : "";
   char text[1600];
   std::snprintf(
       text, sizeof text,
@@ -102,13 +109,13 @@ std::string TrainingConfigText(const std::string& preset, const CalibrationRepor
       "# Radii and steering offsets are drawn within %.0f sigma of the calibration\n"
       "# (robot.report.txt), the pose noise up to twice the logs' own estimate\n"
       "# (%.4f m, %.4f rad); none less than the preset's own.\n"
-      "preset: %s\nsim: kinematic\nrobot: %s\nseed: %llu\n%s"
+      "preset: %s\nsim: kinematic\nrobot: %s\nseed: %llu\n%s%s"
       "plant:\n  randomize:\n    radius_scale: %.4f\n    steer_offset_rad: %.4f\n"
       "    pose_noise_m: %.4f\n    pose_noise_rad: %.4f\n",
       preset.c_str(), kSigmas, report.pose_noise.position_m, report.pose_noise.heading_rad,
       preset.c_str(), robot_path.c_str(), static_cast<unsigned long long>(seed),
-      episodes > 0 ? ("episodes: " + std::to_string(episodes) + "\n").c_str() : "", radius, offset,
-      pose_m, pose_rad);
+      episodes > 0 ? ("episodes: " + std::to_string(episodes) + "\n").c_str() : "",
+      deadband.c_str(), radius, offset, pose_m, pose_rad);
   return text;
 }
 
@@ -117,13 +124,14 @@ std::string TrainingConfigText(const std::string& preset, const CalibrationRepor
 std::string InputsText(const std::vector<std::string>& logs, const std::string& robot,
                        const std::string& preset, std::uint64_t seed, int episodes,
                        const std::string& goals, const std::string& tune_goals,
-                       const std::string& columns) {
+                       const std::string& columns, double steer_deadband_rad) {
   std::string text = "# serl commission's inputs; --resume requires the same.\nlogs:\n";
   for (const std::string& log : logs) text += "  - " + fs::absolute(log).string() + "\n";
   text += "robot: " + fs::absolute(robot).string() + "\npreset: " + preset +
           "\nseed: " + std::to_string(seed) + "\nepisodes: " + std::to_string(episodes) +
           "\ngoals: " + fs::absolute(goals).string() +
-          "\ntune_goals: " + fs::absolute(tune_goals).string() + "\ncolumns: \"" + columns + "\"\n";
+          "\ntune_goals: " + fs::absolute(tune_goals).string() + "\ncolumns: \"" + columns +
+          "\"\nsteer_deadband_rad: " + std::to_string(steer_deadband_rad) + "\n";
   return text;
 }
 
@@ -136,6 +144,7 @@ int RunCommission(const CommandArgs& args) {
     std::uint64_t seed = 1;
     int episodes = 0;
     int threads = 0;
+    double steer_deadband_rad = 0.0;
     bool resume = false;
     po::options_description options("options");
     options.add_options()("log", po::value(&log_paths)->required(),
@@ -153,11 +162,15 @@ int RunCommission(const CommandArgs& args) {
         "goals of the analytic controller's tuning (stage 2)")(
         "threads", po::value(&threads)->default_value(0),
         "threads of training and comparison (0: all cores)")(
+        "steer-deadband", po::value(&steer_deadband_rad)->default_value(0.0),
+        "a steering deadband (rad) to train with, the preset's if 0 (docs/commissioning.md: "
+        "fewer steering reversals on the plant)")(
         "columns", po::value(&columns_text), "column map of the logs: serl=theirs[*factor],...");
     po::variables_map values;
     if (!ParseCommandLine(args, options, kUsage, &values)) return 0;
     RequireOptionInRange("episodes", episodes, 0, 1e8);
     RequireOptionInRange("threads", threads, 0, 1024);
+    RequireOptionInRange("steer-deadband", steer_deadband_rad, 0.0, kMaxSteerDeadband_rad);
 
     // Every input is read and checked before DIR is touched.
     const RobotParams start = LoadRobotFile(robot_path);
@@ -182,7 +195,7 @@ int RunCommission(const CommandArgs& args) {
     LoadGoalFile(goals_path);
     LoadPreset(preset);  // a preset that does not exist is said now, not after calibration
     const std::string inputs = InputsText(log_paths, robot_path, preset, seed, episodes, goals_path,
-                                          tune_goals_path, columns_text);
+                                          tune_goals_path, columns_text, steer_deadband_rad);
 
     fs::create_directories(out);
     const DirectoryLock lock(out);
@@ -232,8 +245,8 @@ int RunCommission(const CommandArgs& args) {
     run_stage(0, fs::exists(train_config), [&] {
       calibration.out = robot_out;
       const CalibrationReport report = RunCalibrationStep(start, calibration);
-      WriteFileAtomically(train_config,
-                          TrainingConfigText(preset, report, robot_out, seed, episodes));
+      WriteFileAtomically(train_config, TrainingConfigText(preset, report, robot_out, seed,
+                                                           episodes, steer_deadband_rad));
     });
     const RobotParams calibrated = LoadRobotFile(robot_out);
     run_stage(1, fs::exists(gains_out), [&] {

@@ -38,8 +38,20 @@ TEST_CASE(
   const std::string goals =
       WriteTestFile(dir, "goals.csv", "x,y,theta\n1.0,0.5,0.5\n-0.5,1.0,-1.0\n");
   const std::string out = (dir / "robot1").string();
-  const CommandArgs args = {"--log",      log, "--robot", kDefaultRobot, "--out",        out,
-                            "--episodes", "3", "--goals", goals,         "--tune-goals", goals};
+  const CommandArgs args = {"--log",
+                            log,
+                            "--robot",
+                            kDefaultRobot,
+                            "--out",
+                            out,
+                            "--episodes",
+                            "3",
+                            "--goals",
+                            goals,
+                            "--tune-goals",
+                            goals,
+                            "--steer-deadband",
+                            "0.05"};
   REQUIRE(RunCommission(args) == 0);
   // The calibrated file has the wheel the log showed.
   const RobotParams calibrated = LoadRobotFile(out + "/robot.yaml");
@@ -51,6 +63,7 @@ TEST_CASE(
   // Trained in the kinematic model of the calibrated file, randomized at least as the preset.
   const std::string training = ReadFile(out + "/train.yaml");
   CHECK_THAT(training, Catch::Contains("sim: kinematic"));
+  CHECK_THAT(training, Catch::Contains("steer_deadband_rad: 0.05"));
   CHECK_THAT(training, Catch::Contains("robot: " + fs::absolute(out + "/robot.yaml").string()));
   const std::size_t spread = training.find("radius_scale: ");
   REQUIRE(spread != std::string::npos);
@@ -97,6 +110,8 @@ TEST_CASE("serl commission refuses a short log, a missing one and a bad preset b
                        "no_such_preset"}) == 1);
   CHECK(RunCommission({"--log", log, "--robot", kDefaultRobot, "--out", out, "--episodes", "-1"}) ==
         1);
+  CHECK(RunCommission({"--log", log, "--robot", kDefaultRobot, "--out", out, "--steer-deadband",
+                       "0.5"}) == 1);
   CHECK_FALSE(fs::exists(out));
 }
 
