@@ -1,6 +1,7 @@
 #include "serl/kinematics/minimum_time.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -17,7 +18,8 @@ using minimum_time::Log;
 using minimum_time::RollingDirection;
 using minimum_time::Transcription;
 
-// A start for the optimizer: the interval displacements, the duration and the total turn.
+// A start for the optimizer: the interval displacements, the wheels' directions and speeds (from
+// the displacements where empty), the duration and the total turn.
 struct Start {
   std::vector<Eigen::Vector3d> xi;
   std::vector<std::array<double, kNumWheels>> beta;
@@ -119,7 +121,7 @@ Start PathStart(const PosePath& path, const Pose2& X_WS, int n) {
   Pose2 previous = at(0.0);
   for (int k = 1; k <= n; ++k) {
     const Pose2 next = at(start.time_s * k / n);
-    Pose2 step = Between(previous, next);
+    const Pose2 step = Between(previous, next);
     start.xi.push_back(Log(step, next.theta_rad - previous.theta_rad));
     previous = next;
   }
@@ -127,9 +129,10 @@ Start PathStart(const PosePath& path, const Pose2& X_WS, int n) {
   return start;
 }
 
-// `coarse` resampled on `n` intervals (more than it has): each fine interval holds the coarse
-// twist at its middle, and each wheel's direction is interpolated between the coarse intervals'
-// middles (straight at the start), so that the steering stays within the finer grid's limit.
+// `coarse` resampled on `n` intervals (more than it has): each fine interval holds the wheel
+// speeds of the coarse interval its middle lies in, and each wheel's direction is interpolated
+// between the coarse intervals' middles (straight at the start), so that the steering stays
+// within the finer grid's limit.
 Start RefinedStart(const MinimumTimeTrajectory& coarse, int n) {
   const int m = static_cast<int>(coarse.directions_rad.size());
   const double H = coarse.interval_s();
@@ -275,6 +278,15 @@ MinimumTimeResult SolveMinimumTime(const RobotParams& robot, const Pose2& X_WS, 
     return result;
   }
   const Pose2 X_SG = Between(X_WS, X_WG);
+  if (std::hypot(X_SG.x_m, X_SG.y_m) < tolerance.distance_m &&
+      std::abs(X_SG.theta_rad) < tolerance.angle_rad) {
+    // Already in the goal set: no time, the wheels at rest and straight.
+    result.found = true;
+    result.trajectory.directions_rad.assign(options.intervals, {});
+    result.trajectory.speeds_mps.assign(options.intervals, {});
+    result.trajectory.step_twists.assign(options.intervals, Twist2{});
+    return result;
+  }
   // Every start on a coarse grid of 4 intervals, then the best answer refined on grids of twice
   // as many until the full one. Started on a fine grid, SLSQP stops in local optima a coarse one
   // does not have: for a short move with a large turn, the steering done in a single interval
@@ -291,7 +303,8 @@ MinimumTimeResult SolveMinimumTime(const RobotParams& robot, const Pose2& X_WS, 
       starts.push_back(LineStart(X_SG, turn, duration_s, coarse));
     starts.push_back(StraightStart(X_SG, turn, durations[1], coarse));
   }
-  starts.push_back(PathStart(IdealReferencePath(robot, X_SG, tolerance), Pose2{}, coarse));
+  const PosePath ideal = IdealReferencePath(robot, X_SG, tolerance);  // in the start's frame
+  if (ideal.poses.size() >= 2) starts.push_back(PathStart(ideal, Pose2{}, coarse));
   for (const PosePath& path : warm_starts)
     if (path.poses.size() >= 2 && path.period_s > 0.0)
       starts.push_back(PathStart(path, X_WS, coarse));

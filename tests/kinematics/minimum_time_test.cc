@@ -149,6 +149,28 @@ TEST_CASE("The minimum time is feasible, above the bound, and driven open loop i
   }
 }
 
+TEST_CASE("The minimum time depends only on the goal seen from the start", "[kinematics]") {
+  const RobotParams robot;
+  const Pose2 start{-1.5, 0.7, 2.5};
+  const Pose2 goal{0.4, -0.6, -2.9};
+  const MinimumTimeResult moved = SolveMinimumTime(robot, start, goal, kTolerance);
+  const MinimumTimeResult origin =
+      SolveMinimumTime(robot, Pose2{}, Between(start, goal), kTolerance);
+  REQUIRE(moved.found);
+  REQUIRE(origin.found);
+  CHECK(moved.trajectory.time_s == Approx(origin.trajectory.time_s).epsilon(1e-9));
+  const Pose2 end = EndPose(moved.trajectory, start);
+  CHECK(std::hypot(end.x_m - goal.x_m, end.y_m - goal.y_m) <= kTolerance.distance_m + 1e-9);
+}
+
+TEST_CASE("From inside the goal set the minimum time is zero", "[kinematics]") {
+  const MinimumTimeResult result =
+      SolveMinimumTime(RobotParams{}, Pose2{1.0, 2.0, 0.3}, Pose2{1.02, 2.01, 0.32}, kTolerance);
+  REQUIRE(result.found);
+  CHECK(result.trajectory.time_s == 0.0);
+  CHECK(EndPose(result.trajectory, Pose2{1.0, 2.0, 0.3}).x_m == 1.0);
+}
+
 TEST_CASE("The minimum time refuses a goal set of zero size", "[kinematics]") {
   const MinimumTimeResult result =
       SolveMinimumTime(RobotParams{}, Pose2{}, Pose2{1.0, 0.0, 0.0}, {0.0, 0.05});
