@@ -17,12 +17,14 @@ namespace po = boost::program_options;
 constexpr char kUsage[] =
     "usage: serl train [--preset NAME] [--config FILE] [--robot FILE] [--sim ode|kinematic]\n"
     "                  [--seed N] [--episodes N] [--threads N] --out DIR [--resume]\n"
+    "                  [--init-from RUN_DIR|POLICY]\n"
     "Trains the preset's algorithm (TD3, PPO or SSRL, with the Difficulty Manager and\n"
     "Episodic Noise as the preset says) on the pose-regulation task, writes the run into DIR\n"
     "(config, robot, episodes.csv, evaluations.csv, models/, checkpoint.ckpt), then runs the\n"
     "test protocol on every saved model and keeps the best as DIR/best.model. --resume\n"
     "continues DIR from its last checkpoint with DIR's own config (only --episodes may extend\n"
-    "it).";
+    "it). --init-from starts from a trained TD3 agent instead of from scratch (its networks must\n"
+    "fit the config's).";
 
 std::string Joined(const CommandArgs& args) {
   std::string line = "serl train";
@@ -55,7 +57,10 @@ int RunTrain(const CommandArgs& args) {
         "threads of the TD3 update, the evaluations and the test protocol (default: the "
         "config's; 0 = all cores up to 2); the results do not depend on it")(
         "out", po::value(&out)->required(), "run directory")(
-        "resume", po::bool_switch(), "continue DIR from its last checkpoint");
+        "resume", po::bool_switch(), "continue DIR from its last checkpoint")(
+        "init-from", po::value<std::string>(),
+        "start from a trained agent: a run directory (its actor, critics and optimizer state) "
+        "or a policy file (its actor), e.g. to fine-tune on another simulator or robot");
     po::variables_map values;
     if (!ParseCommandLine(args, options, kUsage, &values)) return 0;
     const bool resume = values["resume"].as<bool>();
@@ -80,7 +85,9 @@ int RunTrain(const CommandArgs& args) {
     }
     if (values.count("episodes")) config.episodes = episodes;
     if (values.count("threads")) config.training.threads = threads;
-    const double best = Train(config, robot, {out, resume, Joined(args)}, std::cout);
+    TrainOptions run{out, resume, Joined(args)};
+    if (values.count("init-from")) run.init_from = values["init-from"].as<std::string>();
+    const double best = Train(config, robot, run, std::cout);
     std::printf("best test success on %s: %.1f%% (%s/best.model)\n",
                 config.training.test_goals.c_str(), 100 * best, out.c_str());
     return 0;

@@ -36,6 +36,11 @@ void Learner::Restore(const Sections& sections, const std::string& name) {
   RestoreRng(sections, name, "explore", &explore_);
 }
 
+void Learner::StartFrom(const InitialAgent& initial) {
+  throw ConfigError("--init-from " + initial.source +
+                    ": only TD3 runs can start from a trained agent");
+}
+
 namespace {
 
 double ParameterCount(int inputs, const std::vector<int>& hidden, int outputs) {

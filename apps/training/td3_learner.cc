@@ -10,12 +10,22 @@
 #include "serl/agents/replay_buffer.h"
 #include "serl/agents/td3.h"
 #include "serl/evaluation/episode_runner.h"
+#include "serl/io/config_error.h"
 #include "serl/training/goal_relabeling.h"
 #include "serl/training/learner.h"
 #include "serl/training/run_streams.h"
 
 namespace serl {
 namespace {
+
+std::string LayerText(const std::vector<int>& sizes) {
+  std::string text;
+  for (int size : sizes) {
+    if (!text.empty()) text += '-';
+    text += std::to_string(size);
+  }
+  return text;
+}
 
 class Td3Learner final : public Learner {
  public:
@@ -89,6 +99,21 @@ class Td3Learner final : public Learner {
     SaveTd3(td3_, sections);
     SaveReplay(replay_, sections);
     if (relabeler_) SaveRng("relabel", relabeler_->rng(), sections);
+  }
+  void StartFrom(const InitialAgent& initial) override {
+    if (initial.checkpoint != nullptr) {
+      // Actor, critics, their targets and Adam's moments; RestoreTd3 checks every shape first.
+      RestoreTd3(*initial.checkpoint, initial.source, &td3_);
+      return;
+    }
+    const Mlp<float>& actor = *initial.actor;
+    if (actor.sizes() != td3_.actor().sizes())
+      throw ConfigError("--init-from " + initial.source + ": its actor has layers " +
+                        LayerText(actor.sizes()) + ", this run's " +
+                        LayerText(td3_.actor().sizes()) +
+                        " (the same observation, hidden layers and action are needed)");
+    td3_.actor().parameters() = actor.parameters();
+    td3_.actor_target().parameters() = actor.parameters();
   }
   void RestoreAgent(const Sections& sections, const std::string& name) override {
     RestoreTd3(sections, name, &td3_);

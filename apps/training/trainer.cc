@@ -81,6 +81,13 @@ class TrainingRun {
     // Evaluations use env_ and one more environment (the fixed plant) per further thread.
     for (int t = 1; t < ResolveThreads(config.training.threads); ++t)
       evaluation_envs_.push_back(MakeEnvironment(config, robot, sim_));
+    // The agent to start from, also read before the run directory exists.
+    if (!options.init_from.empty()) {
+      if (options.resume && fs::exists(CheckpointPath()))
+        throw ConfigError("--init-from: " + dir_.string() +
+                          " resumes from its own checkpoint, which holds where it started from");
+      StartFrom(options.init_from);
+    }
   }
 
   double Run() {
@@ -129,6 +136,20 @@ class TrainingRun {
 
  private:
   fs::path CheckpointPath() const { return dir_ / "checkpoint.ckpt"; }
+
+  // The learner from `source`: a run directory's checkpoint (its agent, critics and optimizer
+  // state), or a policy file's actor.
+  void StartFrom(const std::string& source) {
+    if (fs::is_directory(source)) {
+      const std::string name = (fs::path(source) / "checkpoint.ckpt").string();
+      const Sections sections = UnpackSections(ReadFile(name), "CKPT", name);
+      learner_->StartFrom({name, &sections, nullptr});
+    } else {
+      const Policy policy = ParsePolicyFile(ReadFile(source), source);
+      learner_->StartFrom({source, nullptr, &policy.actor});
+    }
+    progress_ << "starting from " << source << "\n";
+  }
 
   // Whether the run resumes; refuses, before anything is written, a directory that holds a run
   // without --resume, or one that cannot be resumed exactly (its config or checkpoint lost).

@@ -390,6 +390,51 @@ TEST_CASE("A missing test goal file is an error before the run directory exists"
   CHECK_FALSE(fs::exists(dir / "run"));
 }
 
+// SmallConfig's run that never updates (learning starts after the run ends).
+fs::path FrozenConfig(const fs::path& dir, int episodes) {
+  fs::create_directories(dir);
+  const fs::path config = SmallConfig(dir, "kinematic", episodes);
+  std::string text = ReadFile(config.string());
+  text.replace(text.find("learning_starts: 100"), 20, "learning_starts: 100000");
+  WriteFileAtomically(config.string(), text);
+  return config;
+}
+
+TEST_CASE("--init-from starts a run from a policy file's actor or a run's whole agent",
+          "[apps][training]") {
+  const fs::path dir = Scratch("init_from");
+  const fs::path source = SmallConfig(dir, "kinematic", 6);
+  REQUIRE(Run({"train", "--config", source.string(), "--out", (dir / "a").string()}) == 0);
+  const fs::path frozen = FrozenConfig(dir / "frozen", 1);
+  // From the policy: the run's final actor is the source's, untouched by a run that never
+  // updates.
+  REQUIRE(Run({"train", "--config", frozen.string(), "--init-from", (dir / "a/best.model").string(),
+               "--out", (dir / "b").string()}) == 0);
+  auto actor = [](const fs::path& file) {
+    return ParsePolicyFile(ReadFile(file.string()), file.string()).actor.parameters();
+  };
+  CHECK(actor(dir / "b/best.model") == actor(dir / "a/best.model"));
+  // From the run: its TD3 section (actor, critics, targets, Adam moments, update count) whole.
+  REQUIRE(Run({"train", "--config", frozen.string(), "--init-from", (dir / "a").string(), "--out",
+               (dir / "c").string()}) == 0);
+  auto td3 = [](const fs::path& run) {
+    const std::string name = (run / "checkpoint.ckpt").string();
+    return UnpackSections(ReadFile(name), "CKPT", name).at("td3");
+  };
+  CHECK(td3(dir / "c") == td3(dir / "a"));
+  // An actor of another shape, another algorithm, a resumed run: refused, nothing written.
+  fs::create_directories(dir / "wider");
+  const fs::path wider = SmallConfig(dir / "wider", "kinematic", 1, "td3:\n  actor_hidden: [32]\n");
+  CHECK(Run({"train", "--config", wider.string(), "--init-from", (dir / "a/best.model").string(),
+             "--out", (dir / "d").string()}) == 1);
+  CHECK_FALSE(fs::exists(dir / "d"));
+  CHECK(Run({"train", "--preset", "ppo", "--config", frozen.string(), "--init-from",
+             (dir / "a").string(), "--out", (dir / "e").string()}) == 1);
+  CHECK_FALSE(fs::exists(dir / "e"));
+  CHECK(Run({"train", "--out", (dir / "b").string(), "--resume", "--init-from",
+             (dir / "a").string()}) == 1);
+}
+
 TEST_CASE("A timed run charges its wall time to the parts of the training loop",
           "[apps][training]") {
   const fs::path dir = Scratch("time_split");

@@ -14,6 +14,15 @@
 
 namespace serl {
 
+// A trained agent to start a run from (serl train --init-from): a run's checkpoint, whose
+// sections hold the agent with its critics and optimizer state, or a policy file's actor alone.
+// `source` names it in errors.
+struct InitialAgent {
+  std::string source;
+  const Sections* checkpoint{nullptr};
+  const Mlp<float>* actor{nullptr};
+};
+
 // Per-episode means of what an algorithm learns by (docs/algorithms.md), for episodes.csv:
 // td3: critic loss and Q1(s, π(s)); ppo: value loss and σ of the policy; ssrl: imitation
 // loss and the mean return label in its buffer. Zero when nothing was learned.
@@ -50,6 +59,10 @@ class Learner {
 
   void Save(Sections* sections);
   void Restore(const Sections& sections, const std::string& name);
+  // Takes the networks (and, from a checkpoint, the optimizer state) of `initial`, before the
+  // first episode; the replay buffer and the exploration stay this run's. A ConfigError naming
+  // the source when its networks do not fit, or for an algorithm that cannot (PPO, SSRL).
+  virtual void StartFrom(const InitialAgent& initial);
   double noise_scale() const { return noise_->scale(); }
   // Where Learn's time goes, when the training loop is timed (none by default).
   void SetTimeSplit(TimeSplit* split) { time_split_ = split; }

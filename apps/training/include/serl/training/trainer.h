@@ -18,6 +18,9 @@ struct TrainOptions {
   // after training (without it, Train returns 0).
   TimeSplit* time_split{nullptr};
   bool test_models{true};
+  // A trained agent to start from (a run directory's checkpoint, or a policy file's actor);
+  // empty: from scratch. Not for a resumed run, whose checkpoint already holds where it is.
+  std::string init_from{};
 };
 
 // A training run in `run_dir` (docs/commands.md "Training runs" lists its files): trains
