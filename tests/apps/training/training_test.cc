@@ -400,7 +400,7 @@ fs::path FrozenConfig(const fs::path& dir, int episodes) {
   return config;
 }
 
-TEST_CASE("--init-from starts a run from a policy file's actor or a run's whole agent",
+TEST_CASE("A run started with --init-from takes a policy file's actor or a run's whole agent",
           "[apps][training]") {
   const fs::path dir = Scratch("init_from");
   const fs::path source = SmallConfig(dir, "kinematic", 6);
