@@ -51,7 +51,8 @@ constexpr char kUsage[] =
 // The least a log must span: calibration compares motion over 1 s windows, and a log much
 // shorter than the 120 s the docs ask for cannot show every wheel coasting both ways.
 constexpr double kShortestLogS = 20.0;
-// The randomization drawn around the calibrated robot: three of its σ, within these bounds.
+// The randomization drawn around the calibrated robot: three of its σ (the 3 in train.yaml's
+// comment), within these bounds.
 constexpr double kSigmas = 3.0;
 constexpr double kLeastRadiusSpread = 0.005, kMostRadiusSpread = 0.1;
 constexpr double kLeastOffsetSpread = 0.005, kMostOffsetSpread = 0.1;
@@ -79,16 +80,37 @@ double LogSeconds(const MotionLog& log) {
 // robot, its radii and offsets drawn within kSigmas of the calibration's σ, its pose noise up
 // to twice the logs' own; never less than the preset's own spreads (which cover the fixed
 // perturbations of serl compare's scenarios).
+// `value` with 4 decimals.
+std::string Fixed4(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4f", value);
+  return text;
+}
+
+// `text` as a double-quoted YAML scalar.
+std::string Quoted(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+bool EndsWith(const std::string& text, const std::string& suffix) {
+  return text.size() >= suffix.size() &&
+         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
 std::string TrainingConfigText(const std::string& preset, const CalibrationReport& report,
                                const std::string& robot_path, std::uint64_t seed, int episodes,
                                double steer_deadband_rad) {
   const TrainConfig base = LoadPreset(preset);
   double radius = 0.0, offset = 0.0;
-  for (std::size_t i = 0; i < kNumWheels; ++i) {
-    const CalibratedParameter& r = report.parameters[i * 4 + 2];
-    const CalibratedParameter& d = report.parameters[i * 4 + 3];
-    radius = std::max(radius, kSigmas * r.stddev / std::max(r.calibrated, 1e-9));
-    offset = std::max(offset, kSigmas * d.stddev);
+  for (const CalibratedParameter& p : report.parameters) {
+    if (EndsWith(p.name, ".radius_m"))
+      radius = std::max(radius, kSigmas * p.stddev / std::max(p.calibrated, 1e-9));
+    if (EndsWith(p.name, ".steer_offset_rad")) offset = std::max(offset, kSigmas * p.stddev);
   }
   radius = std::clamp(std::max(radius, base.plant.randomize.radius_scale), kLeastRadiusSpread,
                       kMostRadiusSpread);
@@ -98,24 +120,22 @@ std::string TrainingConfigText(const std::string& preset, const CalibrationRepor
       std::max(base.plant.randomize.pose_noise_m, 2.0 * report.pose_noise.position_m);
   const double pose_rad =
       std::max(base.plant.randomize.pose_noise_rad, 2.0 * report.pose_noise.heading_rad);
-  const std::string deadband =
-      steer_deadband_rad > 0.0
-          ? "env:\n  steer_deadband_rad: " + std::to_string(steer_deadband_rad) + "\n"
-          : "";
-  char text[1600];
-  std::snprintf(
-      text, sizeof text,
-      "# serl commission's stage 3: preset %s on the calibrated robot's kinematic model.\n"
-      "# Radii and steering offsets are drawn within %.0f sigma of the calibration\n"
-      "# (robot.report.txt), the pose noise up to twice the logs' own estimate\n"
-      "# (%.4f m, %.4f rad); none less than the preset's own.\n"
-      "preset: %s\nsim: kinematic\nrobot: %s\nseed: %llu\n%s%s"
-      "plant:\n  randomize:\n    radius_scale: %.4f\n    steer_offset_rad: %.4f\n"
-      "    pose_noise_m: %.4f\n    pose_noise_rad: %.4f\n",
-      preset.c_str(), kSigmas, report.pose_noise.position_m, report.pose_noise.heading_rad,
-      preset.c_str(), robot_path.c_str(), static_cast<unsigned long long>(seed),
-      episodes > 0 ? ("episodes: " + std::to_string(episodes) + "\n").c_str() : "",
-      deadband.c_str(), radius, offset, pose_m, pose_rad);
+  std::string text = "# serl commission's stage 3: preset " + preset +
+                     " on the calibrated robot's kinematic model.\n"
+                     "# Radii and steering offsets are drawn within 3 sigma of the calibration\n"
+                     "# (robot.report.txt), the pose noise up to twice the logs' own estimate\n"
+                     "# (" +
+                     Fixed4(report.pose_noise.position_m) + " m, " +
+                     Fixed4(report.pose_noise.heading_rad) +
+                     " rad); none less than the preset's own.\n";
+  text += "preset: " + preset + "\nsim: kinematic\nrobot: " + Quoted(robot_path) +
+          "\nseed: " + std::to_string(seed) + "\n";
+  if (episodes > 0) text += "episodes: " + std::to_string(episodes) + "\n";
+  if (steer_deadband_rad > 0.0)
+    text += "env:\n  steer_deadband_rad: " + Fixed4(steer_deadband_rad) + "\n";
+  text += "plant:\n  randomize:\n    radius_scale: " + Fixed4(radius) +
+          "\n    steer_offset_rad: " + Fixed4(offset) + "\n    pose_noise_m: " + Fixed4(pose_m) +
+          "\n    pose_noise_rad: " + Fixed4(pose_rad) + "\n";
   return text;
 }
 

@@ -64,7 +64,8 @@ TEST_CASE(
   const std::string training = ReadFile(out + "/train.yaml");
   CHECK_THAT(training, Catch::Contains("sim: kinematic"));
   CHECK_THAT(training, Catch::Contains("steer_deadband_rad: 0.05"));
-  CHECK_THAT(training, Catch::Contains("robot: " + fs::absolute(out + "/robot.yaml").string()));
+  CHECK_THAT(training,
+             Catch::Contains("robot: \"" + fs::absolute(out + "/robot.yaml").string() + "\""));
   const std::size_t spread = training.find("radius_scale: ");
   REQUIRE(spread != std::string::npos);
   CHECK(std::stod(training.substr(spread + 14)) >= 0.03);  // ours_deploy's own
