@@ -30,3 +30,8 @@ target_link_libraries(mlp_pass_bench PRIVATE serl::agents serl_build_options)
 # Run: build/bench/controller_update_bench [updates per controller]
 add_executable(controller_update_bench controller_update_bench.cc)
 target_link_libraries(controller_update_bench PRIVATE serl::io serl::dynamics serl_build_options)
+
+# Run: build/bench/minimum_time_bench [goal count] [intervals]
+add_executable(minimum_time_bench minimum_time_bench.cc)
+target_link_libraries(minimum_time_bench PRIVATE serl::kinematics_minimum_time serl::io
+                      serl_build_options)
