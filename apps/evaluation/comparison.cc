@@ -105,14 +105,13 @@ void AddMinimumTimes(const std::vector<double>& optimum_s, std::vector<Compariso
 std::string GoalsCsv(const std::vector<ComparisonRow>& rows, const std::vector<Pose2>& goals,
                      const std::vector<double>& bound_s, const std::vector<double>& optimum_s) {
   std::string text = "controller,scenario,goal,x,y,theta,success,time_s,bound_s,optimum_s\n";
-  char line[320];
+  char numbers[240];  // the names, of any length, are added whole
   for (const ComparisonRow& row : rows) {
     for (std::size_t g = 0; g < goals.size() && g < row.reached.size(); ++g) {
-      std::snprintf(line, sizeof line, "%s,%s,%zu,%.17g,%.17g,%.17g,%d,%.3f,%.4f,%.4f\n",
-                    row.controller.c_str(), row.scenario.c_str(), g, goals[g].x_m, goals[g].y_m,
-                    goals[g].theta_rad, row.reached[g] ? 1 : 0, row.time_s[g], bound_s[g],
-                    optimum_s[g]);
-      text += line;
+      std::snprintf(numbers, sizeof numbers, "%zu,%.17g,%.17g,%.17g,%d,%.3f,%.4f,%.4f\n", g,
+                    goals[g].x_m, goals[g].y_m, goals[g].theta_rad, row.reached[g] ? 1 : 0,
+                    row.time_s[g], bound_s[g], optimum_s[g]);
+      text += row.controller + "," + row.scenario + "," + numbers;
     }
   }
   return text;
