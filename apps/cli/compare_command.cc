@@ -214,8 +214,8 @@ int RunCompare(const CommandArgs& args) {
                   "at the wheel speed limit): median %.2f s, p95 %.2f s\n"
                   "minimum time of the kinematic model (eq. K11: speed and steering-rate limits, "
                   "from rest with the wheels straight): median %.2f s, p95 %.2f s; the optimizer "
-                  "converged on %d of %zu goals, %.2f s per goal; %d reached goals faster than "
-                  "it\n",
+                  "converged on %d of %zu goals, %.2f s per goal; %d (controller, scenario, "
+                  "goal) cells reached the goal sooner\n",
                   Quantile(bounds, 0.5), Quantile(bounds, 0.95), Quantile(optimum.time_s, 0.5),
                   Quantile(optimum.time_s, 0.95), optimum.converged, goals.size(),
                   optimum.solve_s_mean, beaten);
