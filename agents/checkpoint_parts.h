@@ -20,15 +20,6 @@ void PutMlp(ByteWriter& w, const Mlp<S>& net) {
   w.PutMatrix(net.parameters());
 }
 
-inline std::string ShapeText(const std::vector<int>& sizes) {
-  std::string text;
-  for (std::size_t k = 0; k < sizes.size(); ++k) {
-    if (k > 0) text += '-';
-    text += std::to_string(sizes[k]);
-  }
-  return text;
-}
-
 // Reads a network's parameters after checking its shape against `expected` (sizes, output).
 template <typename S>
 Eigen::Matrix<S, Eigen::Dynamic, 1> GetMlpParameters(ByteReader& r, const Mlp<S>& expected,

@@ -33,5 +33,5 @@ target_link_libraries(controller_update_bench PRIVATE serl::io serl::dynamics se
 
 # Run: build/bench/minimum_time_bench [goal count] [intervals]
 add_executable(minimum_time_bench minimum_time_bench.cc)
-target_link_libraries(minimum_time_bench PRIVATE serl::kinematics_minimum_time serl::io
+target_link_libraries(minimum_time_bench PRIVATE serl::kinematics_minimum_time serl::evaluation
                       serl_build_options)

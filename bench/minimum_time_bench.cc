@@ -2,27 +2,16 @@
 // without warm starts: every goal of a goal file on the default robot, one line of statistics
 //   minimum_time goals=200 intervals=8 mean_s=N p95_s=N worst_s=N median_time_s=N over_bound=N
 // Run: build/bench/minimum_time_bench [goal count] [intervals]
-#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <string>
 #include <vector>
 
 #include "bench_args.h"
+#include "serl/evaluation/statistics.h"
 #include "serl/io/data_paths.h"
 #include "serl/io/goal_file.h"
 #include "serl/kinematics/minimum_time.h"
-
-namespace serl {
-namespace {
-
-double Percentile(std::vector<double> values, double q) {
-  std::sort(values.begin(), values.end());
-  return values[static_cast<std::size_t>(q * static_cast<double>(values.size() - 1))];
-}
-
-}  // namespace
-}  // namespace serl
 
 int main(int argc, char** argv) {
   using namespace serl;
@@ -54,8 +43,7 @@ int main(int argc, char** argv) {
   std::printf(
       "minimum_time goals=%d intervals=%d found=%d mean_s=%.3f p95_s=%.3f worst_s=%.3f "
       "median_time_s=%.3f over_bound_median=%.3f over_bound_max=%.3f\n",
-      count, intervals, found, total / count, Percentile(seconds, 0.95), Percentile(seconds, 1.0),
-      times.empty() ? 0.0 : Percentile(times, 0.5), ratios.empty() ? 0.0 : Percentile(ratios, 0.5),
-      ratios.empty() ? 0.0 : Percentile(ratios, 1.0));
+      count, intervals, found, total / count, Quantile(seconds, 0.95), Quantile(seconds, 1.0),
+      Quantile(times, 0.5), Quantile(ratios, 0.5), Quantile(ratios, 1.0));
   return 0;
 }

@@ -22,6 +22,7 @@
 #include "serl/io/robot_file.h"
 #include "serl/io/run_files.h"
 #include "serl/io/train_config.h"
+#include "serl/io/yaml_config.h"
 #include "serl/training/trainer.h"
 
 namespace serl {
@@ -51,8 +52,7 @@ constexpr char kUsage[] =
 // The least a log must span: calibration compares motion over 1 s windows, and a log much
 // shorter than the 120 s the docs ask for cannot show every wheel coasting both ways.
 constexpr double kShortestLogS = 20.0;
-// The randomization drawn around the calibrated robot: three of its σ (the 3 in train.yaml's
-// comment), within these bounds.
+// The randomization drawn around the calibrated robot: three of its σ, within these bounds.
 constexpr double kSigmas = 3.0;
 constexpr double kLeastRadiusSpread = 0.005, kMostRadiusSpread = 0.1;
 constexpr double kLeastOffsetSpread = 0.005, kMostOffsetSpread = 0.1;
@@ -87,30 +87,14 @@ std::string Fixed4(double value) {
   return text;
 }
 
-// `text` as a double-quoted YAML scalar.
-std::string Quoted(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
-bool EndsWith(const std::string& text, const std::string& suffix) {
-  return text.size() >= suffix.size() &&
-         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-std::string TrainingConfigText(const std::string& preset, const CalibrationReport& report,
-                               const std::string& robot_path, std::uint64_t seed, int episodes,
-                               double steer_deadband_rad) {
-  const TrainConfig base = LoadPreset(preset);
+std::string TrainingConfigText(const std::string& preset, const TrainConfig& base,
+                               const CalibrationReport& report, const std::string& robot_path,
+                               std::uint64_t seed, int episodes, double steer_deadband_rad) {
   double radius = 0.0, offset = 0.0;
   for (const CalibratedParameter& p : report.parameters) {
-    if (EndsWith(p.name, ".radius_m"))
+    if (p.name.ends_with(".radius_m"))
       radius = std::max(radius, kSigmas * p.stddev / std::max(p.calibrated, 1e-9));
-    if (EndsWith(p.name, ".steer_offset_rad")) offset = std::max(offset, kSigmas * p.stddev);
+    if (p.name.ends_with(".steer_offset_rad")) offset = std::max(offset, kSigmas * p.stddev);
   }
   radius = std::clamp(std::max(radius, base.plant.randomize.radius_scale), kLeastRadiusSpread,
                       kMostRadiusSpread);
@@ -122,13 +106,15 @@ std::string TrainingConfigText(const std::string& preset, const CalibrationRepor
       std::max(base.plant.randomize.pose_noise_rad, 2.0 * report.pose_noise.heading_rad);
   std::string text = "# serl commission's stage 3: preset " + preset +
                      " on the calibrated robot's kinematic model.\n"
-                     "# Radii and steering offsets are drawn within 3 sigma of the calibration\n"
+                     "# Radii and steering offsets are drawn within " +
+                     std::to_string(static_cast<int>(kSigmas)) +
+                     " sigma of the calibration\n"
                      "# (robot.report.txt), the pose noise up to twice the logs' own estimate\n"
                      "# (" +
                      Fixed4(report.pose_noise.position_m) + " m, " +
                      Fixed4(report.pose_noise.heading_rad) +
                      " rad); none less than the preset's own.\n";
-  text += "preset: " + preset + "\nsim: kinematic\nrobot: " + Quoted(robot_path) +
+  text += "preset: " + preset + "\nsim: kinematic\nrobot: " + YamlQuoted(robot_path) +
           "\nseed: " + std::to_string(seed) + "\n";
   if (episodes > 0) text += "episodes: " + std::to_string(episodes) + "\n";
   if (steer_deadband_rad > 0.0)
@@ -213,7 +199,8 @@ int RunCommission(const CommandArgs& args) {
     }
     const std::vector<Pose2> tune_goals = LoadGoalFile(tune_goals_path);
     LoadGoalFile(goals_path);
-    LoadPreset(preset);  // a preset that does not exist is said now, not after calibration
+    // A preset that does not exist is said now, not after calibration.
+    const TrainConfig preset_config = LoadPreset(preset);
     const std::string inputs = InputsText(log_paths, robot_path, preset, seed, episodes, goals_path,
                                           tune_goals_path, columns_text, steer_deadband_rad);
 
@@ -265,8 +252,8 @@ int RunCommission(const CommandArgs& args) {
     run_stage(0, fs::exists(train_config), [&] {
       calibration.out = robot_out;
       const CalibrationReport report = RunCalibrationStep(start, calibration);
-      WriteFileAtomically(train_config, TrainingConfigText(preset, report, robot_out, seed,
-                                                           episodes, steer_deadband_rad));
+      WriteFileAtomically(train_config, TrainingConfigText(preset, preset_config, report, robot_out,
+                                                           seed, episodes, steer_deadband_rad));
     });
     const RobotParams calibrated = LoadRobotFile(robot_out);
     run_stage(1, fs::exists(gains_out), [&] {

@@ -76,10 +76,9 @@ void YamlConfigWriter::Field(std::string_view key, std::int64_t* value) {
 void YamlConfigWriter::Field(std::string_view key, bool* value) {
   Key(key) << (*value ? "true" : "false") << "\n";
 }
-void YamlConfigWriter::Field(std::string_view key, std::string* value) {
-  // Double-quoted with escapes, so any text round-trips.
+std::string YamlQuoted(std::string_view text) {
   std::string quoted = "\"";
-  for (char c : *value) {
+  for (char c : text) {
     if (c == '"' || c == '\\') quoted += '\\';
     if (c == '\n') {
       quoted += "\\n";
@@ -87,7 +86,11 @@ void YamlConfigWriter::Field(std::string_view key, std::string* value) {
     }
     quoted += c;
   }
-  Key(key) << quoted << "\"\n";
+  return quoted + "\"";
+}
+
+void YamlConfigWriter::Field(std::string_view key, std::string* value) {
+  Key(key) << YamlQuoted(*value) << "\n";
 }
 void YamlConfigWriter::Field(std::string_view key, std::vector<int>* value) {
   std::ostream& out = Key(key);

@@ -18,15 +18,6 @@
 namespace serl {
 namespace {
 
-std::string LayerText(const std::vector<int>& sizes) {
-  std::string text;
-  for (int size : sizes) {
-    if (!text.empty()) text += '-';
-    text += std::to_string(size);
-  }
-  return text;
-}
-
 class Td3Learner final : public Learner {
  public:
   Td3Learner(const TrainConfig& config, const PoseRegulationEnv& env)
@@ -109,8 +100,8 @@ class Td3Learner final : public Learner {
     const Mlp<float>& actor = *initial.actor;
     if (actor.sizes() != td3_.actor().sizes())
       throw ConfigError("--init-from " + initial.source + ": its actor has layers " +
-                        LayerText(actor.sizes()) + ", this run's " +
-                        LayerText(td3_.actor().sizes()) +
+                        ShapeText(actor.sizes()) + ", this run's " +
+                        ShapeText(td3_.actor().sizes()) +
                         " (the same observation, hidden layers and action are needed)");
     td3_.actor().parameters() = actor.parameters();
     td3_.actor_target().parameters() = actor.parameters();

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "serl/kinematics/forward_kinematics.h"
+#include "serl/kinematics/swerve_kinematics.h"
 
 namespace serl::minimum_time {
 namespace {
@@ -57,11 +58,9 @@ Eigen::Vector2d ContactMotion(const Eigen::Vector2d& q, const Eigen::Vector3d& x
 }
 
 double RollingDirection(const Eigen::Vector2d& u, double near) {
-  if (u.norm() < 1e-12) return near;
-  double beta = std::atan2(u.y(), u.x());
-  while (beta - near > kPi / 2.0) beta -= kPi;
-  while (beta - near < -kPi / 2.0) beta += kPi;
-  return beta;
+  // Eq. (K2)'s flip for a wheel without offset, unwrapped to lie next to `near`.
+  const WheelGeometry unit{{0.0, 0.0}, 1.0, 0.0};
+  return near + WrapAngle(ToWheelCommand(u, unit, near, true).steer_rad - near);
 }
 
 Transcription::Transcription(const RobotParams& robot, const Pose2& X_SG,

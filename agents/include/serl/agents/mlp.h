@@ -163,6 +163,16 @@ bool CheckHiddenSizes(std::string* error, std::string_view key, const std::vecto
 extern template class Mlp<float>;
 extern template class Mlp<double>;
 
+// A network's layer sizes as text, "14-512-256-12", for messages.
+inline std::string ShapeText(const std::vector<int>& sizes) {
+  std::string text;
+  for (std::size_t k = 0; k < sizes.size(); ++k) {
+    if (k > 0) text += '-';
+    text += std::to_string(sizes[k]);
+  }
+  return text;
+}
+
 }  // namespace serl
 
 #include "serl/agents/mlp_inl.h"

@@ -48,6 +48,9 @@ void ReadValidated(YamlReader reader, YamlReader::Presence presence, Visit&& vis
   if (!value->Validate(&error)) visitor.FailValidation(error);
 }
 
+// `text` as a double-quoted YAML scalar with escapes, so that any text round-trips.
+std::string YamlQuoted(std::string_view text);
+
 // Prints the keys a Visit function names as YAML, nested by sections.
 class YamlConfigWriter final : public ConfigVisitor {
  public:
