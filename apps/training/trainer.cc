@@ -27,6 +27,7 @@
 #include "serl/io/policy_provenance.h"
 #include "serl/io/robot_file.h"
 #include "serl/io/run_files.h"
+#include "serl/training/episode_columns.h"
 #include "serl/training/episodes_in_order.h"
 #include "serl/training/learner.h"
 #include "serl/training/model_tests.h"
@@ -38,21 +39,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-constexpr char kEpisodesHeader[] =
-    "episode,env_steps,level,goal_x,goal_y,goal_theta,initial_lin,initial_ang,final_lin,"
-    "final_ang,label,return,steps,truncation,noise_scale,learner_loss,learner_statistic";
-// With plant.randomize, what each training episode drew (docs/file-formats.md "Domain
-// randomization").
-std::string EpisodesHeader(bool randomized) {
-  std::string header = kEpisodesHeader;
-  if (!randomized) return header;
-  for (const char* field : {"radius_scale", "steer_offset_rad"})
-    for (std::string_view w : kWheelNames) header.append(",").append(w).append("_").append(field);
-  return header +
-         ",friction_scale,pose_noise_m,pose_noise_rad,steer_noise_rad,spin_noise_radps,"
-         "dead_motor";
-}
 
 constexpr char kEvaluationsHeader[] = "episode,level,outcome,successes,goals_run,goals";
 constexpr char kModelsHeader[] = "episode,level,reason,file";
@@ -109,8 +95,8 @@ class TrainingRun {
       SaveCheckpoint();
       WriteRunFiles();
     }
-    episodes_log_.emplace((dir_ / "episodes.csv").string(), EpisodesHeader(Randomized()), resumed,
-                          sizes[0]);
+    episodes_log_.emplace((dir_ / "episodes.csv").string(), EpisodesCsvHeader(Randomized()),
+                          resumed, sizes[0]);
     evaluations_log_.emplace((dir_ / "evaluations.csv").string(), kEvaluationsHeader, resumed,
                              sizes[1]);
     models_log_.emplace((dir_ / "models.csv").string(), kModelsHeader, resumed, sizes[2]);
@@ -316,24 +302,14 @@ class TrainingRun {
         {"learner statistic", learned.statistic}};
     for (const auto& [what, value] : values)
       if (!std::isfinite(value)) Diverged(std::string("a non-finite ") + what);
-    std::ostringstream row;
-    row << std::setprecision(7) << episode_ << "," << env_steps_ << "," << evaluator_.level() << ","
-        << r.goal.x_m << "," << r.goal.y_m << "," << r.goal.theta_rad << ","
-        << r.distances.initial_linear_m << "," << r.distances.initial_angular_rad << ","
-        << r.distances.final_linear_m << "," << r.distances.final_angular_rad << ","
-        << ToString(r.label) << "," << r.episode_return << "," << r.steps << ","
-        << ToString(r.truncation) << "," << learner_->noise_scale() << "," << learned.loss << ","
-        << learned.statistic;
-    if (Randomized()) {
-      const PlantOptions& p = episode_plant_;
-      for (double scale : p.radius_scale) row << "," << scale;
-      for (double offset : p.steer_offset_rad) row << "," << offset;
-      row << "," << p.friction_scale << "," << p.pose_noise_m << "," << p.pose_noise_rad << ","
-          << p.steer_noise_rad << "," << p.spin_noise_radps << ","
-          << (dead_wheel_ < 0 ? std::string_view("none")
-                              : kWheelNames[static_cast<std::size_t>(dead_wheel_)]);
-    }
-    episodes_log_->Append(row.str());
+    episodes_log_->Append(EpisodesCsvRow({.episode = episode_,
+                                          .env_steps = env_steps_,
+                                          .level = evaluator_.level(),
+                                          .result = r,
+                                          .noise_scale = learner_->noise_scale(),
+                                          .learned = learned,
+                                          .plant = Randomized() ? &episode_plant_ : nullptr,
+                                          .dead_wheel = dead_wheel_}));
   }
 
   void ShowProgress(double elapsed, std::int64_t steps, int episodes) {
@@ -390,7 +366,7 @@ class TrainingRun {
     const auto size = [](const std::optional<CsvLog>& log, const std::string& header) {
       return log ? log->size() : static_cast<std::uint64_t>(header.size() + 1);
     };
-    w.Put<std::uint64_t>(size(episodes_log_, EpisodesHeader(Randomized())));
+    w.Put<std::uint64_t>(size(episodes_log_, EpisodesCsvHeader(Randomized())));
     w.Put<std::uint64_t>(size(evaluations_log_, kEvaluationsHeader));
     w.Put<std::uint64_t>(size(models_log_, kModelsHeader));
     sections["trainer"] = w.bytes();
@@ -439,7 +415,7 @@ class TrainingRun {
   // is cut back to its checkpointed size.
   void CheckLogsHold(const std::uint64_t sizes[3]) const {
     const char* names[3] = {"episodes.csv", "evaluations.csv", "models.csv"};
-    const std::string headers[3] = {EpisodesHeader(Randomized()), kEvaluationsHeader,
+    const std::string headers[3] = {EpisodesCsvHeader(Randomized()), kEvaluationsHeader,
                                     kModelsHeader};
     for (int k = 0; k < 3; ++k)
       CsvLog::CheckResumable((dir_ / names[k]).string(), headers[k], sizes[k], episode_ == 0);
