@@ -29,7 +29,7 @@ serl_test_suite(kinematics
           kinematics/ideal_reference_test.cc kinematics/calibration_test.cc
           kinematics/coasting_calibration_test.cc
           kinematics/steer_then_drive_test.cc kinematics/minimum_time_bound_test.cc
-          kinematics/minimum_time_test.cc
+          kinematics/minimum_time_test.cc kinematics/pose_filter_test.cc
   DEPS serl::kinematics serl::kinematics_calibration serl::kinematics_minimum_time serl::dynamics
        Ceres::ceres)
 # The minimum-time test checks the transcription's gradients, internal to its library.
@@ -38,7 +38,7 @@ serl_test_suite(dynamics
   SOURCES dynamics/ode_simulator_test.cc dynamics/ode_agreement_test.cc
           dynamics/kinematic_simulator_test.cc dynamics/pose_regulation_env_test.cc
           dynamics/sensor_noise_test.cc dynamics/twist_drive_test.cc dynamics/excitation_test.cc
-          dynamics/pose_filter_test.cc dynamics/plant_randomization_test.cc
+          dynamics/plant_randomization_test.cc
           support/allocation_counter.cc
   DEPS serl::dynamics Threads::Threads)
 serl_test_suite(control
@@ -48,6 +48,7 @@ serl_test_suite(agents
   SOURCES agents/mlp_test.cc agents/adam_test.cc agents/replay_buffer_test.cc
           agents/action_noise_test.cc agents/td3_test.cc agents/checkpoint_test.cc
           agents/ppo_test.cc agents/ssrl_test.cc agents/lane_pool_test.cc agents/caps_test.cc
+          agents/analytic_controller_test.cc
           support/allocation_counter.cc
   DEPS serl::agents)
 serl_test_suite(curriculum
@@ -61,7 +62,7 @@ serl_test_suite(io
           apps/io/atomic_file_test.cc apps/io/run_files_test.cc
   DEPS serl::io)
 serl_test_suite(evaluation
-  SOURCES apps/evaluation/analytic_controller_test.cc apps/evaluation/comparison_test.cc
+  SOURCES apps/evaluation/analytic_policy_test.cc apps/evaluation/comparison_test.cc
           apps/evaluation/environment_factory_test.cc apps/evaluation/statistics_test.cc
   DEPS serl::evaluation serl::cli)
 serl_test_suite(training HAS_SLOW

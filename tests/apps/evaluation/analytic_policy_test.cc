@@ -1,4 +1,5 @@
-// The analytic controller (eq. A1) on the test protocol, and residual RL's wrapper.
+// The analytic controller (eq. A1) closed-loop on the test protocol, its gain tuning, and
+// residual RL's wrapper.
 #include <catch2/catch.hpp>
 #include <cstdio>
 
