@@ -98,6 +98,12 @@ foreach(suite training experiments)
                                                    SERL_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(${suite}_tests serl)
 endforeach()
+# Preloaded into those processes to kill them at a chosen write (support/kill_on_write.cc).
+add_library(kill_on_write MODULE support/kill_on_write.cc)
+target_link_libraries(kill_on_write PRIVATE serl_build_options)
+target_compile_definitions(training_tests PRIVATE
+                           SERL_KILL_ON_WRITE_LIBRARY="$<TARGET_FILE:kill_on_write>")
+add_dependencies(training_tests kill_on_write)
 
 # The Python module, with Debian's pytest, as a CTest test.
 if(TARGET serl_python)

@@ -23,7 +23,8 @@ constexpr char kUsage[] =
     "(config, robot, episodes.csv, evaluations.csv, models/, checkpoint.ckpt), then runs the\n"
     "test protocol on every saved model and keeps the best as DIR/best.model. --resume\n"
     "continues DIR from its last checkpoint with DIR's own config (only --episodes may extend\n"
-    "it). --init-from starts from a trained TD3 agent instead of from scratch (its networks must\n"
+    "it; the options that started the run may be repeated), or starts it if it never reached\n"
+    "one. --init-from starts from a trained TD3 agent instead of from scratch (its networks must\n"
     "fit the config's).";
 
 std::string Joined(const CommandArgs& args) {
@@ -65,22 +66,38 @@ int RunTrain(const CommandArgs& args) {
     if (!ParseCommandLine(args, options, kUsage, &values)) return 0;
     const bool resume = values["resume"].as<bool>();
 
+    // The run the options ask for, as a new run resolves it.
+    const auto asked = [&] {
+      TrainConfig c = LoadPresetWithConfig(preset, !values["preset"].defaulted(),
+                                           config_file.empty() ? "" : ResolveDataPath(config_file));
+      if (values.count("sim")) c.sim = sim;
+      if (values.count("seed")) c.seed = seed;
+      if (values.count("robot")) c.robot = robot_path;
+      return c;
+    };
     TrainConfig config;
     RobotParams robot;
     if (resume && std::filesystem::exists(out + "/config.yaml")) {
-      for (const char* fixed : {"preset", "config", "robot", "sim", "seed"}) {
-        if (!values[fixed].defaulted() && values.count(fixed))
-          throw ConfigError(std::string("--") + fixed + ": a resumed run keeps its own (" + out +
-                            "/config.yaml)");
-      }
       config = LoadRunConfig(out);
       robot = LoadRunRobot(out);
+      // The command that started the run, with --resume added, resumes it; options that ask
+      // for another run are refused.
+      std::string given;
+      for (const char* fixed : {"preset", "config", "robot", "sim", "seed"})
+        if (!values[fixed].defaulted() && values.count(fixed))
+          given += (given.empty() ? "--" : ", --") + std::string(fixed);
+      if (!given.empty()) {
+        TrainConfig wanted = asked();
+        wanted.episodes = config.episodes;                  // --episodes may extend a run ...
+        wanted.training.threads = config.training.threads;  // ... and --threads changes nothing
+        if (TrainConfigText(wanted) != TrainConfigText(config) ||
+            RobotFileText(LoadRobotFile(ResolveDataPath(wanted.robot))) != RobotFileText(robot))
+          throw ConfigError(given + ": ask for another run than " + out +
+                            "/config.yaml holds; a resumed run keeps its own (resume with the "
+                            "options that started it, or with none)");
+      }
     } else {
-      config = LoadPresetWithConfig(preset, !values["preset"].defaulted(),
-                                    config_file.empty() ? "" : ResolveDataPath(config_file));
-      if (values.count("sim")) config.sim = sim;
-      if (values.count("seed")) config.seed = seed;
-      if (values.count("robot")) config.robot = robot_path;
+      config = asked();
       robot = LoadRobotFile(ResolveDataPath(config.robot));
     }
     if (values.count("episodes")) config.episodes = episodes;

@@ -81,14 +81,14 @@ class TrainingRun {
     const DirectoryLock lock(dir_.string());
     const bool resumed = CheckRunDirectory();
     fs::create_directories(dir_ / "models");
+    // A run killed while it wrote a file leaves that file's temporary (the file itself is the
+    // old or the new one, whole), even one killed inside its first checkpoint.
+    for (const fs::path& where : {dir_, dir_ / "models", dir_ / "test"})
+      RemoveStaleTemporaries(where.string());
     std::uint64_t sizes[3] = {0, 0, 0};
     if (resumed) {
       LoadCheckpoint(sizes);
       CheckLogsHold(sizes);
-      // A run killed while it wrote a file leaves that file's temporary (the file itself is
-      // the old or the new one, whole).
-      RemoveStaleTemporaries(dir_.string());
-      RemoveStaleTemporaries((dir_ / "models").string());
     } else {
       // The first checkpoint and the run's files before any log: a directory with a log always
       // has them, and one with config.yaml a checkpoint to resume from.

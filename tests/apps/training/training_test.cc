@@ -123,9 +123,11 @@ TEST_CASE("A short training writes every file of its run directory", "[apps][tra
 }
 
 // Starts `serl train ARGS...` as a child process, its output (stdout and stderr) to `log`, with
-// SIGXFSZ ignored so that a lowered file-size limit makes writes fail instead of killing it.
+// SIGXFSZ ignored so that a lowered file-size limit makes writes fail instead of killing it;
+// `environment` ("NAME=VALUE") is added to the child's.
 pid_t StartTraining(const std::vector<std::string>& args, const fs::path& log,
-                    rlim_t file_size_limit = RLIM_INFINITY) {
+                    rlim_t file_size_limit = RLIM_INFINITY,
+                    const std::vector<std::string>& environment = {}) {
   std::vector<std::string> argv{SERL_BINARY, "train"};
   argv.insert(argv.end(), args.begin(), args.end());
   std::vector<char*> pointers;
@@ -140,15 +142,30 @@ pid_t StartTraining(const std::vector<std::string>& args, const fs::path& log,
     signal(SIGXFSZ, SIG_IGN);
     const rlimit fsize{file_size_limit, file_size_limit};  // as a disk that fills up
     setrlimit(RLIMIT_FSIZE, &fsize);
+    for (const std::string& entry : environment) putenv(const_cast<char*>(entry.c_str()));
     execv(SERL_BINARY, pointers.data());
     _exit(127);
   }
   return child;
 }
 
+// Resumes the killed run with the command that started it, --resume added, on one thread (the
+// thread count changes nothing): it must write the same files as the uninterrupted run `whole`.
+void CheckResumesLikeWhole(const fs::path& config, const fs::path& killed, const fs::path& whole) {
+  REQUIRE(Run({"train", "--config", config.string(), "--out", killed.string(), "--resume",
+               "--threads", "1"}) == 0);
+  for (const char* file : {"episodes.csv", "evaluations.csv", "models.csv", "tests.csv",
+                           "summary.json", "best.model", "checkpoint.ckpt"}) {
+    INFO(file);
+    CHECK(ReadFile((killed / file).string()) == ReadFile((whole / file).string()));
+  }
+  // A temporary file the kill left half-written is gone.
+  for (const auto& entry : fs::recursive_directory_iterator(killed))
+    CHECK(entry.path().filename().string().find(".tmp.") == std::string::npos);
+}
+
 // Runs `config` whole into DIR/whole, and again as a process on two threads killed with SIGKILL
-// once past its first checkpoint, then resumed on one thread, into DIR/killed: both must write
-// the same files.
+// once past its first checkpoint, then resumed, into DIR/killed: both must write the same files.
 void CheckKilledRunResumesIdentically(const fs::path& dir, const fs::path& config) {
   const fs::path whole = dir / "whole", killed = dir / "killed";
   REQUIRE(Run({"train", "--config", config.string(), "--out", whole.string()}) == 0);
@@ -173,14 +190,34 @@ void CheckKilledRunResumesIdentically(const fs::path& dir, const fs::path& confi
   REQUIRE(past_checkpoint);
   REQUIRE(WIFSIGNALED(status));  // killed, not finished
   REQUIRE_FALSE(fs::exists(killed / "tests.csv"));
+  CheckResumesLikeWhole(config, killed, whole);
+}
 
-  // Resumed on one thread: the thread count changes nothing.
-  REQUIRE(Run({"train", "--out", killed.string(), "--resume", "--threads", "1"}) == 0);
-  for (const char* file : {"episodes.csv", "evaluations.csv", "models.csv", "tests.csv",
-                           "summary.json", "best.model", "checkpoint.ckpt"}) {
-    INFO(file);
-    CHECK(ReadFile((killed / file).string()) == ReadFile((whole / file).string()));
-  }
+// A moment to kill a run at: the `nth` write(2) to a file whose path contains `file`, cut
+// after `fraction` of its bytes (support/kill_on_write.cc).
+struct KillMoment {
+  const char* what;
+  const char* file;
+  int nth;
+  double fraction;
+};
+
+// Runs `config` as a process killed at `moment`, then resumed into DIR/<moment>: it must
+// write what DIR/whole (already run) holds.
+void CheckKilledAtResumesIdentically(const fs::path& dir, const fs::path& config,
+                                     const KillMoment& moment, int run_index) {
+  const fs::path killed = dir / ("killed" + std::to_string(run_index));
+  const pid_t child =
+      StartTraining({"--config", config.string(), "--out", killed.string()},
+                    dir / ("child" + std::to_string(run_index) + ".log"), RLIM_INFINITY,
+                    {std::string("LD_PRELOAD=") + SERL_KILL_ON_WRITE_LIBRARY,
+                     "SERL_KILL_ON_WRITE=" + std::string(moment.file) + ":" +
+                         std::to_string(moment.nth) + ":" + std::to_string(moment.fraction)});
+  int status = 0;
+  waitpid(child, &status, 0);
+  REQUIRE(WIFSIGNALED(status));  // killed there, not finished
+  REQUIRE(WTERMSIG(status) == SIGKILL);
+  CheckResumesLikeWhole(config, killed, dir / "whole");
 }
 
 // Fault injection: a disk that fills up while a checkpoint is written. Once the run is past
@@ -259,41 +296,6 @@ TEST_CASE("A run whose first checkpoint cannot be written leaves no run behind",
 // kills at once; a kill that came too late (the file already renamed) is tried again. The old
 // checkpoint must be whole, and a resume must remove the stale temporary and write what an
 // uninterrupted run writes.
-TEST_CASE("A run killed while it writes its checkpoint resumes to the same results",
-          "[apps][training][slow]") {
-  const fs::path dir = Scratch("kill_in_checkpoint");
-  const fs::path config = SmallConfig(dir, "kinematic", 9);
-  const fs::path whole = dir / "whole";
-  REQUIRE(Run({"train", "--config", config.string(), "--out", whole.string()}) == 0);
-  bool hit = false;
-  fs::path run;
-  for (int attempt = 0; attempt < 8 && !hit; ++attempt) {
-    run = dir / ("run" + std::to_string(attempt));
-    const pid_t child =
-        StartTraining({"--config", config.string(), "--out", run.string()}, dir / "child.log");
-    const fs::path temporary = run / ("checkpoint.ckpt.tmp." + std::to_string(child));
-    // Past the first checkpoint (episode 0; config.yaml follows it), catch a later one.
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-    while (std::chrono::steady_clock::now() < deadline &&
-           !(fs::exists(run / "config.yaml") && fs::exists(temporary))) {
-    }
-    kill(child, SIGKILL);
-    int status = 0;
-    waitpid(child, &status, 0);
-    REQUIRE(WIFSIGNALED(status));
-    hit = fs::exists(temporary);
-  }
-  REQUIRE(hit);
-  // The checkpoint that was there is whole: the resume reads it (CRC and all) and finishes.
-  REQUIRE(Run({"train", "--out", run.string(), "--resume"}) == 0);
-  for (const auto& entry : fs::directory_iterator(run))
-    CHECK(entry.path().filename().string().find(".tmp.") == std::string::npos);
-  for (const char* file : {"episodes.csv", "evaluations.csv", "checkpoint.ckpt", "tests.csv"}) {
-    INFO(file);
-    CHECK(ReadFile((run / file).string()) == ReadFile((whole / file).string()));
-  }
-}
-
 TEST_CASE("A run directory that cannot be resumed exactly is refused and left untouched",
           "[apps][training]") {
   const fs::path dir = Scratch("refuse");
@@ -462,8 +464,29 @@ TEST_CASE("A timed run charges its wall time to the parts of the training loop",
 
 TEST_CASE("A run killed at any moment resumes to the same results", "[apps][training][slow]") {
   const fs::path dir = Scratch("resume");
-  CheckKilledRunResumesIdentically(dir, SmallConfig(dir));
+  // Level 0's goals inside the tolerance: the Difficulty Manager evaluates and moves on, so
+  // that one moment below falls between an evaluation and its row.
+  const fs::path config = SmallConfig(dir);
+  std::string text = ReadFile(config.string());
+  text.replace(text.find("eta: 0.6"), 8,
+               "eta: 0.6\n  initial_distance_m: 0.03\n  initial_angle_rad: 0.03");
+  WriteFileAtomically(config.string(), text);
+  CheckKilledRunResumesIdentically(dir, config);  // a timed kill, mid-episode as likely as not
   CHECK(Run({"train", "--out", (dir / "killed").string(), "--resume", "--seed", "3"}) == 1);
+  REQUIRE(CsvTable::Read((dir / "whole" / "evaluations.csv").string()).rows() >= 1);
+  const KillMoment moments[] = {
+      {"inside the first checkpoint's bytes, before the run's files", "checkpoint.ckpt", 1, 0.5},
+      {"inside a later checkpoint's bytes", "checkpoint.ckpt", 3, 0.5},
+      {"inside an episode's row", "episodes.csv", 4, 0.5},
+      {"inside an evaluation: its episodes run, its row not written", "evaluations.csv", 2, 0.0},
+      {"inside a model file", "models/", 1, 0.5},
+      {"inside the test protocol after training", "test/", 1, 0.5},
+      {"inside the best model's copy", "best.model", 1, 0.5}};
+  int index = 0;
+  for (const KillMoment& moment : moments) {
+    INFO(moment.what);
+    CheckKilledAtResumesIdentically(dir, config, moment, ++index);
+  }
 }
 
 TEST_CASE("A TD3 run with goal relabeling and n-step returns resumes to the same results",
