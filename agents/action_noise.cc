@@ -60,4 +60,29 @@ constexpr EnumNames<NoiseKind, 3> kNoiseNames{{{NoiseKind::kGaussian, "gaussian"
 std::string_view ToString(NoiseKind kind) { return NameOf(kNoiseNames, kind); }
 bool Parse(std::string_view name, NoiseKind* kind) { return ValueOf(kNoiseNames, name, kind); }
 
+void ActionNoise::SaveTo(ByteWriter* w) const {
+  w->PutString(ToString(config_.kind));
+  w->Put<std::int64_t>(episodes_);
+  w->Put<double>(scale_);
+  w->PutMatrix(EpisodeState());
+}
+
+void ActionNoise::RestoreFrom(ByteReader* r) {
+  const std::string kind = r->GetString("noise kind");
+  if (kind != ToString(config_.kind))
+    r->Fail("noise '" + kind + "' in the file, '" + std::string(ToString(config_.kind)) +
+            "' in this configuration");
+  const auto episodes = r->Get<std::int64_t>("episode count");
+  const double scale = r->Get<double>("scale");
+  const Eigen::MatrixXd state = r->GetMatrix<double>("episode state");
+  if (!r->AtEnd()) r->Fail("trailing bytes");
+  if (episodes < 0 || !(scale >= 0.0 && scale <= 1.0))
+    r->Fail("episode count or scale out of range");
+  if (state.size() != EpisodeState().size()) r->Fail("episode state of the wrong size");
+  if (!state.allFinite()) r->Fail("non-finite episode state");
+  episodes_ = episodes;
+  scale_ = scale;
+  RestoreEpisodeState(state.reshaped());
+}
+
 }  // namespace serl

@@ -63,6 +63,29 @@ void Adam<S>::StepLane(Vector& parameters, Vector& gradients, int lane,
   UpdateRange(parameters, gradients, range.begin, range.end, polyak);
 }
 
+template <typename S>
+void Adam<S>::SaveTo(ByteWriter* w) const {
+  w->Put<std::int64_t>(t_);
+  w->PutMatrix(m_);
+  w->PutMatrix(v_);
+}
+
+template <typename S>
+Adam<S> Adam<S>::ReadFrom(ByteReader* r, const std::string& what) const {
+  Adam read = *this;
+  read.t_ = r->Get<std::int64_t>(what + " steps");
+  if (read.t_ < 0) r->Fail(what + ": negative step count");
+  for (Vector* moment : {&read.m_, &read.v_}) {
+    const Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic> v = r->GetMatrix<S>(what + " moments");
+    if (v.cols() != 1 || v.rows() != m_.size()) r->Fail(what + ": moments of the wrong length");
+    // A NaN moment would turn every parameter it touches into NaN at the next step.
+    if (!v.allFinite()) r->Fail(what + ": non-finite moments");
+    if (moment == &read.v_ && (v.array() < S(0)).any()) r->Fail(what + ": negative second moments");
+    *moment = v;
+  }
+  return read;
+}
+
 template class Adam<float>;
 template class Adam<double>;
 

@@ -1,11 +1,11 @@
 #pragma once
-// Pieces of the checkpoint sections shared by the agents' Save/Restore functions (private to
-// serl::agents).
+// Pieces of the checkpoint sections shared by the parts that save and restore themselves
+// (checkpoint.h; private to serl::agents).
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
-#include "serl/agents/adam.h"
 #include "serl/agents/binary_format.h"
 #include "serl/agents/mlp.h"
 #include "serl/agents/random.h"
@@ -84,41 +84,19 @@ inline std::string RngText(const Rng& rng) {
   return out.str();
 }
 
-template <typename S>
-void PutAdam(ByteWriter& w, Adam<S>& adam) {
-  w.Put<std::int64_t>(adam.steps());
-  w.PutMatrix(adam.first_moment());
-  w.PutMatrix(adam.second_moment());
-}
-
-// An optimizer's state, read and checked, applied only once the whole section is.
-template <typename S>
-struct AdamState {
-  std::int64_t steps{0};
-  Eigen::Matrix<S, Eigen::Dynamic, 1> first, second;
-  void ApplyTo(Adam<S>* adam) const {
-    adam->mutable_steps() = steps;
-    adam->first_moment() = first;
-    adam->second_moment() = second;
+// Reads a matrix and checks its shape against `expected` (and, for floats, that it is finite).
+template <typename T, typename Expected>
+Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> GetShaped(ByteReader& r, const Expected& expected,
+                                                           const std::string& what) {
+  auto m = r.GetMatrix<T>(what);
+  if (m.rows() != expected.rows() || m.cols() != expected.cols())
+    r.Fail(what + ": " + std::to_string(m.rows()) + "x" + std::to_string(m.cols()) +
+           " in the file, " + std::to_string(expected.rows()) + "x" +
+           std::to_string(expected.cols()) + " in this configuration");
+  if constexpr (std::is_floating_point_v<T>) {
+    if (!m.allFinite()) r.Fail(what + ": non-finite values");
   }
-};
-
-template <typename S>
-AdamState<S> GetAdam(ByteReader& r, Adam<S>& expected, const std::string& what) {
-  AdamState<S> state;
-  state.steps = r.Get<std::int64_t>(what + " steps");
-  if (state.steps < 0) r.Fail(what + ": negative step count");
-  for (auto* moment : {&state.first, &state.second}) {
-    Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic> v = r.GetMatrix<S>(what + " moments");
-    if (v.cols() != 1 || v.rows() != expected.first_moment().size())
-      r.Fail(what + ": moments of the wrong length");
-    // A NaN moment would turn every parameter it touches into NaN at the next step.
-    if (!v.allFinite()) r.Fail(what + ": non-finite moments");
-    if ((v.array() < S(0)).any() && moment == &state.second)
-      r.Fail(what + ": negative second moments");
-    *moment = v;
-  }
-  return state;
+  return m;
 }
 
 }  // namespace serl

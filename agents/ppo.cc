@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "checkpoint_parts.h"
 #include "serl/base/validate.h"
 
 namespace serl {
@@ -275,6 +276,63 @@ Mlp<S> Ppo<S>::DeterministicActor() const {
     bias -= w.col(j) * static_cast<S>(normalizer_.mean()[j]);
   }
   return actor;
+}
+
+template <typename S>
+void Ppo<S>::SaveTo(ByteWriter* w) const {
+  PutAgentHead<S>(*w, obs_dim_, act_dim_);
+  w->PutString(RngText(rng_));
+  PutMlp(*w, actor_);
+  PutMlp(*w, value_);
+  w->PutMatrix(log_std_);
+  for (const Adam<S>* adam : {&actor_adam_, &log_std_adam_, &value_adam_}) adam->SaveTo(w);
+  normalizer_.SaveTo(w);
+  w->Put<std::int32_t>(size_);
+  w->PutMatrix(rollout_.observations);
+  w->PutMatrix(rollout_.actions);
+  w->PutMatrix(rollout_.offsets);
+  for (const Eigen::VectorXd* v :
+       {&rollout_.log_probs, &rollout_.values, &rollout_.rewards, &rollout_.bootstrap_values})
+    w->PutMatrix(*v);
+  w->PutMatrix(rollout_.terminated);
+  w->PutMatrix(rollout_.ended);
+}
+
+template <typename S>
+void Ppo<S>::RestoreFrom(ByteReader* r) {
+  CheckAgentHead<S>(*r, obs_dim_, act_dim_);
+  const Rng rng = ParseRng(*r, "shuffling generator");
+  const auto actor = GetMlpParameters(*r, actor_, "actor");
+  const auto value = GetMlpParameters(*r, value_, "value network");
+  const auto log_std = GetShaped<S>(*r, log_std_, "log std");
+  Adam<S>* adams[] = {&actor_adam_, &log_std_adam_, &value_adam_};
+  std::vector<Adam<S>> optimizers;
+  for (Adam<S>* adam : adams) optimizers.push_back(adam->ReadFrom(r, "optimizer"));
+  ObservationNormalizer normalizer = normalizer_.ReadFrom(r);
+  const auto size = r->Get<std::int32_t>("rollout size");
+  if (size < 0 || size >= config_.rollout_steps)
+    r->Fail("rollout size " + std::to_string(size) + " outside [0, rollout_steps)");
+  Rollout read;
+  read.observations = GetShaped<S>(*r, rollout_.observations, "rollout observations");
+  read.actions = GetShaped<S>(*r, rollout_.actions, "rollout actions");
+  read.offsets = GetShaped<S>(*r, rollout_.offsets, "rollout offsets");
+  for (auto [into, from] : {std::pair{&read.log_probs, &rollout_.log_probs},
+                            {&read.values, &rollout_.values},
+                            {&read.rewards, &rollout_.rewards},
+                            {&read.bootstrap_values, &rollout_.bootstrap_values}})
+    *into = GetShaped<double>(*r, *from, "rollout values");
+  read.terminated = GetShaped<std::uint8_t>(*r, rollout_.terminated, "rollout flags");
+  read.ended = GetShaped<std::uint8_t>(*r, rollout_.ended, "rollout flags");
+  if (!r->AtEnd()) r->Fail("trailing bytes");
+  // Everything read and checked: now change the agent.
+  rng_ = rng;
+  actor_.parameters() = actor;
+  value_.parameters() = value;
+  log_std_ = log_std;
+  for (int a = 0; a < 3; ++a) *adams[a] = std::move(optimizers[a]);
+  normalizer_ = std::move(normalizer);
+  rollout_ = std::move(read);
+  size_ = size;
 }
 
 template class Ppo<float>;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "checkpoint_parts.h"
 #include "serl/base/validate.h"
 
 namespace serl {
@@ -173,6 +174,59 @@ bool ReplayBuffer<S>::Restore(const State& s, std::string* error) {
     for (std::int64_t i = 0; i < size_; ++i) tree_->Set(i, s.tree_leaves[i]);
   }
   return true;
+}
+
+template <typename S>
+void ReplayBuffer<S>::SaveTo(ByteWriter* w) const {
+  const State s = Save();
+  w->Put<std::uint8_t>(sizeof(S));
+  w->Put<std::int64_t>(s.next);
+  w->Put<std::int64_t>(s.size);
+  w->Put<double>(s.max_priority);
+  w->Put<std::int64_t>(s.samples);
+  w->PutString(s.rng);
+  w->PutMatrix(s.observations);
+  w->PutMatrix(s.actions);
+  w->PutMatrix(s.rewards);
+  w->PutMatrix(s.next_observations);
+  const auto flags = [](const std::vector<std::uint8_t>& v) {
+    return Eigen::Map<const Eigen::Matrix<std::uint8_t, Eigen::Dynamic, 1>>(v.data(), v.size());
+  };
+  w->PutMatrix(flags(s.terminated));
+  w->PutMatrix(flags(s.truncated));
+  w->PutMatrix(Eigen::Map<const Eigen::VectorXd>(s.tree_leaves.data(), s.tree_leaves.size()));
+  w->PutMatrix(flags(s.horizons));
+}
+
+template <typename S>
+void ReplayBuffer<S>::RestoreFrom(ByteReader* r) {
+  CheckScalar<S>(*r);
+  State s;
+  s.next = r->Get<std::int64_t>("next index");
+  s.size = r->Get<std::int64_t>("size");
+  s.max_priority = r->Get<double>("max priority");
+  s.samples = r->Get<std::int64_t>("sample count");
+  s.rng = r->GetString("sampling generator");
+  s.observations = r->GetMatrix<S>("observations");
+  s.actions = r->GetMatrix<S>("actions");
+  s.rewards = r->GetMatrix<S>("rewards");
+  s.next_observations = r->GetMatrix<S>("next observations");
+  const auto terminated = r->GetMatrix<std::uint8_t>("terminated flags");
+  const auto truncated = r->GetMatrix<std::uint8_t>("truncated flags");
+  const auto leaves = r->GetMatrix<double>("priorities");
+  // Checkpoints from before n-step returns end here: every transition one step.
+  if (r->AtEnd()) {
+    s.horizons.assign(static_cast<std::size_t>(terminated.size()), 1);
+  } else {
+    const auto horizons = r->GetMatrix<std::uint8_t>("horizons");
+    s.horizons.assign(horizons.data(), horizons.data() + horizons.size());
+  }
+  if (!r->AtEnd()) r->Fail("trailing bytes");
+  s.terminated.assign(terminated.data(), terminated.data() + terminated.size());
+  s.truncated.assign(truncated.data(), truncated.data() + truncated.size());
+  s.tree_leaves.assign(leaves.data(), leaves.data() + leaves.size());
+  std::string error;
+  if (!Restore(s, &error)) r->Fail(error);
 }
 
 template struct TransitionBatch<float>;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "checkpoint_parts.h"
 #include "serl/base/validate.h"
 
 namespace serl {
@@ -91,6 +92,53 @@ double Ssrl<S>::EndEpisode(const Eigen::Ref<const Matrix>& observations,
     adam_.Step(policy_.parameters(), policy_.gradients());
   }
   return config_.updates_per_episode > 0 ? loss / config_.updates_per_episode : 0.0;
+}
+
+template <typename S>
+void ReturnSortedBuffer<S>::SaveTo(ByteWriter* w) const {
+  w->Put<std::int32_t>(size_);
+  w->PutMatrix(observations_);
+  w->PutMatrix(actions_);
+  w->PutMatrix(returns_);
+}
+
+template <typename S>
+ReturnSortedBuffer<S> ReturnSortedBuffer<S>::ReadFrom(ByteReader* r) const {
+  ReturnSortedBuffer read = *this;
+  read.size_ = r->Get<std::int32_t>("buffer size");
+  if (read.size_ < 0 || read.size_ > capacity())
+    r->Fail("buffer size " + std::to_string(read.size_) + " outside [0, " +
+            std::to_string(capacity()) + "]");
+  read.observations_ = GetShaped<S>(*r, observations_, "buffer observations");
+  read.actions_ = GetShaped<S>(*r, actions_, "buffer actions");
+  read.returns_ = GetShaped<double>(*r, returns_, "buffer returns");
+  for (int k = 1; k < read.size_; ++k)
+    if (read.returns_[k] > read.returns_[k - 1]) r->Fail("buffer returns are not sorted");
+  return read;
+}
+
+template <typename S>
+void Ssrl<S>::SaveTo(ByteWriter* w) const {
+  PutAgentHead<S>(*w, obs_dim(), act_dim());
+  w->PutString(RngText(rng_));
+  PutMlp(*w, policy_);
+  adam_.SaveTo(w);
+  buffer_.SaveTo(w);
+}
+
+template <typename S>
+void Ssrl<S>::RestoreFrom(ByteReader* r) {
+  CheckAgentHead<S>(*r, obs_dim(), act_dim());
+  const Rng rng = ParseRng(*r, "sampling generator");
+  const auto policy = GetMlpParameters(*r, policy_, "policy");
+  Adam<S> optimizer = adam_.ReadFrom(r, "optimizer");
+  ReturnSortedBuffer<S> buffer = buffer_.ReadFrom(r);
+  if (!r->AtEnd()) r->Fail("trailing bytes");
+  // Everything read and checked: now change the agent.
+  rng_ = rng;
+  policy_.parameters() = policy;
+  adam_ = std::move(optimizer);
+  buffer_ = std::move(buffer);
 }
 
 template class ReturnSortedBuffer<float>;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "checkpoint_parts.h"
 #include "serl/agents/cache_lines.h"
 #include "serl/base/validate.h"
 
@@ -314,6 +315,39 @@ double Td3<S>::FinishActorLoss() {
     EvictShared(critic1_, lane);
   });
   return -MeanActorQ();
+}
+
+template <typename S>
+void Td3<S>::SaveTo(ByteWriter* w) const {
+  PutAgentHead<S>(*w, obs_dim_, act_dim_);
+  w->Put<std::int64_t>(updates_);
+  w->PutString(RngText(rng_));
+  for (const Mlp<S>* net :
+       {&actor_, &actor_target_, &critic1_, &critic1_target_, &critic2_, &critic2_target_})
+    PutMlp(*w, *net);
+  for (const Adam<S>* adam : {&actor_adam_, &critic1_adam_, &critic2_adam_}) adam->SaveTo(w);
+}
+
+template <typename S>
+void Td3<S>::RestoreFrom(ByteReader* r) {
+  CheckAgentHead<S>(*r, obs_dim_, act_dim_);
+  const auto updates = r->Get<std::int64_t>("update count");
+  const Rng rng = ParseRng(*r, "target-noise generator");
+  Mlp<S>* nets[] = {&actor_,          &actor_target_, &critic1_,
+                    &critic1_target_, &critic2_,      &critic2_target_};
+  const char* names[] = {"actor",           "actor target", "critic 1",
+                         "critic target 1", "critic 2",     "critic target 2"};
+  std::vector<Vector> parameters;
+  for (int k = 0; k < 6; ++k) parameters.push_back(GetMlpParameters(*r, *nets[k], names[k]));
+  Adam<S>* adams[] = {&actor_adam_, &critic1_adam_, &critic2_adam_};
+  std::vector<Adam<S>> optimizers;
+  for (Adam<S>* adam : adams) optimizers.push_back(adam->ReadFrom(r, "optimizer"));
+  if (!r->AtEnd()) r->Fail("trailing bytes");
+  // Everything read and checked: now change the agent.
+  updates_ = updates;
+  rng_ = rng;
+  for (int k = 0; k < 6; ++k) nets[k]->parameters() = parameters[k];
+  for (int a = 0; a < 3; ++a) *adams[a] = std::move(optimizers[a]);
 }
 
 template class Td3<float>;

@@ -67,8 +67,8 @@ class Updater {
   Updater(const Trained& trained, const Td3Config& config, int threads)
       : td3_(trained.obs_dim, kActionSize, config, 1, threads, SharedLines::kMeasure),
         replay_(trained.obs_dim, kActionSize, trained.config.replay, 2) {
-    RestoreTd3(trained.checkpoint, trained.name, &td3_);
-    RestoreReplay(trained.checkpoint, trained.name, &replay_);
+    RestoreSection(trained.checkpoint, trained.name, &td3_);
+    RestoreSection(trained.checkpoint, trained.name, &replay_);
   }
   bool evicts_shared_lines() const { return td3_.evicts_shared_lines(); }
   void Update() {

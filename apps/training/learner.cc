@@ -26,13 +26,13 @@ LearnerDiagnostics Learner::TakeDiagnostics() {
 
 void Learner::Save(Sections* sections) {
   SaveAgent(sections);
-  SaveNoise(*noise_, sections);
+  SaveSection(*noise_, sections);
   SaveRng("explore", explore_, sections);
 }
 
 void Learner::Restore(const Sections& sections, const std::string& name) {
   RestoreAgent(sections, name);
-  RestoreNoise(sections, name, noise_.get());
+  RestoreSection(sections, name, noise_.get());
   RestoreRng(sections, name, "explore", &explore_);
 }
 

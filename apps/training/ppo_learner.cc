@@ -41,9 +41,9 @@ class PpoLearner final : public Learner {
   }
 
  private:
-  void SaveAgent(Sections* sections) override { SavePpo(ppo_, sections); }
+  void SaveAgent(Sections* sections) override { SaveSection(ppo_, sections); }
   void RestoreAgent(const Sections& sections, const std::string& name) override {
-    RestorePpo(sections, name, &ppo_);
+    RestoreSection(sections, name, &ppo_);
   }
 
   Ppo<float> ppo_;

@@ -41,7 +41,7 @@ class SsrlLearner final : public Learner {
   void EndEpisode(double episode_return) override {
     const double loss = ssrl_.EndEpisode(episode_obs_.leftCols(steps_),
                                          episode_act_.leftCols(steps_), episode_return);
-    ReturnSortedBuffer<float>& buffer = ssrl_.buffer();
+    const ReturnSortedBuffer<float>& buffer = ssrl_.buffer();
     double mean_return = 0.0;
     for (int k = 0; k < buffer.size(); ++k) mean_return += buffer.ReturnAt(k) / buffer.size();
     AddDiagnostics(loss, mean_return);
@@ -50,9 +50,9 @@ class SsrlLearner final : public Learner {
   const Mlp<float>& Actor() override { return ssrl_.policy(); }
 
  private:
-  void SaveAgent(Sections* sections) override { SaveSsrl(ssrl_, sections); }
+  void SaveAgent(Sections* sections) override { SaveSection(ssrl_, sections); }
   void RestoreAgent(const Sections& sections, const std::string& name) override {
-    RestoreSsrl(sections, name, &ssrl_);
+    RestoreSection(sections, name, &ssrl_);
   }
 
   Ssrl<float> ssrl_;

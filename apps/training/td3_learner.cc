@@ -87,14 +87,14 @@ class Td3Learner final : public Learner {
     // Checkpoints are taken between episodes, when no step waits for its n-step return.
     if (n_step_.pending() != 0)
       throw std::logic_error("TD3 checkpoint in the middle of an episode");
-    SaveTd3(td3_, sections);
-    SaveReplay(replay_, sections);
+    SaveSection(td3_, sections);
+    SaveSection(replay_, sections);
     if (relabeler_) SaveRng("relabel", relabeler_->rng(), sections);
   }
   void StartFrom(const InitialAgent& initial) override {
     if (initial.checkpoint != nullptr) {
-      // Actor, critics, their targets and Adam's moments; RestoreTd3 checks every shape first.
-      RestoreTd3(*initial.checkpoint, initial.source, &td3_);
+      // Actor, critics, their targets and Adam's moments, every shape checked first.
+      RestoreSection(*initial.checkpoint, initial.source, &td3_);
       return;
     }
     const Mlp<float>& actor = *initial.actor;
@@ -107,8 +107,8 @@ class Td3Learner final : public Learner {
     td3_.actor_target().parameters() = actor.parameters();
   }
   void RestoreAgent(const Sections& sections, const std::string& name) override {
-    RestoreTd3(sections, name, &td3_);
-    RestoreReplay(sections, name, &replay_);
+    RestoreSection(sections, name, &td3_);
+    RestoreSection(sections, name, &replay_);
     if (relabeler_) RestoreRng(sections, name, "relabel", &relabeler_->rng());
   }
 

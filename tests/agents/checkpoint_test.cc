@@ -4,7 +4,12 @@
 #include <catch2/catch.hpp>
 #include <limits>
 
+#include "serl/agents/action_noise.h"
 #include "serl/agents/binary_format.h"
+#include "serl/agents/ppo.h"
+#include "serl/agents/replay_buffer.h"
+#include "serl/agents/ssrl.h"
+#include "serl/agents/td3.h"
 
 namespace serl {
 namespace {
@@ -48,18 +53,18 @@ struct Learner {
 
   std::string Save() {
     Sections sections;
-    SaveTd3(td3, &sections);
-    SaveReplay(replay, &sections);
-    SaveNoise(noise, &sections);
+    SaveSection(td3, &sections);
+    SaveSection(replay, &sections);
+    SaveSection(noise, &sections);
     SaveRng("explore", explore, &sections);
     return PackSections("CKPT", sections);
   }
 
   void Load(const std::string& bytes) {
     const Sections sections = UnpackSections(bytes, "CKPT", "test.ckpt");
-    RestoreTd3(sections, "test.ckpt", &td3);
-    RestoreReplay(sections, "test.ckpt", &replay);
-    RestoreNoise(sections, "test.ckpt", &noise);
+    RestoreSection(sections, "test.ckpt", &td3);
+    RestoreSection(sections, "test.ckpt", &replay);
+    RestoreSection(sections, "test.ckpt", &noise);
     RestoreRng(sections, "test.ckpt", "explore", &explore);
   }
 };
@@ -101,11 +106,11 @@ TEST_CASE("A replay section from before n-step returns restores with one-step ho
     replay.Add(Eigen::Vector2f(k, 1), Eigen::Matrix<float, 1, 1>(k), -1.0f,
                Eigen::Vector2f(k + 1, 1), false, false, 3);
   Sections sections;
-  SaveReplay(replay, &sections);
+  SaveSection(replay, &sections);
   // The old layout: everything up to the priorities, without the horizons matrix after them.
   sections["replay"].resize(sections["replay"].size() - (16 + 5));
   ReplayBuffer<float> restored(2, 1, ReplayConfig{}, 2);
-  RestoreReplay(sections, "old.ckpt", &restored);
+  RestoreSection(sections, "old.ckpt", &restored);
   CHECK(restored.size() == 5);
   const auto state = restored.Save();
   CHECK(state.horizons == std::vector<std::uint8_t>(5, 1));
@@ -177,7 +182,7 @@ TEST_CASE("A checkpoint of other shapes is rejected naming the network", "[agent
              Catch::Contains("x.policy") && Catch::Contains("'CKPT' file"));
   Sections missing = UnpackSections(bytes, "CKPT", "m.ckpt");
   missing.erase("replay");
-  CHECK_THAT(ErrorOf([&] { RestoreReplay(missing, "m.ckpt", &wider.replay); }),
+  CHECK_THAT(ErrorOf([&] { RestoreSection(missing, "m.ckpt", &wider.replay); }),
              Catch::Contains("m.ckpt: has no 'replay' section"));
 }
 
@@ -239,15 +244,15 @@ struct PolicySearchLearners {
   }
   std::string Save() {
     Sections sections;
-    SavePpo(ppo, &sections);
-    SaveSsrl(ssrl, &sections);
+    SaveSection(ppo, &sections);
+    SaveSection(ssrl, &sections);
     SaveRng("rng", rng, &sections);
     return PackSections("CKPT", sections);
   }
   void Load(const std::string& bytes) {
     const Sections sections = UnpackSections(bytes, "CKPT", "ps.ckpt");
-    RestorePpo(sections, "ps.ckpt", &ppo);
-    RestoreSsrl(sections, "ps.ckpt", &ssrl);
+    RestoreSection(sections, "ps.ckpt", &ppo);
+    RestoreSection(sections, "ps.ckpt", &ssrl);
     RestoreRng(sections, "ps.ckpt", "rng", &rng);
   }
 };
@@ -289,7 +294,7 @@ TEST_CASE("Truncated, corrupt or mismatched PPO and SSRL checkpoints are rejecte
   longer.rollout_steps = 64;
   Ppo<float> other(4, 3, longer, 4);
   const Sections sections = UnpackSections(bytes, "CKPT", "ps.ckpt");
-  CHECK_THAT(ErrorOf([&] { RestorePpo(sections, "ps.ckpt", &other); }),
+  CHECK_THAT(ErrorOf([&] { RestoreSection(sections, "ps.ckpt", &other); }),
              Catch::Contains("ps.ckpt: section 'ppo'") && Catch::Contains("rollout observations"));
 }
 

@@ -4,6 +4,8 @@
 // of: one definition, so that the seed always fits the harness.
 #include "serl/agents/action_noise.h"
 #include "serl/agents/checkpoint.h"
+#include "serl/agents/replay_buffer.h"
+#include "serl/agents/td3.h"
 
 namespace serl::fuzz {
 
@@ -24,16 +26,16 @@ struct CheckpointLearner {
   Rng explore{3};
 
   void Restore(const Sections& sections, const std::string& name) {
-    RestoreTd3(sections, name, &td3);
-    RestoreReplay(sections, name, &replay);
-    RestoreNoise(sections, name, &noise);
+    RestoreSection(sections, name, &td3);
+    RestoreSection(sections, name, &replay);
+    RestoreSection(sections, name, &noise);
     RestoreRng(sections, name, "explore", &explore);
   }
   Sections Save() {
     Sections sections;
-    SaveTd3(td3, &sections);
-    SaveReplay(replay, &sections);
-    SaveNoise(noise, &sections);
+    SaveSection(td3, &sections);
+    SaveSection(replay, &sections);
+    SaveSection(noise, &sections);
     SaveRng("explore", explore, &sections);
     return sections;
   }

@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "serl/agents/binary_format.h"
 #include "serl/agents/random.h"
 
 namespace serl {
@@ -40,15 +41,16 @@ class ActionNoise {
   const NoiseConfig& config() const { return config_; }
   std::int64_t episodes() const { return episodes_; }
 
-  // For checkpoints: episode count, scale and the per-episode state.
-  virtual Eigen::VectorXd EpisodeState() const { return {}; }
-  virtual void RestoreEpisodeState(const Eigen::VectorXd&) {}
-  void Restore(std::int64_t episodes, double scale) {
-    episodes_ = episodes;
-    scale_ = scale;
-  }
+  // Its checkpoint section (checkpoint.h): kind, episode count, scale, the episode's state.
+  static constexpr char kSection[] = "noise";
+  void SaveTo(ByteWriter* w) const;
+  void RestoreFrom(ByteReader* r);
 
  protected:
+  // What the current episode drew (the episodic noise's ρ; nothing for the others).
+  virtual Eigen::VectorXd EpisodeState() const { return {}; }
+  virtual void RestoreEpisodeState(const Eigen::VectorXd&) {}
+
   virtual void DrawEpisode(Rng&) {}
 
   NoiseConfig config_;

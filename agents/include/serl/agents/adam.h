@@ -2,7 +2,9 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <string>
 
+#include "serl/agents/binary_format.h"
 #include "serl/agents/lane_pool.h"
 
 namespace serl {
@@ -45,10 +47,16 @@ class Adam {
 
   const AdamConfig& config() const { return config_; }
   std::int64_t steps() const { return t_; }
-  // Moments and step count, for checkpoints.
   Vector& first_moment() { return m_; }
   Vector& second_moment() { return v_; }
-  std::int64_t& mutable_steps() { return t_; }
+  const Vector& first_moment() const { return m_; }
+  const Vector& second_moment() const { return v_; }
+
+  // Its part of a checkpoint section (checkpoint.h): step count, then the moments.
+  void SaveTo(ByteWriter* w) const;
+  // This optimizer with the step count and moments `r` holds, checked first (count ≥ 0, moments
+  // finite and of this optimizer's size, second moments ≥ 0); `what` names it in errors.
+  Adam ReadFrom(ByteReader* r, const std::string& what) const;
 
  private:
   // The step on [begin, end), with the factors of BeginStep; clears the gradients if asked.

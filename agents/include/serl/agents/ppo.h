@@ -101,15 +101,18 @@ class Ppo {
   // Of the last MinibatchLoss: the share of samples whose ratio left [1 − ε, 1 + ε].
   double last_clip_fraction() const { return last_clip_fraction_; }
 
-  // Everything a checkpoint holds.
   Mlp<S>& actor() { return actor_; }
   Mlp<S>& value() { return value_; }
   Vector& log_std() { return log_std_; }
-  Adam<S>& actor_optimizer() { return actor_adam_; }
-  Adam<S>& log_std_optimizer() { return log_std_adam_; }
-  Adam<S>& value_optimizer() { return value_adam_; }
-  ObservationNormalizer& normalizer() { return normalizer_; }
-  Rng& rng() { return rng_; }  // minibatch shuffling
+  const ObservationNormalizer& normalizer() const { return normalizer_; }
+
+  // Its checkpoint section (checkpoint.h): the shuffling generator, the networks, log σ, the
+  // optimizers, the observation statistics and the rollout so far.
+  static constexpr char kSection[] = "ppo";
+  void SaveTo(ByteWriter* w) const;
+  void RestoreFrom(ByteReader* r);
+
+ private:
   // The rollout so far: one column (or entry) per sample, the first rollout_size() valid.
   struct Rollout {
     Matrix observations;  // normalized, obs_dim × N
@@ -118,10 +121,6 @@ class Ppo {
     Eigen::VectorXd log_probs, values, rewards, bootstrap_values;
     Eigen::Matrix<std::uint8_t, Eigen::Dynamic, 1> terminated, ended;
   };
-  Rollout& rollout() { return rollout_; }
-  int& mutable_rollout_size() { return size_; }
-
- private:
   double ValueOf(const Eigen::VectorXd& observation);
 
   PpoConfig config_;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "serl/agents/binary_format.h"
 #include "serl/agents/random.h"
 #include "serl/agents/sum_tree.h"
 
@@ -85,6 +86,11 @@ class ReplayBuffer {
   State Save() const;
   // False with *error when `state` does not fit this buffer's shapes and capacity.
   bool Restore(const State& state, std::string* error);
+
+  // Its checkpoint section (checkpoint.h): State, field by field.
+  static constexpr char kSection[] = "replay";
+  void SaveTo(ByteWriter* w) const;
+  void RestoreFrom(ByteReader* r);
 
  private:
   void SetPriority(std::int64_t index, double priority);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "serl/agents/adam.h"
+#include "serl/agents/binary_format.h"
 #include "serl/agents/mlp.h"
 #include "serl/agents/random.h"
 
@@ -47,11 +48,15 @@ class ReturnSortedBuffer {
   int capacity() const { return static_cast<int>(returns_.size()); }
   // Return label of the k-th transition (k < size(), descending in k).
   double ReturnAt(int k) const { return returns_[k]; }
-  // Checkpoint state: the first size() columns/entries are valid.
-  Matrix& observations() { return observations_; }
-  Matrix& actions() { return actions_; }
-  Eigen::VectorXd& returns() { return returns_; }
-  int& mutable_size() { return size_; }
+  // The transitions: the first size() columns are valid.
+  const Matrix& observations() const { return observations_; }
+  const Matrix& actions() const { return actions_; }
+
+  // Its part of a checkpoint section (checkpoint.h): size, observations, actions, returns.
+  void SaveTo(ByteWriter* w) const;
+  // This buffer with the contents `r` holds, checked first (shapes, size within the capacity,
+  // finite, returns sorted).
+  ReturnSortedBuffer ReadFrom(ByteReader* r) const;
 
  private:
   Matrix observations_, actions_;
@@ -83,9 +88,13 @@ class Ssrl {
   int obs_dim() const { return policy_.inputs(); }
   int act_dim() const { return policy_.outputs(); }
   Mlp<S>& policy() { return policy_; }
-  Adam<S>& optimizer() { return adam_; }
-  ReturnSortedBuffer<S>& buffer() { return buffer_; }
-  Rng& rng() { return rng_; }  // batch sampling
+  const ReturnSortedBuffer<S>& buffer() const { return buffer_; }
+
+  // Its checkpoint section (checkpoint.h): the sampling generator, the policy, its optimizer
+  // and the buffer.
+  static constexpr char kSection[] = "ssrl";
+  void SaveTo(ByteWriter* w) const;
+  void RestoreFrom(ByteReader* r);
 
  private:
   SsrlConfig config_;

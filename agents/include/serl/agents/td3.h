@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "serl/agents/adam.h"
+#include "serl/agents/binary_format.h"
 #include "serl/agents/caps.h"
 #include "serl/agents/lane_pool.h"
 #include "serl/agents/mlp.h"
@@ -117,15 +118,18 @@ class Td3 {
   bool evicts_shared_lines() const { return lanes_->evicts_shared_lines(); }
   std::int64_t updates() const { return updates_; }
 
-  // Everything a checkpoint holds, in a fixed order: networks (online, target), optimizers.
   Mlp<S>& actor() { return actor_; }
   Mlp<S>& actor_target() { return actor_target_; }
   Mlp<S>& critic(int k) { return k == 0 ? critic1_ : critic2_; }
   Mlp<S>& critic_target(int k) { return k == 0 ? critic1_target_ : critic2_target_; }
   Adam<S>& actor_optimizer() { return actor_adam_; }
   Adam<S>& critic_optimizer(int k) { return k == 0 ? critic1_adam_ : critic2_adam_; }
-  Rng& rng() { return rng_; }
-  std::int64_t& mutable_updates() { return updates_; }
+
+  // Its checkpoint section (checkpoint.h): the update count, the target-noise generator, the
+  // networks (each online one, then its target) and the optimizers.
+  static constexpr char kSection[] = "td3";
+  void SaveTo(ByteWriter* w) const;
+  void RestoreFrom(ByteReader* r);
 
  private:
   // Runs piece(samples) on each lane's samples of `net`'s current batch, both lanes at once;
