@@ -14,6 +14,7 @@
 #include "serl/control/env_config.h"
 #include "serl/figures/run_figures.h"
 #include "serl/io/atomic_file.h"
+#include "serl/io/csv_table.h"
 #include "serl/io/data_paths.h"
 #include "serl/io/directory_lock.h"
 #include "serl/io/gains_file.h"
@@ -60,6 +61,11 @@ constexpr double kLeastOffsetSpread = 0.005, kMostOffsetSpread = 0.1;
 // ours_deploy in the kinematic model has its first 100% model of test200 at about episode 80
 // (docs/commissioning.md); its 400 would take most of the three minutes a commission may.
 constexpr int kDefaultEpisodes = 80;
+// The kinematic model's wheels follow every steering command at once, so a policy that
+// chatters loses nothing there and learns to (its reversals grew from 45 to 170 per episode
+// over 240 episodes, docs/commissioning.md); CAPS' smoothness terms weigh this much more than
+// in the preset. 5 halved the reversals on ODE at the same success; 10 was slower and rougher.
+constexpr double kModelSmoothnessScale = 5.0;
 
 struct Stage {
   const char* name;
@@ -76,16 +82,17 @@ double LogSeconds(const MotionLog& log) {
   return log.samples.size() < 2 ? 0.0 : log.samples.back().t_s - log.samples.front().t_s;
 }
 
-// The training config of stage 3: the preset on the kinematic simulator of the calibrated
-// robot, its radii and offsets drawn within kSigmas of the calibration's σ, its pose noise up
-// to twice the logs' own; never less than the preset's own spreads (which cover the fixed
-// perturbations of serl compare's scenarios).
 // `value` with 4 decimals.
 std::string Fixed4(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%.4f", value);
   return text;
 }
+
+// The training config of stage 3: the preset on the kinematic simulator of the calibrated
+// robot, its radii and offsets drawn within kSigmas of the calibration's σ, its pose noise up
+// to twice the logs' own; never less than the preset's own spreads (which cover the fixed
+// perturbations of serl compare's scenarios); CAPS kModelSmoothnessScale times the preset's.
 
 std::string TrainingConfigText(const std::string& preset, const TrainConfig& base,
                                const CalibrationReport& report, const std::string& robot_path,
@@ -104,25 +111,49 @@ std::string TrainingConfigText(const std::string& preset, const TrainConfig& bas
       std::max(base.plant.randomize.pose_noise_m, 2.0 * report.pose_noise.position_m);
   const double pose_rad =
       std::max(base.plant.randomize.pose_noise_rad, 2.0 * report.pose_noise.heading_rad);
-  std::string text = "# serl commission's stage 3: preset " + preset +
-                     " on the calibrated robot's kinematic model.\n"
-                     "# Radii and steering offsets are drawn within " +
-                     std::to_string(static_cast<int>(kSigmas)) +
-                     " sigma of the calibration\n"
-                     "# (robot.report.txt), the pose noise up to twice the logs' own estimate\n"
-                     "# (" +
-                     Fixed4(report.pose_noise.position_m) + " m, " +
-                     Fixed4(report.pose_noise.heading_rad) +
-                     " rad); none less than the preset's own.\n";
+  std::string text =
+      "# serl commission's stage 3: preset " + preset +
+      " on the calibrated robot's kinematic model.\n"
+      "# Radii and steering offsets are drawn within " +
+      std::to_string(static_cast<int>(kSigmas)) +
+      " sigma of the calibration\n"
+      "# (robot.report.txt), the pose noise up to twice the logs' own estimate\n"
+      "# (" +
+      Fixed4(report.pose_noise.position_m) + " m, " + Fixed4(report.pose_noise.heading_rad) +
+      " rad); none less than the preset's own. The model prices no steering\n"
+      "# chatter, so CAPS weighs " +
+      std::to_string(static_cast<int>(kModelSmoothnessScale)) + " times the preset's.\n";
   text += "preset: " + preset + "\nsim: kinematic\nrobot: " + YamlQuoted(robot_path) +
           "\nseed: " + std::to_string(seed) + "\n";
   if (episodes > 0) text += "episodes: " + std::to_string(episodes) + "\n";
   if (steer_deadband_rad > 0.0)
     text += "env:\n  steer_deadband_rad: " + Fixed4(steer_deadband_rad) + "\n";
+  const CapsConfig& caps = base.td3.caps;
+  if (caps.enabled())
+    text +=
+        "td3:\n  caps_temporal_weight: " + Fixed4(kModelSmoothnessScale * caps.temporal_weight) +
+        "\n  caps_spatial_weight: " + Fixed4(kModelSmoothnessScale * caps.spatial_weight) + "\n";
   text += "plant:\n  randomize:\n    radius_scale: " + Fixed4(radius) +
           "\n    steer_offset_rad: " + Fixed4(offset) + "\n    pose_noise_m: " + Fixed4(pose_m) +
           "\n    pose_noise_rad: " + Fixed4(pose_rad) + "\n";
   return text;
+}
+
+// The controller a commission ships, of the run's tested models (DIR/train/tests.csv: test200
+// in the model): the most successful, and of those the one with the fewest steering reversals
+// (the trainer's best.model is the first of them, however it steers).
+std::string SmoothestOfTheBest(const fs::path& train_dir) {
+  const CsvTable tests = CsvTable::Read((train_dir / "tests.csv").string());
+  std::size_t best = 0;
+  for (std::size_t m = 1; m < tests.rows(); ++m) {
+    const double success = tests.Number(m, "success_rate");
+    const double best_success = tests.Number(best, "success_rate");
+    if (success > best_success ||
+        (success == best_success &&
+         tests.Number(m, "steering_reversals") < tests.Number(best, "steering_reversals")))
+      best = m;
+  }
+  return (train_dir / tests.Text(best, "model")).string();
 }
 
 // DIR/commission.yaml: what this commission was started with, so that --resume continues the
@@ -269,7 +300,7 @@ int RunCommission(const CommandArgs& args) {
         if (threads > 0) config.training.threads = threads;
         Train(config, calibrated, {train_dir, started, "serl commission (stage 3)"}, std::cout);
       }
-      WriteFileAtomically(policy_out, ReadFile((fs::path(train_dir) / "best.model").string()));
+      WriteFileAtomically(policy_out, ReadFile(SmoothestOfTheBest(train_dir)));
     });
     run_stage(3, fs::exists(fs::path(compare_dir) / "table.csv"), [&] {
       CommandArgs compare = {"--controller", "analytic=" + gains_out,
@@ -290,6 +321,7 @@ int RunCommission(const CommandArgs& args) {
       summary.calibration_report = ReadFile((dir / "robot.report.txt").string());
       summary.analytic_gains = ReadFile(gains_out);
       summary.training_config = ReadFile(train_config);
+      summary.controller_model = fs::relative(SmoothestOfTheBest(train_dir), dir).string();
       summary.comparison_table = ReadFile((fs::path(compare_dir) / "table.txt").string());
       summary.comparison_csv = ReadFile((fs::path(compare_dir) / "table.csv").string());
       for (int k = 0; k + 1 < kStageCount; ++k) {  // the report's own time is not yet known

@@ -78,9 +78,11 @@ std::string CommissionReportMarkdown(const CommissionSummary& s) {
       "episode within the calibration's uncertainty and with the log's own sensor noise "
       "(`train.yaml`; the run in `train/`):\n\n";
   md += Fenced(s.training_config);
-  md +=
-      "\nTraining success and return over the episodes (moving average):\n\n"
-      "![learning curve](figures/learning_curve.png)\n\n";
+  md += "\n`controller.policy` is `" + s.controller_model +
+        "`: of the run's models tested on the goal set in the model (`train/tests.csv`), the most "
+        "successful, and of those the one with the fewest steering reversals.\n"
+        "\nTraining success and return over the episodes (moving average):\n\n"
+        "![learning curve](figures/learning_curve.png)\n\n";
 
   md += "## 4. How the two compare, on the ODE plant\n\n";
   md += Verdicts(s.comparison_csv);

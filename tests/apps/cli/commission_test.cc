@@ -69,6 +69,22 @@ TEST_CASE(
   const std::size_t spread = training.find("radius_scale: ");
   REQUIRE(spread != std::string::npos);
   CHECK(std::stod(training.substr(spread + 14)) >= 0.03);  // ours_deploy's own
+  // CAPS five times ours_deploy's weights of 1: the model prices no chatter.
+  CHECK_THAT(training, Catch::Contains("caps_temporal_weight: 5.0000") &&
+                           Catch::Contains("caps_spatial_weight: 5.0000"));
+  // The shipped controller is a tested model of the run: none more successful in the model,
+  // none as successful with fewer steering reversals.
+  const CsvTable tests = CsvTable::Read(out + "/train/tests.csv");
+  std::size_t shipped = tests.rows();
+  for (std::size_t m = 0; m < tests.rows(); ++m)
+    if (ReadFile(out + "/train/" + tests.Text(m, "model")) == ReadFile(out + "/controller.policy"))
+      shipped = m;
+  REQUIRE(shipped < tests.rows());
+  for (std::size_t m = 0; m < tests.rows(); ++m) {
+    CHECK(tests.Number(m, "success_rate") <= tests.Number(shipped, "success_rate"));
+    if (tests.Number(m, "success_rate") == tests.Number(shipped, "success_rate"))
+      CHECK(tests.Number(m, "steering_reversals") >= tests.Number(shipped, "steering_reversals"));
+  }
   CHECK_THAT(ReadFile(out + "/train/config.yaml"), Catch::Contains("sim: \"kinematic\""));
   const CsvTable table = CsvTable::Read(out + "/compare/table.csv");
   REQUIRE(table.rows() == 8);  // two controllers, four scenarios
@@ -76,7 +92,8 @@ TEST_CASE(
   CHECK(table.Text(4, "controller") == "learned");
   const std::string report = ReadFile(out + "/report.md");
   for (const char* part : {"## 1. What was fitted", "wheels.fl.radius_m", "## 3. What was trained",
-                           "| nominal |", "robot.residuals.png", "figures/learning_curve.png"})
+                           "| nominal |", "robot.residuals.png", "figures/learning_curve.png",
+                           "`controller.policy` is `train/models/"})
     CHECK_THAT(report, Catch::Contains(part));
 
   // Stopped after training: the comparison and the report are made again, nothing before.
