@@ -1,21 +1,14 @@
 // serl compare: learned and analytic controllers on the same goals, in robustness scenarios.
 #include <algorithm>
-#include <chrono>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <mutex>
-#include <sstream>
+#include <iostream>
 
 #include "serl/agents/checkpoint.h"
 #include "serl/agents/lane_pool.h"
 #include "serl/cli/cli_options.h"
 #include "serl/evaluation/actor_policy.h"
-#include "serl/evaluation/analytic_policy.h"
-#include "serl/evaluation/comparison.h"
+#include "serl/evaluation/comparison_run.h"
 #include "serl/evaluation/environment_factory.h"
-#include "serl/evaluation/statistics.h"
-#include "serl/evaluation/test_protocol.h"
 #include "serl/figures/comparison_figures.h"
 #include "serl/figures/gnuplot.h"
 #include "serl/io/atomic_file.h"
@@ -48,24 +41,14 @@ constexpr char kUsage[] =
     "--env NAME=ENV.yaml puts the env: section of ENV.yaml on top of controller NAME's\n"
     "environment (e.g. a steering deadband or a stop tolerance tried on a trained policy).";
 
-// A controller to compare: its name, its environment config and its policy.
-struct Contender {
-  std::string name;
-  TrainConfig config;
-  std::optional<AnalyticController> analytic;
-  std::optional<Policy> learned;
-};
-
-Contender ParseContender(const std::string& spec, const RobotParams& robot) {
+ComparedController ParseContender(const std::string& spec) {
   const std::size_t eq = spec.find('=');
   const std::string name = spec.substr(0, eq);
   const std::string file = eq == std::string::npos ? "" : spec.substr(eq + 1);
-  Contender c;
+  ComparedController c;
   c.name = name;
   if (name == "analytic") {
-    const AnalyticGains gains =
-        LoadGainsFile(file.empty() ? DataPath("controllers/analytic.yaml") : file);
-    c.analytic.emplace(robot, gains);
+    c.analytic = LoadGainsFile(file.empty() ? DataPath("controllers/analytic.yaml") : file);
     return c;
   }
   if (name.empty() || file.empty())
@@ -82,24 +65,25 @@ Contender ParseContender(const std::string& spec, const RobotParams& robot) {
     c.config = std::find(presets.begin(), presets.end(), config) != presets.end()
                    ? LoadPreset(config)
                    : LoadPresetWithConfig("ours", false, ResolveDataPath(config));
-    c.analytic.emplace(robot, c.config.analytic);
+    c.analytic = c.config.analytic;
     c.config.residual.enabled = false;  // the controller alone, not added to itself as a base
     return c;
   }
-  c.learned = ParsePolicyFile(ReadFile(file), file);
-  c.config = PolicyTrainConfig(*c.learned, file);
+  const Policy policy = ParsePolicyFile(ReadFile(file), file);
+  c.config = PolicyTrainConfig(policy, file);
+  c.actor = policy.actor;
   return c;
 }
 
 // --env NAME=FILE: the env: keys of FILE on top of controller NAME's environment, so that what
 // surrounds a policy on the robot can be tried without retraining it.
-void ApplyEnvOverride(const std::string& spec, std::vector<Contender>* contenders) {
+void ApplyEnvOverride(const std::string& spec, std::vector<ComparedController>* contenders) {
   const std::size_t eq = spec.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size())
     throw ConfigError("--env: expected NAME=ENV.yaml, got '" + spec + "'");
   const std::string name = spec.substr(0, eq);
   const auto c = std::find_if(contenders->begin(), contenders->end(),
-                              [&](const Contender& x) { return x.name == name; });
+                              [&](const ComparedController& x) { return x.name == name; });
   if (c == contenders->end())
     throw ConfigError("--env: no --controller is named '" + name + "' (NAME=ENV.yaml)");
   ApplyEnvAfterTraining(spec.substr(eq + 1), &c->config);
@@ -149,87 +133,41 @@ int RunCompare(const CommandArgs& args) {
     if (threads < 0 || threads > 1024)
       throw ConfigError("--threads: expected 0 (all cores) to 1024, got " +
                         std::to_string(threads));
-    const RobotParams robot = LoadRobotFile(robot_path);
-    const std::vector<Pose2> goals = LoadGoalFile(goals_path);
-    std::vector<Contender> contenders;
+    ComparisonSetup setup;
+    setup.scenarios = std::move(scenarios);
+    setup.robot = LoadRobotFile(robot_path);
+    setup.goals = LoadGoalFile(goals_path);
+    setup.plant_robot_path = plant_robot_path;
+    setup.sim = ParseSimKind(sim);
+    setup.threads = threads > 0 ? threads : HardwareThreads();
     std::vector<std::string> names;
     for (const std::string& spec : specs) {
-      contenders.push_back(ParseContender(spec, robot));
-      if (std::find(names.begin(), names.end(), contenders.back().name) != names.end())
-        throw ConfigError("--controller: the name '" + contenders.back().name +
+      setup.controllers.push_back(ParseContender(spec));
+      if (std::find(names.begin(), names.end(), setup.controllers.back().name) != names.end())
+        throw ConfigError("--controller: the name '" + setup.controllers.back().name +
                           "' is given twice (NAME=FILE names a policy)");
-      names.push_back(contenders.back().name);
+      names.push_back(setup.controllers.back().name);
     }
-    for (const std::string& spec : env_specs) ApplyEnvOverride(spec, &contenders);
-    const SimKind sim_kind = ParseSimKind(sim);
+    for (const std::string& spec : env_specs) ApplyEnvOverride(spec, &setup.controllers);
     // A policy must still read what its environment gives, checked before any cell runs.
-    for (const Contender& c : contenders)
-      if (c.learned)
-        CheckActorFits(c.learned->actor, MakeEnvironment(c.config, robot, sim_kind), c.name);
+    for (const ComparedController& c : setup.controllers)
+      if (c.actor)
+        CheckActorFits(*c.actor, MakeEnvironment(c.config, setup.robot, setup.sim), c.name);
 
     const DirectoryLock lock(out);  // one comparison per output directory
-    // Every (controller, scenario) cell is its own environment and episodes: the cells run
-    // `threads` at a time, each line printed as its cell ends, the table in the given order.
-    const std::size_t cells = contenders.size() * scenarios.size();
-    std::vector<ComparisonRow> rows(cells);
-    std::mutex print_mutex;
-    ParallelFor(static_cast<int>(cells), threads > 0 ? threads : HardwareThreads(), [&](int cell) {
-      const auto start = std::chrono::steady_clock::now();
-      const Contender& c = contenders[static_cast<std::size_t>(cell) / scenarios.size()];
-      const Scenario s = scenarios[static_cast<std::size_t>(cell) % scenarios.size()];
-      TrainConfig config = c.config;
-      config.plant = {plant_robot_path, ScenarioPlant(s), PlantRandomization{}};  // fixed
-      ControlPolicy policy;
-      if (c.learned) {
-        policy = ConfigPolicy(config, c.learned->actor);
-      } else {
-        policy.analytic = c.analytic->gains();
-      }
-      PoseRegulationEnv env = MakeEnvironment(config, robot, sim_kind, std::move(policy));
-      ComparisonRow& row = rows[static_cast<std::size_t>(cell)];
-      row = MeasureController(env, goals, ControllerPolicy(), config.Classifier());
-      row.controller = c.name;
-      row.scenario = std::string(ToString(s));
-      const std::lock_guard<std::mutex> lock(print_mutex);
-      std::printf("%-14s %-12s %5.1f%%  (%.1f s)\n", c.name.c_str(), row.scenario.c_str(),
-                  100.0 * row.success_rate,
-                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-      std::fflush(stdout);
-    });
-    CompareWithFirst(&rows);
-    const ClassifierConfig classifier = contenders.front().config.Classifier();
-    const std::vector<double> bounds = TimeBoundsS(robot, goals, classifier);
-    std::printf("minimum time to each goal (eq. K11) ...\n");
-    std::fflush(stdout);
-    const MinimumTimes optimum = ComputeMinimumTimes(robot, goals, classifier, rows,
-                                                     threads > 0 ? threads : HardwareThreads());
-    AddMinimumTimes(optimum.time_s, &rows);
-    int beaten = 0;  // (controller, scenario, goal) cells faster than the optimum
-    for (const ComparisonRow& row : rows)
-      for (std::size_t g = 0; g < goals.size(); ++g)
-        beaten += row.reached[g] && row.time_s[g] < optimum.time_s[g];
-    char bound_line[768];
-    std::snprintf(bound_line, sizeof bound_line,
-                  "lower bound on the time to goal (eq. K10: every wheel's contact point at most "
-                  "at the wheel speed limit): median %.2f s, p95 %.2f s\n"
-                  "minimum time of the kinematic model (eq. K11: speed and steering-rate limits, "
-                  "from rest with the wheels straight): median %.2f s, p95 %.2f s; the optimizer "
-                  "converged on %d of %zu goals, %.2f s per goal; %d (controller, scenario, "
-                  "goal) cells reached the goal sooner\n",
-                  Quantile(bounds, 0.5), Quantile(bounds, 0.95), Quantile(optimum.time_s, 0.5),
-                  Quantile(optimum.time_s, 0.95), optimum.converged, goals.size(),
-                  optimum.solve_s_mean, beaten);
-    const std::string text = ComparisonTableText(rows) + bound_line;
-    std::printf("\n%s on %s, %s simulator\n%s", out.c_str(), goals_path.c_str(), sim.c_str(),
-                text.c_str());
+    const ComparisonResult result = RunComparison(setup, std::cout);
+    const std::string text = ComparisonTableText(result.rows) + TimeReferencesText(result);
+    std::cout << "\n" << out << " on " << goals_path << ", " << sim << " simulator\n" << text;
     WriteFilesAtomically(
-        {{(fs::path(out) / "table.csv").string(), ComparisonTableCsv(rows)},
-         {(fs::path(out) / "goals.csv").string(), GoalsCsv(rows, goals, bounds, optimum.time_s)},
+        {{(fs::path(out) / "table.csv").string(), ComparisonTableCsv(result.rows)},
+         {(fs::path(out) / "goals.csv").string(),
+          GoalsCsv(result.rows, setup.goals, result.bound_s, result.optimum.time_s)},
          {(fs::path(out) / "table.txt").string(), text}});
     RenderWithGnuplot((fs::path(out) / "figures.gp").string(),
-                      ComparisonFigures(rows, names, scenario_names, goals, plot_goals, robot, out),
+                      ComparisonFigures(result.rows, names, scenario_names, setup.goals, plot_goals,
+                                        setup.robot, out),
                       (fs::path(out) / "gnuplot.log").string());
-    std::printf("figures: %s/ccdf.png, trajectories.png, success.png\n", out.c_str());
+    std::cout << "figures: " << out << "/ccdf.png, trajectories.png, success.png\n";
     return 0;
   });
 }
