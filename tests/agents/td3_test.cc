@@ -202,14 +202,16 @@ TEST_CASE("TD3 updates the actor and the targets every policy_delay critic updat
 // Update on one TD3, and the steps of the TD3 paper's Algorithm 1 one after the other through
 // the public pieces on another: at batch 32 Update runs the actor step beside critic 2's work
 // (whole passes), at batch 256 it splits the passes by samples; both must be the same bits.
-TEST_CASE("TD3 update is Algorithm 1's steps in order, bit for bit (paper sizes)",
+TEST_CASE("TD3's scheduled update is the reference update, bit for bit (paper sizes)",
           "[agents][td3][lanes]") {
+  // Both branches of the schedule: the actor step overlapped with critic 2 (batch 32) and
+  // split by samples (256), on one and two threads.
   const int batch_size = GENERATE(32, 256);
   const int threads = GENERATE(1, 2);
   Td3Config config;
   config.critic_layer_norm = GENERATE(false, true);  // and with it the CAPS terms
   config.caps.temporal_weight = config.caps.spatial_weight = config.critic_layer_norm ? 0.5 : 0.0;
-  Td3<float> updated(22, 12, config, 21, threads), stepped(22, 12, config, 21, 1);
+  Td3<float> scheduled(22, 12, config, 21, threads), reference(22, 12, config, 21, 1);
   Rng rng(22);
   TransitionBatch<float> batch;
   batch.Resize(22, 12, batch_size);
@@ -222,29 +224,55 @@ TEST_CASE("TD3 update is Algorithm 1's steps in order, bit for bit (paper sizes)
       batch.terminated[k] = k % 5 == 0 ? 1.0f : 0.0f;
     }
     batch.horizon.setOnes();
-    const Td3UpdateStats stats = updated.Update(batch);
+    const Td3UpdateStats a = scheduled.Update(batch);
+    const Td3UpdateStats b = reference.ReferenceUpdate(batch);
+    REQUIRE(a.actor_updated == (update % config.policy_delay == 0));
+    REQUIRE(a.actor_updated == b.actor_updated);
+    REQUIRE(a.critic_loss == b.critic_loss);
+    REQUIRE(a.actor_loss == b.actor_loss);
+    REQUIRE(a.actor_q == b.actor_q);
+    REQUIRE((scheduled.td_errors().array() == reference.td_errors().array()).all());
+  }
+  CheckSameBits(scheduled, reference);
+  CHECK(scheduled.critic(1).gradients().norm() == 0.0f);  // the optimizer cleared what it read
+}
+
+TEST_CASE("TD3's reference update is Algorithm 1's steps in order", "[agents][td3]") {
+  Rng rng(5);
+  Td3Config config = Small();
+  Td3<double> updated(4, 3, config, 9), stepped(4, 3, config, 9);
+  for (int update = 1; update <= 2 * config.policy_delay; ++update) {
+    const TransitionBatch<double> batch = RandomBatch(4, 3, 16, rng);
+    const Td3UpdateStats stats = updated.ReferenceUpdate(batch);
     const bool actor_update = update % config.policy_delay == 0;
     REQUIRE(stats.actor_updated == actor_update);
+    // Targets, both critics' losses and Adam steps (their targets after an actor update) ...
     const double critic_loss = stepped.CriticLoss(batch, stepped.ComputeTargets(batch));
     for (int k = 0; k < 2; ++k) {
-      const PolyakTarget<float> target{&stepped.critic_target(k).parameters(), config.tau};
-      stepped.critic_optimizer(k).StepAndClear(stepped.critic(k).parameters(),
-                                               stepped.critic(k).mutable_gradients(),
-                                               actor_update ? &target : nullptr);
+      stepped.critic_optimizer(k).Step(stepped.critic(k).parameters(),
+                                       stepped.critic(k).gradients());
+      if (actor_update)
+        PolyakUpdate(stepped.critic(k).parameters(), config.tau,
+                     stepped.critic_target(k).parameters());
+      stepped.critic(k).ZeroGradients();
     }
-    REQUIRE(stats.critic_loss == critic_loss);
-    REQUIRE((updated.td_errors().array() == stepped.td_errors().array()).all());
+    CHECK(stats.critic_loss == critic_loss);
     if (!actor_update) continue;
-    stepped.DrawSpatialNoise(batch_size);
+    // ... then the actor's loss on the updated critic 1, its Adam step and its target.
+    stepped.DrawSpatialNoise(16);
     const double actor_loss = stepped.ActorLoss(batch);
-    const PolyakTarget<float> target{&stepped.actor_target().parameters(), config.tau};
-    stepped.actor_optimizer().StepAndClear(stepped.actor().parameters(),
-                                           stepped.actor().mutable_gradients(), &target);
-    REQUIRE(stats.actor_loss == actor_loss);
-    REQUIRE(stats.actor_q == stepped.last_actor_q());
+    stepped.actor_optimizer().Step(stepped.actor().parameters(), stepped.actor().gradients());
+    PolyakUpdate(stepped.actor().parameters(), config.tau, stepped.actor_target().parameters());
+    stepped.actor().ZeroGradients();
+    CHECK(stats.actor_loss == actor_loss);
   }
-  CheckSameBits(updated, stepped);
-  CHECK(updated.critic(1).gradients().norm() == 0.0f);  // the optimizer cleared what it read
+  // Adam's fused step with the Polyak average is the two in turn, to the bit.
+  CHECK(updated.actor().parameters() == stepped.actor().parameters());
+  CHECK(updated.actor_target().parameters() == stepped.actor_target().parameters());
+  for (int k = 0; k < 2; ++k) {
+    CHECK(updated.critic(k).parameters() == stepped.critic(k).parameters());
+    CHECK(updated.critic_target(k).parameters() == stepped.critic_target(k).parameters());
+  }
 }
 
 TEST_CASE("TD3 update does not allocate after its first call (paper sizes)", "[agents][td3]") {

@@ -88,8 +88,11 @@ class Td3 {
     return actor_.Forward(observations);
   }
 
-  // One TD3 step on `batch`, in the order of the TD3 paper's Algorithm 1; `phases`, if given,
-  // hears where each phase ends.
+  // One TD3 step on `batch`, Algorithm 1 of the TD3 paper in its order (td3.cc): what an
+  // update computes, written to be read.
+  Td3UpdateStats ReferenceUpdate(const TransitionBatch<S>& batch);
+  // The same step, bit for bit, scheduled on the two lanes (td3_schedule.cc): what training
+  // runs. `phases`, if given, hears where each phase ends.
   Td3UpdateStats Update(const TransitionBatch<S>& batch, UpdatePhases* phases = nullptr);
   // |δ| of the last Update's batch, mean over the twin critics: the new priorities.
   const Vector& td_errors() const { return td_errors_; }
