@@ -2,6 +2,7 @@
 
 #include <boost/crc.hpp>
 #include <catch2/catch.hpp>
+#include <cstring>
 #include <limits>
 
 #include "serl/agents/action_noise.h"
@@ -156,6 +157,25 @@ TEST_CASE("A checkpoint with a valid CRC but a NaN Adam moment is rejected, the 
     CHECK(target.td3.actor().parameters() == fresh.td3.actor().parameters());
     CHECK(target.td3.actor_optimizer().steps() == 0);
   }
+}
+
+TEST_CASE("A noise section with a NaN in its episode state is rejected, the noise untouched",
+          "[agents][checkpoint]") {
+  EpisodicNoise saved(3, NoiseConfig{}), target(3, NoiseConfig{});
+  Rng rng(4);
+  saved.StartEpisode(rng);
+  Sections sections;
+  SaveSection(saved, &sections);
+  // The section's last 8 bytes are the last value of ρ.
+  std::string& bytes = sections.at(ActionNoise::kSection);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::memcpy(bytes.data() + bytes.size() - sizeof nan, &nan, sizeof nan);
+  const Eigen::VectorXd before = target.rho();
+  CHECK_THAT(
+      ErrorOf([&] { RestoreSection(sections, "n.ckpt", &target); }),
+      Catch::Contains("n.ckpt: section 'noise'") && Catch::Contains("non-finite episode state"));
+  CHECK(target.rho() == before);
+  CHECK(target.episodes() == 0);
 }
 
 TEST_CASE("A policy file whose layer sizes its bytes cannot hold is rejected before allocating",
