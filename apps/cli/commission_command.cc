@@ -35,6 +35,7 @@ namespace fs = std::filesystem;
 constexpr char kUsage[] =
     "usage: serl commission --log LOG.csv [--log LOG.csv ...] --robot START.yaml --out DIR\n"
     "                       [--resume] [--preset NAME] [--seed N] [--episodes N]\n"
+    "                       [--most-episodes N]\n"
     "                       [--goals FILE] [--tune-goals FILE] [--threads N]\n"
     "                       [--steer-deadband RAD]\n"
     "                       [--columns serl=theirs[*factor],...]\n"
@@ -44,8 +45,10 @@ constexpr char kUsage[] =
     "               logs do not bear out stops here) -> DIR/robot.yaml and its report\n"
     "  2 tune       the analytic controller on the calibrated robot (ODE) -> DIR/analytic.yaml\n"
     "  3 train      the preset in the calibrated kinematic model only, the robot randomized\n"
-    "               within the calibration's sigma and with the logs' sensor noise\n"
-    "               (DIR/train.yaml) -> DIR/train/, DIR/controller.policy\n"
+    "               within the calibration's sigma and with the logs' sensor noise, CAPS x5\n"
+    "               (DIR/train.yaml), on to --most-episodes while no model reaches 99% in\n"
+    "               the model -> DIR/train/, DIR/controller.policy (of the most successful\n"
+    "               models, the one with the fewest steering reversals)\n"
     "  4 compare    both on the ODE robot of DIR/robot.yaml, four scenarios -> DIR/compare/\n"
     "  5 report     DIR/report.md with its figures\n"
     "--resume continues a commission that was stopped, skipping the stages it finished.";
@@ -61,6 +64,11 @@ constexpr double kLeastOffsetSpread = 0.005, kMostOffsetSpread = 0.1;
 // ours_deploy in the kinematic model has its first 100% model of test200 at about episode 80
 // (docs/commissioning.md); its 400 would take most of the three minutes a commission may.
 constexpr int kDefaultEpisodes = 80;
+// A run whose best model reaches less than this on the goal set in the model trains on, half
+// its first episodes at a time, up to --most-episodes: CAPS slows learning, and on one robot
+// of four an 80-episode run never passed its first level (87% in the model, 82% on ODE).
+constexpr double kModelSuccessTarget = 0.99;
+constexpr int kDefaultMostEpisodes = 160;
 // The kinematic model's wheels follow every steering command at once, so a policy that
 // chatters loses nothing there and learns to (its reversals grew from 45 to 170 per episode
 // over 240 episodes, docs/commissioning.md); CAPS' smoothness terms weigh this much more than
@@ -139,6 +147,32 @@ std::string TrainingConfigText(const std::string& preset, const TrainConfig& bas
   return text;
 }
 
+// The episodes a training run has logged whole (a row cut by a kill is not one).
+int EpisodesLogged(const fs::path& run) {
+  if (!fs::exists(run / "episodes.csv")) return 0;
+  const std::string text = ReadFile((run / "episodes.csv").string());
+  const auto lines = std::count(text.begin(), text.end(), '\n');
+  return lines > 0 ? static_cast<int>(lines - 1) : 0;  // the header
+}
+
+// The episodes of the run its models were last tested after (summary.json; 0: not yet).
+int TestedEpisodes(const fs::path& run) {
+  if (!fs::exists(run / "summary.json")) return 0;
+  const std::string text = ReadFile((run / "summary.json").string());
+  constexpr std::string_view kKey = "\"episodes\": ";
+  const std::size_t at = text.find(kKey);
+  return at == std::string::npos ? 0 : std::atoi(text.c_str() + at + kKey.size());
+}
+
+// The best test success of the run's models in the model (DIR/train/tests.csv).
+double BestModelSuccess(const fs::path& train_dir) {
+  const CsvTable tests = CsvTable::Read((train_dir / "tests.csv").string());
+  double best = 0.0;
+  for (std::size_t m = 0; m < tests.rows(); ++m)
+    best = std::max(best, tests.Number(m, "success_rate"));
+  return best;
+}
+
 // The controller a commission ships, of the run's tested models (DIR/train/tests.csv: test200
 // in the model): the most successful, and of those the one with the fewest steering reversals
 // (the trainer's best.model is the first of them, however it steers).
@@ -160,12 +194,13 @@ std::string SmoothestOfTheBest(const fs::path& train_dir) {
 // same one.
 std::string InputsText(const std::vector<std::string>& logs, const std::string& robot,
                        const std::string& preset, std::uint64_t seed, int episodes,
-                       const std::string& goals, const std::string& tune_goals,
+                       int most_episodes, const std::string& goals, const std::string& tune_goals,
                        const std::string& columns, double steer_deadband_rad) {
   std::string text = "# serl commission's inputs; --resume requires the same.\nlogs:\n";
   for (const std::string& log : logs) text += "  - " + fs::absolute(log).string() + "\n";
   text += "robot: " + fs::absolute(robot).string() + "\npreset: " + preset +
           "\nseed: " + std::to_string(seed) + "\nepisodes: " + std::to_string(episodes) +
+          "\nmost_episodes: " + std::to_string(most_episodes) +
           "\ngoals: " + fs::absolute(goals).string() +
           "\ntune_goals: " + fs::absolute(tune_goals).string() + "\ncolumns: \"" + columns +
           "\"\nsteer_deadband_rad: " + std::to_string(steer_deadband_rad) + "\n";
@@ -180,6 +215,7 @@ int RunCommission(const CommandArgs& args) {
     std::string robot_path, out, preset, goals_path, tune_goals_path, columns_text;
     std::uint64_t seed = 1;
     int episodes = 0;
+    int most_episodes = 0;
     int threads = 0;
     double steer_deadband_rad = 0.0;
     bool resume = false;
@@ -193,6 +229,9 @@ int RunCommission(const CommandArgs& args) {
         "seed", po::value(&seed)->default_value(1), "training seed")(
         "episodes", po::value(&episodes)->default_value(kDefaultEpisodes),
         "training episodes (0: the preset's)")(
+        "most-episodes", po::value(&most_episodes)->default_value(kDefaultMostEpisodes),
+        "while no model reaches 99% of the goals in the model, training goes on, half its "
+        "episodes at a time, up to this many")(
         "goals", po::value(&goals_path)->default_value(DataPath("goals/test200.csv")),
         "goals of the comparison (stage 4)")(
         "tune-goals", po::value(&tune_goals_path)->default_value(DataPath("goals/tune20.csv")),
@@ -206,6 +245,7 @@ int RunCommission(const CommandArgs& args) {
     po::variables_map values;
     if (!ParseCommandLine(args, options, kUsage, &values)) return 0;
     RequireOptionInRange("episodes", episodes, 0, 1e8);
+    RequireOptionInRange("most-episodes", most_episodes, 0, 1e8);
     RequireOptionInRange("threads", threads, 0, 1024);
     RequireOptionInRange("steer-deadband", steer_deadband_rad, 0.0, kMaxSteerDeadband_rad);
 
@@ -232,8 +272,9 @@ int RunCommission(const CommandArgs& args) {
     LoadGoalFile(goals_path);
     // A preset that does not exist is said now, not after calibration.
     const TrainConfig preset_config = LoadPreset(preset);
-    const std::string inputs = InputsText(log_paths, robot_path, preset, seed, episodes, goals_path,
-                                          tune_goals_path, columns_text, steer_deadband_rad);
+    const std::string inputs =
+        InputsText(log_paths, robot_path, preset, seed, episodes, most_episodes, goals_path,
+                   tune_goals_path, columns_text, steer_deadband_rad);
 
     fs::create_directories(out);
     const DirectoryLock lock(out);
@@ -293,12 +334,27 @@ int RunCommission(const CommandArgs& args) {
                      LoadGainsFile(DataPath("controllers/analytic.yaml")), 60, gains_out});
     });
     run_stage(2, fs::exists(policy_out), [&] {
-      if (!fs::exists(fs::path(train_dir) / "best.model")) {
-        const bool started = fs::exists(fs::path(train_dir) / "config.yaml");
-        TrainConfig config =
-            started ? LoadRunConfig(train_dir) : LoadPresetWithConfig(preset, false, train_config);
-        if (threads > 0) config.training.threads = threads;
+      const fs::path run(train_dir);
+      const bool started = fs::exists(run / "config.yaml");
+      TrainConfig config =
+          started ? LoadRunConfig(train_dir) : LoadPresetWithConfig(preset, false, train_config);
+      if (threads > 0) config.training.threads = threads;
+      const int extra = std::max(1, config.episodes / 2);
+      // A commission stopped inside an extension resumes that extension; a phase is done once
+      // its models are tested (summary.json).
+      const int logged = started ? EpisodesLogged(run) : 0;
+      while (logged > config.episodes) config.episodes += extra;
+      if (TestedEpisodes(run) != config.episodes)
         Train(config, calibrated, {train_dir, started, "serl commission (stage 3)"}, std::cout);
+      while (BestModelSuccess(train_dir) < kModelSuccessTarget &&
+             config.episodes + extra <= most_episodes) {
+        config.episodes += extra;
+        std::printf(
+            "[commission 3/%d train] no model reached %.0f%% in the model: on to %d "
+            "episodes\n",
+            kStageCount, 100 * kModelSuccessTarget, config.episodes);
+        std::fflush(stdout);
+        Train(config, calibrated, {train_dir, true, "serl commission (stage 3)"}, std::cout);
       }
       WriteFileAtomically(policy_out, ReadFile(SmoothestOfTheBest(train_dir)));
     });
