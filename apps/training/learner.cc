@@ -36,6 +36,14 @@ void Learner::Restore(const Sections& sections, const std::string& name) {
   RestoreRng(sections, name, "explore", &explore_);
 }
 
+void Learner::ContinueNoiseFrom(const Sections& checkpoint, const std::string& source) {
+  const auto section = checkpoint.find(ActionNoise::kSection);
+  if (section == checkpoint.end()) return;
+  ByteReader kind(section->second, source + ": section 'noise'");
+  if (kind.GetString("noise kind") != ToString(noise_->config().kind)) return;
+  RestoreSection(checkpoint, source, noise_.get());
+}
+
 void Learner::StartFrom(const InitialAgent& initial) {
   throw ConfigError("--init-from " + initial.source +
                     ": only TD3 runs can start from a trained agent");

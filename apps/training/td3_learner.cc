@@ -95,6 +95,7 @@ class Td3Learner final : public Learner {
     if (initial.checkpoint != nullptr) {
       // Actor, critics, their targets and Adam's moments, every shape checked first.
       RestoreSection(*initial.checkpoint, initial.source, &td3_);
+      ContinueNoiseFrom(*initial.checkpoint, initial.source);
       return;
     }
     const Mlp<float>& actor = *initial.actor;

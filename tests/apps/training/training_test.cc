@@ -424,6 +424,13 @@ TEST_CASE("A run started with --init-from takes a policy file's actor or a run's
     return UnpackSections(ReadFile(name), "CKPT", name).at("td3");
   };
   CHECK(td3(dir / "c") == td3(dir / "a"));
+  // ... and explores as the source last did: its noise goes on decaying from the source's.
+  const CsvTable run_a = CsvTable::Read((dir / "a/episodes.csv").string());
+  const CsvTable continued = CsvTable::Read((dir / "c/episodes.csv").string());
+  const double last = run_a.Number(run_a.rows() - 1, "noise_scale");
+  const double decay = run_a.Number(1, "noise_scale") / run_a.Number(0, "noise_scale");
+  CHECK(continued.Number(0, "noise_scale") < last);
+  CHECK(continued.Number(0, "noise_scale") == Approx(last * decay));
   // An actor of another shape, another algorithm, a resumed run: refused, nothing written.
   fs::create_directories(dir / "wider");
   const fs::path wider = SmallConfig(dir / "wider", "kinematic", 1, "td3:\n  actor_hidden: [32]\n");

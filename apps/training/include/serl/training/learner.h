@@ -59,8 +59,9 @@ class Learner {
 
   void Save(Sections* sections);
   void Restore(const Sections& sections, const std::string& name);
-  // Takes the networks (and, from a checkpoint, the optimizer state) of `initial`, before the
-  // first episode; the replay buffer and the exploration stay this run's. A ConfigError naming
+  // Takes the networks (and, from a checkpoint, the optimizer state and the exploration noise's
+  // schedule) of `initial`, before the first episode; the replay buffer and the exploration
+  // stream stay this run's. A ConfigError naming
   // the source when its networks do not fit, or for an algorithm that cannot (PPO, SSRL).
   virtual void StartFrom(const InitialAgent& initial);
   double noise_scale() const { return noise_->scale(); }
@@ -80,6 +81,10 @@ class Learner {
   void Lap(TimeSplit::Part part) {
     if (time_split_) time_split_->Lap(part);
   }
+  // A run started from a checkpoint explores as the source last did, when its noise is of the
+  // same kind: a trained actor under a first episode's full noise drives off, and the critics
+  // then learn from that.
+  void ContinueNoiseFrom(const Sections& checkpoint, const std::string& source);
 
   std::unique_ptr<ActionNoise> noise_;
   Rng explore_;
