@@ -39,8 +39,8 @@ TEST_CASE(
       WriteTestFile(dir, "goals.csv", "x,y,theta\n1.0,0.5,0.5\n-0.5,1.0,-1.0\n");
   const std::string out = (dir / "robot1").string();
   const CommandArgs args = {"--log",           log,   "--robot",          kDefaultRobot,
-                            "--out",           out,   "--episodes",       "4",
-                            "--most-episodes", "6",   "--goals",          goals,
+                            "--out",           out,   "--episodes",       "2",
+                            "--most-episodes", "3",   "--goals",          goals,
                             "--tune-goals",    goals, "--steer-deadband", "0.05"};
   REQUIRE(RunCommission(args) == 0);
   // The calibrated file has the wheel the log showed.
@@ -59,10 +59,10 @@ TEST_CASE(
   const std::size_t spread = training.find("radius_scale: ");
   REQUIRE(spread != std::string::npos);
   CHECK(std::stod(training.substr(spread + 14)) >= 0.03);  // ours_deploy's own
-  // No model of 4 episodes reaches 99% in the model: training went on, 2 episodes at a time,
+  // No model of 2 episodes reaches 99% in the model: training went on, 1 episode at a time,
   // to --most-episodes.
   const std::size_t trained = CsvTable::Read(out + "/train/episodes.csv").rows();
-  CHECK(trained == 6);
+  CHECK(trained == 3);
   // CAPS five times ours_deploy's weights of 1: the model prices no chatter.
   CHECK_THAT(training, Catch::Contains("caps_temporal_weight: 5.0000") &&
                            Catch::Contains("caps_spatial_weight: 5.0000"));
@@ -103,12 +103,12 @@ TEST_CASE(
   CHECK(fs::exists(out + "/compare/table.csv"));
   CHECK(fs::exists(out + "/report.md"));
   // Stopped in the extension's test protocol (its summary not yet written): the run is
-  // tested again at its 6 episodes, and ships the same controller.
+  // tested again at its 3 episodes, and ships the same controller.
   for (const char* gone : {"/controller.policy", "/train/summary.json", "/report.md"})
     fs::remove(out + gone);
   fs::remove_all(out + "/compare");
   REQUIRE(RunCommission(resumed) == 0);
-  CHECK(CsvTable::Read(out + "/train/episodes.csv").rows() == 6);
+  CHECK(CsvTable::Read(out + "/train/episodes.csv").rows() == 3);
   CHECK(ReadFile(out + "/controller.policy") == policy);
   // Without --resume the directory is refused; with other inputs, --resume is.
   CHECK(RunCommission(args) == 1);

@@ -472,8 +472,9 @@ TEST_CASE("A timed run charges its wall time to the parts of the training loop",
 TEST_CASE("A run killed at any moment resumes to the same results", "[apps][training][slow]") {
   const fs::path dir = Scratch("resume");
   // Level 0's goals inside the tolerance: the Difficulty Manager evaluates and moves on, so
-  // that one moment below falls between an evaluation and its row.
-  const fs::path config = SmallConfig(dir);
+  // that one moment below falls between an evaluation and its row. 8 episodes: checkpoints
+  // at 0, 3, 6 and 8, a model at 5.
+  const fs::path config = SmallConfig(dir, "kinematic", 8);
   std::string text = ReadFile(config.string());
   text.replace(text.find("eta: 0.6"), 8,
                "eta: 0.6\n  initial_distance_m: 0.03\n  initial_angle_rad: 0.03");
