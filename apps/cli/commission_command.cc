@@ -70,9 +70,10 @@ constexpr int kDefaultEpisodes = 80;
 constexpr double kModelSuccessTarget = 0.99;
 constexpr int kDefaultMostEpisodes = 160;
 // The kinematic model's wheels follow every steering command at once, so a policy that
-// chatters loses nothing there and learns to (its reversals grew from 45 to 170 per episode
-// over 240 episodes, docs/commissioning.md); CAPS' smoothness terms weigh this much more than
-// in the preset. 5 halved the reversals on ODE at the same success; 10 was slower and rougher.
+// chatters loses nothing there and learns to (its reversals per episode grew from 45 at
+// episode 53 to 174 at 237, docs/commissioning.md); CAPS' smoothness terms weigh this much more
+// than in the preset. 5 halved the reversals on ODE at the same success; 10 was slower and
+// rougher.
 constexpr double kModelSmoothnessScale = 5.0;
 
 struct Stage {
