@@ -1,9 +1,10 @@
 // The analytic controller (eq. A1) closed-loop on the test protocol, its gain tuning, and
 // residual RL's wrapper.
+#include "serl/evaluation/analytic_policy.h"
+
 #include <catch2/catch.hpp>
 #include <cstdio>
 
-#include "serl/evaluation/analytic_policy.h"
 #include "serl/evaluation/environment_factory.h"
 #include "serl/evaluation/gain_tuning.h"
 #include "serl/evaluation/test_protocol.h"
