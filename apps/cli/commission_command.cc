@@ -8,10 +8,14 @@
 #include <filesystem>
 #include <iostream>
 
+#include "serl/agents/checkpoint.h"
 #include "serl/cli/cli_options.h"
 #include "serl/cli/command_steps.h"
 #include "serl/cli/commission_report.h"
 #include "serl/control/env_config.h"
+#include "serl/evaluation/analytic_policy.h"
+#include "serl/evaluation/environment_factory.h"
+#include "serl/evaluation/test_protocol.h"
 #include "serl/figures/run_figures.h"
 #include "serl/io/atomic_file.h"
 #include "serl/io/csv_table.h"
@@ -20,6 +24,7 @@
 #include "serl/io/gains_file.h"
 #include "serl/io/goal_file.h"
 #include "serl/io/motion_log_file.h"
+#include "serl/io/policy_provenance.h"
 #include "serl/io/robot_file.h"
 #include "serl/io/run_files.h"
 #include "serl/io/train_config.h"
@@ -48,7 +53,8 @@ constexpr char kUsage[] =
     "               within the calibration's sigma and with the logs' sensor noise, CAPS x5\n"
     "               (DIR/train.yaml), on to --most-episodes while no model reaches 99% in\n"
     "               the model -> DIR/train/, DIR/controller.policy (of the most successful\n"
-    "               models, the one with the fewest steering reversals)\n"
+    "               models, the one with the fewest steering reversals, with the widest\n"
+    "               steering deadband up to 0.05 rad that keeps its success in the model)\n"
     "  4 compare    both on the ODE robot of DIR/robot.yaml, four scenarios -> DIR/compare/\n"
     "  5 report     DIR/report.md with its figures\n"
     "--resume continues a commission that was stopped, skipping the stages it finished.";
@@ -75,6 +81,11 @@ constexpr int kDefaultMostEpisodes = 160;
 // than in the preset. 5 halved the reversals on ODE at the same success; 10 was slower and
 // rougher.
 constexpr double kModelSmoothnessScale = 5.0;
+// Steering deadbands tried on the shipped model after training, widest first: the widest whose
+// success on the goal set in the model is not below the model's own ships with it. Added after
+// training it cost the default robot nothing on ODE and took its reversals from 21-29 to 15-17
+// per episode at 0.05 rad (trained with it, the small robot lost success: docs/commissioning.md).
+constexpr double kDeployDeadbands_rad[] = {0.05, 0.03, 0.02};
 
 struct Stage {
   const char* name;
@@ -189,6 +200,26 @@ std::string SmoothestOfTheBest(const fs::path& train_dir) {
       best = m;
   }
   return (train_dir / tests.Text(best, "model")).string();
+}
+
+// The shipped model's environment with the widest of kDeployDeadbands_rad that keeps its success
+// on `goals` (the comparison's, --goals) in the calibrated kinematic model (its own environment if
+// none does, or if it was trained with as wide a deadband).
+TrainConfig WithDeployDeadband(const Policy& policy, const TrainConfig& trained,
+                               const RobotParams& robot, const std::vector<Pose2>& goals) {
+  const auto success = [&](const TrainConfig& config) {
+    PoseRegulationEnv env =
+        MakeEnvironment(config, robot, SimKind::kKinematic, ConfigPolicy(config, policy.actor));
+    return RunTestProtocol(env, goals, ControllerPolicy(), config.Classifier(), false).success_rate;
+  };
+  const double own = success(trained);
+  for (const double band : kDeployDeadbands_rad) {
+    if (band <= trained.env.steer_deadband_rad) break;
+    TrainConfig deployed = trained;
+    deployed.env.steer_deadband_rad = band;
+    if (success(deployed) >= own) return deployed;
+  }
+  return trained;
 }
 
 // DIR/commission.yaml: what this commission was started with, so that --resume continues the
@@ -357,7 +388,14 @@ int RunCommission(const CommandArgs& args) {
         std::fflush(stdout);
         Train(config, calibrated, {train_dir, true, "serl commission (stage 3)"}, std::cout);
       }
-      WriteFileAtomically(policy_out, ReadFile(SmoothestOfTheBest(train_dir)));
+      const std::string model = SmoothestOfTheBest(train_dir);
+      const Policy chosen = ParsePolicyFile(ReadFile(model), model);
+      const TrainConfig trained = PolicyTrainConfig(chosen, model);
+      const TrainConfig deployed =
+          WithDeployDeadband(chosen, trained, calibrated, LoadGoalFile(goals_path));
+      WriteFileAtomically(
+          policy_out, PolicyFileBytes(chosen.actor, ProvenanceAfterTraining(chosen.provenance,
+                                                                            trained, deployed)));
     });
     run_stage(3, fs::exists(fs::path(compare_dir) / "table.csv"), [&] {
       CommandArgs compare = {"--controller", "analytic=" + gains_out,

@@ -35,25 +35,6 @@ constexpr char kUsage[] =
     "(serl_policy.env_after_training).\n"
     "The robot file (default: the policy's) gives the controller's kinematic model.";
 
-// The provenance of a policy whose config went from `trained` to `deployed` after training: its
-// serl_policy block extended by the keys that changed, the config section the deployed one.
-std::string ProvenanceAfterTraining(const std::string& provenance, const TrainConfig& trained,
-                                    const TrainConfig& deployed) {
-  std::string changed = ChangedKeys(trained, deployed);
-  std::replace(changed.begin(), changed.end(), '"', '\'');
-  ProvenanceFacts facts = PolicyProvenanceFacts(provenance);
-  constexpr char kKey[] = "env_after_training";
-  const auto earlier = std::find_if(facts.begin(), facts.end(),
-                                    [&](const auto& fact) { return fact.first == kKey; });
-  if (!changed.empty()) {
-    if (earlier == facts.end())
-      facts.emplace_back(kKey, "\"" + changed + "\"");
-    else  // changed once more after training: both, in order
-      earlier->second.insert(earlier->second.size() - 1, "; " + changed);
-  }
-  return PolicyProvenanceText(facts, deployed);
-}
-
 }  // namespace
 
 int RunExport(const CommandArgs& args) {

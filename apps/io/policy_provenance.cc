@@ -1,5 +1,6 @@
 #include "serl/io/policy_provenance.h"
 
+#include <algorithm>
 #include <map>
 #include <sstream>
 
@@ -104,6 +105,23 @@ std::string ChangedKeys(const TrainConfig& before, const TrainConfig& after) {
   for (const auto& [key, line] : ChangedLines(before, after))
     changed += (changed.empty() ? "" : "; ") + key + line.substr(line.find(':'));
   return changed;
+}
+
+std::string ProvenanceAfterTraining(const std::string& provenance, const TrainConfig& trained,
+                                    const TrainConfig& deployed) {
+  std::string changed = ChangedKeys(trained, deployed);
+  std::replace(changed.begin(), changed.end(), '"', '\'');
+  ProvenanceFacts facts = PolicyProvenanceFacts(provenance);
+  constexpr char kKey[] = "env_after_training";
+  const auto earlier = std::find_if(facts.begin(), facts.end(),
+                                    [&](const auto& fact) { return fact.first == kKey; });
+  if (!changed.empty()) {
+    if (earlier == facts.end())
+      facts.emplace_back(kKey, "\"" + changed + "\"");
+    else  // changed once more after training: both, in order
+      earlier->second.insert(earlier->second.size() - 1, "; " + changed);
+  }
+  return PolicyProvenanceText(facts, deployed);
 }
 
 }  // namespace serl

@@ -3,10 +3,12 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 
+#include "serl/agents/checkpoint.h"
 #include "serl/cli/command.h"
 #include "serl/io/atomic_file.h"
 #include "serl/io/csv_table.h"
 #include "serl/io/robot_file.h"
+#include "serl/io/train_config.h"
 #include "support/temp_paths.h"
 
 namespace serl {
@@ -41,7 +43,7 @@ TEST_CASE(
   const CommandArgs args = {"--log",           log,   "--robot",          kDefaultRobot,
                             "--out",           out,   "--episodes",       "2",
                             "--most-episodes", "3",   "--goals",          goals,
-                            "--tune-goals",    goals, "--steer-deadband", "0.05"};
+                            "--tune-goals",    goals, "--steer-deadband", "0.01"};
   REQUIRE(RunCommission(args) == 0);
   // The calibrated file has the wheel the log showed.
   const RobotParams calibrated = LoadRobotFile(out + "/robot.yaml");
@@ -53,7 +55,7 @@ TEST_CASE(
   // Trained in the kinematic model of the calibrated file, randomized at least as the preset.
   const std::string training = ReadFile(out + "/train.yaml");
   CHECK_THAT(training, Catch::Contains("sim: kinematic"));
-  CHECK_THAT(training, Catch::Contains("steer_deadband_rad: 0.05"));
+  CHECK_THAT(training, Catch::Contains("steer_deadband_rad: 0.0100"));
   CHECK_THAT(training,
              Catch::Contains("robot: \"" + fs::absolute(out + "/robot.yaml").string() + "\""));
   const std::size_t spread = training.find("radius_scale: ");
@@ -66,14 +68,25 @@ TEST_CASE(
   // CAPS five times ours_deploy's weights of 1: the model prices no chatter.
   CHECK_THAT(training, Catch::Contains("caps_temporal_weight: 5.0000") &&
                            Catch::Contains("caps_spatial_weight: 5.0000"));
-  // The shipped controller is a tested model of the run: none more successful in the model,
-  // none as successful with fewer steering reversals.
+  // The shipped controller is a tested model of the run's actor: none more successful in the
+  // model, none as successful with fewer steering reversals.
+  auto actor_of = [](const std::string& path) {
+    return ParsePolicyFile(ReadFile(path), path).actor.parameters();
+  };
+  const std::string policy_path = out + "/controller.policy";
   const CsvTable tests = CsvTable::Read(out + "/train/tests.csv");
   std::size_t shipped = tests.rows();
   for (std::size_t m = 0; m < tests.rows(); ++m)
-    if (ReadFile(out + "/train/" + tests.Text(m, "model")) == ReadFile(out + "/controller.policy"))
-      shipped = m;
+    if (actor_of(out + "/train/" + tests.Text(m, "model")) == actor_of(policy_path)) shipped = m;
   REQUIRE(shipped < tests.rows());
+  // It ships with the trained deadband or a wider one chosen in the model, said in its
+  // provenance.
+  const Policy deployed = ParsePolicyFile(ReadFile(policy_path), policy_path);
+  const double band = PolicyTrainConfig(deployed, policy_path).env.steer_deadband_rad;
+  INFO("deadband " << band);
+  CHECK((band == 0.01 || band == 0.02 || band == 0.03 || band == 0.05));
+  CHECK((band > 0.01) == (deployed.provenance.find("env.steer_deadband_rad") != std::string::npos &&
+                          deployed.provenance.find("env_after_training") != std::string::npos));
   for (std::size_t m = 0; m < tests.rows(); ++m) {
     CHECK(tests.Number(m, "success_rate") <= tests.Number(shipped, "success_rate"));
     if (tests.Number(m, "success_rate") == tests.Number(shipped, "success_rate"))

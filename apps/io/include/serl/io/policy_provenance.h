@@ -28,6 +28,12 @@ ProvenanceFacts PolicyProvenanceFacts(const std::string& provenance);
 // (env.stop_tolerance_scale stops sooner). Throws ConfigError naming the file and key.
 void ApplyEnvAfterTraining(const std::string& file, TrainConfig* config);
 
+// The provenance of a policy whose config went from `trained` to `deployed` after training: its
+// serl_policy block extended by the keys that changed (env_after_training), the config section
+// the deployed one.
+std::string ProvenanceAfterTraining(const std::string& provenance, const TrainConfig& trained,
+                                    const TrainConfig& deployed);
+
 // The keys whose values differ between two configs, "env.steer_deadband_rad: 0.2" (the new
 // value), joined by "; " in the order of TrainConfigText.
 std::string ChangedKeys(const TrainConfig& before, const TrainConfig& after);
