@@ -176,19 +176,14 @@ int TestedEpisodes(const fs::path& run) {
   return at == std::string::npos ? 0 : std::atoi(text.c_str() + at + kKey.size());
 }
 
-// The best test success of the run's models in the model (DIR/train/tests.csv).
-double BestModelSuccess(const fs::path& train_dir) {
-  const CsvTable tests = CsvTable::Read((train_dir / "tests.csv").string());
-  double best = 0.0;
-  for (std::size_t m = 0; m < tests.rows(); ++m)
-    best = std::max(best, tests.Number(m, "success_rate"));
-  return best;
-}
-
-// The controller a commission ships, of the run's tested models (DIR/train/tests.csv: test200
-// in the model): the most successful, and of those the one with the fewest steering reversals
-// (the trainer's best.model is the first of them, however it steers).
-std::string SmoothestOfTheBest(const fs::path& train_dir) {
+// Of the run's tested models (DIR/train/tests.csv: test200 in the model), the most successful,
+// and of those the one with the fewest steering reversals (the trainer's best.model is the first
+// of them, however it steers): the model a commission ships.
+struct ShippedModel {
+  std::string path;
+  double success{0.0};  // on the goal set in the model
+};
+ShippedModel SmoothestOfTheBest(const fs::path& train_dir) {
   const CsvTable tests = CsvTable::Read((train_dir / "tests.csv").string());
   std::size_t best = 0;
   for (std::size_t m = 1; m < tests.rows(); ++m) {
@@ -199,7 +194,7 @@ std::string SmoothestOfTheBest(const fs::path& train_dir) {
          tests.Number(m, "steering_reversals") < tests.Number(best, "steering_reversals")))
       best = m;
   }
-  return (train_dir / tests.Text(best, "model")).string();
+  return {(train_dir / tests.Text(best, "model")).string(), tests.Number(best, "success_rate")};
 }
 
 // The shipped model's environment with the widest of kDeployDeadbands_rad that keeps its success
@@ -301,7 +296,7 @@ int RunCommission(const CommandArgs& args) {
       }
     }
     const std::vector<Pose2> tune_goals = LoadGoalFile(tune_goals_path);
-    LoadGoalFile(goals_path);
+    const std::vector<Pose2> goals = LoadGoalFile(goals_path);
     // A preset that does not exist is said now, not after calibration.
     const TrainConfig preset_config = LoadPreset(preset);
     const std::string inputs =
@@ -378,7 +373,7 @@ int RunCommission(const CommandArgs& args) {
       while (logged > config.episodes) config.episodes += extra;
       if (TestedEpisodes(run) != config.episodes)
         Train(config, calibrated, {train_dir, started, "serl commission (stage 3)"}, std::cout);
-      while (BestModelSuccess(train_dir) < kModelSuccessTarget &&
+      while (SmoothestOfTheBest(train_dir).success < kModelSuccessTarget &&
              config.episodes + extra <= most_episodes) {
         config.episodes += extra;
         std::printf(
@@ -388,11 +383,10 @@ int RunCommission(const CommandArgs& args) {
         std::fflush(stdout);
         Train(config, calibrated, {train_dir, true, "serl commission (stage 3)"}, std::cout);
       }
-      const std::string model = SmoothestOfTheBest(train_dir);
+      const std::string model = SmoothestOfTheBest(train_dir).path;
       const Policy chosen = ParsePolicyFile(ReadFile(model), model);
       const TrainConfig trained = PolicyTrainConfig(chosen, model);
-      const TrainConfig deployed =
-          WithDeployDeadband(chosen, trained, calibrated, LoadGoalFile(goals_path));
+      const TrainConfig deployed = WithDeployDeadband(chosen, trained, calibrated, goals);
       WriteFileAtomically(
           policy_out, PolicyFileBytes(chosen.actor, ProvenanceAfterTraining(chosen.provenance,
                                                                             trained, deployed)));
@@ -416,7 +410,7 @@ int RunCommission(const CommandArgs& args) {
       summary.calibration_report = ReadFile((dir / "robot.report.txt").string());
       summary.analytic_gains = ReadFile(gains_out);
       summary.training_config = ReadFile(train_config);
-      summary.controller_model = fs::relative(SmoothestOfTheBest(train_dir), dir).string();
+      summary.controller_model = fs::relative(SmoothestOfTheBest(train_dir).path, dir).string();
       summary.comparison_table = ReadFile((fs::path(compare_dir) / "table.txt").string());
       summary.comparison_csv = ReadFile((fs::path(compare_dir) / "table.csv").string());
       for (int k = 0; k + 1 < kStageCount; ++k) {  // the report's own time is not yet known

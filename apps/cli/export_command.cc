@@ -1,6 +1,5 @@
 // serl export: a policy file as an ONNX model, a dependency-free C++ header, or a policy file
 // whose environment was changed after training.
-#include <algorithm>
 #include <cstdio>
 
 #include "serl/cli/cli_options.h"
