@@ -263,6 +263,12 @@ void Mlp<S>::AccumulateLayerGradients(int l, LaneRange columns, bool with_bias) 
   }
 }
 
+Mlp<double> Widened(const Mlp<float>& network) {
+  Mlp<double> wide(network.sizes(), network.output_activation(), network.hidden_norm());
+  wide.parameters() = network.parameters().cast<double>();
+  return wide;
+}
+
 std::vector<int> LayerSizes(int inputs, const std::vector<int>& hidden, int outputs) {
   std::vector<int> sizes{inputs};
   sizes.insert(sizes.end(), hidden.begin(), hidden.end());

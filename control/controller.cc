@@ -37,7 +37,7 @@ Controller::Controller(const RobotParams& robot, const ControllerConfig& config,
                        ControlPolicy policy)
     : kinematics_(robot),
       config_(config),
-      actor_(std::move(policy.actor)),
+      actor_(policy.actor ? std::optional<Mlp<double>>(Widened(*policy.actor)) : std::nullopt),
       residual_(policy.residual && policy.analytic.has_value()),
       residual_scale_(policy.residual_scale),
       timeout_s_(kTimeoutPeriods * config.control_dt_s),
@@ -46,7 +46,6 @@ Controller::Controller(const RobotParams& robot, const ControllerConfig& config,
   stages_ = MakeStages({config_, robot, residual_ ? &*analytic_ : nullptr, residual_scale_});
   if (config_.pose_estimate == PoseEstimate::kFiltered)
     pose_filter_.emplace(kinematics_, config_.pose_filter_gain);
-  if (actor_) actor_input_.resize(actor_->inputs());
 }
 
 bool Controller::Configure(std::string* error) {
@@ -108,9 +107,8 @@ void Controller::Sense(const Measurement& m) {
 
 void Controller::Act(Action* action) const {
   if (actor_) {
-    actor_input_ = observation_.cast<float>();
-    const auto out = actor_->Forward(actor_input_);
-    for (int j = 0; j < kActionSize; ++j) (*action)[j] = static_cast<double>(out(j, 0));
+    const auto out = actor_->Forward(observation_);
+    for (int j = 0; j < kActionSize; ++j) (*action)[j] = out(j, 0);
     return;
   }
   if (!analytic_ || residual_) {  // no policy of its own: the learner acts (training)
@@ -150,7 +148,7 @@ const WheelCommands& Controller::Halt(StopReason reason) {
 
 bool Controller::FiniteAction(const Action& action) {
   for (const double a : action)
-    if (!std::isfinite(static_cast<float>(a))) return false;
+    if (!std::isfinite(a)) return false;
   return true;
 }
 
@@ -171,10 +169,8 @@ bool Controller::Update(const Measurement& m, WheelCommands* commands) noexcept 
   if (InStopSet()) return Stop(StopReason::kGoalReached, commands);
   Action action;
   Act(&action);
-  bool finite = FiniteAction(action);
-  for (Eigen::Index k = 0; k < observation_.size(); ++k)
-    finite = finite && std::isfinite(static_cast<float>(observation_[k]));
-  if (!finite) return Stop(StopReason::kPolicyFault, commands);
+  if (!FiniteAction(action) || !observation_.allFinite())
+    return Stop(StopReason::kPolicyFault, commands);
   *commands = Command(action);
   stop_reason_ = StopReason::kNone;
   return true;

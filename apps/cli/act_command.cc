@@ -10,6 +10,7 @@
 #include "serl/io/data_paths.h"
 #include "serl/io/policy_export.h"
 #include "serl/io/robot_file.h"
+#include "serl/io/train_config.h"
 
 namespace serl {
 namespace {
@@ -52,14 +53,18 @@ int RunAct(const CommandArgs& args) {
                         CsvRow(p.observation_names) + "' (serl act --policy " + policy_path +
                         " --print-header)");
     }
-    Eigen::MatrixXf batch(p.actor.inputs(), static_cast<Eigen::Index>(table.rows()));
+    // The controller clips every observation to ±clip: the actor never saw a value beyond.
+    const double clip = PolicyTrainConfig(policy, policy_path).env.observation_clip;
+    const std::string why = "env.observation_clip of the policy's config";
+    Eigen::MatrixXd batch(p.actor.inputs(), static_cast<Eigen::Index>(table.rows()));
     for (std::size_t r = 0; r < table.rows(); ++r)
       for (int j = 0; j < p.actor.inputs(); ++j)
-        batch(j, static_cast<Eigen::Index>(r)) = table.FiniteFloat(r, p.observation_names[j]);
-    Mlp<float> actor = p.actor;
+        batch(j, static_cast<Eigen::Index>(r)) =
+            table.NumberWithin(r, p.observation_names[j], clip, why);
+    Mlp<double> actor = Widened(p.actor);  // as the controller evaluates it
     const auto actions = actor.Forward(batch);
     std::ostringstream text;
-    text << std::setprecision(9) << CsvRow(p.action_names) << "\n";
+    text << std::setprecision(17) << CsvRow(p.action_names) << "\n";
     for (Eigen::Index r = 0; r < actions.cols(); ++r)
       for (int j = 0; j < actor.outputs(); ++j)
         text << actions(j, r) << (j + 1 < actor.outputs() ? "," : "\n");

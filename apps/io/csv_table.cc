@@ -81,12 +81,14 @@ double CsvTable::FiniteNumber(std::size_t row, const std::string& column) const 
                     ": expected a finite number, got '" + Text(row, column) + "'");
 }
 
-float CsvTable::FiniteFloat(std::size_t row, const std::string& column) const {
-  const auto value = static_cast<float>(FiniteNumber(row, column));
-  if (std::isfinite(value)) return value;
-  throw ConfigError(path_ + ":" + std::to_string(Line(row)) + ": " + column +
-                    ": expected a number within float32's range (±3.4e38), got '" +
-                    Text(row, column) + "'");
+double CsvTable::NumberWithin(std::size_t row, const std::string& column, double bound,
+                              const std::string& why) const {
+  const double value = FiniteNumber(row, column);
+  if (std::abs(value) <= bound) return value;
+  std::ostringstream message;
+  message << path_ << ":" << Line(row) << ": " << column << ": expected a number within ±" << bound
+          << " (" << why << "), got '" << Text(row, column) << "'";
+  throw ConfigError(message.str());
 }
 
 }  // namespace serl

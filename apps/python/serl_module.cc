@@ -149,12 +149,12 @@ class Env {
   }
   const PoseRegulationEnv& env() const { return env_; }
   // The action of the policy the environment was made with (ValueError without one).
-  FloatArray PolicyAction() const {
+  DoubleArray PolicyAction() const {
     if (!policy_) throw py::value_error("policy_action: the environment was made without a policy");
     Action a;
     env_.ControllerAction(&a);
-    FloatArray out(kActionSize);
-    for (int k = 0; k < kActionSize; ++k) out.mutable_data()[k] = static_cast<float>(a[k]);
+    DoubleArray out(kActionSize);
+    std::copy(a.begin(), a.end(), out.mutable_data());
     return out;
   }
 
@@ -186,27 +186,29 @@ class Env {
 class PolicyActor {
  public:
   explicit PolicyActor(const std::string& path)
-      : policy_(FileErrorsAsConfigErrors([&] { return ParsePolicyFile(ReadFile(path), path); })) {}
+      : policy_(FileErrorsAsConfigErrors([&] { return ParsePolicyFile(ReadFile(path), path); })),
+        actor_(Widened(policy_.actor)) {}
 
-  FloatArray Act(const FloatArray& obs) {
-    const int n_in = policy_.actor.inputs(), n_out = policy_.actor.outputs();
+  // In double, as the controller evaluates the actor.
+  DoubleArray Act(const DoubleArray& obs) {
+    const int n_in = actor_.inputs(), n_out = actor_.outputs();
     const bool single = obs.ndim() == 1;
     if (!(single || obs.ndim() == 2) || obs.shape(obs.ndim() - 1) != n_in)
       throw py::value_error("observation: expected shape (" + std::to_string(n_in) + ",) or (N, " +
                             std::to_string(n_in) + ")");
     const py::ssize_t rows = single ? 1 : obs.shape(0);
-    const Eigen::Map<const Eigen::MatrixXf> x(obs.data(), n_in, rows);
+    const Eigen::Map<const Eigen::MatrixXd> x(obs.data(), n_in, rows);
     if (!x.allFinite()) throw py::value_error("observation: expected finite numbers");
-    const Eigen::MatrixXf y = policy_.actor.Forward(x);
-    FloatArray out = single ? FloatArray(n_out) : FloatArray({rows, py::ssize_t{n_out}});
-    Eigen::Map<Eigen::MatrixXf>(out.mutable_data(), n_out, rows) = y;
+    DoubleArray out = single ? DoubleArray(n_out) : DoubleArray({rows, py::ssize_t{n_out}});
+    Eigen::Map<Eigen::MatrixXd>(out.mutable_data(), n_out, rows) = actor_.Forward(x);
     return out;
   }
-  int observation_size() const { return policy_.actor.inputs(); }
+  int observation_size() const { return actor_.inputs(); }
   const std::string& provenance() const { return policy_.provenance; }
 
  private:
   Policy policy_;
+  Mlp<double> actor_;
 };
 
 class Analytic {

@@ -97,7 +97,7 @@ TEST_CASE("the controller stops the wheels, steering held, and says why") {
 
 TEST_CASE("an actor whose output is not finite is a policy fault, not a command") {
   Mlp<float> actor({14, 8, kActionSize}, OutputActivation::kLinear);
-  actor.parameters().setConstant(3e38f);  // finite weights, an infinite float sum
+  actor.parameters().setConstant(std::numeric_limits<float>::infinity());  // a corrupt actor
   ControlPolicy policy;
   policy.actor = actor;
   Controller controller(RobotParams{}, ControllerConfig{}, policy);

@@ -801,7 +801,7 @@ TEST_CASE("an action that is not finite stops the robot and ends the episode as 
   env.Reset(Pose2{1.0, 0.0, 0.0}, 0);
   env.Step(Action{0.5, 0.0, 1.0, 0.5, 0.0, 1.0, 0.5, 0.0, 1.0, 0.5, 0.0, 1.0});
   Action bad{};
-  bad[4] = 1e39;  // finite as a double, infinite as the float32 the actor computes in
+  bad[4] = std::numeric_limits<double>::infinity();
   const StepResult& step = env.Step(bad);
   CHECK(step.truncated);
   CHECK_FALSE(step.terminated);

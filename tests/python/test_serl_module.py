@@ -101,10 +101,10 @@ def test_policy_acts_on_one_observation_or_a_batch():
     env = make()
     obs, _ = env.reset(seed=5)
     one = policy.act(obs)
-    assert one.shape == (12,) and one.dtype == np.float32
+    assert one.shape == (12,) and one.dtype == np.float64
     batch = policy.act(np.stack([obs, obs, obs]))
     assert batch.shape == (3, 12)
-    assert np.allclose(batch[1], one, atol=1e-5)  # a batch runs another product kernel
+    assert np.allclose(batch[1], one, atol=1e-12)  # a batch runs another product kernel
     assert np.all(np.abs(one) <= 1.0)  # tanh output
     assert "serl_policy:" in policy.provenance
 

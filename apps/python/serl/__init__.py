@@ -140,7 +140,7 @@ class Policy:
         self._policy = _serl.Policy(str(path))
 
     def act(self, observation):
-        return self._policy.act(np.asarray(observation, dtype=np.float32))
+        return self._policy.act(np.asarray(observation, dtype=np.float64))
 
     @property
     def provenance(self):

@@ -141,10 +141,9 @@ TEST_CASE("every shipped policy's controller, installed and exported, drives as 
           CompareEpisodes(config, ConfigPolicy(config, policy.actor), scenario);
       Controller installed = LoadPolicyController(path, kData + "/robots/default.yaml");
       CheckReplaysBitForBit(installed, episodes);
-      // Relative to max(1, |command|). The header's network sums in double, Eigen's in float
-      // (FMA, its own order): the paper-sized `ours` actor (400-300, unsmoothed independent
-      // wheels) amplifies that to 3e-5 at worst (measured); the deploy policies stay within 1e-5.
-      CheckHeaderAgrees(path, episodes, dir, name == "ours" ? 1e-4 : 1e-5);
+      // Relative to max(1, |command|). Both sum the network in double, each in its own order:
+      // 6e-14 at worst measured (the issue's bound is 1e-5; float sums gave 3e-5 for `ours`).
+      CheckHeaderAgrees(path, episodes, dir, 1e-9);
     }
   }
 }

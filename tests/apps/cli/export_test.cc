@@ -37,10 +37,11 @@ Eigen::MatrixXf RandomObservations(int size, int rows, std::uint64_t seed) {
 
 std::string ObservationCsv(const std::vector<std::string>& names, const Eigen::MatrixXf& x) {
   std::ostringstream csv;
-  csv << std::setprecision(9);
+  csv << std::setprecision(17);  // each float's exact value, read back as double or float
   csv << CsvRow(names) << "\n";
   for (Eigen::Index r = 0; r < x.cols(); ++r)
-    for (Eigen::Index j = 0; j < x.rows(); ++j) csv << x(j, r) << (j + 1 < x.rows() ? "," : "\n");
+    for (Eigen::Index j = 0; j < x.rows(); ++j)
+      csv << static_cast<double>(x(j, r)) << (j + 1 < x.rows() ? "," : "\n");
   return csv.str();
 }
 
@@ -59,17 +60,18 @@ std::vector<std::vector<double>> Rows(const std::string& path, bool has_header) 
   return rows;
 }
 
-// max |Δ| between serl's actor on `x` and the first x.cols() rows of `rows`.
+// max |Δ| between serl's actor, as its controller evaluates it (widened to double), on `x` and
+// the first x.cols() rows of `rows`.
 double MaxDifference(const Mlp<float>& actor, const Eigen::MatrixXf& x,
                      const std::vector<std::vector<double>>& rows) {
-  Mlp<float> copy = actor;
-  const Eigen::MatrixXf y = copy.Forward(x);
+  Mlp<double> wide = Widened(actor);
+  const Eigen::MatrixXd y = wide.Forward(x.cast<double>());
   REQUIRE(rows.size() >= static_cast<std::size_t>(y.cols()));
   double worst = 0.0;
   for (Eigen::Index r = 0; r < y.cols(); ++r) {
     REQUIRE(rows[r].size() == static_cast<std::size_t>(y.rows()));
     for (Eigen::Index j = 0; j < y.rows(); ++j)
-      worst = std::max(worst, std::abs(rows[r][j] - static_cast<double>(y(j, r))));
+      worst = std::max(worst, std::abs(rows[r][j] - y(j, r)));
   }
   return worst;
 }
@@ -96,7 +98,7 @@ TEST_CASE("serl act writes serl's actions for every observation row", "[apps][ex
   const CsvTable actions = CsvTable::Read(out);
   CHECK(actions.header() == ActionNames());
   CHECK(actions.header().front() == "fl_speed");
-  CHECK(MaxDifference(policy.actor, x, Rows(out, true)) <= 1e-6);
+  CHECK(MaxDifference(policy.actor, x, Rows(out, true)) <= 1e-15);
 }
 
 TEST_CASE("serl act names the file, line and column of what it cannot read", "[apps][export]") {
@@ -121,19 +123,20 @@ TEST_CASE("serl act names the file, line and column of what it cannot read", "[a
     return r;
   };
   CHECK(error_of(good) == 0);
-  CHECK(error_of("e_lin,e_ang\n0,0\n") == 1);         // another header
-  CHECK(error_of(header + "0,0,0\n") == 1);           // wrong width
-  CHECK(error_of(header + row("nan") + "\n") == 1);   // NaN
-  CHECK(error_of(header + row("x") + "\n") == 1);     // not a number
-  CHECK(error_of(header + row("1e39") + "\n") == 1);  // finite, but infinite as float32
+  CHECK(error_of("e_lin,e_ang\n0,0\n") == 1);        // another header
+  CHECK(error_of(header + "0,0,0\n") == 1);          // wrong width
+  CHECK(error_of(header + row("nan") + "\n") == 1);  // NaN
+  CHECK(error_of(header + row("x") + "\n") == 1);    // not a number
+  CHECK(error_of(header + row("5.5") + "\n") == 1);  // beyond the observation clip (±5)
   // The messages themselves, through the table the command reads with.
   WriteFileAtomically((dir / "nan.csv").string(), header + row("0") + "\n" + row("nan"));
   const CsvTable t = CsvTable::Read((dir / "nan.csv").string());
   CHECK_THROWS_WITH(t.FiniteNumber(1, "e_lin"),
                     Catch::Contains("nan.csv:3: e_lin: expected a finite number, got 'nan'"));
   WriteFileAtomically((dir / "big.csv").string(), header + row("-1e39"));
-  CHECK_THROWS_WITH(CsvTable::Read((dir / "big.csv").string()).FiniteFloat(0, "e_lin"),
-                    Catch::Contains("big.csv:2: e_lin: expected a number within float32's range"));
+  CHECK_THROWS_WITH(
+      CsvTable::Read((dir / "big.csv").string()).NumberWithin(0, "e_lin", 5.0, "the clip"),
+      Catch::Contains("big.csv:2: e_lin: expected a number within ±5 (the clip), got '-1e39'"));
   CHECK(RunAct({"--policy", kShippedPolicy}) == 1);  // neither --print-header nor files
 }
 
@@ -255,7 +258,7 @@ TEST_CASE("the exported C++ header compiles with -Werror and acts and decodes as
   REQUIRE(std::system((driver + " < " + obs + " > " + out).c_str()) == 0);
   const std::vector<std::vector<double>> rows = Rows(out, false);
   REQUIRE(rows.size() == 1000);
-  CHECK(MaxDifference(policy.actor, x, rows) <= 1e-5);
+  CHECK(MaxDifference(policy.actor, x, rows) <= 1e-12);  // double sums in another order
 }
 
 #ifdef SERL_ONNXRUNTIME_NODE_MODULES

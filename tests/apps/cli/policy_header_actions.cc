@@ -9,16 +9,16 @@
 int main() {
   std::string line;
   std::getline(std::cin, line);  // header
-  float observation[serl_policy::kObservationSize];
-  float action[serl_policy::kActionSize];
+  double observation[serl_policy::kObservationSize];
+  double action[serl_policy::kActionSize];
   while (std::getline(std::cin, line)) {
     std::istringstream cells(line);
     std::string cell;
     for (int k = 0; k < serl_policy::kObservationSize && std::getline(cells, cell, ','); ++k)
-      observation[k] = std::stof(cell);
+      observation[k] = std::stod(cell);
     serl_policy::Act(observation, action);
     for (int k = 0; k < serl_policy::kActionSize; ++k)
-      std::printf("%.9g%c", action[k], k + 1 < serl_policy::kActionSize ? ',' : '\n');
+      std::printf("%.17g%c", action[k], k + 1 < serl_policy::kActionSize ? ',' : '\n');
   }
   return 0;
 }

@@ -155,6 +155,12 @@ class Mlp {
   Eigen::Index batch_{0};
 };
 
+// The same network with its float parameters widened to double, as a controller evaluates a
+// trained actor: sums in double are as close to exact as the float weights allow, so a plain
+// loop in another order (the exported C++ header's) agrees to rounding of 1e-16, where float
+// sums in two orders differ by ~1e-6 in an action.
+Mlp<double> Widened(const Mlp<float>& network);
+
 // {inputs, hidden..., outputs}: the sizes of an Mlp.
 std::vector<int> LayerSizes(int inputs, const std::vector<int>& hidden, int outputs);
 // False with *error naming `key` unless every hidden size is in [1, 65536].

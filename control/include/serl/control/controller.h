@@ -27,7 +27,7 @@ enum class StopReason {
   kNonFinite,    // a reading was NaN or infinite
   kNotNewer,     // the measurement is not newer than the last one
   kStale,        // more than the timeout since the last measurement
-  kPolicyFault,  // the observation or the policy's action was not finite (as float32)
+  kPolicyFault,  // the observation or the policy's action was not finite
 };
 std::string_view ToString(StopReason reason);
 
@@ -83,14 +83,12 @@ class Controller {
   bool InStopSet() const;
   // Commands the safe stop (spin 0, steering held) for `reason`; the commands it sets.
   const WheelCommands& Halt(StopReason reason);
-  // Whether an action is finite as the float32 the actor computes in.
   static bool FiniteAction(const Action& action);
 
   const ControllerConfig& config() const { return config_; }
   const SwerveKinematics& kinematics() const { return kinematics_; }
   const std::vector<std::unique_ptr<ActionStage>>& stages() const { return stages_; }
-  // The actor (null for the analytic law alone) and the analytic law (null for an actor alone).
-  const Mlp<float>* actor() const { return actor_ ? &*actor_ : nullptr; }
+  // The analytic law (null for an actor alone).
   const AnalyticController* analytic() const { return analytic_ ? &*analytic_ : nullptr; }
   bool residual() const { return residual_; }
   double residual_scale() const { return residual_scale_; }
@@ -116,15 +114,15 @@ class Controller {
   std::optional<AnalyticController> analytic_;  // the law alone, or a residual's base
   std::vector<std::unique_ptr<ActionStage>> stages_;
   std::optional<PoseFilter> pose_filter_;
-  // The actor's workspaces: scratch of Act, which leaves the controller's state as it was.
-  mutable std::optional<Mlp<float>> actor_;
-  mutable Eigen::VectorXf actor_input_;
+  // The actor, widened to double (Widened: what the exported header computes); its workspaces
+  // are scratch of Act, which leaves the controller's state as it was.
+  mutable std::optional<Mlp<double>> actor_;
   bool residual_;
   double residual_scale_;
 
   bool configured_{false}, active_{false};
   bool started_{false};  // the approach has had its first measurement
-  double timeout_s_;  // kTimeoutPeriods control periods: a later measurement stops the robot
+  double timeout_s_;     // kTimeoutPeriods control periods: a later measurement stops the robot
   double last_time_s_{0.0};
   StopReason stop_reason_{StopReason::kInactive};
   Pose2 goal_, start_, estimate_;

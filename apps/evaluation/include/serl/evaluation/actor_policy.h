@@ -7,16 +7,16 @@
 
 namespace serl {
 
-// A trained actor as a PolicyFn: observation (double) → float network → action in [-1, 1].
+// A trained actor as a PolicyFn: observation → network → action in [-1, 1], widened to double
+// as the controller evaluates it (Widened), so that a test of a model is of what ships.
 // Copies the network, so it runs beside (and independently of) a training agent.
 class ActorPolicy {
  public:
-  explicit ActorPolicy(const Mlp<float>& actor) : actor_(actor), input_(actor.inputs()) {}
+  explicit ActorPolicy(const Mlp<float>& actor) : actor_(Widened(actor)) {}
 
   void operator()(const PoseRegulationEnv& env, Action* action) {
-    input_ = env.Observation().cast<float>();
-    const auto out = actor_.Forward(input_);
-    for (int j = 0; j < kActionSize; ++j) (*action)[j] = static_cast<double>(out(j, 0));
+    const auto out = actor_.Forward(env.Observation());
+    for (int j = 0; j < kActionSize; ++j) (*action)[j] = out(j, 0);
   }
 
   PolicyFn AsFunction() {
@@ -24,8 +24,7 @@ class ActorPolicy {
   }
 
  private:
-  Mlp<float> actor_;
-  Eigen::VectorXf input_;
+  Mlp<double> actor_;
 };
 
 // Throws ConfigError (naming `name`) unless the actor's sizes fit the environment's

@@ -25,8 +25,9 @@ class CsvTable {
   double Number(std::size_t row, const std::string& column) const;
   // The same, refusing NaN and infinities ("expected a finite number", naming line and column).
   double FiniteNumber(std::size_t row, const std::string& column) const;
-  // The same as the float32 a network computes with: refusing values beyond its ±3.4e38 too.
-  float FiniteFloat(std::size_t row, const std::string& column) const;
+  // The same, refusing values beyond ±bound too ("expected a number within ±bound (why)").
+  double NumberWithin(std::size_t row, const std::string& column, double bound,
+                      const std::string& why) const;
   // The header's column names, in the file's order.
   const std::vector<std::string>& header() const { return header_; }
   bool HasColumn(const std::string& column) const { return columns_.contains(column); }
