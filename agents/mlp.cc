@@ -73,6 +73,11 @@ Eigen::Map<typename Mlp<S>::Vector> Mlp<S>::Bias(int layer) {
 }
 
 template <typename S>
+Eigen::Map<const typename Mlp<S>::Vector> Mlp<S>::Bias(int layer) const {
+  return Eigen::Map<const Vector>(params_.data() + bias_offset_[layer], sizes_[layer + 1]);
+}
+
+template <typename S>
 Eigen::Map<typename Mlp<S>::Vector> Mlp<S>::NormGain(int layer) {
   return Eigen::Map<Vector>(params_.data() + gain_offset_[layer], sizes_[layer + 1]);
 }
@@ -261,12 +266,6 @@ void Mlp<S>::AccumulateLayerGradients(int l, LaneRange columns, bool with_bias) 
         (delta_u.array() * normalized_[l + 1].leftCols(batch_).array()).matrix().rowwise().sum();
     Eigen::Map<Vector>(grads_.data() + shift_offset_[l], rows) += delta_u.rowwise().sum();
   }
-}
-
-Mlp<double> Widened(const Mlp<float>& network) {
-  Mlp<double> wide(network.sizes(), network.output_activation(), network.hidden_norm());
-  wide.parameters() = network.parameters().cast<double>();
-  return wide;
 }
 
 std::vector<int> LayerSizes(int inputs, const std::vector<int>& hidden, int outputs) {

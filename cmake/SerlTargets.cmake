@@ -1,6 +1,11 @@
 # Compile options for serl's own targets only (dependencies keep theirs).
 add_library(serl_build_options INTERFACE)
-target_compile_options(serl_build_options INTERFACE -Wall -Wextra)
+# No floating-point contraction (a·b + c fused into one FMA where the compiler sees fit): the
+# controller's arithmetic is then exactly what its source says, the same whether the
+# instruction set has FMA or not, and an exported C++ header, which turns contraction off too
+# (apps/io/policy_export.cc), computes the same bits (tests/apps/cli/
+# controller_differential_test.cc). Eigen's matrix products call FMA explicitly and keep it.
+target_compile_options(serl_build_options INTERFACE -Wall -Wextra -ffp-contract=off)
 # How serl configures Eigen, part of its ABI: every target that includes serl's headers must
 # see the same values, so serl::base carries them to serl's libraries and to the projects that
 # use its installed package (a program built with other values corrupts the heap).

@@ -3,7 +3,8 @@
 # environment runs in simulation and the installed package runs on a robot: only the kinematic
 # model and the agents' networks below it.
 serl_library(control
-  SOURCES env_config.cc action_codec.cc observation.cc stage_list.cc controller.cc
+  SOURCES env_config.cc action_codec.cc observation.cc stage_list.cc deployed_actor.cc
+          controller.cc
           stages/steer_average.cc stages/steer_filter.cc stages/residual_base.cc stages/decode.cc
           stages/rigid_twist.cc stages/steer_deadband.cc
   PUBLIC_DEPS serl::kinematics serl::agents)

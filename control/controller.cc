@@ -37,7 +37,7 @@ Controller::Controller(const RobotParams& robot, const ControllerConfig& config,
                        ControlPolicy policy)
     : kinematics_(robot),
       config_(config),
-      actor_(policy.actor ? std::optional<Mlp<double>>(Widened(*policy.actor)) : std::nullopt),
+      actor_(policy.actor ? std::optional<DeployedActor>(*policy.actor) : std::nullopt),
       residual_(policy.residual && policy.analytic.has_value()),
       residual_scale_(policy.residual_scale),
       timeout_s_(kTimeoutPeriods * config.control_dt_s),
@@ -107,8 +107,7 @@ void Controller::Sense(const Measurement& m) {
 
 void Controller::Act(Action* action) const {
   if (actor_) {
-    const auto out = actor_->Forward(observation_);
-    for (int j = 0; j < kActionSize; ++j) (*action)[j] = out(j, 0);
+    actor_->Act(observation_.data(), action->data());
     return;
   }
   if (!analytic_ || residual_) {  // no policy of its own: the learner acts (training)

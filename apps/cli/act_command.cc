@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "serl/cli/cli_options.h"
+#include "serl/control/deployed_actor.h"
 #include "serl/io/atomic_file.h"
 #include "serl/io/csv_table.h"
 #include "serl/io/data_paths.h"
@@ -61,8 +62,9 @@ int RunAct(const CommandArgs& args) {
       for (int j = 0; j < p.actor.inputs(); ++j)
         batch(j, static_cast<Eigen::Index>(r)) =
             table.NumberWithin(r, p.observation_names[j], clip, why);
-    Mlp<double> actor = Widened(p.actor);  // as the controller evaluates it
-    const auto actions = actor.Forward(batch);
+    const DeployedActor actor(p.actor);  // as the controller evaluates it
+    Eigen::MatrixXd actions(actor.outputs(), batch.cols());
+    for (Eigen::Index r = 0; r < batch.cols(); ++r) actor.Act(&batch(0, r), &actions(0, r));
     std::ostringstream text;
     text << std::setprecision(17) << CsvRow(p.action_names) << "\n";
     for (Eigen::Index r = 0; r < actions.cols(); ++r)

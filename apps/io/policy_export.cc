@@ -16,7 +16,7 @@ namespace serl {
 namespace {
 
 // The policy's layers as the parameter vector holds them: W_l (outputs × inputs, column-major)
-// then b_l.
+// and b_l, each where the Mlp keeps it (blocks are padded to 16 values).
 struct Layer {
   int inputs, outputs;
   const float* weights;  // column-major: W(o, i) = weights[i * outputs + o]
@@ -25,12 +25,10 @@ struct Layer {
 
 std::vector<Layer> LayersOf(const Mlp<float>& actor) {
   std::vector<Layer> layers;
-  const float* p = actor.parameters().data();
-  const std::vector<int>& sizes = actor.sizes();
-  for (std::size_t l = 0; l + 1 < sizes.size(); ++l) {
-    const Layer layer{sizes[l], sizes[l + 1], p, p + sizes[l] * sizes[l + 1]};
-    layers.push_back(layer);
-    p = layer.bias + layer.outputs;
+  for (int l = 0; l < actor.layers(); ++l) {
+    const auto W = actor.Weight(l);
+    layers.push_back(
+        {static_cast<int>(W.cols()), static_cast<int>(W.rows()), W.data(), actor.Bias(l).data()});
   }
   return layers;
 }
@@ -411,7 +409,13 @@ std::string CppHeaderText(const PolicyExport& policy) {
     << ControllerChainJson(policy) << "\n//\n// Provenance:\n";
   std::istringstream provenance(policy.provenance);
   for (std::string line; std::getline(provenance, line);) h << "//   " << CommentSafe(line) << "\n";
-  h << "#pragma once\n\n#include <cmath>\n\nnamespace serl_policy {\n\n"
+  h << "#pragma once\n\n#include <cmath>\n\n"
+    << "// No floating-point contraction in this header, as serl is built: every product and sum\n"
+    << "// is rounded as written, so the commands are serl's to the bit on any instruction set.\n"
+    << "#if defined(__clang__)\n#pragma float_control(push)\n#pragma clang fp contract(off)\n"
+    << "#elif defined(__GNUC__)\n#pragma GCC push_options\n#pragma GCC "
+       "optimize(\"fp-contract=off\")\n"
+    << "#endif\n\nnamespace serl_policy {\n\n"
     << "constexpr int kObservationSize = " << policy.actor.inputs() << ";\n"
     << "constexpr int kActionSize = " << policy.actor.outputs() << ";\n"
     << "constexpr int kNumWheels = 4;  // fl, fr, rl, rr\n\n"
@@ -472,6 +476,8 @@ std::string CppHeaderText(const PolicyExport& policy) {
     h << "  for (int k = 0; k < kActionSize; ++k) action[k] = std::tanh(action[k]);\n";
   h << "}\n\n";
   ControllerHeaderText(policy, &h);
+  h << "\n#if defined(__clang__)\n#pragma float_control(pop)\n#elif defined(__GNUC__)\n"
+    << "#pragma GCC pop_options\n#endif\n";
   return h.str();
 }
 

@@ -12,6 +12,7 @@
 
 #include "serl/agents/analytic_controller.h"
 #include "serl/agents/checkpoint.h"
+#include "serl/control/deployed_actor.h"
 #include "serl/curriculum/goal_generator.h"
 #include "serl/evaluation/actor_policy.h"
 #include "serl/evaluation/analytic_policy.h"
@@ -187,7 +188,7 @@ class PolicyActor {
  public:
   explicit PolicyActor(const std::string& path)
       : policy_(FileErrorsAsConfigErrors([&] { return ParsePolicyFile(ReadFile(path), path); })),
-        actor_(Widened(policy_.actor)) {}
+        actor_(policy_.actor) {}
 
   // In double, as the controller evaluates the actor.
   DoubleArray Act(const DoubleArray& obs) {
@@ -200,7 +201,8 @@ class PolicyActor {
     const Eigen::Map<const Eigen::MatrixXd> x(obs.data(), n_in, rows);
     if (!x.allFinite()) throw py::value_error("observation: expected finite numbers");
     DoubleArray out = single ? DoubleArray(n_out) : DoubleArray({rows, py::ssize_t{n_out}});
-    Eigen::Map<Eigen::MatrixXd>(out.mutable_data(), n_out, rows) = actor_.Forward(x);
+    for (py::ssize_t r = 0; r < rows; ++r)
+      actor_.Act(x.data() + r * n_in, out.mutable_data() + r * n_out);
     return out;
   }
   int observation_size() const { return actor_.inputs(); }
@@ -208,7 +210,7 @@ class PolicyActor {
 
  private:
   Policy policy_;
-  Mlp<double> actor_;
+  DeployedActor actor_;
 };
 
 class Analytic {

@@ -74,10 +74,11 @@ void CheckReplaysBitForBit(Controller& controller, const std::vector<Episode>& e
   }
 }
 
-// The header's commands for the episodes' measurements, through the compiled driver.
-void CheckHeaderAgrees(const std::string& policy_path, const std::vector<Episode>& episodes,
-                       const fs::path& dir, double tolerance) {
-  const std::string header = (dir / "policy.h").string(), driver = (dir / "driver").string();
+// The driver of tests/apps/cli/policy_header_controller.cc compiled against the policy's
+// exported header with `flags`; the driver's path.
+std::string CompileHeaderDriver(const std::string& policy_path, const fs::path& dir,
+                                const std::string& name, const std::string& flags) {
+  const std::string header = (dir / "policy.h").string(), driver = (dir / name).string();
   const Policy policy = ParsePolicyFile(ReadFile(policy_path), policy_path);
   const TrainConfig config = PolicyTrainConfig(policy, policy_path);
   const std::string robot_path = kData + "/robots/default.yaml";
@@ -85,9 +86,16 @@ void CheckHeaderAgrees(const std::string& policy_path, const std::vector<Episode
       header, CppHeaderText(DescribePolicy(policy, policy_path, config, LoadRobotFile(robot_path),
                                            ReadFile(robot_path))));
   const std::string compile =
-      std::string(SERL_CXX_COMPILER) + " -std=c++17 -O1 -Wall -Wextra -Werror -include " + header +
-      " " + SERL_TEST_SOURCE_DIR + "/apps/cli/policy_header_controller.cc -o " + driver;
+      std::string(SERL_CXX_COMPILER) + " -std=c++17 " + flags + " -Wall -Wextra -Werror -include " +
+      header + " " + SERL_TEST_SOURCE_DIR + "/apps/cli/policy_header_controller.cc -o " + driver;
   REQUIRE(std::system(compile.c_str()) == 0);
+  return driver;
+}
+
+// The header's commands for the episodes' measurements, through a compiled driver, are the
+// episodes' own to the bit.
+void CheckHeaderReplaysBitForBit(const std::string& driver, const std::vector<Episode>& episodes,
+                                 const fs::path& dir) {
   std::ostringstream stream;
   stream.precision(17);
   for (const Episode& e : episodes) {
@@ -105,7 +113,7 @@ void CheckHeaderAgrees(const std::string& policy_path, const std::vector<Episode
   WriteFileAtomically(in, stream.str());
   REQUIRE(std::system((driver + " < " + in + " > " + out).c_str()) == 0);
   std::ifstream rows(out);
-  double worst = 0.0;
+  int differing = 0;
   for (const Episode& e : episodes) {
     for (const Step& s : e.steps) {
       std::string line;
@@ -117,13 +125,12 @@ void CheckHeaderAgrees(const std::string& policy_path, const std::vector<Episode
       for (const WheelCommand& c : s.commands) {
         for (const double expected : {c.steer_rad, c.spin_rate_radps}) {
           std::getline(cells, cell, ',');
-          worst = std::max(
-              worst, std::abs(std::stod(cell) - expected) / std::max(1.0, std::abs(expected)));
+          differing += std::stod(cell) != expected;  // %.17g: a double's exact value
         }
       }
     }
   }
-  CHECK(worst <= tolerance);
+  CHECK(differing == 0);
 }
 
 }  // namespace
@@ -134,6 +141,11 @@ TEST_CASE("every shipped policy's controller, installed and exported, drives as 
     const std::string path = kData + "/policies/" + name + ".policy";
     const Policy policy = ParsePolicyFile(ReadFile(path), path);
     const TrainConfig config = PolicyTrainConfig(policy, path);
+    // Without FMA (the baseline instruction set), and with it and contraction asked for: the
+    // header turns contraction off as serl is built, so both are serl's bits.
+    const std::vector<std::string> drivers = {
+        CompileHeaderDriver(path, dir, "driver_O1", "-O1"),
+        CompileHeaderDriver(path, dir, "driver_native", "-O2 -march=native -ffp-contract=fast")};
     for (const Scenario scenario :
          {Scenario::kNominal, Scenario::kMismatch, Scenario::kWheelFault, Scenario::kNoise}) {
       INFO(name << " " << ToString(scenario));
@@ -141,9 +153,10 @@ TEST_CASE("every shipped policy's controller, installed and exported, drives as 
           CompareEpisodes(config, ConfigPolicy(config, policy.actor), scenario);
       Controller installed = LoadPolicyController(path, kData + "/robots/default.yaml");
       CheckReplaysBitForBit(installed, episodes);
-      // Relative to max(1, |command|). Both sum the network in double, each in its own order:
-      // 6e-14 at worst measured (the issue's bound is 1e-5; float sums gave 3e-5 for `ours`).
-      CheckHeaderAgrees(path, episodes, dir, 1e-9);
+      for (const std::string& driver : drivers) {
+        INFO(driver);
+        CheckHeaderReplaysBitForBit(driver, episodes, dir);
+      }
     }
   }
 }

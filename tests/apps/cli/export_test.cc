@@ -11,6 +11,7 @@
 
 #include "serl/agents/checkpoint.h"
 #include "serl/cli/command.h"
+#include "serl/control/deployed_actor.h"
 #include "serl/dynamics/pose_regulation_env.h"
 #include "serl/io/atomic_file.h"
 #include "serl/io/csv_table.h"
@@ -60,12 +61,14 @@ std::vector<std::vector<double>> Rows(const std::string& path, bool has_header) 
   return rows;
 }
 
-// max |Δ| between serl's actor, as its controller evaluates it (widened to double), on `x` and
-// the first x.cols() rows of `rows`.
+// max |Δ| between serl's actor, as its controller evaluates it (DeployedActor), on `x` and the
+// first x.cols() rows of `rows`.
 double MaxDifference(const Mlp<float>& actor, const Eigen::MatrixXf& x,
                      const std::vector<std::vector<double>>& rows) {
-  Mlp<double> wide = Widened(actor);
-  const Eigen::MatrixXd y = wide.Forward(x.cast<double>());
+  const DeployedActor deployed(actor);
+  const Eigen::MatrixXd x_double = x.cast<double>();
+  Eigen::MatrixXd y(deployed.outputs(), x.cols());
+  for (Eigen::Index r = 0; r < x.cols(); ++r) deployed.Act(&x_double(0, r), &y(0, r));
   REQUIRE(rows.size() >= static_cast<std::size_t>(y.cols()));
   double worst = 0.0;
   for (Eigen::Index r = 0; r < y.cols(); ++r) {
@@ -98,7 +101,7 @@ TEST_CASE("serl act writes serl's actions for every observation row", "[apps][ex
   const CsvTable actions = CsvTable::Read(out);
   CHECK(actions.header() == ActionNames());
   CHECK(actions.header().front() == "fl_speed");
-  CHECK(MaxDifference(policy.actor, x, Rows(out, true)) <= 1e-15);
+  CHECK(MaxDifference(policy.actor, x, Rows(out, true)) == 0.0);  // 17 digits: the bits
 }
 
 TEST_CASE("serl act names the file, line and column of what it cannot read", "[apps][export]") {
@@ -258,7 +261,7 @@ TEST_CASE("the exported C++ header compiles with -Werror and acts and decodes as
   REQUIRE(std::system((driver + " < " + obs + " > " + out).c_str()) == 0);
   const std::vector<std::vector<double>> rows = Rows(out, false);
   REQUIRE(rows.size() == 1000);
-  CHECK(MaxDifference(policy.actor, x, rows) <= 1e-12);  // double sums in another order
+  CHECK(MaxDifference(policy.actor, x, rows) == 0.0);  // the same loop, no contraction
 }
 
 #ifdef SERL_ONNXRUNTIME_NODE_MODULES

@@ -115,6 +115,7 @@ class Mlp {
   MatrixMap Weight(int layer);
   ConstMatrixMap Weight(int layer) const;
   Eigen::Map<Vector> Bias(int layer);
+  Eigen::Map<const Vector> Bias(int layer) const;
   Eigen::Map<Vector> NormGain(int layer);  // layers with Normalizes(layer) only
   Eigen::Map<Vector> NormShift(int layer);
   static constexpr double kNormEpsilon = 1e-5;  // nn.LayerNorm's
@@ -154,12 +155,6 @@ class Mlp {
   std::vector<Vector> inverse_std_;
   Eigen::Index batch_{0};
 };
-
-// The same network with its float parameters widened to double, as a controller evaluates a
-// trained actor: sums in double are as close to exact as the float weights allow, so a plain
-// loop in another order (the exported C++ header's) agrees to rounding of 1e-16, where float
-// sums in two orders differ by ~1e-6 in an action.
-Mlp<double> Widened(const Mlp<float>& network);
 
 // {inputs, hidden..., outputs}: the sizes of an Mlp.
 std::vector<int> LayerSizes(int inputs, const std::vector<int>& hidden, int outputs);

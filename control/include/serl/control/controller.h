@@ -10,6 +10,7 @@
 #include "serl/agents/analytic_controller.h"
 #include "serl/agents/mlp.h"
 #include "serl/control/action_stage.h"
+#include "serl/control/deployed_actor.h"
 #include "serl/control/env_config.h"
 #include "serl/control/measurement.h"
 #include "serl/kinematics/pose_filter.h"
@@ -114,9 +115,9 @@ class Controller {
   std::optional<AnalyticController> analytic_;  // the law alone, or a residual's base
   std::vector<std::unique_ptr<ActionStage>> stages_;
   std::optional<PoseFilter> pose_filter_;
-  // The actor, widened to double (Widened: what the exported header computes); its workspaces
-  // are scratch of Act, which leaves the controller's state as it was.
-  mutable std::optional<Mlp<double>> actor_;
+  // The actor as the exported header computes it; its workspaces are scratch of Act, which
+  // leaves the controller's state as it was.
+  std::optional<DeployedActor> actor_;
   bool residual_;
   double residual_scale_;
 

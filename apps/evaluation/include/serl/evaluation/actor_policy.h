@@ -3,20 +3,20 @@
 #include <string>
 
 #include "serl/agents/mlp.h"
+#include "serl/control/deployed_actor.h"
 #include "serl/evaluation/episode_runner.h"
 
 namespace serl {
 
-// A trained actor as a PolicyFn: observation → network → action in [-1, 1], widened to double
-// as the controller evaluates it (Widened), so that a test of a model is of what ships.
+// A trained actor as a PolicyFn: observation → network → action in [-1, 1], as the controller
+// evaluates it (DeployedActor), so that a test of a model is of what ships.
 // Copies the network, so it runs beside (and independently of) a training agent.
 class ActorPolicy {
  public:
-  explicit ActorPolicy(const Mlp<float>& actor) : actor_(Widened(actor)) {}
+  explicit ActorPolicy(const Mlp<float>& actor) : actor_(actor) {}
 
   void operator()(const PoseRegulationEnv& env, Action* action) {
-    const auto out = actor_.Forward(env.Observation());
-    for (int j = 0; j < kActionSize; ++j) (*action)[j] = out(j, 0);
+    actor_.Act(env.Observation().data(), action->data());
   }
 
   PolicyFn AsFunction() {
@@ -24,7 +24,7 @@ class ActorPolicy {
   }
 
  private:
-  Mlp<double> actor_;
+  DeployedActor actor_;
 };
 
 // Throws ConfigError (naming `name`) unless the actor's sizes fit the environment's

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <random>
 
@@ -12,9 +13,10 @@ inline double Uniform01(std::mt19937_64& rng) {
   return static_cast<double>(rng() >> 11) * 0x1.0p-53;
 }
 
-// Uniform in [lo, hi).
+// Uniform in [lo, hi). One fused multiply-add, rounded once: the value the shipped goal files
+// were drawn with (on an FMA machine), now the same on every instruction set.
 inline double UniformIn(std::mt19937_64& rng, double lo, double hi) {
-  return lo + (hi - lo) * Uniform01(rng);
+  return std::fma(hi - lo, Uniform01(rng), lo);
 }
 
 }  // namespace serl
