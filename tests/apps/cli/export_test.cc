@@ -81,7 +81,9 @@ double MaxDifference(const Mlp<float>& actor, const Eigen::MatrixXf& x,
 
 // A small policy file with a linear output reading the paper's 14 observations.
 std::string LinearPaperPolicy(const fs::path& dir) {
-  Mlp<float> actor({14, 16, kActionSize}, OutputActivation::kLinear);
+  // 13 hidden: 14 x 13 weights pad their block to 192 values, so each layer is read where the
+  // Mlp keeps it.
+  Mlp<float> actor({14, 13, kActionSize}, OutputActivation::kLinear);
   Rng rng(3);
   actor.InitPyTorchDefault(rng);
   const std::string path = (dir / "linear.policy").string();
