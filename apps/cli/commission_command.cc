@@ -392,12 +392,12 @@ int RunCommission(const CommandArgs& args) {
                                                                             trained, deployed)));
     });
     run_stage(3, fs::exists(fs::path(compare_dir) / "table.csv"), [&] {
-      CommandArgs compare = {"--controller", "analytic=" + gains_out,
-                             "--controller", "learned=" + policy_out,
-                             "--robot",      robot_out,
-                             "--goals",      goals_path,
-                             "--out",        compare_dir,
-                             "--threads",    std::to_string(threads)};
+      CommandArgs compare = {"--controller", "analytic=" + gains_out, "--controller",
+                             "learned=" + policy_out, "--robot", robot_out, "--goals", goals_path,
+                             "--out", compare_dir, "--threads", std::to_string(threads),
+                             // The report compares the two controllers; eq. K11 would cost
+                             // a quarter of the commission (0.3 s a goal).
+                             "--no-minimum-time"};
       if (RunCompare(compare) != 0) throw ConfigError("stage 4 (compare) failed; see above");
     });
     run_stage(4, false, [&] {

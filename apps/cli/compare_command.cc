@@ -31,7 +31,7 @@ constexpr char kUsage[] =
     "                    [--scenario nominal|mismatch|wheel-fault|noise ...] [--sim "
     "ode|kinematic]\n"
     "                    [--robot FILE] [--plant-robot FILE] [--out DIR] [--plot-goals N]\n"
-    "                    [--env NAME=ENV.yaml ...] [--threads N]\n"
+    "                    [--env NAME=ENV.yaml ...] [--threads N] [--no-minimum-time]\n"
     "SPEC is analytic (the shipped tuned gains), analytic=GAINS.yaml, NAME=analytic:CONFIG (the\n"
     "gains and env keys of a preset or config file, e.g. a residual preset's base alone), or\n"
     "NAME=POLICY (a trained policy file; its environment comes from its provenance). Every\n"
@@ -39,7 +39,8 @@ constexpr char kUsage[] =
     "all four). Prints the table and writes DIR/table.csv, DIR/goals.csv (per goal: time, eq.\n"
     "K10's bound, eq. K11's minimum time), DIR/ccdf.png, DIR/trajectories.png, DIR/success.png.\n"
     "--env NAME=ENV.yaml puts the env: section of ENV.yaml on top of controller NAME's\n"
-    "environment (e.g. a steering deadband or a stop tolerance tried on a trained policy).";
+    "environment (e.g. a steering deadband or a stop tolerance tried on a trained policy).\n"
+    "--no-minimum-time skips eq. K11 (about 0.3 s a goal): no t/opt, no optimum_s.";
 
 ComparedController ParseContender(const std::string& spec) {
   const std::size_t eq = spec.find('=');
@@ -97,6 +98,7 @@ int RunCompare(const CommandArgs& args) {
     std::string goals_path, sim, robot_path, plant_robot_path, out;
     int plot_goals = 6;
     int threads = 0;
+    bool no_minimum_time = false;
     po::options_description options("options");
     options.add_options()("controller", po::value(&specs),
                           "analytic[=GAINS], NAME=analytic:CONFIG or NAME=POLICY; repeat "
@@ -114,7 +116,8 @@ int RunCompare(const CommandArgs& args) {
         "env", po::value(&env_specs),
         "NAME=ENV.yaml: ENV.yaml's env: keys on top of controller NAME's environment; repeat")(
         "threads", po::value(&threads)->default_value(0),
-        "controller and scenario cells run at once (0: all cores)");
+        "controller and scenario cells run at once (0: all cores)")(
+        "no-minimum-time", po::bool_switch(&no_minimum_time), "skip eq. K11's minimum time");
     po::variables_map values;
     if (!ParseCommandLine(args, options, kUsage, &values)) return 0;
     if (specs.empty())
@@ -140,6 +143,7 @@ int RunCompare(const CommandArgs& args) {
     setup.plant_robot_path = plant_robot_path;
     setup.sim = ParseSimKind(sim);
     setup.threads = threads > 0 ? threads : HardwareThreads();
+    setup.minimum_time = !no_minimum_time;
     std::vector<std::string> names;
     for (const std::string& spec : specs) {
       setup.controllers.push_back(ParseContender(spec));

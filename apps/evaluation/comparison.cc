@@ -97,10 +97,26 @@ void AddMinimumTimes(const std::vector<double>& optimum_s, std::vector<Compariso
     std::vector<double> ratios;
     for (std::size_t g = 0; g < row.reached.size() && g < optimum_s.size(); ++g)
       if (row.reached[g] && optimum_s[g] > 0.0) ratios.push_back(row.time_s[g] / optimum_s[g]);
+    row.has_optimum = true;
     row.time_over_optimum_median = Quantile(ratios, 0.5);
     row.time_over_optimum_p95 = Quantile(ratios, 0.95);
   }
 }
+
+namespace {
+
+// "a,b" of the two times over the optimum, or "," without it (printf `format` for each).
+std::string OptimumCells(const ComparisonRow& r, const char* format, const char* separator,
+                         const char* missing) {
+  if (!r.has_optimum) return missing;
+  char text[64];
+  std::snprintf(text, sizeof text, format, r.time_over_optimum_median);
+  std::string cells = text;
+  std::snprintf(text, sizeof text, format, r.time_over_optimum_p95);
+  return cells + separator + text;
+}
+
+}  // namespace
 
 std::string GoalsCsv(const std::vector<ComparisonRow>& rows, const std::vector<Pose2>& goals,
                      const std::vector<double>& bound_s, const std::vector<double>& optimum_s) {
@@ -108,10 +124,15 @@ std::string GoalsCsv(const std::vector<ComparisonRow>& rows, const std::vector<P
   char numbers[240];  // the names, of any length, are added whole
   for (const ComparisonRow& row : rows) {
     for (std::size_t g = 0; g < goals.size() && g < row.reached.size(); ++g) {
-      std::snprintf(numbers, sizeof numbers, "%zu,%.17g,%.17g,%.17g,%d,%.3f,%.4f,%.4f\n", g,
-                    goals[g].x_m, goals[g].y_m, goals[g].theta_rad, row.reached[g] ? 1 : 0,
-                    row.time_s[g], bound_s[g], optimum_s[g]);
+      std::snprintf(numbers, sizeof numbers, "%zu,%.17g,%.17g,%.17g,%d,%.3f,%.4f,", g, goals[g].x_m,
+                    goals[g].y_m, goals[g].theta_rad, row.reached[g] ? 1 : 0, row.time_s[g],
+                    bound_s[g]);
       text += row.controller + "," + row.scenario + "," + numbers;
+      if (g < optimum_s.size()) {  // left empty without the minimum times
+        std::snprintf(numbers, sizeof numbers, "%.4f", optimum_s[g]);
+        text += numbers;
+      }
+      text += "\n";
     }
   }
   return text;
@@ -200,14 +221,13 @@ std::string ComparisonTableCsv(const std::vector<ComparisonRow>& rows) {
   for (const ComparisonRow& r : rows) {
     std::snprintf(line, sizeof line,
                   "%s,%s,%d,%.4f,%.3f,%.3f,%.3f,%.3f,%.4f,%.4f,%.4f,%.4f,%.4f,%.2f,%.4f,%.4f,%.4g,"
-                  "%d,%.3f,%.3f,%.3f,%.3f,%.3f\n",
+                  "%d,%.3f,%.3f,%.3f,%s\n",
                   r.controller.c_str(), r.scenario.c_str(), r.goals, r.success_rate,
                   r.time_median_s, r.time_p95_s, r.time_over_bound_median, r.path_mean_m,
                   r.lin_median_m, r.lin_p95_m, r.ang_median_rad, r.ang_p95_rad, r.effort,
                   r.reversals, r.success_interval.low, r.success_interval.high, r.mcnemar_p,
                   r.paired_goals, r.time_difference_median_s, r.time_difference_interval.low,
-                  r.time_difference_interval.high, r.time_over_optimum_median,
-                  r.time_over_optimum_p95);
+                  r.time_difference_interval.high, OptimumCells(r, "%.3f", ",", ",").c_str());
     text += line;
   }
   return text;
@@ -223,14 +243,14 @@ std::string ComparisonTableText(const std::vector<ComparisonRow>& rows) {
   text += line;
   for (const ComparisonRow& r : rows) {
     std::snprintf(line, sizeof line,
-                  "%-14s %-12s %7.1f%% [%5.1f, %5.1f] %7.3fs %7.3fs %7.2f %5.2f/%5.2f %6.2fm "
+                  "%-14s %-12s %7.1f%% [%5.1f, %5.1f] %7.3fs %7.3fs %7.2f %11s %6.2fm "
                   "%7.3f / %6.3f "
                   "%7.3f / %6.3f %7.3f %6.1f %8.3g %+7.3fs [%+6.3f, %+6.3f]\n",
                   r.controller.c_str(), r.scenario.c_str(), 100.0 * r.success_rate,
                   100.0 * r.success_interval.low, 100.0 * r.success_interval.high, r.time_median_s,
-                  r.time_p95_s, r.time_over_bound_median, r.time_over_optimum_median,
-                  r.time_over_optimum_p95, r.path_mean_m, r.lin_median_m, r.lin_p95_m,
-                  r.ang_median_rad, r.ang_p95_rad, r.effort, r.reversals, r.mcnemar_p,
+                  r.time_p95_s, r.time_over_bound_median,
+                  OptimumCells(r, "%5.2f", "/", "-").c_str(), r.path_mean_m, r.lin_median_m,
+                  r.lin_p95_m, r.ang_median_rad, r.ang_p95_rad, r.effort, r.reversals, r.mcnemar_p,
                   r.time_difference_median_s, r.time_difference_interval.low,
                   r.time_difference_interval.high);
     text += line;

@@ -43,6 +43,7 @@ ComparisonResult RunComparison(const ComparisonSetup& setup, std::ostream& progr
   CompareWithFirst(&result.rows);
   const ClassifierConfig classifier = setup.controllers.front().config.Classifier();
   result.bound_s = TimeBoundsS(setup.robot, setup.goals, classifier);
+  if (!setup.minimum_time) return result;
   progress << "minimum time to each goal (eq. K11) ...\n" << std::flush;
   result.optimum =
       ComputeMinimumTimes(setup.robot, setup.goals, classifier, result.rows, setup.threads);
@@ -59,15 +60,18 @@ std::string TimeReferencesText(const ComparisonResult& result) {
   char text[768];
   std::snprintf(text, sizeof text,
                 "lower bound on the time to goal (eq. K10: every wheel's contact point at most "
-                "at the wheel speed limit): median %.2f s, p95 %.2f s\n"
+                "at the wheel speed limit): median %.2f s, p95 %.2f s\n",
+                Quantile(bounds, 0.5), Quantile(bounds, 0.95));
+  if (optimum.time_s.empty()) return text;
+  std::string lines = text;
+  std::snprintf(text, sizeof text,
                 "minimum time of the kinematic model (eq. K11: speed and steering-rate limits, "
                 "from rest with the wheels straight): median %.2f s, p95 %.2f s; the optimizer "
                 "converged on %d of %zu goals, %.2f s per goal; %d (controller, scenario, "
                 "goal) cells reached the goal sooner\n",
-                Quantile(bounds, 0.5), Quantile(bounds, 0.95), Quantile(optimum.time_s, 0.5),
-                Quantile(optimum.time_s, 0.95), optimum.converged, bounds.size(),
-                optimum.solve_s_mean, result.cells_beating_optimum);
-  return text;
+                Quantile(optimum.time_s, 0.5), Quantile(optimum.time_s, 0.95), optimum.converged,
+                bounds.size(), optimum.solve_s_mean, result.cells_beating_optimum);
+  return lines + text;
 }
 
 }  // namespace serl

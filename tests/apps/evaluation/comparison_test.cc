@@ -288,6 +288,24 @@ TEST_CASE("serl compare on two controllers and two goals writes the table and ev
   for (const char* column : {"success_rate", "time_median_s", "path_mean_m", "final_lin_median_m",
                              "effort", "steering_reversals"})
     CHECK(same.Number(0, column) == same.Number(1, column));
+  // Without eq. K11: the same table otherwise, its optimum cells empty, no optimum line.
+  REQUIRE(RunCompare({"--controller", "analytic", "--controller", "base=analytic:" + base,
+                      "--goals", goals, "--sim", "kinematic", "--scenario", "nominal", "--out",
+                      out + "_no_optimum", "--no-minimum-time"}) == 0);
+  const CsvTable quick = CsvTable::Read(out + "_no_optimum/table.csv");
+  REQUIRE(quick.rows() == 2);
+  CHECK(quick.header() == same.header());
+  CHECK(quick.Text(0, "time_over_optimum_median").empty());
+  CHECK(quick.Text(1, "time_over_optimum_p95").empty());
+  for (const char* column : {"success_rate", "time_median_s", "steering_reversals"})
+    CHECK(quick.Text(0, column) == same.Text(0, column));
+  const std::string quick_text = ReadFile(out + "_no_optimum/table.txt");
+  CHECK_THAT(quick_text, Catch::Contains("lower bound on the time to goal"));
+  CHECK_THAT(quick_text, !Catch::Contains("minimum time") && !Catch::Contains("nan"));
+  const CsvTable quick_goals = CsvTable::Read(out + "_no_optimum/goals.csv");
+  REQUIRE(quick_goals.rows() == 4);
+  CHECK(quick_goals.Text(0, "optimum_s").empty());
+  CHECK(quick_goals.Number(0, "bound_s") > 0.0);
   for (const char* column :
        {"time_median_s", "time_p95_s", "path_mean_m", "final_lin_median_m", "final_lin_p95_m",
         "final_ang_median_rad", "final_ang_p95_rad", "effort", "steering_reversals"})

@@ -43,7 +43,9 @@ struct ComparisonRow {
   // what the wheel speed limit allows at all.
   double time_over_bound_median{0.0};
   // Median and p95 over the reached goals of the time over the goal's minimum time (eq. K11):
-  // how far from the fastest motion the kinematic model allows. Filled by AddMinimumTimes.
+  // how far from the fastest motion the kinematic model allows. Filled by AddMinimumTimes;
+  // without it the table shows "-" and table.csv empty cells.
+  bool has_optimum{false};
   double time_over_optimum_median{0.0}, time_over_optimum_p95{0.0};
   double path_mean_m{0.0};                   // CoM path length, mean over episodes
   double lin_median_m{0.0}, lin_p95_m{0.0};  // final distances

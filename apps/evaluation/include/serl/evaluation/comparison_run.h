@@ -30,6 +30,8 @@ struct ComparisonSetup {
   std::string plant_robot_path;  // the simulated robot's file, which scenarios alter ("": robot)
   SimKind sim{SimKind::kOde};
   int threads{1};  // cells and minimum-time solves at once
+  // Whether to solve eq. (K11) per goal (about 0.3 s a goal on one core).
+  bool minimum_time{true};
 };
 
 struct ComparisonResult {
@@ -37,17 +39,18 @@ struct ComparisonResult {
   // with the first controller's row of its scenario, with its times over the optimum.
   std::vector<ComparisonRow> rows;
   std::vector<double> bound_s;   // eq. (K10) per goal
-  MinimumTimes optimum;          // eq. (K11) per goal
+  MinimumTimes optimum;          // eq. (K11) per goal (none without setup.minimum_time)
   int cells_beating_optimum{0};  // (controller, scenario, goal) cells faster than the optimum
 };
 
 // Runs every (controller, scenario) cell, each its own environment and episodes, `threads` at
-// a time, then eq. (K10)'s bound and eq. (K11)'s minimum time per goal. `progress` gets a line
-// as each cell ends and one before the minimum times.
+// a time, then eq. (K10)'s bound and (with setup.minimum_time) eq. (K11)'s minimum time per
+// goal. `progress` gets a line as each cell ends and one before the minimum times.
 ComparisonResult RunComparison(const ComparisonSetup& setup, std::ostream& progress);
 
 // The bound's and the minimum time's lines under the table: medians, p95, how many goals the
-// optimizer converged on, its time per goal, and the cells that beat it.
+// optimizer converged on, its time per goal, and the cells that beat it (the bound's alone
+// without minimum times).
 std::string TimeReferencesText(const ComparisonResult& result);
 
 }  // namespace serl
