@@ -54,7 +54,10 @@ constexpr char kUsage[] =
     "               (DIR/train.yaml), on to --most-episodes while no model reaches 99% in\n"
     "               the model -> DIR/train/, DIR/controller.policy (of the most successful\n"
     "               models, the one with the fewest steering reversals, with the widest\n"
-    "               steering deadband up to 0.05 rad that keeps its success in the model)\n"
+    "               steering deadband up to 0.05 rad that keeps its success in the model);\n"
+    "               a short first run that misses the deploy targets in the model is\n"
+    "               followed by one of the next seed (DIR/train_2/), and the better ships\n"
+    "               (DIR/controller_choice.txt)\n"
     "  4 compare    both on the ODE robot of DIR/robot.yaml, four scenarios -> DIR/compare/\n"
     "  5 report     DIR/report.md with its figures\n"
     "--resume continues a commission that was stopped, skipping the stages it finished.";
@@ -86,6 +89,17 @@ constexpr double kModelSmoothnessScale = 5.0;
 // training it cost the default robot nothing on ODE and took its reversals from 21-29 to 15-17
 // per episode at 0.05 rad (trained with it, the small robot lost success: docs/commissioning.md).
 constexpr double kDeployDeadbands_rad[] = {0.05, 0.03, 0.02};
+// The deploy targets as the calibrated model sees them, which decide whether a second run (the
+// next seed) is trained: a shipped candidate's reversals and time in the model were 2-4 fewer
+// and 0-0.02x less than on ODE for the default robot (docs/commissioning.md), so the model asks
+// a margin below the targets of <= 20 reversals and <= 1.15x the tuned law's median time.
+constexpr double kModelReversalTarget = 16.0;
+constexpr double kModelTimeRatioTarget = 1.12;
+// A second run is trained only after a first of at most this many steps of the model: the
+// default robot's 80 episodes took 17 823 at about 365 steps/s on 2 cores, so two such runs
+// leave the commission within its three minutes. Counted in steps, not seconds, so that the
+// same inputs make the same commission on any machine.
+constexpr long kSecondRunStepBudget = 22000;
 
 struct Stage {
   const char* name;
@@ -167,6 +181,13 @@ int EpisodesLogged(const fs::path& run) {
   return lines > 0 ? static_cast<int>(lines - 1) : 0;  // the header
 }
 
+// The model steps a training run has logged (episodes.csv's last env_steps; 0: none yet).
+long EnvStepsLogged(const fs::path& run) {
+  if (EpisodesLogged(run) == 0) return 0;
+  const CsvTable episodes = CsvTable::Read((run / "episodes.csv").string());
+  return static_cast<long>(episodes.Number(episodes.rows() - 1, "env_steps"));
+}
+
 // The episodes of the run its models were last tested after (summary.json; 0: not yet).
 int TestedEpisodes(const fs::path& run) {
   if (!fs::exists(run / "summary.json")) return 0;
@@ -176,9 +197,9 @@ int TestedEpisodes(const fs::path& run) {
   return at == std::string::npos ? 0 : std::atoi(text.c_str() + at + kKey.size());
 }
 
-// Of the run's tested models (DIR/train/tests.csv: test200 in the model), the most successful,
+// Of the run's tested models (RUN/tests.csv: the goal set in the model), the most successful,
 // and of those the one with the fewest steering reversals (the trainer's best.model is the first
-// of them, however it steers): the model a commission ships.
+// of them, however it steers).
 struct ShippedModel {
   std::string path;
   double success{0.0};  // on the goal set in the model
@@ -197,24 +218,100 @@ ShippedModel SmoothestOfTheBest(const fs::path& train_dir) {
   return {(train_dir / tests.Text(best, "model")).string(), tests.Number(best, "success_rate")};
 }
 
-// The shipped model's environment with the widest of kDeployDeadbands_rad that keeps its success
-// on `goals` (the comparison's, --goals) in the calibrated kinematic model (its own environment if
-// none does, or if it was trained with as wide a deadband).
-TrainConfig WithDeployDeadband(const Policy& policy, const TrainConfig& trained,
-                               const RobotParams& robot, const std::vector<Pose2>& goals) {
-  const auto success = [&](const TrainConfig& config) {
+// A run's shipped model as it would deploy: its environment with the widest of
+// kDeployDeadbands_rad that keeps its success on `goals` (the comparison's, --goals) in the
+// calibrated kinematic model (its own if none does, or if it was trained with as wide a
+// deadband), and that environment's test in the model.
+struct Candidate {
+  std::string model;
+  Policy policy;
+  TrainConfig trained, deployed;
+  TestReport in_model;
+  double time_ratio{0.0};  // median steps to the goal over the analytic law's, in the model
+};
+Candidate DeployCandidate(const fs::path& train_dir, const RobotParams& robot,
+                          const std::vector<Pose2>& goals, double analytic_steps) {
+  const std::string model = SmoothestOfTheBest(train_dir).path;
+  Policy policy = ParsePolicyFile(ReadFile(model), model);
+  const TrainConfig trained = PolicyTrainConfig(policy, model);
+  const auto test = [&](const TrainConfig& config) {
     PoseRegulationEnv env =
         MakeEnvironment(config, robot, SimKind::kKinematic, ConfigPolicy(config, policy.actor));
-    return RunTestProtocol(env, goals, ControllerPolicy(), config.Classifier(), false).success_rate;
+    return RunTestProtocol(env, goals, ControllerPolicy(), config.Classifier(), false);
   };
-  const double own = success(trained);
+  TrainConfig deployed = trained;
+  TestReport in_model = test(trained);
   for (const double band : kDeployDeadbands_rad) {
     if (band <= trained.env.steer_deadband_rad) break;
-    TrainConfig deployed = trained;
-    deployed.env.steer_deadband_rad = band;
-    if (success(deployed) >= own) return deployed;
+    TrainConfig wider = trained;
+    wider.env.steer_deadband_rad = band;
+    TestReport report = test(wider);
+    if (report.success_rate >= in_model.success_rate) {
+      deployed = wider;
+      in_model = std::move(report);
+      break;
+    }
   }
-  return trained;
+  const double ratio = analytic_steps > 0.0 ? in_model.median_steps_success / analytic_steps : 0.0;
+  return {model, std::move(policy), trained, deployed, std::move(in_model), ratio};
+}
+
+bool MeetsTargetsInModel(const Candidate& c) {
+  return c.in_model.success_rate >= kModelSuccessTarget &&
+         c.in_model.steering_reversals_per_episode <= kModelReversalTarget &&
+         c.time_ratio <= kModelTimeRatioTarget;
+}
+
+// How far a candidate is from the reversal and time targets in the model (1: at them).
+double Shortfall(const Candidate& c) {
+  return std::max(c.in_model.steering_reversals_per_episode / kModelReversalTarget,
+                  c.time_ratio / kModelTimeRatioTarget);
+}
+
+// The more successful in the model, then the nearer the reversal and time targets.
+bool Better(const Candidate& a, const Candidate& b) {
+  if (a.in_model.success_rate != b.in_model.success_rate)
+    return a.in_model.success_rate > b.in_model.success_rate;
+  return Shortfall(a) < Shortfall(b);
+}
+
+std::string CandidateLine(const Candidate& c, const fs::path& dir) {
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "%s: %.1f%% in the model, %.1f steering reversals, %.3fx the analytic law's "
+                "median time, deadband %.2f rad",
+                fs::relative(c.model, dir).string().c_str(), 100.0 * c.in_model.success_rate,
+                c.in_model.steering_reversals_per_episode, c.time_ratio,
+                c.deployed.env.steer_deadband_rad);
+  return text;
+}
+
+// One run of stage 3 in `run_dir`, resumed where it stopped. With `most_episodes` above its
+// episodes it goes on, half its first episodes at a time, while no model reaches
+// kModelSuccessTarget in the model. True if it went on.
+bool TrainInModel(const std::string& run_dir, TrainConfig config, const RobotParams& robot,
+                  int threads, int most_episodes) {
+  const fs::path run(run_dir);
+  const bool started = fs::exists(run / "config.yaml");
+  if (started) config = LoadRunConfig(run_dir);
+  if (threads > 0) config.training.threads = threads;
+  const int first = config.episodes, extra = std::max(1, config.episodes / 2);
+  // A commission stopped inside an extension resumes that extension; a phase is done once its
+  // models are tested (summary.json).
+  const int logged = started ? EpisodesLogged(run) : 0;
+  while (logged > config.episodes) config.episodes += extra;
+  if (TestedEpisodes(run) != config.episodes)
+    Train(config, robot, {run_dir, started, "serl commission (stage 3)"}, std::cout);
+  while (SmoothestOfTheBest(run).success < kModelSuccessTarget &&
+         config.episodes + extra <= most_episodes) {
+    config.episodes += extra;
+    std::printf(
+        "[commission 3/%d train] no model reached %.0f%% in the model: on to %d episodes\n",
+        kStageCount, 100 * kModelSuccessTarget, config.episodes);
+    std::fflush(stdout);
+    Train(config, robot, {run_dir, true, "serl commission (stage 3)"}, std::cout);
+  }
+  return config.episodes != first;
 }
 
 // DIR/commission.yaml: what this commission was started with, so that --resume continues the
@@ -325,6 +422,9 @@ int RunCommission(const CommandArgs& args) {
     const std::string gains_out = (dir / "analytic.yaml").string();
     const std::string policy_out = (dir / "controller.policy").string();
     const std::string train_dir = (dir / "train").string();
+    const std::string second_train_dir = (dir / "train_2").string();
+    // Which run's model controller.policy is, and how each run's did in the model.
+    const std::string choice_out = (dir / "controller_choice.txt").string();
     const std::string compare_dir = (dir / "compare").string();
     const std::string report_out = (dir / "report.md").string();
     std::vector<double> seconds(kStageCount, 0.0);
@@ -361,35 +461,54 @@ int RunCommission(const CommandArgs& args) {
                      LoadGainsFile(DataPath("controllers/analytic.yaml")), 60, gains_out});
     });
     run_stage(2, fs::exists(policy_out), [&] {
-      const fs::path run(train_dir);
-      const bool started = fs::exists(run / "config.yaml");
-      TrainConfig config =
-          started ? LoadRunConfig(train_dir) : LoadPresetWithConfig(preset, false, train_config);
-      if (threads > 0) config.training.threads = threads;
-      const int extra = std::max(1, config.episodes / 2);
-      // A commission stopped inside an extension resumes that extension; a phase is done once
-      // its models are tested (summary.json).
-      const int logged = started ? EpisodesLogged(run) : 0;
-      while (logged > config.episodes) config.episodes += extra;
-      if (TestedEpisodes(run) != config.episodes)
-        Train(config, calibrated, {train_dir, started, "serl commission (stage 3)"}, std::cout);
-      while (SmoothestOfTheBest(train_dir).success < kModelSuccessTarget &&
-             config.episodes + extra <= most_episodes) {
-        config.episodes += extra;
-        std::printf(
-            "[commission 3/%d train] no model reached %.0f%% in the model: on to %d "
-            "episodes\n",
-            kStageCount, 100 * kModelSuccessTarget, config.episodes);
+      const TrainConfig first = LoadPresetWithConfig(preset, false, train_config);
+      const bool extended = TrainInModel(train_dir, first, calibrated, threads, most_episodes);
+      // The tuned law's median time in the model, what the candidates' times are measured by.
+      const TrainConfig law;  // serl compare's environment for a gains file
+      ControlPolicy law_policy;
+      law_policy.analytic = LoadGainsFile(gains_out);
+      PoseRegulationEnv law_env =
+          MakeEnvironment(law, calibrated, SimKind::kKinematic, std::move(law_policy));
+      const double analytic_steps =
+          RunTestProtocol(law_env, goals, ControllerPolicy(), law.Classifier(), false)
+              .median_steps_success;
+      Candidate chosen = DeployCandidate(train_dir, calibrated, goals, analytic_steps);
+      char targets[256];
+      std::snprintf(targets, sizeof targets,
+                    "targets in the model: >= %.0f%% successes, <= %.0f steering reversals, <= "
+                    "%.2fx the analytic law's median time; a second run after a first of <= %ld "
+                    "steps that needed no more episodes\n",
+                    100 * kModelSuccessTarget, kModelReversalTarget, kModelTimeRatioTarget,
+                    kSecondRunStepBudget);
+      std::string choice = std::string(targets) + "run 1 (seed " + std::to_string(first.seed) +
+                           "): " + CandidateLine(chosen, dir) + "\n";
+      // A run that misses the targets in the model, and needed no more episodes than its first
+      // and no more steps than kSecondRunStepBudget (so that a second fits in the commission's
+      // time), is followed by one of the next seed.
+      if (!MeetsTargetsInModel(chosen) && !extended &&
+          EnvStepsLogged(train_dir) <= kSecondRunStepBudget) {
+        TrainConfig next = first;
+        next.seed = first.seed + 1;
+        std::printf("[commission 3/%d train] %s: short of the targets in the model, a second "
+                    "run (seed %llu)\n",
+                    kStageCount, CandidateLine(chosen, dir).c_str(),
+                    static_cast<unsigned long long>(next.seed));
         std::fflush(stdout);
-        Train(config, calibrated, {train_dir, true, "serl commission (stage 3)"}, std::cout);
+        TrainInModel(second_train_dir, next, calibrated, threads, next.episodes);
+        Candidate other = DeployCandidate(second_train_dir, calibrated, goals, analytic_steps);
+        choice += "run 2 (seed " + std::to_string(next.seed) + "): " + CandidateLine(other, dir) +
+                  "\n";
+        if (Better(other, chosen)) chosen = std::move(other);
       }
-      const std::string model = SmoothestOfTheBest(train_dir).path;
-      const Policy chosen = ParsePolicyFile(ReadFile(model), model);
-      const TrainConfig trained = PolicyTrainConfig(chosen, model);
-      const TrainConfig deployed = WithDeployDeadband(chosen, trained, calibrated, goals);
+      choice += "shipped: " + fs::relative(chosen.model, dir).string() + "\n";
+      std::printf("[commission 3/%d train] ships %s\n", kStageCount,
+                  CandidateLine(chosen, dir).c_str());
+      WriteFileAtomically(choice_out, choice);
       WriteFileAtomically(
-          policy_out, PolicyFileBytes(chosen.actor, ProvenanceAfterTraining(chosen.provenance,
-                                                                            trained, deployed)));
+          policy_out,
+          PolicyFileBytes(chosen.policy.actor, ProvenanceAfterTraining(chosen.policy.provenance,
+                                                                       chosen.trained,
+                                                                       chosen.deployed)));
     });
     run_stage(3, fs::exists(fs::path(compare_dir) / "table.csv"), [&] {
       CommandArgs compare = {"--controller", "analytic=" + gains_out, "--controller",
@@ -410,7 +529,7 @@ int RunCommission(const CommandArgs& args) {
       summary.calibration_report = ReadFile((dir / "robot.report.txt").string());
       summary.analytic_gains = ReadFile(gains_out);
       summary.training_config = ReadFile(train_config);
-      summary.controller_model = fs::relative(SmoothestOfTheBest(train_dir).path, dir).string();
+      summary.controller_choice = ReadFile(choice_out);
       summary.comparison_table = ReadFile((fs::path(compare_dir) / "table.txt").string());
       summary.comparison_csv = ReadFile((fs::path(compare_dir) / "table.csv").string());
       for (int k = 0; k + 1 < kStageCount; ++k) {  // the report's own time is not yet known

@@ -78,10 +78,16 @@ std::string CommissionReportMarkdown(const CommissionSummary& s) {
       "episode within the calibration's uncertainty and with the log's own sensor noise "
       "(`train.yaml`; the run in `train/`):\n\n";
   md += Fenced(s.training_config);
-  md += "\n`controller.policy` is `" + s.controller_model +
-        "`: of the run's models tested on the goal set in the model (`train/tests.csv`), the most "
-        "successful, and of those the one with the fewest steering reversals.\n"
-        "\nTraining success and return over the episodes (moving average):\n\n"
+  md +=
+      "\nOf each run's models tested on the goal set in the model (`train/tests.csv`), the most "
+      "successful, and of those the one with the fewest steering reversals, is its candidate, "
+      "with the widest steering deadband that keeps its success in the model. A first run whose "
+      "candidate misses the deploy targets as the model sees them, and which was short enough, "
+      "is followed by one of the next seed (`train_2/`); the more successful candidate ships, "
+      "then the nearer the targets (`controller_choice.txt`):\n\n";
+  md += Fenced(s.controller_choice);
+  md +=
+      "\nTraining success and return over the episodes of `train/` (moving average):\n\n"
         "![learning curve](figures/learning_curve.png)\n\n";
 
   md += "## 4. How the two compare, on the ODE plant\n\n";

@@ -65,6 +65,11 @@ TEST_CASE(
   // to --most-episodes.
   const std::size_t trained = CsvTable::Read(out + "/train/episodes.csv").rows();
   CHECK(trained == 3);
+  // It went on, so no second run: the choice names the first run's model.
+  CHECK_FALSE(fs::exists(out + "/train_2"));
+  CHECK_THAT(ReadFile(out + "/controller_choice.txt"),
+             Catch::Contains("run 1 (seed 1): train/models/") &&
+                 Catch::Contains("shipped: train/models/") && !Catch::Contains("run 2"));
   // CAPS five times ours_deploy's weights of 1: the model prices no chatter.
   CHECK_THAT(training, Catch::Contains("caps_temporal_weight: 5.0000") &&
                            Catch::Contains("caps_spatial_weight: 5.0000"));
@@ -100,7 +105,7 @@ TEST_CASE(
   const std::string report = ReadFile(out + "/report.md");
   for (const char* part : {"## 1. What was fitted", "wheels.fl.radius_m", "## 3. What was trained",
                            "| nominal |", "robot.residuals.png", "figures/learning_curve.png",
-                           "`controller.policy` is `train/models/"})
+                           "shipped: train/models/"})
     CHECK_THAT(report, Catch::Contains(part));
 
   // Stopped after training: the comparison and the report are made again, nothing before.
@@ -128,6 +133,47 @@ TEST_CASE(
   CommandArgs other = resumed;
   other[7] = "5";  // --episodes
   CHECK(RunCommission(other) == 1);
+}
+
+TEST_CASE(
+    "serl commission trains a second run, of the next seed, when the first misses the targets "
+    "in the model and needed no more episodes, and ships the better of the two",
+    "[apps][commission]") {
+  const fs::path dir = FreshTempDir("commission_second_run");
+  const std::string log = TrailLog(dir, 40.0);
+  const std::string goals =
+      WriteTestFile(dir, "goals.csv", "x,y,theta\n1.0,0.5,0.5\n-0.5,1.0,-1.0\n");
+  const std::string out = (dir / "robot1").string();
+  // Two episodes and no more: no model of either run reaches the targets.
+  REQUIRE(RunCommission({"--log", log, "--robot", kDefaultRobot, "--out", out, "--episodes", "2",
+                         "--most-episodes", "2", "--goals", goals, "--tune-goals", goals}) == 0);
+  CHECK(CsvTable::Read(out + "/train/episodes.csv").rows() == 2);
+  CHECK(CsvTable::Read(out + "/train_2/episodes.csv").rows() == 2);
+  CHECK_THAT(ReadFile(out + "/train_2/config.yaml"), Catch::Contains("seed: 2"));
+  const std::string choice = ReadFile(out + "/controller_choice.txt");
+  CHECK_THAT(choice, Catch::Contains("run 1 (seed 1): train/models/") &&
+                         Catch::Contains("run 2 (seed 2): train_2/models/"));
+  // The shipped actor is the named run's model; the report quotes the choice.
+  const std::size_t at = choice.find("shipped: ");
+  REQUIRE(at != std::string::npos);
+  const std::string shipped = choice.substr(at + 9, choice.find('\n', at) - at - 9);
+  auto actor_of = [](const std::string& path) {
+    return ParsePolicyFile(ReadFile(path), path).actor.parameters();
+  };
+  CHECK(actor_of(out + "/" + shipped) == actor_of(out + "/controller.policy"));
+  CHECK_THAT(ReadFile(out + "/report.md"), Catch::Contains(choice));
+  // Killed before the choice was written: --resume trains nothing more, chooses again and
+  // ships the same bytes.
+  const std::string policy = ReadFile(out + "/controller.policy");
+  fs::remove_all(out + "/compare");
+  for (const char* gone : {"/report.md", "/controller.policy", "/controller_choice.txt"})
+    fs::remove(out + gone);
+  REQUIRE(RunCommission({"--log", log, "--robot", kDefaultRobot, "--out", out, "--episodes", "2",
+                         "--most-episodes", "2", "--goals", goals, "--tune-goals", goals,
+                         "--resume"}) == 0);
+  CHECK(ReadFile(out + "/controller.policy") == policy);
+  CHECK(ReadFile(out + "/controller_choice.txt") == choice);
+  CHECK(CsvTable::Read(out + "/train_2/episodes.csv").rows() == 2);
 }
 
 TEST_CASE("serl commission refuses a short log, a missing one and a bad preset before writing",

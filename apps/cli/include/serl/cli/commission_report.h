@@ -18,7 +18,8 @@ struct CommissionSummary {
   std::string calibration_report;   // DIR/robot.report.txt's text
   std::string analytic_gains;       // DIR/analytic.yaml's text
   std::string training_config;      // DIR/train.yaml's text
-  std::string controller_model;     // the run's model that became controller.policy
+  // DIR/controller_choice.txt: each run's shipped candidate in the model, and which shipped.
+  std::string controller_choice;
   std::string comparison_table;     // DIR/compare/table.txt's text
   std::string comparison_csv;       // DIR/compare/table.csv's text (for the verdicts)
   std::vector<std::string> stage_names;
