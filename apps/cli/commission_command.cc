@@ -305,9 +305,8 @@ bool TrainInModel(const std::string& run_dir, TrainConfig config, const RobotPar
   while (SmoothestOfTheBest(run).success < kModelSuccessTarget &&
          config.episodes + extra <= most_episodes) {
     config.episodes += extra;
-    std::printf(
-        "[commission 3/%d train] no model reached %.0f%% in the model: on to %d episodes\n",
-        kStageCount, 100 * kModelSuccessTarget, config.episodes);
+    std::printf("[commission 3/%d train] no model reached %.0f%% in the model: on to %d episodes\n",
+                kStageCount, 100 * kModelSuccessTarget, config.episodes);
     std::fflush(stdout);
     Train(config, robot, {run_dir, true, "serl commission (stage 3)"}, std::cout);
   }
@@ -489,15 +488,16 @@ int RunCommission(const CommandArgs& args) {
           EnvStepsLogged(train_dir) <= kSecondRunStepBudget) {
         TrainConfig next = first;
         next.seed = first.seed + 1;
-        std::printf("[commission 3/%d train] %s: short of the targets in the model, a second "
-                    "run (seed %llu)\n",
-                    kStageCount, CandidateLine(chosen, dir).c_str(),
-                    static_cast<unsigned long long>(next.seed));
+        std::printf(
+            "[commission 3/%d train] %s: short of the targets in the model, a second "
+            "run (seed %llu)\n",
+            kStageCount, CandidateLine(chosen, dir).c_str(),
+            static_cast<unsigned long long>(next.seed));
         std::fflush(stdout);
         TrainInModel(second_train_dir, next, calibrated, threads, next.episodes);
         Candidate other = DeployCandidate(second_train_dir, calibrated, goals, analytic_steps);
-        choice += "run 2 (seed " + std::to_string(next.seed) + "): " + CandidateLine(other, dir) +
-                  "\n";
+        choice +=
+            "run 2 (seed " + std::to_string(next.seed) + "): " + CandidateLine(other, dir) + "\n";
         if (Better(other, chosen)) chosen = std::move(other);
       }
       choice += "shipped: " + fs::relative(chosen.model, dir).string() + "\n";
@@ -505,10 +505,9 @@ int RunCommission(const CommandArgs& args) {
                   CandidateLine(chosen, dir).c_str());
       WriteFileAtomically(choice_out, choice);
       WriteFileAtomically(
-          policy_out,
-          PolicyFileBytes(chosen.policy.actor, ProvenanceAfterTraining(chosen.policy.provenance,
-                                                                       chosen.trained,
-                                                                       chosen.deployed)));
+          policy_out, PolicyFileBytes(chosen.policy.actor,
+                                      ProvenanceAfterTraining(chosen.policy.provenance,
+                                                              chosen.trained, chosen.deployed)));
     });
     run_stage(3, fs::exists(fs::path(compare_dir) / "table.csv"), [&] {
       CommandArgs compare = {"--controller", "analytic=" + gains_out, "--controller",

@@ -88,7 +88,7 @@ std::string CommissionReportMarkdown(const CommissionSummary& s) {
   md += Fenced(s.controller_choice);
   md +=
       "\nTraining success and return over the episodes of `train/` (moving average):\n\n"
-        "![learning curve](figures/learning_curve.png)\n\n";
+      "![learning curve](figures/learning_curve.png)\n\n";
 
   md += "## 4. How the two compare, on the ODE plant\n\n";
   md += Verdicts(s.comparison_csv);

@@ -103,9 +103,9 @@ TEST_CASE(
   CHECK(table.Text(0, "controller") == "analytic");
   CHECK(table.Text(4, "controller") == "learned");
   const std::string report = ReadFile(out + "/report.md");
-  for (const char* part : {"## 1. What was fitted", "wheels.fl.radius_m", "## 3. What was trained",
-                           "| nominal |", "robot.residuals.png", "figures/learning_curve.png",
-                           "shipped: train/models/"})
+  for (const char* part :
+       {"## 1. What was fitted", "wheels.fl.radius_m", "## 3. What was trained", "| nominal |",
+        "robot.residuals.png", "figures/learning_curve.png", "shipped: train/models/"})
     CHECK_THAT(report, Catch::Contains(part));
 
   // Stopped after training: the comparison and the report are made again, nothing before.

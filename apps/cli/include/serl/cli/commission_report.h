@@ -20,8 +20,8 @@ struct CommissionSummary {
   std::string training_config;      // DIR/train.yaml's text
   // DIR/controller_choice.txt: each run's shipped candidate in the model, and which shipped.
   std::string controller_choice;
-  std::string comparison_table;     // DIR/compare/table.txt's text
-  std::string comparison_csv;       // DIR/compare/table.csv's text (for the verdicts)
+  std::string comparison_table;  // DIR/compare/table.txt's text
+  std::string comparison_csv;    // DIR/compare/table.csv's text (for the verdicts)
   std::vector<std::string> stage_names;
   std::vector<double> stage_seconds;  // this invocation's (0: done before, skipped)
 };
