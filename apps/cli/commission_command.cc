@@ -95,10 +95,15 @@ constexpr double kDeployDeadbands_rad[] = {0.05, 0.03, 0.02};
 // a margin below the targets of <= 20 reversals and <= 1.15x the tuned law's median time.
 constexpr double kModelReversalTarget = 16.0;
 constexpr double kModelTimeRatioTarget = 1.12;
-// A second run is trained only after a first of at most this many steps of the model: the
-// default robot's 80 episodes took 17 823 at about 365 steps/s on 2 cores, so two such runs
-// leave the commission within its three minutes. Counted in steps, not seconds, so that the
-// same inputs make the same commission on any machine.
+// A second run is trained only for a first run far from those targets: below kModelSuccessTarget,
+// or reversals or time this many times the target. Near misses ship without one: on three robots
+// the second run of a near miss never shipped (docs/commissioning.md), and it costs a minute of
+// the three; a run like the default robot's seed 3 (130-215 reversals on ODE) is what it is for.
+constexpr double kSecondRunShortfall = 1.5;
+// ... and only after a first of at most this many steps of the model: the default robot's 80
+// episodes took 17 823 at about 365 steps/s on 2 cores, so two such runs leave the commission
+// within its three minutes. Counted in steps, not seconds, so that the same inputs make the
+// same commission on any machine.
 constexpr long kSecondRunStepBudget = 22000;
 
 struct Stage {
@@ -256,16 +261,14 @@ Candidate DeployCandidate(const fs::path& train_dir, const RobotParams& robot,
   return {model, std::move(policy), trained, deployed, std::move(in_model), ratio};
 }
 
-bool MeetsTargetsInModel(const Candidate& c) {
-  return c.in_model.success_rate >= kModelSuccessTarget &&
-         c.in_model.steering_reversals_per_episode <= kModelReversalTarget &&
-         c.time_ratio <= kModelTimeRatioTarget;
-}
-
 // How far a candidate is from the reversal and time targets in the model (1: at them).
 double Shortfall(const Candidate& c) {
   return std::max(c.in_model.steering_reversals_per_episode / kModelReversalTarget,
                   c.time_ratio / kModelTimeRatioTarget);
+}
+
+bool FarFromTargetsInModel(const Candidate& c) {
+  return c.in_model.success_rate < kModelSuccessTarget || Shortfall(c) > kSecondRunShortfall;
 }
 
 // The more successful in the model, then the nearer the reversal and time targets.
@@ -475,21 +478,22 @@ int RunCommission(const CommandArgs& args) {
       char targets[256];
       std::snprintf(targets, sizeof targets,
                     "targets in the model: >= %.0f%% successes, <= %.0f steering reversals, <= "
-                    "%.2fx the analytic law's median time; a second run after a first of <= %ld "
-                    "steps that needed no more episodes\n",
+                    "%.2fx the analytic law's median time; a second run after a first below "
+                    "%.0f%% or at more than %.1f times the others, of <= %ld steps, that needed "
+                    "no more episodes\n",
                     100 * kModelSuccessTarget, kModelReversalTarget, kModelTimeRatioTarget,
-                    kSecondRunStepBudget);
+                    100 * kModelSuccessTarget, kSecondRunShortfall, kSecondRunStepBudget);
       std::string choice = std::string(targets) + "run 1 (seed " + std::to_string(first.seed) +
                            "): " + CandidateLine(chosen, dir) + "\n";
-      // A run that misses the targets in the model, and needed no more episodes than its first
+      // A run far from the targets in the model, which needed no more episodes than its first
       // and no more steps than kSecondRunStepBudget (so that a second fits in the commission's
       // time), is followed by one of the next seed.
-      if (!MeetsTargetsInModel(chosen) && !extended &&
+      if (FarFromTargetsInModel(chosen) && !extended &&
           EnvStepsLogged(train_dir) <= kSecondRunStepBudget) {
         TrainConfig next = first;
         next.seed = first.seed + 1;
         std::printf(
-            "[commission 3/%d train] %s: short of the targets in the model, a second "
+            "[commission 3/%d train] %s: far from the targets in the model, a second "
             "run (seed %llu)\n",
             kStageCount, CandidateLine(chosen, dir).c_str(),
             static_cast<unsigned long long>(next.seed));

@@ -82,7 +82,8 @@ std::string CommissionReportMarkdown(const CommissionSummary& s) {
       "\nOf each run's models tested on the goal set in the model (`train/tests.csv`), the most "
       "successful, and of those the one with the fewest steering reversals, is its candidate, "
       "with the widest steering deadband that keeps its success in the model. A first run whose "
-      "candidate misses the deploy targets as the model sees them, and which was short enough, "
+      "candidate is far from the deploy targets as the model sees them, and which was short "
+      "enough, "
       "is followed by one of the next seed (`train_2/`); the more successful candidate ships, "
       "then the nearer the targets (`controller_choice.txt`):\n\n";
   md += Fenced(s.controller_choice);
