@@ -42,7 +42,7 @@ serl_test_suite(dynamics
           support/allocation_counter.cc
   DEPS serl::dynamics Threads::Threads)
 serl_test_suite(control
-  SOURCES control/controller_test.cc support/allocation_counter.cc
+  SOURCES control/controller_test.cc control/deployed_actor_test.cc support/allocation_counter.cc
   DEPS serl::control serl::controller_io)
 serl_test_suite(agents
   SOURCES agents/mlp_test.cc agents/adam_test.cc agents/replay_buffer_test.cc
