@@ -55,7 +55,7 @@ constexpr char kUsage[] =
     "               the model -> DIR/train/, DIR/controller.policy (of the most successful\n"
     "               models, the one with the fewest steering reversals, with the widest\n"
     "               steering deadband up to 0.05 rad that keeps its success in the model);\n"
-    "               a short first run that misses the deploy targets in the model is\n"
+    "               a short first run far from the deploy targets in the model is\n"
     "               followed by one of the next seed (DIR/train_2/), and the better ships\n"
     "               (DIR/controller_choice.txt)\n"
     "  4 compare    both on the ODE robot of DIR/robot.yaml, four scenarios -> DIR/compare/\n"
