@@ -32,7 +32,6 @@ namespace py = pybind11;
 namespace serl {
 namespace {
 
-using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
 using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
 // A file that cannot be read or parsed (std::runtime_error from ReadFile or ParsePolicyFile) as
@@ -58,10 +57,11 @@ RobotParams RobotOrDefault(const std::string& path) {
   return LoadRobotFile(path.empty() ? DataPath("robots/default.yaml") : path);
 }
 
-FloatArray ToArray(const Eigen::VectorXd& v) {
-  FloatArray out(v.size());
-  float* p = out.mutable_data();
-  for (Eigen::Index k = 0; k < v.size(); ++k) p[k] = static_cast<float>(v[k]);
+// The observation as the controller computes it (float64: serl.Policy's act on it is then the
+// controller's action to the bit).
+DoubleArray ToArray(const Eigen::VectorXd& v) {
+  DoubleArray out(v.size());
+  std::copy(v.data(), v.data() + v.size(), out.mutable_data());
   return out;
 }
 
@@ -101,7 +101,7 @@ class Env {
       X_WG = uniform_goals_.TrainingGoal(0, rng_);
     }
     const std::uint64_t episode_seed = rng_();
-    const FloatArray obs = ToArray(env_.Reset(X_WG, episode_seed));
+    const DoubleArray obs = ToArray(env_.Reset(X_WG, episode_seed));
     py::dict info;
     info["goal"] = py::make_tuple(X_WG.x_m, X_WG.y_m, X_WG.theta_rad);
     return py::make_tuple(obs, info);

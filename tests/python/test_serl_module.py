@@ -19,15 +19,15 @@ def make(**kw):
 def test_spaces_and_shapes_are_gymnasiums():
     env = make()
     assert env.observation_space.shape == (22,)
-    assert env.observation_space.dtype == np.float32
+    assert env.observation_space.dtype == np.float64
     assert env.action_space.shape == (12,)
     assert float(env.action_space.low.min()) == -1.0 and float(env.action_space.high.max()) == 1.0
     obs, info = env.reset(seed=1)
-    assert obs.dtype == np.float32 and obs.shape == (22,)
+    assert obs.dtype == np.float64 and obs.shape == (22,)
     assert env.observation_space.contains(obs)
     assert len(info["goal"]) == 3
     obs, reward, terminated, truncated, info = env.step(np.zeros(12))
-    assert obs.shape == (22,) and obs.dtype == np.float32
+    assert obs.shape == (22,) and obs.dtype == np.float64
     assert isinstance(reward, float) and reward < 0.0
     assert terminated is False and truncated is False
     assert {"distance_m", "angle_rad", "truncation"} <= set(info)
@@ -104,9 +104,21 @@ def test_policy_acts_on_one_observation_or_a_batch():
     assert one.shape == (12,) and one.dtype == np.float64
     batch = policy.act(np.stack([obs, obs, obs]))
     assert batch.shape == (3, 12)
-    assert np.allclose(batch[1], one, atol=1e-12)  # a batch runs another product kernel
+    assert np.array_equal(batch[1], one)  # each row through the same loop
     assert np.all(np.abs(one) <= 1.0)  # tanh output
     assert "serl_policy:" in policy.provenance
+
+
+def test_the_policy_on_the_environments_observation_is_its_controllers_action_to_the_bit():
+    policy = serl.Policy(POLICY)
+    env = make(policy=POLICY)
+    obs, _ = env.reset(seed=2, options={"goal": (1.0, -0.5, 0.7)})
+    for _ in range(20):
+        action = env.policy_action()
+        assert np.array_equal(policy.act(obs), action)
+        obs, _, terminated, truncated, _ = env.step(action)
+        if terminated or truncated:
+            break
 
 
 def test_kinematics_round_trip():

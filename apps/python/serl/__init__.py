@@ -63,7 +63,7 @@ class PoseRegulationEnv(_Base):
     def __init__(self, sim="ode", robot=None, config=None, policy=None):
         self._env = _serl.Env(sim, robot or "", config or "", str(policy or ""))
         clip = self._env.observation_clip
-        self.observation_space = _Box(-clip, clip, (self._env.observation_size,), np.float32)
+        self.observation_space = _Box(-clip, clip, (self._env.observation_size,), np.float64)
         self.action_space = _Box(-1.0, 1.0, (ACTION_SIZE,), np.float32)
         self.max_episode_steps = self._env.max_steps
 
