@@ -29,17 +29,30 @@ std::string TrailLog(const fs::path& dir, double seconds) {
   return log;
 }
 
+// A commission's inputs in a fresh directory: the trail log, two goals (for tuning and
+// comparing) and the output directory, not yet made.
+struct CommissionInputs {
+  std::string log, goals, out;
+};
+CommissionInputs FreshInputs(const std::string& name) {
+  const fs::path dir = FreshTempDir(name);
+  return {TrailLog(dir, 40.0),
+          WriteTestFile(dir, "goals.csv", "x,y,theta\n1.0,0.5,0.5\n-0.5,1.0,-1.0\n"),
+          (dir / "robot1").string()};
+}
+
+// The actor's parameters of a policy file.
+Eigen::VectorXf ActorOf(const std::string& path) {
+  return ParsePolicyFile(ReadFile(path), path).actor.parameters();
+}
+
 }  // namespace
 
 TEST_CASE(
     "serl commission calibrates, tunes, trains in the model, compares and reports, and "
     "--resume keeps what is done",
     "[apps][commission]") {
-  const fs::path dir = FreshTempDir("commission");
-  const std::string log = TrailLog(dir, 40.0);
-  const std::string goals =
-      WriteTestFile(dir, "goals.csv", "x,y,theta\n1.0,0.5,0.5\n-0.5,1.0,-1.0\n");
-  const std::string out = (dir / "robot1").string();
+  const auto [log, goals, out] = FreshInputs("commission");
   const CommandArgs args = {"--log",           log,   "--robot",          kDefaultRobot,
                             "--out",           out,   "--episodes",       "2",
                             "--most-episodes", "3",   "--goals",          goals,
@@ -75,14 +88,11 @@ TEST_CASE(
                            Catch::Contains("caps_spatial_weight: 5.0000"));
   // The shipped controller is a tested model of the run's actor: none more successful in the
   // model, none as successful with fewer steering reversals.
-  auto actor_of = [](const std::string& path) {
-    return ParsePolicyFile(ReadFile(path), path).actor.parameters();
-  };
   const std::string policy_path = out + "/controller.policy";
   const CsvTable tests = CsvTable::Read(out + "/train/tests.csv");
   std::size_t shipped = tests.rows();
   for (std::size_t m = 0; m < tests.rows(); ++m)
-    if (actor_of(out + "/train/" + tests.Text(m, "model")) == actor_of(policy_path)) shipped = m;
+    if (ActorOf(out + "/train/" + tests.Text(m, "model")) == ActorOf(policy_path)) shipped = m;
   REQUIRE(shipped < tests.rows());
   // It ships with the trained deadband or a wider one chosen in the model, said in its
   // provenance.
@@ -139,14 +149,12 @@ TEST_CASE(
     "serl commission trains a second run, of the next seed, when the first misses the targets "
     "in the model and needed no more episodes, and ships the better of the two",
     "[apps][commission]") {
-  const fs::path dir = FreshTempDir("commission_second_run");
-  const std::string log = TrailLog(dir, 40.0);
-  const std::string goals =
-      WriteTestFile(dir, "goals.csv", "x,y,theta\n1.0,0.5,0.5\n-0.5,1.0,-1.0\n");
-  const std::string out = (dir / "robot1").string();
+  const auto [log, goals, out] = FreshInputs("commission_second_run");
   // Two episodes and no more: no model of either run reaches the targets.
-  REQUIRE(RunCommission({"--log", log, "--robot", kDefaultRobot, "--out", out, "--episodes", "2",
-                         "--most-episodes", "2", "--goals", goals, "--tune-goals", goals}) == 0);
+  CommandArgs args = {"--log",        log,  "--robot",         kDefaultRobot, "--out",   out,
+                      "--episodes",   "2",  "--most-episodes", "2",           "--goals", goals,
+                      "--tune-goals", goals};
+  REQUIRE(RunCommission(args) == 0);
   CHECK(CsvTable::Read(out + "/train/episodes.csv").rows() == 2);
   CHECK(CsvTable::Read(out + "/train_2/episodes.csv").rows() == 2);
   CHECK_THAT(ReadFile(out + "/train_2/config.yaml"), Catch::Contains("seed: 2"));
@@ -157,10 +165,7 @@ TEST_CASE(
   const std::size_t at = choice.find("shipped: ");
   REQUIRE(at != std::string::npos);
   const std::string shipped = choice.substr(at + 9, choice.find('\n', at) - at - 9);
-  auto actor_of = [](const std::string& path) {
-    return ParsePolicyFile(ReadFile(path), path).actor.parameters();
-  };
-  CHECK(actor_of(out + "/" + shipped) == actor_of(out + "/controller.policy"));
+  CHECK(ActorOf(out + "/" + shipped) == ActorOf(out + "/controller.policy"));
   CHECK_THAT(ReadFile(out + "/report.md"), Catch::Contains(choice));
   // Killed before the choice was written: --resume trains nothing more, chooses again and
   // ships the same bytes.
@@ -168,9 +173,8 @@ TEST_CASE(
   fs::remove_all(out + "/compare");
   for (const char* gone : {"/report.md", "/controller.policy", "/controller_choice.txt"})
     fs::remove(out + gone);
-  REQUIRE(RunCommission({"--log", log, "--robot", kDefaultRobot, "--out", out, "--episodes", "2",
-                         "--most-episodes", "2", "--goals", goals, "--tune-goals", goals,
-                         "--resume"}) == 0);
+  args.push_back("--resume");
+  REQUIRE(RunCommission(args) == 0);
   CHECK(ReadFile(out + "/controller.policy") == policy);
   CHECK(ReadFile(out + "/controller_choice.txt") == choice);
   CHECK(CsvTable::Read(out + "/train_2/episodes.csv").rows() == 2);
