@@ -39,7 +39,8 @@ bool EnvConfig::Validate(std::string* error) const {
          CheckNonNegative(error, "reward.wheel_velocity", reward.wheel_velocity) &&
          CheckNonNegative(error, "reward.yaw_rate", reward.yaw_rate) &&
          CheckNonNegative(error, "reward.steer_change", reward.steer_change) &&
-         CheckNonNegative(error, "reward.step_cost", reward.step_cost);
+         CheckNonNegative(error, "reward.step_cost", reward.step_cost) &&
+         CheckNonNegative(error, "reward.time_lost", reward.time_lost);
 }
 
 bool ResidualConfig::Validate(std::string* error) const {
@@ -76,6 +77,7 @@ void VisitEnvConfig(ConfigVisitor& v, EnvConfig* c) {
     v.Field("yaw_rate", &c->reward.yaw_rate);
     v.Field("steer_change", &c->reward.steer_change);
     v.Field("step_cost", &c->reward.step_cost);
+    v.Field("time_lost", &c->reward.time_lost);
   });
 }
 

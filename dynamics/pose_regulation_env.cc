@@ -5,6 +5,7 @@
 
 #include "serl/base/enum_names.h"
 #include "serl/kinematics/angle.h"
+#include "serl/kinematics/minimum_time_bound.h"
 
 namespace serl {
 namespace {
@@ -67,6 +68,7 @@ const Eigen::VectorXd& PoseRegulationEnv::Reset(const Pose2& X_WG, std::uint64_t
 
 const StepResult& PoseRegulationEnv::Step(const Action& policy_action) {
   const Twist2 ideal_before = controller_.ideal_twist();
+  const Pose2 pose_before = sensed_.pose;
   const std::array<double, kNumWheels> commanded_before = controller_.held_steer_rad();
   commanded_from_ = measurement_;
   const bool fault = !Controller::FiniteAction(policy_action);
@@ -79,8 +81,9 @@ const StepResult& PoseRegulationEnv::Step(const Action& policy_action) {
   const Pose2& X_WR = sensed_.pose;
   result_.distance_m = LinearDistance(X_WR, goal());
   result_.angle_rad = AngularDistance(X_WR, goal());
-  result_.reward = Reward(ideal_before, sensed_, result_.distance_m, result_.angle_rad,
-                          SteerChange(commanded_before, controller_.held_steer_rad()));
+  result_.reward =
+      Reward(ideal_before, pose_before, sensed_, goal(), result_.distance_m, result_.angle_rad,
+             SteerChange(commanded_before, controller_.held_steer_rad()));
   result_.terminated = InStopSet(config_, result_.distance_m, result_.angle_rad);
   result_.truncation = Truncation::kNone;
   result_.truncation_reason.clear();
@@ -118,16 +121,17 @@ RelabeledStep PoseRegulationEnv::Relabel(const EnvSnapshot& before, const EnvSna
                    next_observation);
   const double distance_m = LinearDistance(after.state.pose, goal);
   const double angle_rad = AngularDistance(after.state.pose, goal);
-  return {Reward(ideal_before, after.state, distance_m, angle_rad,
+  return {Reward(ideal_before, before.state.pose, after.state, goal, distance_m, angle_rad,
                  SteerChange(before.commanded_steer_rad, after.commanded_steer_rad)),
           InStopSet(config_, distance_m, angle_rad)};
 }
 
-double PoseRegulationEnv::Reward(const Twist2& ideal_before, const SimState& state,
-                                 double distance_m, double angle_rad,
-                                 double steer_change_rad) const {
+double PoseRegulationEnv::Reward(const Twist2& ideal_before, const Pose2& pose_before,
+                                 const SimState& state, const Pose2& goal, double distance_m,
+                                 double angle_rad, double steer_change_rad) const {
   // Eq. (1): r = −d_lin − d_ang − Σ_i ‖u_i − V_i^ref‖² − |ω − ω^i|, each term weighted; then
-  // our steering term −w_β Σ_i |Δβ_i| and step cost −w_t (not in the paper; 0 by default).
+  // our steering term −w_β Σ_i |Δβ_i|, step cost −w_t and time lost against eq. (K10)
+  // −w_l (1 − (B(s) − B(s'))/Δt) (not in the paper; 0 by default).
   const SwerveKinematics& k = kinematics();
   double wheel_error = 0.0;
   for (std::size_t i = 0; i < kNumWheels; ++i) {
@@ -137,8 +141,18 @@ double PoseRegulationEnv::Reward(const Twist2& ideal_before, const SimState& sta
   }
   const double yaw_error = std::abs(state.twist.omega_radps - ideal_before.omega_radps);
   const RewardWeights& w = config_.reward;
+  double time_lost = 0.0;
+  if (w.time_lost > 0.0) {
+    // B to the stop set, the set the episode ends in.
+    const GoalTolerance stop_set{config_.stop_tolerance_scale * config_.success_distance_m,
+                                 config_.stop_tolerance_scale * config_.success_angle_rad};
+    const double bound_saved_s = MinimumTimeBoundS(k.robot(), pose_before, goal, stop_set) -
+                                 MinimumTimeBoundS(k.robot(), state.pose, goal, stop_set);
+    time_lost = 1.0 - bound_saved_s / config_.control_dt_s;
+  }
   return -w.linear * distance_m - w.angular * angle_rad - w.wheel_velocity * wheel_error -
-         w.yaw_rate * yaw_error - w.steer_change * steer_change_rad - w.step_cost;
+         w.yaw_rate * yaw_error - w.steer_change * steer_change_rad - w.step_cost -
+         w.time_lost * time_lost;
 }
 
 }  // namespace serl

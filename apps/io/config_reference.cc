@@ -52,6 +52,7 @@ const std::map<std::string, std::string>& Meanings() {
       {"env.reward.yaw_rate", "weight of the yaw rate error in eq. (1)"},
       {"env.reward.steer_change", "price per radian of commanded steering change (ours)"},
       {"env.reward.step_cost", "cost per step until the goal set (ours)"},
+      {"env.reward.time_lost", "weight of each step's fraction lost against eq. (K10) (ours)"},
       {"plant.robot", "the simulated robot's file, when it is not the believed one"},
       {"plant.radius_scale.fl", "simulated fl wheel radius over the file's"},
       {"plant.radius_scale.fr", "simulated fr wheel radius over the file's"},

@@ -11,6 +11,7 @@
 #include "serl/dynamics/ode_simulator.h"
 #include "serl/dynamics/simulator_factory.h"
 #include "serl/kinematics/ideal_reference.h"
+#include "serl/kinematics/minimum_time_bound.h"
 #include "support/allocation_counter.h"
 
 namespace serl {
@@ -210,6 +211,39 @@ TEST_CASE("The step cost is paid on every step, the last included", "[dynamics][
   CHECK(steps == 16);
   config.reward.step_cost = -0.1;
   CHECK_THAT(ValidationError(config), Catch::StartsWith("reward.step_cost"));
+}
+
+TEST_CASE("The time lost is the step's fraction the farthest wheel did not gain on eq. K10",
+          "[dynamics][env]") {
+  EnvConfig config;
+  config.reward = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5};  // the time lost alone
+  const RobotParams robot;
+  PoseRegulationEnv env = KinematicEnv(config);
+  env.Reset(Pose2{2.0, 0.0, 0.0}, 0);  // straight ahead, the wheels already pointing there
+  CHECK(env.Step(Uniform(1.0, 0.0)).reward == Approx(0.0).margin(1e-9));  // at the bound
+  CHECK(env.Step(Uniform(0.4, 0.0)).reward == Approx(-0.5 * 0.6).epsilon(1e-9));
+  CHECK(env.Step(Uniform(0.0, 0.0)).reward == Approx(-0.5).epsilon(1e-9));  // standing
+  // Away from the goal the bound grows: more than the whole step is lost.
+  CHECK(env.Step(Uniform(-1.0, 0.0)).reward == Approx(-0.5 * 2.0).epsilon(1e-9));
+  // Over steps the terms sum to (T − B(s_0) + B(s_T))/Δt: the time, less what the bound fell.
+  const Pose2 goal{0.3, 0.4, 0.5};
+  auto bound_s = [&](const Pose2& X_WR) {
+    return MinimumTimeBoundS(robot, X_WR, goal, {0.05, 0.05});
+  };
+  env.Reset(goal, 0);
+  double sum = 0.0;
+  int steps = 0;
+  StepResult last;
+  do {
+    last = env.Step(Uniform(0.3, 0.9));
+    sum += last.reward;
+    ++steps;
+  } while (!last.terminated && !last.truncated && steps < 30);
+  const double bound_fell_s = bound_s(Pose2{}) - bound_s(env.sensed_state().pose);
+  CHECK(bound_fell_s > 0.0);
+  CHECK(sum == Approx(-0.5 * (steps - bound_fell_s / config.control_dt_s)).epsilon(1e-9));
+  config.reward.time_lost = -0.1;
+  CHECK_THAT(ValidationError(config), Catch::StartsWith("reward.time_lost"));
 }
 
 TEST_CASE("Observation at reset holds the normalized errors and the ideal twist",
@@ -415,6 +449,7 @@ TEST_CASE("A relabeled step equals the step taken toward that goal", "[dynamics]
   config.previous_action = GENERATE(false, true);
   config.steer_filter_gain = GENERATE(1.0, 0.3);  // the filter's state is in the snapshot
   config.reward.steer_change = 0.3;  // the relabeled reward carries the steering term too
+  config.reward.time_lost = 0.2;     // and the time lost toward its own goal
   PlantOptions noisy;
   noisy.pose_noise_m = 0.003;
   noisy.spin_noise_radps = 0.02;

@@ -27,6 +27,12 @@ struct RewardWeights {
   double steer_change{0.0};
   // Ours: a constant cost per step until the goal set is reached, a price on time itself.
   double step_cost{0.0};
+  // Ours: per step, the fraction of it lost against eq. (K10)'s bound on the time to the goal,
+  // 1 − (B(s) − B(s'))/Δt: 0 while the farthest wheel's contact point runs at the speed limit
+  // straight to where the goal puts it, 1 standing still. Over an episode the terms sum to
+  // (T − B(s_0))/Δt, so it prices time as the step cost does, but on the step that loses it
+  // (docs/control.md "Time").
+  double time_lost{0.0};
 };
 
 // How the decoded action reaches the motors: each wheel as the policy commands it (the paper's

@@ -113,11 +113,12 @@ class PoseRegulationEnv {
   // controller's estimate.
   void Sense();
   bool SensedFinite() const;
-  // Eq. (1) for a step: ideal of the state the action was chosen in, measured wheel and yaw
-  // velocities of the state it produced, its distances to the goal.
+  // Eq. (1) for a step: ideal and pose of the state the action was chosen in, measured wheel and
+  // yaw velocities and pose of the state it produced, its distances to the goal.
   // `steer_change_rad` is Σ_i |Δβ_i| of the commanded steering over the step.
-  double Reward(const Twist2& ideal_before, const SimState& after, double distance_m,
-                double angle_rad, double steer_change_rad) const;
+  double Reward(const Twist2& ideal_before, const Pose2& pose_before, const SimState& after,
+                const Pose2& goal, double distance_m, double angle_rad,
+                double steer_change_rad) const;
 
   std::unique_ptr<Simulator> simulator_;
   EnvConfig config_;
