@@ -50,8 +50,8 @@ constexpr char kUsage[] =
     "               logs do not bear out stops here) -> DIR/robot.yaml and its report\n"
     "  2 tune       the analytic controller on the calibrated robot (ODE) -> DIR/analytic.yaml\n"
     "  3 train      the preset in the calibrated kinematic model only, the robot randomized\n"
-    "               within the calibration's sigma and with the logs' sensor noise, CAPS x5\n"
-    "               (DIR/train.yaml), on to --most-episodes while no model reaches 99% in\n"
+    "               within the calibration's sigma and with the logs' sensor noise, CAPS x5,\n"
+    "               each step's time lost against eq. K10 priced (DIR/train.yaml), on to --most-episodes while no model reaches 99% in\n"
     "               the model -> DIR/train/, DIR/controller.policy (of the most successful\n"
     "               models, the one with the fewest steering reversals, with the widest\n"
     "               steering deadband up to 0.05 rad that keeps its success in the model);\n"
@@ -84,6 +84,12 @@ constexpr int kDefaultMostEpisodes = 160;
 // than in the preset. 5 halved the reversals on ODE at the same success; 10 was slower and
 // rougher.
 constexpr double kModelSmoothnessScale = 5.0;
+// Eq. (1) asks the policy to track the ideal reference, which slows down near the goal, so the
+// model-trained controller was 1.12-1.26x the tuned law's time on ODE. Each step's time lost
+// against eq. K10 (env.reward.time_lost) at this weight took the default robot from 1.16 to
+// 1.07x and a 1.2 m/s robot from 1.17-1.20x to 1.05-1.07x, with fewer reversals; 0.3 did little
+// (docs/commissioning.md).
+constexpr double kModelTimeLostWeight = 1.0;
 // Steering deadbands tried on the shipped model after training, widest first: the widest whose
 // success on the goal set in the model is not below the model's own ships with it. Added after
 // training it cost the default robot nothing on ODE and took its reversals from 21-29 to 15-17
@@ -131,7 +137,8 @@ std::string Fixed4(double value) {
 // The training config of stage 3: the preset on the kinematic simulator of the calibrated
 // robot, its radii and offsets drawn within kSigmas of the calibration's σ, its pose noise up
 // to twice the logs' own; never less than the preset's own spreads (which cover the fixed
-// perturbations of serl compare's scenarios); CAPS kModelSmoothnessScale times the preset's.
+// perturbations of serl compare's scenarios); CAPS kModelSmoothnessScale times the preset's;
+// time priced per step at kModelTimeLostWeight.
 
 std::string TrainingConfigText(const std::string& preset, const TrainConfig& base,
                                const CalibrationReport& report, const std::string& robot_path,
@@ -161,12 +168,15 @@ std::string TrainingConfigText(const std::string& preset, const TrainConfig& bas
       Fixed4(report.pose_noise.position_m) + " m, " + Fixed4(report.pose_noise.heading_rad) +
       " rad); none less than the preset's own. The model prices no steering\n"
       "# chatter, so CAPS weighs " +
-      std::to_string(static_cast<int>(kModelSmoothnessScale)) + " times the preset's.\n";
+      std::to_string(static_cast<int>(kModelSmoothnessScale)) +
+      " times the preset's. Each step's time lost against\n"
+      "# eq. K10 is priced (env.reward.time_lost), as eq. (1) alone trains a slow controller.\n";
   text += "preset: " + preset + "\nsim: kinematic\nrobot: " + YamlQuoted(robot_path) +
           "\nseed: " + std::to_string(seed) + "\n";
   if (episodes > 0) text += "episodes: " + std::to_string(episodes) + "\n";
+  text += "env:\n  reward:\n    time_lost: " + Fixed4(kModelTimeLostWeight) + "\n";
   if (steer_deadband_rad > 0.0)
-    text += "env:\n  steer_deadband_rad: " + Fixed4(steer_deadband_rad) + "\n";
+    text += "  steer_deadband_rad: " + Fixed4(steer_deadband_rad) + "\n";
   const CapsConfig& caps = base.td3.caps;
   if (caps.enabled())
     text +=

@@ -97,7 +97,12 @@ TEST_CASE(
   // It ships with the trained deadband or a wider one chosen in the model, said in its
   // provenance.
   const Policy deployed = ParsePolicyFile(ReadFile(policy_path), policy_path);
-  const double band = PolicyTrainConfig(deployed, policy_path).env.steer_deadband_rad;
+  const TrainConfig trained_with = PolicyTrainConfig(deployed, policy_path);
+  const double band = trained_with.env.steer_deadband_rad;
+  // Time was priced per step on top of the preset's reward, which is otherwise its own.
+  CHECK(trained_with.env.reward.time_lost == 1.0);
+  CHECK(trained_with.env.reward.steer_change == LoadPreset("ours_deploy").env.reward.steer_change);
+  CHECK(trained_with.env.reward.linear == 1.0);
   INFO("deadband " << band);
   CHECK((band == 0.01 || band == 0.02 || band == 0.03 || band == 0.05));
   CHECK((band > 0.01) == (deployed.provenance.find("env.steer_deadband_rad") != std::string::npos &&
