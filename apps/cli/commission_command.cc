@@ -51,11 +51,13 @@ constexpr char kUsage[] =
     "  2 tune       the analytic controller on the calibrated robot (ODE) -> DIR/analytic.yaml\n"
     "  3 train      the preset in the calibrated kinematic model only, the robot randomized\n"
     "               within the calibration's sigma and with the logs' sensor noise, CAPS x5,\n"
-    "               each step's time lost against eq. K10 priced (DIR/train.yaml), on to --most-episodes while no model reaches 99% in\n"
+    "               each step's time lost against eq. K10 priced (DIR/train.yaml), on to "
+    "--most-episodes while no model reaches 99% in\n"
     "               the model -> DIR/train/, DIR/controller.policy (of the most successful\n"
     "               models, the one with the fewest steering reversals, with the widest\n"
     "               steering deadband up to 0.05 rad that keeps its success in the model);\n"
-    "               a short first run far from the deploy targets in the model is\n"
+    "               a short first run far from the deploy targets in the model, or one\n"
+    "               none of whose models reaches 50% there (not extended then), is\n"
     "               followed by one of the next seed (DIR/train_2/), and the better ships\n"
     "               (DIR/controller_choice.txt)\n"
     "  4 compare    both on the ODE robot of DIR/robot.yaml, four scenarios -> DIR/compare/\n"
@@ -111,6 +113,11 @@ constexpr double kSecondRunShortfall = 1.5;
 // within its three minutes. Counted in steps, not seconds, so that the same inputs make the
 // same commission on any machine.
 constexpr long kSecondRunStepBudget = 22000;
+// A first run whose every model stays below this in the model did not learn the task, and the
+// next seed is worth more than its extension, whatever the steps: with the time priced, the
+// default robot's seed 2 drove away from the goal in most of its 80 episodes, and its one model
+// reached none of the 200 goals (docs/commissioning.md).
+constexpr double kLeastSuccessToExtend = 0.5;
 
 struct Stage {
   const char* name;
@@ -299,11 +306,14 @@ std::string CandidateLine(const Candidate& c, const fs::path& dir) {
   return text;
 }
 
+enum class RunOutcome { kFirstEpisodes, kExtended, kDidNotLearn };
+
 // One run of stage 3 in `run_dir`, resumed where it stopped. With `most_episodes` above its
 // episodes it goes on, half its first episodes at a time, while no model reaches
-// kModelSuccessTarget in the model. True if it went on.
-bool TrainInModel(const std::string& run_dir, TrainConfig config, const RobotParams& robot,
-                  int threads, int most_episodes) {
+// kModelSuccessTarget in the model; unless none reached kLeastSuccessToExtend and
+// `may_give_up`.
+RunOutcome TrainInModel(const std::string& run_dir, TrainConfig config, const RobotParams& robot,
+                        int threads, int most_episodes, bool may_give_up) {
   const fs::path run(run_dir);
   const bool started = fs::exists(run / "config.yaml");
   if (started) config = LoadRunConfig(run_dir);
@@ -315,6 +325,9 @@ bool TrainInModel(const std::string& run_dir, TrainConfig config, const RobotPar
   while (logged > config.episodes) config.episodes += extra;
   if (TestedEpisodes(run) != config.episodes)
     Train(config, robot, {run_dir, started, "serl commission (stage 3)"}, std::cout);
+  if (may_give_up && config.episodes == first &&
+      SmoothestOfTheBest(run).success < kLeastSuccessToExtend)
+    return RunOutcome::kDidNotLearn;
   while (SmoothestOfTheBest(run).success < kModelSuccessTarget &&
          config.episodes + extra <= most_episodes) {
     config.episodes += extra;
@@ -323,7 +336,7 @@ bool TrainInModel(const std::string& run_dir, TrainConfig config, const RobotPar
     std::fflush(stdout);
     Train(config, robot, {run_dir, true, "serl commission (stage 3)"}, std::cout);
   }
-  return config.episodes != first;
+  return config.episodes != first ? RunOutcome::kExtended : RunOutcome::kFirstEpisodes;
 }
 
 // DIR/commission.yaml: what this commission was started with, so that --resume continues the
@@ -474,7 +487,8 @@ int RunCommission(const CommandArgs& args) {
     });
     run_stage(2, fs::exists(policy_out), [&] {
       const TrainConfig first = LoadPresetWithConfig(preset, false, train_config);
-      const bool extended = TrainInModel(train_dir, first, calibrated, threads, most_episodes);
+      const RunOutcome outcome =
+          TrainInModel(train_dir, first, calibrated, threads, most_episodes, true);
       // The tuned law's median time in the model, what the candidates' times are measured by.
       const TrainConfig law;  // serl compare's environment for a gains file
       ControlPolicy law_policy;
@@ -485,21 +499,24 @@ int RunCommission(const CommandArgs& args) {
           RunTestProtocol(law_env, goals, ControllerPolicy(), law.Classifier(), false)
               .median_steps_success;
       Candidate chosen = DeployCandidate(train_dir, calibrated, goals, analytic_steps);
-      char targets[256];
+      char targets[384];
       std::snprintf(targets, sizeof targets,
                     "targets in the model: >= %.0f%% successes, <= %.0f steering reversals, <= "
                     "%.2fx the analytic law's median time; a second run after a first below "
                     "%.0f%% or at more than %.1f times the others, of <= %ld steps, that needed "
-                    "no more episodes\n",
+                    "no more episodes, or after one whose models all stayed below %.0f%%\n",
                     100 * kModelSuccessTarget, kModelReversalTarget, kModelTimeRatioTarget,
-                    100 * kModelSuccessTarget, kSecondRunShortfall, kSecondRunStepBudget);
+                    100 * kModelSuccessTarget, kSecondRunShortfall, kSecondRunStepBudget,
+                    100 * kLeastSuccessToExtend);
       std::string choice = std::string(targets) + "run 1 (seed " + std::to_string(first.seed) +
                            "): " + CandidateLine(chosen, dir) + "\n";
       // A run far from the targets in the model, which needed no more episodes than its first
       // and no more steps than kSecondRunStepBudget (so that a second fits in the commission's
-      // time), is followed by one of the next seed.
-      if (FarFromTargetsInModel(chosen) && !extended &&
-          EnvStepsLogged(train_dir) <= kSecondRunStepBudget) {
+      // time), is followed by one of the next seed; so is a run that did not learn, at any cost.
+      const bool far_and_short = FarFromTargetsInModel(chosen) &&
+                                 outcome == RunOutcome::kFirstEpisodes &&
+                                 EnvStepsLogged(train_dir) <= kSecondRunStepBudget;
+      if (far_and_short || outcome == RunOutcome::kDidNotLearn) {
         TrainConfig next = first;
         next.seed = first.seed + 1;
         std::printf(
@@ -508,7 +525,10 @@ int RunCommission(const CommandArgs& args) {
             kStageCount, CandidateLine(chosen, dir).c_str(),
             static_cast<unsigned long long>(next.seed));
         std::fflush(stdout);
-        TrainInModel(second_train_dir, next, calibrated, threads, next.episodes);
+        // After one that did not learn the second is the last chance, so it goes on while it
+        // misses kModelSuccessTarget, as far as the first could have.
+        TrainInModel(second_train_dir, next, calibrated, threads,
+                     outcome == RunOutcome::kDidNotLearn ? most_episodes : next.episodes, false);
         Candidate other = DeployCandidate(second_train_dir, calibrated, goals, analytic_steps);
         choice +=
             "run 2 (seed " + std::to_string(next.seed) + "): " + CandidateLine(other, dir) + "\n";

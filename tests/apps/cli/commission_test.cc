@@ -50,7 +50,7 @@ Eigen::VectorXf ActorOf(const std::string& path) {
 
 TEST_CASE(
     "serl commission calibrates, tunes, trains in the model, compares and reports, and "
-    "--resume keeps what is done",
+    "--resume keeps what is done, an extension included",
     "[apps][commission]") {
   const auto [log, goals, out] = FreshInputs("commission");
   const CommandArgs args = {"--log",           log,   "--robot",          kDefaultRobot,
@@ -74,25 +74,28 @@ TEST_CASE(
   const std::size_t spread = training.find("radius_scale: ");
   REQUIRE(spread != std::string::npos);
   CHECK(std::stod(training.substr(spread + 14)) >= 0.03);  // ours_deploy's own
-  // No model of 2 episodes reaches 99% in the model: training went on, 1 episode at a time,
-  // to --most-episodes.
-  const std::size_t trained = CsvTable::Read(out + "/train/episodes.csv").rows();
-  CHECK(trained == 3);
-  // It went on, so no second run: the choice names the first run's model.
-  CHECK_FALSE(fs::exists(out + "/train_2"));
-  CHECK_THAT(ReadFile(out + "/controller_choice.txt"),
-             Catch::Contains("run 1 (seed 1): train/models/") &&
-                 Catch::Contains("shipped: train/models/") && !Catch::Contains("run 2"));
+  // No model of 2 episodes reaches half the goals in the model: the first run did not learn and
+  // is not extended. The next seed's run is, 1 episode at a time, to --most-episodes, as no model
+  // of it reaches 99% in the model either.
+  CHECK(CsvTable::Read(out + "/train/episodes.csv").rows() == 2);
+  CHECK(CsvTable::Read(out + "/train_2/episodes.csv").rows() == 3);
+  CHECK_THAT(ReadFile(out + "/train_2/config.yaml"), Catch::Contains("seed: 2"));
+  const std::string choice = ReadFile(out + "/controller_choice.txt");
+  CHECK_THAT(choice, Catch::Contains("run 1 (seed 1): train/models/") &&
+                         Catch::Contains("run 2 (seed 2): train_2/models/"));
+  const std::size_t at = choice.find("shipped: ");
+  REQUIRE(at != std::string::npos);
+  const std::string run = out + "/" + choice.substr(at + 9, choice.find("/models/", at) - at - 9);
   // CAPS five times ours_deploy's weights of 1: the model prices no chatter.
   CHECK_THAT(training, Catch::Contains("caps_temporal_weight: 5.0000") &&
                            Catch::Contains("caps_spatial_weight: 5.0000"));
   // The shipped controller is a tested model of the run's actor: none more successful in the
   // model, none as successful with fewer steering reversals.
   const std::string policy_path = out + "/controller.policy";
-  const CsvTable tests = CsvTable::Read(out + "/train/tests.csv");
+  const CsvTable tests = CsvTable::Read(run + "/tests.csv");
   std::size_t shipped = tests.rows();
   for (std::size_t m = 0; m < tests.rows(); ++m)
-    if (ActorOf(out + "/train/" + tests.Text(m, "model")) == ActorOf(policy_path)) shipped = m;
+    if (ActorOf(run + "/" + tests.Text(m, "model")) == ActorOf(policy_path)) shipped = m;
   REQUIRE(shipped < tests.rows());
   // It ships with the trained deadband or a wider one chosen in the model, said in its
   // provenance.
@@ -112,7 +115,7 @@ TEST_CASE(
     if (tests.Number(m, "success_rate") == tests.Number(shipped, "success_rate"))
       CHECK(tests.Number(m, "steering_reversals") >= tests.Number(shipped, "steering_reversals"));
   }
-  CHECK_THAT(ReadFile(out + "/train/config.yaml"), Catch::Contains("sim: \"kinematic\""));
+  CHECK_THAT(ReadFile(run + "/config.yaml"), Catch::Contains("sim: \"kinematic\""));
   const CsvTable table = CsvTable::Read(out + "/compare/table.csv");
   REQUIRE(table.rows() == 8);  // two controllers, four scenarios
   CHECK(table.Text(0, "controller") == "analytic");
@@ -120,7 +123,7 @@ TEST_CASE(
   const std::string report = ReadFile(out + "/report.md");
   for (const char* part :
        {"## 1. What was fitted", "wheels.fl.radius_m", "## 3. What was trained", "| nominal |",
-        "robot.residuals.png", "figures/learning_curve.png", "shipped: train/models/"})
+        "robot.residuals.png", "figures/learning_curve.png", "shipped: train"})
     CHECK_THAT(report, Catch::Contains(part));
 
   // Stopped after training: the comparison and the report are made again, nothing before.
@@ -137,11 +140,12 @@ TEST_CASE(
   CHECK(fs::exists(out + "/report.md"));
   // Stopped in the extension's test protocol (its summary not yet written): the run is
   // tested again at its 3 episodes, and ships the same controller.
-  for (const char* gone : {"/controller.policy", "/train/summary.json", "/report.md"})
+  for (const char* gone : {"/controller.policy", "/train_2/summary.json", "/report.md"})
     fs::remove(out + gone);
   fs::remove_all(out + "/compare");
   REQUIRE(RunCommission(resumed) == 0);
-  CHECK(CsvTable::Read(out + "/train/episodes.csv").rows() == 3);
+  CHECK(CsvTable::Read(out + "/train/episodes.csv").rows() == 2);
+  CHECK(CsvTable::Read(out + "/train_2/episodes.csv").rows() == 3);
   CHECK(ReadFile(out + "/controller.policy") == policy);
   // Without --resume the directory is refused; with other inputs, --resume is.
   CHECK(RunCommission(args) == 1);
@@ -152,7 +156,7 @@ TEST_CASE(
 
 TEST_CASE(
     "serl commission trains a second run, of the next seed, when the first misses the targets "
-    "in the model and needed no more episodes, and ships the better of the two",
+    "in the model without an extension, and ships the better of the two",
     "[apps][commission]") {
   const auto [log, goals, out] = FreshInputs("commission_second_run");
   // Two episodes and no more: no model of either run reaches the targets.
