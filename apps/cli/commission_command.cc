@@ -51,11 +51,12 @@ constexpr char kUsage[] =
     "  2 tune       the analytic controller on the calibrated robot (ODE) -> DIR/analytic.yaml\n"
     "  3 train      the preset in the calibrated kinematic model only, the robot randomized\n"
     "               within the calibration's sigma and with the logs' sensor noise, CAPS x5,\n"
-    "               each step's time lost against eq. K10 priced (DIR/train.yaml), on to "
-    "--most-episodes while no model reaches 99% in\n"
-    "               the model -> DIR/train/, DIR/controller.policy (of the most successful\n"
+    "               each step's time lost against eq. K10 priced (DIR/train.yaml), on to\n"
+    "               --most-episodes while no model reaches 99% in the model ->\n"
+    "               DIR/train/, DIR/controller.policy (of the most successful\n"
     "               models, the one with the fewest steering reversals, with the widest\n"
-    "               steering deadband up to 0.05 rad that keeps its success in the model);\n"
+    "               steering deadband up to 0.05 rad that keeps its success in the model,\n"
+    "               and a 0.1 cross-speed band on top for a chattering one if it keeps it);\n"
     "               a short first run far from the deploy targets in the model, or one\n"
     "               none of whose models reaches 50% there (not extended then), is\n"
     "               followed by one of the next seed (DIR/train_2/), and the better ships\n"
@@ -97,6 +98,18 @@ constexpr double kModelTimeLostWeight = 1.0;
 // training it cost the default robot nothing on ODE and took its reversals from 21-29 to 15-17
 // per episode at 0.05 rad (trained with it, the small robot lost success: docs/commissioning.md).
 constexpr double kDeployDeadbands_rad[] = {0.05, 0.03, 0.02};
+// Then the cross-speed band (env.steer_deadband_cross_speed: the steer holds while the velocity
+// it misses is within this fraction of the speed limit), tried the same way on top of the angle
+// band. With the time priced the controllers had time to spare and reversals to lose: at 0.1
+// the default robot's seeds 1 and 5 went from 17.6-24.6 reversals on ODE to 11.2-15.8, at
+// 1.06-1.14x the law's time instead of 1.04-1.09x and 97.5-100% success (0.15 cost up to 5.5
+// points of it; docs/commissioning.md). It is tried only on a candidate whose reversals in the
+// model are above kReversalsForCrossSpeedBand: it costs time and success, and a 1.2 m/s robot
+// whose controller had 12.1 in the model and 12.5-15.0 on ODE fell to 95-98.5% with it. ODE
+// showed up to 5.8 more reversals than the model (with sensor noise), so above 14 a controller
+// may miss the 20 of the targets.
+constexpr double kDeployCrossSpeedBand = 0.1;
+constexpr double kReversalsForCrossSpeedBand = 14.0;
 // The deploy targets as the calibrated model sees them, which decide whether a second run (the
 // next seed) is trained: a shipped candidate's reversals and time in the model were 2-4 fewer
 // and 0-0.02x less than on ODE for the default robot (docs/commissioning.md), so the model asks
@@ -243,7 +256,8 @@ ShippedModel SmoothestOfTheBest(const fs::path& train_dir) {
 // A run's shipped model as it would deploy: its environment with the widest of
 // kDeployDeadbands_rad that keeps its success on `goals` (the comparison's, --goals) in the
 // calibrated kinematic model (its own if none does, or if it was trained with as wide a
-// deadband), and that environment's test in the model.
+// deadband), then kDeployCrossSpeedBand on top if its reversals need it and that keeps the
+// success too, and that environment's test in the model.
 struct Candidate {
   std::string model;
   Policy policy;
@@ -274,6 +288,16 @@ Candidate DeployCandidate(const fs::path& train_dir, const RobotParams& robot,
       break;
     }
   }
+  if (trained.env.steer_deadband_cross_speed < kDeployCrossSpeedBand &&
+      in_model.steering_reversals_per_episode > kReversalsForCrossSpeedBand) {
+    TrainConfig banded = deployed;
+    banded.env.steer_deadband_cross_speed = kDeployCrossSpeedBand;
+    TestReport report = test(banded);
+    if (report.success_rate >= in_model.success_rate) {
+      deployed = banded;
+      in_model = std::move(report);
+    }
+  }
   const double ratio = analytic_steps > 0.0 ? in_model.median_steps_success / analytic_steps : 0.0;
   return {model, std::move(policy), trained, deployed, std::move(in_model), ratio};
 }
@@ -299,10 +323,10 @@ std::string CandidateLine(const Candidate& c, const fs::path& dir) {
   char text[256];
   std::snprintf(text, sizeof text,
                 "%s: %.1f%% in the model, %.1f steering reversals, %.3fx the analytic law's "
-                "median time, deadband %.2f rad",
+                "median time, deadband %.2f rad, cross-speed band %.2f",
                 fs::relative(c.model, dir).string().c_str(), 100.0 * c.in_model.success_rate,
                 c.in_model.steering_reversals_per_episode, c.time_ratio,
-                c.deployed.env.steer_deadband_rad);
+                c.deployed.env.steer_deadband_rad, c.deployed.env.steer_deadband_cross_speed);
   return text;
 }
 
@@ -519,11 +543,11 @@ int RunCommission(const CommandArgs& args) {
       if (far_and_short || outcome == RunOutcome::kDidNotLearn) {
         TrainConfig next = first;
         next.seed = first.seed + 1;
-        std::printf(
-            "[commission 3/%d train] %s: far from the targets in the model, a second "
-            "run (seed %llu)\n",
-            kStageCount, CandidateLine(chosen, dir).c_str(),
-            static_cast<unsigned long long>(next.seed));
+        std::printf("[commission 3/%d train] %s: %s, a second run (seed %llu)\n", kStageCount,
+                    CandidateLine(chosen, dir).c_str(),
+                    outcome == RunOutcome::kDidNotLearn ? "the run did not learn"
+                                                        : "far from the targets in the model",
+                    static_cast<unsigned long long>(next.seed));
         std::fflush(stdout);
         // After one that did not learn the second is the last chance, so it goes on while it
         // misses kModelSuccessTarget, as far as the first could have.

@@ -110,6 +110,12 @@ TEST_CASE(
   CHECK((band == 0.01 || band == 0.02 || band == 0.03 || band == 0.05));
   CHECK((band > 0.01) == (deployed.provenance.find("env.steer_deadband_rad") != std::string::npos &&
                           deployed.provenance.find("env_after_training") != std::string::npos));
+  // The cross-speed band is the preset's or the one tried after training, said there too.
+  const double cross = trained_with.env.steer_deadband_cross_speed;
+  INFO("cross-speed band " << cross);
+  CHECK((cross == 0.0 || cross == 0.1));
+  CHECK((cross == 0.1) ==
+        (deployed.provenance.find("env.steer_deadband_cross_speed") != std::string::npos));
   for (std::size_t m = 0; m < tests.rows(); ++m) {
     CHECK(tests.Number(m, "success_rate") <= tests.Number(shipped, "success_rate"));
     if (tests.Number(m, "success_rate") == tests.Number(shipped, "success_rate"))
