@@ -107,7 +107,9 @@ constexpr double kDeployDeadbands_rad[] = {0.05, 0.03, 0.02};
 // model are above kReversalsForCrossSpeedBand: it costs time and success, and a 1.2 m/s robot
 // whose controller had 12.1 in the model and 12.5-15.0 on ODE fell to 95-98.5% with it. ODE
 // showed up to 5.8 more reversals than the model (with sensor noise), so above 14 a controller
-// may miss the 20 of the targets.
+// may miss the 20 of the targets. Nor on one slower than kModelTimeRatioTarget in the model: the
+// band trades time for smoothness, and the 1.5 m/s robot's controller, 1.17x the law there, fell
+// from 100% to 89-94% on ODE with it while the model saw no loss.
 constexpr double kDeployCrossSpeedBand = 0.1;
 constexpr double kReversalsForCrossSpeedBand = 14.0;
 // The deploy targets as the calibrated model sees them, which decide whether a second run (the
@@ -288,8 +290,12 @@ Candidate DeployCandidate(const fs::path& train_dir, const RobotParams& robot,
       break;
     }
   }
+  const auto time_ratio = [&](const TestReport& report) {
+    return analytic_steps > 0.0 ? report.median_steps_success / analytic_steps : 0.0;
+  };
   if (trained.env.steer_deadband_cross_speed < kDeployCrossSpeedBand &&
-      in_model.steering_reversals_per_episode > kReversalsForCrossSpeedBand) {
+      in_model.steering_reversals_per_episode > kReversalsForCrossSpeedBand &&
+      time_ratio(in_model) <= kModelTimeRatioTarget) {
     TrainConfig banded = deployed;
     banded.env.steer_deadband_cross_speed = kDeployCrossSpeedBand;
     TestReport report = test(banded);
@@ -298,7 +304,7 @@ Candidate DeployCandidate(const fs::path& train_dir, const RobotParams& robot,
       in_model = std::move(report);
     }
   }
-  const double ratio = analytic_steps > 0.0 ? in_model.median_steps_success / analytic_steps : 0.0;
+  const double ratio = time_ratio(in_model);
   return {model, std::move(policy), trained, deployed, std::move(in_model), ratio};
 }
 
