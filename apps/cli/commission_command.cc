@@ -279,16 +279,19 @@ Candidate DeployCandidate(const fs::path& train_dir, const RobotParams& robot,
   };
   TrainConfig deployed = trained;
   TestReport in_model = test(trained);
+  // Deploys `banded` if its success in the model is not below the deployed environment's.
+  const auto deploy_if_as_successful = [&](const TrainConfig& banded) {
+    TestReport report = test(banded);
+    if (report.success_rate < in_model.success_rate) return false;
+    deployed = banded;
+    in_model = std::move(report);
+    return true;
+  };
   for (const double band : kDeployDeadbands_rad) {
     if (band <= trained.env.steer_deadband_rad) break;
     TrainConfig wider = trained;
     wider.env.steer_deadband_rad = band;
-    TestReport report = test(wider);
-    if (report.success_rate >= in_model.success_rate) {
-      deployed = wider;
-      in_model = std::move(report);
-      break;
-    }
+    if (deploy_if_as_successful(wider)) break;
   }
   const auto time_ratio = [&](const TestReport& report) {
     return analytic_steps > 0.0 ? report.median_steps_success / analytic_steps : 0.0;
@@ -298,11 +301,7 @@ Candidate DeployCandidate(const fs::path& train_dir, const RobotParams& robot,
       time_ratio(in_model) <= kModelTimeRatioTarget) {
     TrainConfig banded = deployed;
     banded.env.steer_deadband_cross_speed = kDeployCrossSpeedBand;
-    TestReport report = test(banded);
-    if (report.success_rate >= in_model.success_rate) {
-      deployed = banded;
-      in_model = std::move(report);
-    }
+    deploy_if_as_successful(banded);
   }
   const double ratio = time_ratio(in_model);
   return {model, std::move(policy), trained, deployed, std::move(in_model), ratio};

@@ -41,6 +41,16 @@ CommissionInputs FreshInputs(const std::string& name) {
           (dir / "robot1").string()};
 }
 
+// controller_choice.txt's two runs, each named with its seed, and the model it shipped.
+std::string ShippedModel(const std::string& out) {
+  const std::string choice = ReadFile(out + "/controller_choice.txt");
+  CHECK_THAT(choice, Catch::Contains("run 1 (seed 1): train/models/") &&
+                         Catch::Contains("run 2 (seed 2): train_2/models/"));
+  const std::size_t at = choice.find("shipped: ");
+  REQUIRE(at != std::string::npos);
+  return choice.substr(at + 9, choice.find('\n', at) - at - 9);
+}
+
 // The actor's parameters of a policy file.
 Eigen::VectorXf ActorOf(const std::string& path) {
   return ParsePolicyFile(ReadFile(path), path).actor.parameters();
@@ -80,12 +90,8 @@ TEST_CASE(
   CHECK(CsvTable::Read(out + "/train/episodes.csv").rows() == 2);
   CHECK(CsvTable::Read(out + "/train_2/episodes.csv").rows() == 3);
   CHECK_THAT(ReadFile(out + "/train_2/config.yaml"), Catch::Contains("seed: 2"));
-  const std::string choice = ReadFile(out + "/controller_choice.txt");
-  CHECK_THAT(choice, Catch::Contains("run 1 (seed 1): train/models/") &&
-                         Catch::Contains("run 2 (seed 2): train_2/models/"));
-  const std::size_t at = choice.find("shipped: ");
-  REQUIRE(at != std::string::npos);
-  const std::string run = out + "/" + choice.substr(at + 9, choice.find("/models/", at) - at - 9);
+  const std::string shipped_model = ShippedModel(out);
+  const std::string run = out + "/" + shipped_model.substr(0, shipped_model.find("/models/"));
   // CAPS five times ours_deploy's weights of 1: the model prices no chatter.
   CHECK_THAT(training, Catch::Contains("caps_temporal_weight: 5.0000") &&
                            Catch::Contains("caps_spatial_weight: 5.0000"));
@@ -173,14 +179,10 @@ TEST_CASE(
   CHECK(CsvTable::Read(out + "/train/episodes.csv").rows() == 2);
   CHECK(CsvTable::Read(out + "/train_2/episodes.csv").rows() == 2);
   CHECK_THAT(ReadFile(out + "/train_2/config.yaml"), Catch::Contains("seed: 2"));
-  const std::string choice = ReadFile(out + "/controller_choice.txt");
-  CHECK_THAT(choice, Catch::Contains("run 1 (seed 1): train/models/") &&
-                         Catch::Contains("run 2 (seed 2): train_2/models/"));
   // The shipped actor is the named run's model; the report quotes the choice.
-  const std::size_t at = choice.find("shipped: ");
-  REQUIRE(at != std::string::npos);
-  const std::string shipped = choice.substr(at + 9, choice.find('\n', at) - at - 9);
+  const std::string shipped = ShippedModel(out);
   CHECK(ActorOf(out + "/" + shipped) == ActorOf(out + "/controller.policy"));
+  const std::string choice = ReadFile(out + "/controller_choice.txt");
   CHECK_THAT(ReadFile(out + "/report.md"), Catch::Contains(choice));
   // Killed before the choice was written: --resume trains nothing more, chooses again and
   // ships the same bytes.
