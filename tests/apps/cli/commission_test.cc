@@ -167,17 +167,27 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "serl commission trains a second run, of the next seed, when the first misses the targets "
-    "in the model without an extension, and ships the better of the two",
+    "serl commission trains a second run, of the next seed, when the first learned but misses "
+    "the targets in the model without an extension, and ships the better of the two",
     "[apps][commission]") {
-  const auto [log, goals, out] = FreshInputs("commission_second_run");
-  // Two episodes and no more: no model of either run reaches the targets.
-  CommandArgs args = {"--log",        log,  "--robot",         kDefaultRobot, "--out",   out,
-                      "--episodes",   "2",  "--most-episodes", "2",           "--goals", goals,
-                      "--tune-goals", goals};
+  const auto [log, near_goals, out] = FreshInputs("commission_second_run");
+  // A residual starts as the analytic law, so its first run has learned the task (test200 in
+  // the model). The comparison's second goal, 25 m away, is beyond 20 s at 1 m/s: half the
+  // comparison's goals in the model, far from the 99% of the targets.
+  const std::string goals = WriteTestFile(fs::path(out).parent_path(), "far_goals.csv",
+                                          "x,y,theta\n1.0,0.5,0.5\n25.0,0.0,0.0\n");
+  CommandArgs args = {"--log",      log,   "--robot",         kDefaultRobot,
+                      "--out",      out,   "--preset",        "residual_deploy",
+                      "--episodes", "2",   "--most-episodes", "2",
+                      "--goals",    goals, "--tune-goals",    near_goals};
   REQUIRE(RunCommission(args) == 0);
+  const CsvTable first_tests = CsvTable::Read(out + "/train/tests.csv");
+  for (std::size_t m = 0; m < first_tests.rows(); ++m)
+    CHECK(first_tests.Number(m, "success_rate") >= 0.5);  // it learned: not the other path
   CHECK(CsvTable::Read(out + "/train/episodes.csv").rows() == 2);
   CHECK(CsvTable::Read(out + "/train_2/episodes.csv").rows() == 2);
+  CHECK_THAT(ReadFile(out + "/controller_choice.txt"),
+             Catch::Contains("train/models/ep000002_final.policy: 50.0% in the model"));
   CHECK_THAT(ReadFile(out + "/train_2/config.yaml"), Catch::Contains("seed: 2"));
   // The shipped actor is the named run's model; the report quotes the choice.
   const std::string shipped = ShippedModel(out);
