@@ -87,6 +87,9 @@ TEST_CASE(
   // No model of 2 episodes reaches half the goals in the model: the first run did not learn and
   // is not extended. The next seed's run is, 1 episode at a time, to --most-episodes, as no model
   // of it reaches 99% in the model either.
+  const CsvTable first_tests = CsvTable::Read(out + "/train/tests.csv");
+  for (std::size_t m = 0; m < first_tests.rows(); ++m)
+    CHECK(first_tests.Number(m, "success_rate") < 0.5);
   CHECK(CsvTable::Read(out + "/train/episodes.csv").rows() == 2);
   CHECK(CsvTable::Read(out + "/train_2/episodes.csv").rows() == 3);
   CHECK_THAT(ReadFile(out + "/train_2/config.yaml"), Catch::Contains("seed: 2"));
