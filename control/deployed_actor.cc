@@ -22,9 +22,7 @@ void Affine(const std::vector<float>& weights, const std::vector<float>& bias, i
 }  // namespace
 
 DeployedActor::DeployedActor(const Mlp<float>& network)
-    : tanh_output_(network.output_activation() == OutputActivation::kTanh),
-      inputs_(network.inputs()),
-      outputs_(network.outputs()) {
+    : tanh_output_(network.output_activation() == OutputActivation::kTanh) {
   if (network.hidden_norm() != HiddenNorm::kNone)
     throw std::invalid_argument("DeployedActor: a layer-normalized actor cannot be deployed");
   int widest = 0;

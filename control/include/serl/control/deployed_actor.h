@@ -17,8 +17,8 @@ class DeployedActor {
   // Throws std::invalid_argument for a layer-normalized network (no policy file holds one).
   explicit DeployedActor(const Mlp<float>& network);
 
-  int inputs() const { return inputs_; }
-  int outputs() const { return outputs_; }
+  int inputs() const { return layers_.front().inputs; }
+  int outputs() const { return layers_.back().outputs; }
   // action (outputs() values) for observation (inputs() values).
   void Act(const double* observation, double* action) const;
 
@@ -30,7 +30,6 @@ class DeployedActor {
   };
   std::vector<Layer> layers_;
   bool tanh_output_;
-  int inputs_, outputs_;
   mutable std::vector<double> even_, odd_;  // hidden activations, layer by layer alternating
 };
 
