@@ -81,11 +81,12 @@ std::string CommissionReportMarkdown(const CommissionSummary& s) {
   md +=
       "\nOf each run's models tested on the goal set in the model (`train/tests.csv`), the most "
       "successful, and of those the one with the fewest steering reversals, is its candidate, "
-      "with the widest steering deadband that keeps its success in the model. A first run whose "
-      "candidate is far from the deploy targets as the model sees them, and which was short "
-      "enough, "
-      "is followed by one of the next seed (`train_2/`); the more successful candidate ships, "
-      "then the nearer the targets (`controller_choice.txt`):\n\n";
+      "with the widest steering deadband that keeps its success in the model (and, for one that "
+      "chatters there, a cross-speed band that keeps it too). A first run whose candidate is far "
+      "from the deploy targets as the model sees them, and which was short enough, or whose "
+      "models all stayed below half the goals, is followed by one of the next seed (`train_2/`); "
+      "the more successful candidate ships, then the nearer the targets "
+      "(`controller_choice.txt`):\n\n";
   md += Fenced(s.controller_choice);
   md +=
       "\nTraining success and return over the episodes of `train/` (moving average):\n\n"
