@@ -114,7 +114,7 @@ class TrainingRun {
       options_.time_split->Start();
     }
     TrainEpisodes();
-    if (!options_.test_models) return 0.0;
+    if (!options_.test_models || episode_ < config_.episodes) return 0.0;
     const double best = TestModels();
     Lap(TimeSplit::kTestProtocol);
     return best;
@@ -190,7 +190,10 @@ class TrainingRun {
     const auto start = Clock::now();
     const std::int64_t steps_at_start = env_steps_;
     const int episodes_at_start = episode_;
-    while (episode_ < config_.episodes) {
+    const int last = options_.pause_after_episodes > 0
+                         ? std::min(options_.pause_after_episodes, config_.episodes)
+                         : config_.episodes;
+    while (episode_ < last) {
       const EpisodeResult result = TrainingEpisode();
       ++episode_;
       LogEpisode(result);
@@ -204,8 +207,7 @@ class TrainingRun {
       }
       if (episode_ % config_.training.save_every_episodes == 0)
         SaveModel("every" + std::to_string(config_.training.save_every_episodes));
-      if (episode_ % config_.training.checkpoint_every_episodes == 0 ||
-          episode_ == config_.episodes)
+      if (episode_ % config_.training.checkpoint_every_episodes == 0 || episode_ == last)
         SaveCheckpoint();
       const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
       ShowProgress(elapsed, env_steps_ - steps_at_start, episode_ - episodes_at_start);

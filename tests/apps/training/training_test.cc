@@ -497,6 +497,32 @@ TEST_CASE("A run killed at any moment resumes to the same results", "[apps][trai
   }
 }
 
+// serl commission pauses a run at half its episodes to see whether it has begun to learn.
+TEST_CASE(
+    "A paused run keeps its checkpoint, skips the test protocol and resumes to the same results",
+    "[apps][training]") {
+  const fs::path dir = Scratch("pause");
+  TrainConfig config = LoadPreset("ours");
+  ApplyTrainConfigFile(SmallConfig(dir, "kinematic", 8).string(), &config);
+  std::ostringstream progress;
+  const fs::path whole = dir / "whole", paused = dir / "paused";
+  REQUIRE(Train(config, RobotParams{}, {whole.string(), false, "test"}, progress) >= 0.0);
+  TrainOptions pause{paused.string(), false, "test"};
+  pause.pause_after_episodes = 4;  // between the checkpoints at 3 and 6
+  CHECK(Train(config, RobotParams{}, pause, progress) == 0.0);
+  CHECK(CsvTable::Read((paused / "episodes.csv").string()).rows() == 4);
+  CHECK(fs::exists(paused / "checkpoint.ckpt"));
+  for (const char* untested : {"tests.csv", "summary.json", "best.model"})
+    CHECK_FALSE(fs::exists(paused / untested));
+  CHECK_THAT(ReadFile((paused / "config.yaml").string()), Catch::Contains("episodes: 8"));
+  Train(config, RobotParams{}, {paused.string(), true, "test"}, progress);
+  for (const char* file : {"episodes.csv", "evaluations.csv", "models.csv", "tests.csv",
+                           "summary.json", "best.model", "checkpoint.ckpt", "config.yaml"}) {
+    INFO(file);
+    CHECK(ReadFile((paused / file).string()) == ReadFile((whole / file).string()));
+  }
+}
+
 TEST_CASE("A TD3 run with goal relabeling and n-step returns resumes to the same results",
           "[apps][training][slow]") {
   const fs::path dir = Scratch("resume_relabel");

@@ -21,6 +21,10 @@ struct TrainOptions {
   // A trained agent to start from (a run directory's checkpoint, or a policy file's actor);
   // empty: from scratch. Not for a resumed run, whose checkpoint already holds where it is.
   std::string init_from{};
+  // Where the run pauses (0: it does not): after this many episodes it saves its checkpoint and
+  // returns without the test protocol, to be resumed later as if it had never paused. Its
+  // config keeps the run's own episodes.
+  int pause_after_episodes{0};
 };
 
 // A training run in `run_dir` (docs/commands.md "Training runs" lists its files): trains
