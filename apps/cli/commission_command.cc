@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
+#include <string>
 
 #include "serl/agents/checkpoint.h"
 #include "serl/cli/cli_options.h"
@@ -58,9 +60,9 @@ constexpr char kUsage[] =
     "               steering deadband up to 0.05 rad that keeps its success in the model,\n"
     "               and a 0.1 cross-speed band on top for a chattering one if it keeps it);\n"
     "               a short first run far from the deploy targets in the model, or one\n"
-    "               none of whose models reaches 50% there (not extended then), is\n"
-    "               followed by one of the next seed (DIR/train_2/), and the better ships\n"
-    "               (DIR/controller_choice.txt)\n"
+    "               whose training episodes reached the goal in fewer than 7.5% of its\n"
+    "               first half (stopped there), is followed by one of the next seed\n"
+    "               (DIR/train_2/), and the better ships (DIR/controller_choice.txt)\n"
     "  4 compare    both on the ODE robot of DIR/robot.yaml, four scenarios -> DIR/compare/\n"
     "  5 report     DIR/report.md with its figures\n"
     "--resume continues a commission that was stopped, skipping the stages it finished.";
@@ -128,11 +130,13 @@ constexpr double kSecondRunShortfall = 1.5;
 // within its three minutes. Counted in steps, not seconds, so that the same inputs make the
 // same commission on any machine.
 constexpr long kSecondRunStepBudget = 22000;
-// A first run whose every model stays below this in the model did not learn the task, and the
-// next seed is worth more than its extension, whatever the steps: with the time priced, the
-// default robot's seed 2 drove away from the goal in most of its 80 episodes, and its one model
-// reached none of the 200 goals (docs/commissioning.md).
-constexpr double kLeastSuccessToExtend = 0.5;
+// A first run whose training episodes reached the goal less often than this over its first half
+// has not begun to learn the task: it stops there, and the next seed's run takes over, whatever
+// the steps. With the time priced, the default robot's seed 2 drove away from the goal in most
+// of its 80 episodes, and its one model reached none of the 200 goals. Such runs reached it in 1
+// of their first 40 episodes, the 43 runs that learned, on five robots, in 5 to 18 (40 for a
+// residual; docs/commissioning.md). Stopping at the half saves the 40 s of the rest.
+constexpr double kLeastTrainingSuccessAtHalf = 0.075;
 
 struct Stage {
   const char* name;
@@ -223,6 +227,15 @@ long EnvStepsLogged(const fs::path& run) {
   if (EpisodesLogged(run) == 0) return 0;
   const CsvTable episodes = CsvTable::Read((run / "episodes.csv").string());
   return static_cast<long>(episodes.Number(episodes.rows() - 1, "env_steps"));
+}
+
+// How many of a training run's first `episodes` episodes reached the goal (episodes.csv).
+int TrainingSuccesses(const fs::path& run, int episodes) {
+  const CsvTable log = CsvTable::Read((run / "episodes.csv").string());
+  int successes = 0;
+  for (std::size_t e = 0; e < log.rows() && static_cast<int>(e) < episodes; ++e)
+    successes += log.Text(e, "label") == "S";
+  return successes;
 }
 
 // The episodes of the run its models were last tested after (summary.json; 0: not yet).
@@ -337,26 +350,41 @@ std::string CandidateLine(const Candidate& c, const fs::path& dir) {
 
 enum class RunOutcome { kFirstEpisodes, kExtended, kDidNotLearn };
 
-// One run of stage 3 in `run_dir`, resumed where it stopped. With `most_episodes` above its
-// episodes it goes on, half its first episodes at a time, while no model reaches
-// kModelSuccessTarget in the model; unless none reached kLeastSuccessToExtend and
-// `may_give_up`.
+// One run of stage 3 in `run_dir`, resumed where it stopped. If `may_give_up`, it pauses at half
+// its episodes and stops there if its training episodes reached the goal less often than
+// kLeastTrainingSuccessAtHalf. With `most_episodes` above its episodes it goes on, half its first
+// episodes at a time, while no model reaches kModelSuccessTarget in the model.
 RunOutcome TrainInModel(const std::string& run_dir, TrainConfig config, const RobotParams& robot,
                         int threads, int most_episodes, bool may_give_up) {
   const fs::path run(run_dir);
-  const bool started = fs::exists(run / "config.yaml");
+  bool started = fs::exists(run / "config.yaml");
   if (started) config = LoadRunConfig(run_dir);
   if (threads > 0) config.training.threads = threads;
   const int first = config.episodes, extra = std::max(1, config.episodes / 2);
+  if (may_give_up) {
+    const int half = std::max(1, first / 2);
+    if (EpisodesLogged(run) < half) {
+      TrainOptions pause{run_dir, started, "serl commission (stage 3)"};
+      pause.pause_after_episodes = half;
+      Train(config, robot, pause, std::cout);
+      started = true;
+    }
+    const int successes = TrainingSuccesses(run, half);
+    if (successes < kLeastTrainingSuccessAtHalf * half) {
+      std::printf(
+          "[commission 3/%d train] %d of its first %d training episodes reached the goal (fewer "
+          "than %.1f%%): the run has not begun to learn and stops here\n",
+          kStageCount, successes, half, 100 * kLeastTrainingSuccessAtHalf);
+      std::fflush(stdout);
+      return RunOutcome::kDidNotLearn;
+    }
+  }
   // A commission stopped inside an extension resumes that extension; a phase is done once its
   // models are tested (summary.json).
   const int logged = started ? EpisodesLogged(run) : 0;
   while (logged > config.episodes) config.episodes += extra;
   if (TestedEpisodes(run) != config.episodes)
     Train(config, robot, {run_dir, started, "serl commission (stage 3)"}, std::cout);
-  if (may_give_up && config.episodes == first &&
-      SmoothestOfTheBest(run).success < kLeastSuccessToExtend)
-    return RunOutcome::kDidNotLearn;
   while (SmoothestOfTheBest(run).success < kModelSuccessTarget &&
          config.episodes + extra <= most_episodes) {
     config.episodes += extra;
@@ -527,50 +555,58 @@ int RunCommission(const CommandArgs& args) {
       const double analytic_steps =
           RunTestProtocol(law_env, goals, ControllerPolicy(), law.Classifier(), false)
               .median_steps_success;
-      Candidate chosen = DeployCandidate(train_dir, calibrated, goals, analytic_steps);
       char targets[384];
       std::snprintf(targets, sizeof targets,
                     "targets in the model: >= %.0f%% successes, <= %.0f steering reversals, <= "
                     "%.2fx the analytic law's median time; a second run after a first below "
                     "%.0f%% or at more than %.1f times the others, of <= %ld steps, that needed "
-                    "no more episodes, or after one whose models all stayed below %.0f%%\n",
+                    "no more episodes, or after one that reached the goal in fewer than %.1f%% "
+                    "of its first half's training episodes\n",
                     100 * kModelSuccessTarget, kModelReversalTarget, kModelTimeRatioTarget,
                     100 * kModelSuccessTarget, kSecondRunShortfall, kSecondRunStepBudget,
-                    100 * kLeastSuccessToExtend);
-      std::string choice = std::string(targets) + "run 1 (seed " + std::to_string(first.seed) +
-                           "): " + CandidateLine(chosen, dir) + "\n";
+                    100 * kLeastTrainingSuccessAtHalf);
+      std::string choice =
+          std::string(targets) + "run 1 (seed " + std::to_string(first.seed) + "): ";
+      // A run that did not learn has no tested model to ship.
+      std::optional<Candidate> chosen;
+      if (outcome == RunOutcome::kDidNotLearn) {
+        choice += "stopped at half its episodes, not learning\n";
+      } else {
+        chosen = DeployCandidate(train_dir, calibrated, goals, analytic_steps);
+        choice += CandidateLine(*chosen, dir) + "\n";
+      }
       // A run far from the targets in the model, which needed no more episodes than its first
       // and no more steps than kSecondRunStepBudget (so that a second fits in the commission's
       // time), is followed by one of the next seed; so is a run that did not learn, at any cost.
-      const bool far_and_short = FarFromTargetsInModel(chosen) &&
+      const bool far_and_short = chosen && FarFromTargetsInModel(*chosen) &&
                                  outcome == RunOutcome::kFirstEpisodes &&
                                  EnvStepsLogged(train_dir) <= kSecondRunStepBudget;
-      if (far_and_short || outcome == RunOutcome::kDidNotLearn) {
+      if (far_and_short || !chosen) {
         TrainConfig next = first;
         next.seed = first.seed + 1;
-        std::printf("[commission 3/%d train] %s: %s, a second run (seed %llu)\n", kStageCount,
-                    CandidateLine(chosen, dir).c_str(),
-                    outcome == RunOutcome::kDidNotLearn ? "the run did not learn"
-                                                        : "far from the targets in the model",
-                    static_cast<unsigned long long>(next.seed));
+        const std::string why =
+            chosen ? CandidateLine(*chosen, dir) + ": far from the targets in the model"
+                   : "the run did not learn";
+        std::printf("[commission 3/%d train] %s, a second run (seed %llu)\n", kStageCount,
+                    why.c_str(), static_cast<unsigned long long>(next.seed));
         std::fflush(stdout);
         // After one that did not learn the second is the last chance, so it goes on while it
         // misses kModelSuccessTarget, as far as the first could have.
         TrainInModel(second_train_dir, next, calibrated, threads,
-                     outcome == RunOutcome::kDidNotLearn ? most_episodes : next.episodes, false);
+                     chosen ? next.episodes : most_episodes, false);
         Candidate other = DeployCandidate(second_train_dir, calibrated, goals, analytic_steps);
         choice +=
             "run 2 (seed " + std::to_string(next.seed) + "): " + CandidateLine(other, dir) + "\n";
-        if (Better(other, chosen)) chosen = std::move(other);
+        if (!chosen || Better(other, *chosen)) chosen = std::move(other);
       }
-      choice += "shipped: " + fs::relative(chosen.model, dir).string() + "\n";
+      choice += "shipped: " + fs::relative(chosen->model, dir).string() + "\n";
       std::printf("[commission 3/%d train] ships %s\n", kStageCount,
-                  CandidateLine(chosen, dir).c_str());
+                  CandidateLine(*chosen, dir).c_str());
       WriteFileAtomically(choice_out, choice);
       WriteFileAtomically(
-          policy_out, PolicyFileBytes(chosen.policy.actor,
-                                      ProvenanceAfterTraining(chosen.policy.provenance,
-                                                              chosen.trained, chosen.deployed)));
+          policy_out, PolicyFileBytes(chosen->policy.actor,
+                                      ProvenanceAfterTraining(chosen->policy.provenance,
+                                                              chosen->trained, chosen->deployed)));
     });
     run_stage(3, fs::exists(fs::path(compare_dir) / "table.csv"), [&] {
       CommandArgs compare = {"--controller", "analytic=" + gains_out, "--controller",

@@ -44,7 +44,7 @@ CommissionInputs FreshInputs(const std::string& name) {
 // controller_choice.txt's two runs, each named with its seed, and the model it shipped.
 std::string ShippedModel(const std::string& out) {
   const std::string choice = ReadFile(out + "/controller_choice.txt");
-  CHECK_THAT(choice, Catch::Contains("run 1 (seed 1): train/models/") &&
+  CHECK_THAT(choice, Catch::Contains("run 1 (seed 1): ") &&
                          Catch::Contains("run 2 (seed 2): train_2/models/"));
   const std::size_t at = choice.find("shipped: ");
   REQUIRE(at != std::string::npos);
@@ -84,13 +84,15 @@ TEST_CASE(
   const std::size_t spread = training.find("radius_scale: ");
   REQUIRE(spread != std::string::npos);
   CHECK(std::stod(training.substr(spread + 14)) >= 0.03);  // ours_deploy's own
-  // No model of 2 episodes reaches half the goals in the model: the first run did not learn and
-  // is not extended. The next seed's run is, 1 episode at a time, to --most-episodes, as no model
-  // of it reaches 99% in the model either.
-  const CsvTable first_tests = CsvTable::Read(out + "/train/tests.csv");
-  for (std::size_t m = 0; m < first_tests.rows(); ++m)
-    CHECK(first_tests.Number(m, "success_rate") < 0.5);
-  CHECK(CsvTable::Read(out + "/train/episodes.csv").rows() == 2);
+  // The first run's first episode, half of its 2, did not reach the goal: the run had not begun
+  // to learn and stopped there, untested. The next seed's run goes on, 1 episode at a time, to
+  // --most-episodes, as no model of it reaches 99% in the model.
+  const CsvTable first_run = CsvTable::Read(out + "/train/episodes.csv");
+  REQUIRE(first_run.rows() == 1);
+  CHECK(first_run.Text(0, "label") != "S");
+  CHECK_FALSE(fs::exists(out + "/train/tests.csv"));
+  CHECK_THAT(ReadFile(out + "/controller_choice.txt"),
+             Catch::Contains("run 1 (seed 1): stopped at half its episodes, not learning"));
   CHECK(CsvTable::Read(out + "/train_2/episodes.csv").rows() == 3);
   CHECK_THAT(ReadFile(out + "/train_2/config.yaml"), Catch::Contains("seed: 2"));
   const std::string shipped_model = ShippedModel(out);
@@ -159,7 +161,7 @@ TEST_CASE(
     fs::remove(out + gone);
   fs::remove_all(out + "/compare");
   REQUIRE(RunCommission(resumed) == 0);
-  CHECK(CsvTable::Read(out + "/train/episodes.csv").rows() == 2);
+  CHECK(CsvTable::Read(out + "/train/episodes.csv").rows() == 1);
   CHECK(CsvTable::Read(out + "/train_2/episodes.csv").rows() == 3);
   CHECK(ReadFile(out + "/controller.policy") == policy);
   // Without --resume the directory is refused; with other inputs, --resume is.
