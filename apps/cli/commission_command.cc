@@ -618,7 +618,15 @@ int RunCommission(const CommandArgs& args) {
       if (RunCompare(compare) != 0) throw ConfigError("stage 4 (compare) failed; see above");
     });
     run_stage(4, false, [&] {
-      RenderRunFigures({train_dir}, (dir / "figures").string(), 20);
+      // Every run's learning curve, the shipped run's first: the figures' trajectories are its
+      // best model's.
+      std::vector<fs::path> runs = {train_dir};
+      if (fs::exists(fs::path(second_train_dir) / "episodes.csv")) {
+        const bool second_shipped =
+            ReadFile(choice_out).find("shipped: train_2/") != std::string::npos;
+        runs.insert(second_shipped ? runs.begin() : runs.end(), second_train_dir);
+      }
+      RenderRunFigures(runs, (dir / "figures").string(), 20);
       CommissionSummary summary;
       summary.robot_name = calibrated.name;
       summary.logs = log_paths;

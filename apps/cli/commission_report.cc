@@ -90,7 +90,8 @@ std::string CommissionReportMarkdown(const CommissionSummary& s) {
       "(`controller_choice.txt`):\n\n";
   md += Fenced(s.controller_choice);
   md +=
-      "\nTraining success and return over the episodes of `train/` (moving average):\n\n"
+      "\nTraining success and return over the episodes of each run, `train/` and `train_2/` if "
+      "there is one (moving average):\n\n"
       "![learning curve](figures/learning_curve.png)\n\n";
 
   md += "## 4. How the two compare, on the ODE plant\n\n";

@@ -142,6 +142,9 @@ TEST_CASE(
        {"## 1. What was fitted", "wheels.fl.radius_m", "## 3. What was trained", "| nominal |",
         "robot.residuals.png", "figures/learning_curve.png", "shipped: train"})
     CHECK_THAT(report, Catch::Contains(part));
+  // The learning curve has both runs, the first one stopped at its half included.
+  CHECK(fs::exists(out + "/figures/data/train_curve.dat"));
+  CHECK(fs::exists(out + "/figures/data/train_2_curve.dat"));
 
   // Stopped after training: the comparison and the report are made again, nothing before.
   const std::string policy = ReadFile(out + "/controller.policy");
