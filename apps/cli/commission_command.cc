@@ -578,8 +578,8 @@ int RunCommission(const CommandArgs& args) {
       // A run far from the targets in the model, which needed no more episodes than its first
       // and no more steps than kSecondRunStepBudget (so that a second fits in the commission's
       // time), is followed by one of the next seed; so is a run that did not learn, at any cost.
-      const bool far_and_short = chosen && FarFromTargetsInModel(*chosen) &&
-                                 outcome == RunOutcome::kFirstEpisodes &&
+      const bool far_and_short = outcome == RunOutcome::kFirstEpisodes &&
+                                 FarFromTargetsInModel(*chosen) &&
                                  EnvStepsLogged(train_dir) <= kSecondRunStepBudget;
       if (far_and_short || !chosen) {
         TrainConfig next = first;

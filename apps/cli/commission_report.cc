@@ -84,8 +84,9 @@ std::string CommissionReportMarkdown(const CommissionSummary& s) {
       "with the widest steering deadband that keeps its success in the model (and, for one that "
       "chatters there, a cross-speed band that keeps it too). A first run whose candidate is far "
       "from the deploy targets as the model sees them, and which was short enough, or whose "
-      "training episodes reached the goal in fewer than 7.5% of its first half (which stops it "
-      "there), is followed by one of the next seed (`train_2/`); "
+      "training episodes reached the goal too rarely over its first half (which stops it there; "
+      "the first line below has the thresholds), is followed by one of the next seed "
+      "(`train_2/`); "
       "the more successful candidate ships, then the nearer the targets "
       "(`controller_choice.txt`):\n\n";
   md += Fenced(s.controller_choice);
