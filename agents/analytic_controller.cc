@@ -3,11 +3,21 @@
 #include <algorithm>
 #include <cmath>
 
+#include "serl/base/enum_names.h"
 #include "serl/base/validate.h"
 #include "serl/kinematics/ideal_reference.h"
 #include "serl/kinematics/steer_then_drive.h"
 
 namespace serl {
+namespace {
+
+constexpr EnumNames<AnalyticLaw, 2> kLawNames{
+    {{AnalyticLaw::kProportional, "proportional"}, {AnalyticLaw::kScrew, "screw"}}};
+
+}  // namespace
+
+std::string_view ToString(AnalyticLaw law) { return NameOf(kLawNames, law); }
+bool Parse(std::string_view name, AnalyticLaw* law) { return ValueOf(kLawNames, name, law); }
 
 bool AnalyticGains::Validate(std::string* error) const {
   return CheckInRange(error, "position_gain_per_s", position_gain_per_s, 1e-3, 100.0) &&
@@ -19,6 +29,11 @@ AnalyticController::AnalyticController(const RobotParams& robot, const AnalyticG
 
 Twist2 AnalyticController::Twist(const Pose2& X_WR, const Pose2& X_WG) const {
   const Pose2 e = Between(X_WR, X_WG);
+  if (gains_.law == AnalyticLaw::kScrew) {  // eq. (A2)
+    return kinematics_.Desaturate({gains_.position_gain_per_s * e.x_m,
+                                   gains_.position_gain_per_s * e.y_m,
+                                   gains_.heading_gain_per_s * e.theta_rad});
+  }
   double vx = gains_.position_gain_per_s * e.x_m;
   double vy = gains_.position_gain_per_s * e.y_m;
   const double speed = std::hypot(vx, vy);
@@ -34,8 +49,8 @@ Twist2 AnalyticController::Twist(const Pose2& X_WR, const Pose2& X_WG) const {
 
 WheelCommands AnalyticController::Command(const Pose2& X_WR, const Pose2& X_WG,
                                           const WheelStates& measured) const {
-  return CompensateMisalignment(kinematics_.ToWheelCommandsFrom(Twist(X_WR, X_WG), measured),
-                                measured);
+  const WheelCommands commands = kinematics_.ToWheelCommandsFrom(Twist(X_WR, X_WG), measured);
+  return gains_.law == AnalyticLaw::kScrew ? commands : CompensateMisalignment(commands, measured);
 }
 
 }  // namespace serl

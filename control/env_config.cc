@@ -9,6 +9,13 @@
 namespace serl {
 
 bool ControllerConfig::Validate(std::string* error) const {
+  if (drive_while_steering && wheel_commands == WheelCommandMode::kIndependent) {
+    if (error != nullptr)
+      *error =
+          "drive_while_steering: only with wheel_commands rigid or rigid_paced (independent "
+          "wheels are driven as the policy asks)";
+    return false;
+  }
   std::string ideal_error;
   if (!ideal.Validate(&ideal_error)) {
     if (error != nullptr) *error = "ideal." + ideal_error;

@@ -68,6 +68,7 @@ serl_test_suite(evaluation
 serl_test_suite(training HAS_SLOW
   SOURCES apps/training/training_test.cc apps/training/goal_relabeling_test.cc
           apps/training/episodes_in_order_test.cc apps/training/episode_columns_test.cc
+          apps/training/best_model_test.cc
           support/allocation_counter.cc
   DEPS serl::training serl::cli)
 serl_test_suite(experiments

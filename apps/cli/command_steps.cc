@@ -86,10 +86,11 @@ TuningResult RunTuningStep(const RobotParams& robot, const std::vector<Pose2>& g
       TuneAnalyticGains(env, goals, config.Classifier(), step.start, step.evaluations);
   char comment[600];
   std::snprintf(comment, sizeof comment,
-                "# Analytic controller gains (eq. A1), from: serl tune --goals %s --sim %s "
+                "# Analytic controller gains (eq. %s), from: serl tune --goals %s --sim %s "
                 "--robot %s\n# cost %.4f s -> %.4f s over %zu goals in %d evaluations\n",
-                step.goals_path.c_str(), step.sim.c_str(), step.robot_path.c_str(),
-                result.start_cost, result.best_cost, goals.size(), result.evaluations);
+                result.gains.law == AnalyticLaw::kScrew ? "A2" : "A1", step.goals_path.c_str(),
+                step.sim.c_str(), step.robot_path.c_str(), result.start_cost, result.best_cost,
+                goals.size(), result.evaluations);
   WriteFileAtomically(step.out, GainsFileText(result.gains, comment));
   std::printf("%sposition_gain_per_s %.4f, heading_gain_per_s %.4f -> %s\n", comment,
               result.gains.position_gain_per_s, result.gains.heading_gain_per_s, step.out.c_str());

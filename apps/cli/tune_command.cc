@@ -16,10 +16,11 @@ namespace po = boost::program_options;
 constexpr char kUsage[] =
     "usage: serl tune --controller analytic [--goals FILE] [--sim ode|kinematic]\n"
     "                 [--robot FILE] [--start GAINS.yaml] [--evaluations N] --out GAINS.yaml\n"
-    "Tunes the analytic controller's gains (eq. A1) to minimize the mean over the goals of\n"
-    "t_end + 20 [missed] + 10 (d_lin + d_ang) (seconds), on the simulated robot of the robot\n"
-    "file: a 5 x 5 grid log-spaced over [0.1, 10] /s, then NLopt's BOBYQA (derivative-free,\n"
-    "bounded) from the best of the grid and the start. Writes the gains.";
+    "Tunes the analytic controller's gains (eq. A1, or A2 if the start's law is screw) to\n"
+    "minimize the mean over the goals of t_end + 20 [missed] + 10 (d_lin + d_ang) (seconds), on\n"
+    "the simulated robot of the robot file: a 5 x 5 grid log-spaced over [0.1, 10] /s, then\n"
+    "NLopt's BOBYQA (derivative-free, bounded) from the best of the grid and the start. Writes\n"
+    "the gains and the start's law.";
 
 static_assert(kTuningGridSteps == 5, "kUsage describes the grid");
 

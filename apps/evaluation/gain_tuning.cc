@@ -32,7 +32,7 @@ struct Search {
 
 double Objective(const std::vector<double>& x, std::vector<double>& /*gradient*/, void* data) {
   Search& search = *static_cast<Search*>(data);
-  const AnalyticGains gains{x[0], x[1]};
+  const AnalyticGains gains{x[0], x[1], search.result.gains.law};  // the start's law
   const double cost = search.Cost(gains);
   if (cost < search.result.best_cost) {
     search.result.best_cost = cost;

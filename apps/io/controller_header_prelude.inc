@@ -106,10 +106,14 @@ inline Twist IdealTwist(const Pose& pose, const Pose& goal) {
   V.omega = kMaxYawRate * Clamp(e.theta / kSlowDownAngle, -1.0, 1.0);
   return Desaturate(V);
 }
-// A1: the analytic law's commands.
+// A1 (screw false) or A2 (screw true): the analytic law's commands.
 inline void AnalyticCommands(const Pose& pose, const Pose& goal, const double measured_steer[4],
-                             double kp, double ktheta, WheelCommand out[4]) {
+                             double kp, double ktheta, bool screw, WheelCommand out[4]) {
   const Pose e = Between(pose, goal);
+  if (screw) {
+    TwistCommands(Desaturate({kp * e.x, kp * e.y, ktheta * e.theta}), measured_steer, out);
+    return;
+  }
   double vx = kp * e.x, vy = kp * e.y;
   const double speed = std::hypot(vx, vy);
   if (speed > kMaxWheelSpeed) {

@@ -7,6 +7,7 @@ namespace serl {
 void VisitAnalyticGains(ConfigVisitor& v, AnalyticGains* gains) {
   v.Field("position_gain_per_s", &gains->position_gain_per_s);
   v.Field("heading_gain_per_s", &gains->heading_gain_per_s);
+  EnumField(v, "law", &gains->law, "proportional, screw");
 }
 
 AnalyticGains LoadGainsFile(const std::string& path) {

@@ -48,7 +48,15 @@ constexpr EnumNames<RelabelStrategy, 3> kRelabelNames{{{RelabelStrategy::kNone, 
                                                        {RelabelStrategy::kFuture, "future"},
                                                        {RelabelStrategy::kFinal, "final"}}};
 
+constexpr EnumNames<BestModelRule, 2> kBestModelNames{
+    {{BestModelRule::kEarliest, "earliest"}, {BestModelRule::kFastest, "fastest"}}};
+
 }  // namespace
+
+std::string_view ToString(BestModelRule rule) { return NameOf(kBestModelNames, rule); }
+bool Parse(std::string_view name, BestModelRule* rule) {
+  return ValueOf(kBestModelNames, name, rule);
+}
 
 std::string_view ToString(RelabelStrategy strategy) { return NameOf(kRelabelNames, strategy); }
 bool Parse(std::string_view name, RelabelStrategy* strategy) {
@@ -259,6 +267,7 @@ void VisitTrainConfig(ConfigVisitor& v, TrainConfig* c) {
     v.Field("checkpoint_every_episodes", &l.checkpoint_every_episodes);
     v.Field("save_every_episodes", &l.save_every_episodes);
     v.Field("test_goals", &l.test_goals);
+    EnumField(v, "best_model", &l.best_model, "earliest, fastest");
     v.Field("progress_every_episodes", &l.progress_every_episodes);
     v.Field("threads", &l.threads);
   });

@@ -37,10 +37,17 @@ std::vector<TestReport> TestSavedModels(const std::vector<SavedModel>& models,
   return reports;
 }
 
-std::size_t BestReport(const std::vector<TestReport>& reports) {
+std::size_t BestReport(const std::vector<TestReport>& reports, BestModelRule rule) {
+  const auto better = [rule](const TestReport& a, const TestReport& b) {
+    if (a.success_rate != b.success_rate || rule == BestModelRule::kEarliest)
+      return a.success_rate > b.success_rate;
+    if (a.median_steps_success != b.median_steps_success)
+      return a.median_steps_success < b.median_steps_success;
+    return a.steering_reversals_per_episode < b.steering_reversals_per_episode;
+  };
   std::size_t best = 0;
   for (std::size_t m = 0; m < reports.size(); ++m)
-    if (reports[m].success_rate > reports[best].success_rate) best = m;
+    if (better(reports[m], reports[best])) best = m;
   return best;
 }
 
@@ -62,15 +69,17 @@ std::string TestsTableCsv(const std::vector<SavedModel>& models,
 }
 
 std::string TestsTableText(const std::vector<SavedModel>& models,
-                           const std::vector<TestReport>& reports) {
-  const std::size_t best = BestReport(reports);
+                           const std::vector<TestReport>& reports, BestModelRule rule,
+                           double control_dt_s) {
+  const std::size_t best = BestReport(reports, rule);
   std::string text;
   for (std::size_t m = 0; m < models.size(); ++m) {
-    char line[200];
-    std::snprintf(line, sizeof line, "  %-34s %5.1f%%  (0.1: %5.1f%%, 0.2: %5.1f%%)%s\n",
-                  models[m].file.c_str(), 100 * reports[m].success_rate,
-                  100 * reports[m].success_at_0_1, 100 * reports[m].success_at_0_2,
-                  m == best ? "  <- best.model" : "");
+    char line[240];
+    std::snprintf(
+        line, sizeof line, "  %-34s %5.1f%%  (0.1: %5.1f%%, 0.2: %5.1f%%)  %6.3f s  %5.1f rev%s\n",
+        models[m].file.c_str(), 100 * reports[m].success_rate, 100 * reports[m].success_at_0_1,
+        100 * reports[m].success_at_0_2, reports[m].median_steps_success * control_dt_s,
+        reports[m].steering_reversals_per_episode, m == best ? "  <- best.model" : "");
     text += line;
   }
   return text;

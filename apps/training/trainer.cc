@@ -448,7 +448,7 @@ class TrainingRun {
     }
     WriteFileAtomically((dir_ / "tests.csv").string(), TestsTableCsv(models, reports));
     // The best model: its file, and its test again with trajectories for the figures.
-    const std::size_t best = BestReport(reports);
+    const std::size_t best = BestReport(reports, config_.training.best_model);
     const std::string best_path = (dir_ / models[best].file).string();
     WriteFileAtomically((dir_ / "best.model").string(), ReadFile(best_path));
     PoseRegulationEnv env = MakeEnvironment(config_, robot_, sim_);
@@ -466,7 +466,8 @@ class TrainingRun {
         SummaryJson(best_report, "  \"best_model\": \"" + models[best].file +
                                      "\",\n  \"episodes\": " + std::to_string(episode_) +
                                      ",\n  \"env_steps\": " + std::to_string(env_steps_)));
-    progress_ << TestsTableText(models, reports);
+    progress_ << TestsTableText(models, reports, config_.training.best_model,
+                                config_.env.control_dt_s);
     return reports[best].success_rate;
   }
 

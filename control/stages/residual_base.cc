@@ -17,7 +17,8 @@ class ResidualBase final : public ActionStage {
   std::vector<StageParameter> Parameters() const override {
     return {{"scale", scale_},
             {"position_gain_per_s", base_.gains().position_gain_per_s},
-            {"heading_gain_per_s", base_.gains().heading_gain_per_s}};
+            {"heading_gain_per_s", base_.gains().heading_gain_per_s},
+            {"screw_law", base_.gains().law == AnalyticLaw::kScrew ? 1.0 : 0.0}};
   }
 
   void Apply(const StageInputs& in, ChainSignal* signal) override {
@@ -34,7 +35,8 @@ class ResidualBase final : public ActionStage {
         "      WheelCommand base[4];\n"
         "      detail::AnalyticCommands(estimate_, goal_, m.steer_rad, " +
             CppDouble(base_.gains().position_gain_per_s) + ", " +
-            CppDouble(base_.gains().heading_gain_per_s) +
+            CppDouble(base_.gains().heading_gain_per_s) + ", " +
+            (base_.gains().law == AnalyticLaw::kScrew ? "true" : "false") +
             ", base);\n"
             "      double base_action[12];\n"
             "      detail::Encode(base, " +

@@ -1,6 +1,8 @@
-// Eq. (A1), the analytic pose controller, as properties of its twist and its wheel commands.
+// Eqs. (A1) and (A2), the analytic pose controller's two laws, as properties of their twists and
+// wheel commands.
 #include "serl/agents/analytic_controller.h"
 
+#include <Eigen/Geometry>  // cross
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -84,6 +86,70 @@ TEST_CASE("the analytic commands realize the twist once the wheels are steered",
   for (WheelState& w : across) w.steer_rad = WrapAngle(w.steer_rad + M_PI / 2);
   for (const WheelCommand& c : controller.Command({}, goal, across))
     CHECK(std::abs(c.spin_rate_radps) < 1e-6);
+}
+
+TEST_CASE("eq. (A2) moves along the gained error, scaled as a whole to the wheel limit",
+          "[agents][analytic]") {
+  const RobotParams robot;
+  const AnalyticController controller(robot, {4.0, 3.0, AnalyticLaw::kScrew});
+  const SwerveKinematics kinematics(robot);
+  const double v_max = robot.limits.wheel_speed_mps;
+  const Pose2 X_WR{1.0, -0.5, 0.7};
+  for (const Pose2& X_RG : {Pose2{0.05, 0.02, 0.03}, Pose2{3.0, 0.0, 0.0}, Pose2{-2.0, 2.5, 1.0},
+                            Pose2{0.0, 0.0, 2.5}, Pose2{1.5, -2.0, -3.0}}) {
+    INFO("goal in the robot frame " << X_RG.x_m << ", " << X_RG.y_m << ", " << X_RG.theta_rad);
+    const Twist2 V = controller.Twist(X_WR, Compose(X_WR, X_RG));
+    // Parallel to (k_p e_x, k_p e_y, k_θ e_θ), the same way, by a factor of at most 1.
+    const Eigen::Vector3d gained{4.0 * X_RG.x_m, 4.0 * X_RG.y_m, 3.0 * X_RG.theta_rad};
+    const Eigen::Vector3d twist{V.vx_mps, V.vy_mps, V.omega_radps};
+    CHECK(twist.cross(gained).norm() < 1e-9 * gained.squaredNorm());
+    const double factor = twist.dot(gained) / gained.squaredNorm();
+    CHECK(factor > 0.0);
+    CHECK(factor <= 1.0 + 1e-12);
+    // Unscaled inside the limit; outside it, its fastest wheel exactly at the limit.
+    const double fastest = kinematics.MaxWheelSpeed({gained.x(), gained.y(), gained.z()});
+    if (fastest <= v_max) {
+      CHECK(factor == Approx(1.0).margin(kTight));
+    } else {
+      CHECK(kinematics.MaxWheelSpeed(V) == Approx(v_max).epsilon(1e-12));
+    }
+  }
+}
+
+TEST_CASE("eq. (A2) drives every wheel at its commanded speed while it steers",
+          "[agents][analytic]") {
+  const RobotParams robot;
+  const Pose2 goal{0.4, -0.3, 0.5};
+  const AnalyticController screw(robot, {1.0, 1.0, AnalyticLaw::kScrew});
+  const AnalyticController proportional(robot, {1.0, 1.0});
+  const SwerveKinematics kinematics(robot);
+  const WheelCommands aligned = screw.Command({}, goal, AlignedWith(screw.Command({}, goal, {})));
+  WheelStates across = AlignedWith(aligned);
+  for (WheelState& w : across) w.steer_rad = WrapAngle(w.steer_rad + M_PI / 2);
+  const WheelCommands steering = screw.Command({}, goal, across);
+  const WheelCommands waiting = proportional.Command({}, goal, across);
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    INFO("wheel " << i);
+    // The same contact speed as once aligned (the flip may reverse the sign), where eq. (A1)'s
+    // cosine would stop the wheel.
+    CHECK(std::abs(steering[i].spin_rate_radps) ==
+          Approx(std::abs(aligned[i].spin_rate_radps)).epsilon(1e-12));
+    CHECK(std::abs(steering[i].spin_rate_radps) > 0.1);
+    CHECK(std::abs(waiting[i].spin_rate_radps) < 1e-6);
+  }
+}
+
+TEST_CASE("the analytic laws are spelled proportional and screw, and nothing else",
+          "[agents][analytic]") {
+  for (const AnalyticLaw law : {AnalyticLaw::kProportional, AnalyticLaw::kScrew}) {
+    AnalyticLaw parsed =
+        law == AnalyticLaw::kScrew ? AnalyticLaw::kProportional : AnalyticLaw::kScrew;
+    CHECK(Parse(ToString(law), &parsed));
+    CHECK(parsed == law);
+  }
+  AnalyticLaw law = AnalyticLaw::kScrew;
+  CHECK_FALSE(Parse("Screw", &law));
+  CHECK(law == AnalyticLaw::kScrew);
 }
 
 TEST_CASE("analytic gains outside 0 to 100 per second are refused with their key",

@@ -774,6 +774,36 @@ TEST_CASE("Rigid wheel commands drive one twist: a rigid command passes, a tug o
   CHECK(ToString(WheelCommandMode::kIndependent) == "independent");
 }
 
+TEST_CASE("Rigid wheels driving while they steer keep the twist's speeds, and only rigid ones may",
+          "[dynamics][env]") {
+  // Straight sideways from wheels pointing ahead: every wheel must steer a quarter turn, so the
+  // cosine leaves it nothing on the first step; driving while steering, its whole speed.
+  EnvConfig config;
+  config.wheel_commands = GENERATE(WheelCommandMode::kRigid, WheelCommandMode::kRigidPaced);
+  const Action sideways =
+      PerWheel({{{0.6, kPi / 2}, {0.6, kPi / 2}, {0.6, kPi / 2}, {0.6, kPi / 2}}});
+  const auto first_speeds = [&](bool drive_while_steering) {
+    config.drive_while_steering = drive_while_steering;
+    PoseRegulationEnv env = KinematicEnv(config);
+    env.Reset(Pose2{3.0, 1.0, 0.5}, 0);
+    env.Step(sideways);
+    std::array<double, kNumWheels> v{};
+    for (std::size_t i = 0; i < kNumWheels; ++i)
+      v[i] = std::abs(env.applied_commands()[i].spin_rate_radps) * RobotParams{}.wheels[i].radius_m;
+    return v;
+  };
+  const double v_max = RobotParams{}.limits.wheel_speed_mps;
+  const std::array<double, kNumWheels> waiting = first_speeds(false);
+  const std::array<double, kNumWheels> driving = first_speeds(true);
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    CHECK(waiting[i] == Approx(0.0).margin(1e-9));
+    CHECK(driving[i] == Approx(0.6 * v_max).margin(1e-9));
+  }
+  config.wheel_commands = WheelCommandMode::kIndependent;
+  config.drive_while_steering = true;
+  CHECK_THAT(ValidationError(config), Catch::StartsWith("drive_while_steering"));
+}
+
 TEST_CASE("Paced rigid commands keep the fastest ask's speed where the asks disagree in direction",
           "[dynamics][env]") {
   // Every wheel asks for speed s, the left ones 30° to the left, the right ones 30° to the

@@ -161,16 +161,23 @@ TEST_CASE("every shipped policy's controller, installed and exported, drives as 
   }
 }
 
-TEST_CASE("the analytic controller from its gains file drives as serl compare did") {
-  const std::string gains = kData + "/controllers/analytic.yaml";
-  ControlPolicy policy;
-  policy.analytic = LoadGainsFile(gains);
-  for (const Scenario scenario :
-       {Scenario::kNominal, Scenario::kMismatch, Scenario::kWheelFault, Scenario::kNoise}) {
-    INFO(ToString(scenario));
-    Controller installed = LoadAnalyticController(gains, kData + "/robots/default.yaml");
-    CheckReplaysBitForBit(installed, CompareEpisodes(TrainConfig{}, policy, scenario));
+TEST_CASE("the analytic controller from its gains file drives as serl compare did, either law") {
+  const fs::path dir = testing::FreshTempDir("controller_differential_analytic");
+  const std::string shipped = kData + "/controllers/analytic.yaml";
+  const std::string screw = (dir / "screw.yaml").string();
+  WriteFileAtomically(screw, ReadFile(shipped) + "law: screw\n");
+  for (const std::string& gains : {shipped, screw}) {
+    ControlPolicy policy;
+    policy.analytic = LoadGainsFile(gains);
+    for (const Scenario scenario :
+         {Scenario::kNominal, Scenario::kMismatch, Scenario::kWheelFault, Scenario::kNoise}) {
+      INFO(gains << " " << ToString(scenario));
+      Controller installed = LoadAnalyticController(gains, kData + "/robots/default.yaml");
+      CheckReplaysBitForBit(installed, CompareEpisodes(TrainConfig{}, policy, scenario));
+    }
   }
+  CHECK(LoadGainsFile(screw).law == AnalyticLaw::kScrew);
+  CHECK(LoadGainsFile(shipped).law == AnalyticLaw::kProportional);
 }
 
 }  // namespace serl

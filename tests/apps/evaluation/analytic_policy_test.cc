@@ -71,16 +71,19 @@ TEST_CASE("a residual agent that outputs zero drives exactly like the analytic c
   CHECK(pushed.trajectories[0][5].x_m != analytic.trajectories[0][5].x_m);
 }
 
-TEST_CASE("tuning lowers the analytic controller's cost on a small goal set", "[apps][analytic]") {
+TEST_CASE("tuning lowers the analytic controller's cost on a small goal set, either law",
+          "[apps][analytic]") {
   const RobotParams robot;
   const TrainConfig config;
   PoseRegulationEnv env = MakeEnvironment(config, robot, SimKind::kKinematic);
   const std::vector<Pose2> goals = {{1.5, -1.0, 2.0}, {-1.0, 2.0, -1.0}, {2.5, 0.5, 0.3}};
-  const AnalyticGains slow{0.3, 0.3};
+  const AnalyticLaw law = GENERATE(AnalyticLaw::kProportional, AnalyticLaw::kScrew);
+  const AnalyticGains slow{0.3, 0.3, law};
   const TuningResult result =
       TuneAnalyticGains(env, goals, config.Classifier(), slow, kMinTuningEvaluations + 10);
   CHECK(result.evaluations <= kMinTuningEvaluations + 10);
   CHECK(result.best_cost < 0.8 * result.start_cost);
+  CHECK(result.gains.law == law);  // the gains of the start's law
   auto cost = [&](const AnalyticGains& gains) {
     const TestReport report = RunTestProtocol(
         env, goals, AnalyticPolicy(AnalyticController(robot, gains)), config.Classifier(), false);
@@ -93,7 +96,7 @@ TEST_CASE("tuning lowers the analytic controller's cost on a small goal set", "[
   CHECK(TuningGridGain(kTuningGridSteps - 1) == Approx(10.0));
   for (int i = 0; i < kTuningGridSteps; ++i) {
     for (int j = 0; j < kTuningGridSteps; ++j)
-      CHECK(result.best_cost <= cost({TuningGridGain(i), TuningGridGain(j)}));
+      CHECK(result.best_cost <= cost({TuningGridGain(i), TuningGridGain(j), law}));
   }
   CHECK_THROWS_AS(
       TuneAnalyticGains(env, goals, config.Classifier(), slow, kMinTuningEvaluations - 1),

@@ -133,7 +133,10 @@ TEST_CASE("the test CSV's normalized distances agree with its labels", "[apps][e
 }
 
 // Eq. (K10) claims that no controller gets there sooner; the tuned analytic controller, on both
-// simulators, takes longer on every goal it reaches, but not by much: the bound is informative.
+// simulators, takes longer on every goal it reaches, also than eq. (K11) from its own starts
+// alone, but not by much: the bound is informative. The screw law (A2) is faster than eq. K11's
+// own starts lead on one goal in 40 (goal 17: 2.60 s against 2.628 s, a local optimum of SLSQP's),
+// so it is held to the optimum as serl compare solves it, also started from its trajectories.
 TEST_CASE("no controller reaches a goal sooner than the time bound or the minimum time",
           "[apps][compare]") {
   const RobotParams robot;
@@ -141,37 +144,54 @@ TEST_CASE("no controller reaches a goal sooner than the time bound or the minimu
   std::vector<Pose2> goals = LoadGoalFile(std::string(SERL_TEST_DATA_DIR) + "/goals/test200.csv");
   goals.resize(40);
   const std::vector<double> bounds = TimeBoundsS(robot, goals, config.Classifier());
-  // Eq. (K11) from its own starts alone (no controller's trajectory to warm-start it).
   const GoalTolerance tolerance{config.Classifier().success_distance_m,
                                 config.Classifier().success_angle_rad};
-  std::vector<double> optimum;
+  std::vector<double> cold;  // eq. (K11) from its own starts alone
   for (const Pose2& goal : goals) {
     const MinimumTimeResult result = SolveMinimumTime(robot, Pose2{}, goal, tolerance);
     REQUIRE(result.found);
-    optimum.push_back(result.trajectory.time_s);
-    CHECK(optimum.back() >= bounds[optimum.size() - 1]);
+    cold.push_back(result.trajectory.time_s);
+    CHECK(cold.back() >= bounds[cold.size() - 1]);
   }
-  const AnalyticController analytic(
-      robot, LoadGainsFile(std::string(SERL_TEST_DATA_DIR) + "/controllers/analytic.yaml"));
-  for (SimKind sim : {SimKind::kKinematic, SimKind::kOde}) {
-    PoseRegulationEnv env = MakeEnvironment(config, robot, sim);
-    std::vector<double> ratios;
-    for (std::size_t g = 0; g < goals.size(); ++g) {
-      const EpisodeResult result =
-          RunEpisode(env, goals[g], g, AnalyticPolicy(analytic), config.Classifier());
-      if (result.label != EpisodeLabel::kSuccess) continue;
-      const double seconds = result.steps * config.env.control_dt_s;
-      CHECK(seconds >= bounds[g]);
-      CHECK(seconds >= optimum[g]);
-      ratios.push_back(seconds / bounds[g]);
+  const AnalyticGains gains =
+      LoadGainsFile(std::string(SERL_TEST_DATA_DIR) + "/controllers/analytic.yaml");
+  AnalyticGains screw_gains = gains;
+  screw_gains.law = AnalyticLaw::kScrew;
+  const auto rows_of = [&](const AnalyticGains& law) {
+    std::vector<ComparisonRow> rows;
+    for (SimKind sim : {SimKind::kKinematic, SimKind::kOde}) {
+      PoseRegulationEnv env = MakeEnvironment(config, robot, sim);
+      rows.push_back(MeasureController(env, goals, AnalyticPolicy(AnalyticController(robot, law)),
+                                       config.Classifier()));
     }
-    REQUIRE(ratios.size() >= 39);
-    CHECK(Quantile(ratios, 0.5) < 1.5);
+    return rows;
+  };
+  const std::vector<ComparisonRow> proportional = rows_of(gains), screw = rows_of(screw_gains);
+  const std::vector<double> warm =
+      ComputeMinimumTimes(robot, goals, config.Classifier(), screw, 2).time_s;
+  const auto check = [&](const std::vector<ComparisonRow>& rows,
+                         const std::vector<double>& optimum) {
+    for (const ComparisonRow& row : rows) {
+      std::vector<double> ratios;
+      for (std::size_t g = 0; g < goals.size(); ++g) {
+        if (!row.reached[g]) continue;
+        INFO("goal " << g);
+        CHECK(row.time_s[g] >= bounds[g]);
+        CHECK(row.time_s[g] >= optimum[g]);
+        ratios.push_back(row.time_s[g] / bounds[g]);
+      }
+      REQUIRE(ratios.size() >= 39);
+      CHECK(Quantile(ratios, 0.5) > 1.0);
+      CHECK(Quantile(ratios, 0.5) < 1.5);
+    }
+  };
+  {
+    INFO("the proportional law, against the cold optimum");
+    check(proportional, cold);
   }
-  PoseRegulationEnv env = MakeEnvironment(config, robot, SimKind::kKinematic);
-  const ComparisonRow row =
-      MeasureController(env, goals, AnalyticPolicy(analytic), config.Classifier());
-  CHECK(row.time_over_bound_median > 1.0);
+  INFO("the screw law, against the optimum started from it too");
+  check(screw, warm);
+  for (std::size_t g = 0; g < goals.size(); ++g) CHECK(warm[g] >= bounds[g]);
 }
 
 TEST_CASE("the mismatch scenario shrinks the front-left wheel and turns the front-right encoder",

@@ -114,6 +114,10 @@ struct ControllerConfig {
   // the two bands holds. 0 (the default) is none.
   double steer_deadband_cross_speed{0.0};
   WheelCommandMode wheel_commands{WheelCommandMode::kIndependent};
+  // Rigid wheel commands drive each wheel at its twist's speed while it steers, as the screw law
+  // (eq. A2) does, instead of times the cosine of its remaining steering error (eq. A1's way).
+  // Only with rigid wheel commands: independent ones are driven as the policy asks.
+  bool drive_while_steering{false};
   // g of the action's speeds: a wheel is told clip(g · a, −1, 1) · v_max. At 1 (the default,
   // the paper's) a tanh policy reaches the wheel-speed limit only at its asymptote; above 1
   // it reaches it at a = 1/g, inside the range where its gradient still moves it.

@@ -28,9 +28,10 @@ inline constexpr int kMinTuningEvaluations = 2 + kTuningGridSteps * kTuningGridS
 // Gain i (0 … kTuningGridSteps − 1) of the grid, /s.
 double TuningGridGain(int i);
 
-// NLopt's BOBYQA (local, derivative-free, bounded) over both gains in [0.1, 10] /s, from the
-// best of `start` and the grid, at most `evaluations` (≥ kMinTuningEvaluations, else
-// std::invalid_argument) runs of the goal set in `env` (the robot file it believes) in all.
+// NLopt's BOBYQA (local, derivative-free, bounded) over both gains of `start`'s law, each in
+// [0.1, 10] /s, from the best of `start` and the grid, at most `evaluations`
+// (≥ kMinTuningEvaluations, else std::invalid_argument) runs of the goal set in `env` (the robot
+// file it believes) in all.
 TuningResult TuneAnalyticGains(PoseRegulationEnv& env, const std::vector<Pose2>& goals,
                                const ClassifierConfig& classifier, const AnalyticGains& start,
                                int evaluations);

@@ -21,6 +21,14 @@
 
 namespace serl {
 
+// Which of a run's saved models the test protocol keeps as best.model: the paper's, the highest
+// success on the test goals (the earliest of equals); or, for presets priced by time, the
+// fastest of those (fewest median steps to the goal, then fewest steering reversals, then the
+// earliest).
+enum class BestModelRule { kEarliest, kFastest };
+std::string_view ToString(BestModelRule rule);
+bool Parse(std::string_view name, BestModelRule* rule);
+
 // How the loop joins environment, agent, noise and curriculum.
 struct TrainingLoopConfig {
   // Uniform random actions for the first steps (TD3's start_timesteps); 0: the actor plus its
@@ -37,7 +45,8 @@ struct TrainingLoopConfig {
   // for the agents without DM; we do it for all, since TD3 can collapse after its last pass.
   int save_every_episodes{500};
   std::string test_goals{"goals/test200.csv"};  // under data/, or a path
-  int progress_every_episodes{10};              // progress lines when stdout is not a terminal
+  BestModelRule best_model{BestModelRule::kEarliest};
+  int progress_every_episodes{10};  // progress lines when stdout is not a terminal
   // Threads of the TD3 update and the test protocol; 0: all cores, up to 2 (the update has two
   // lanes). The results are the same bits for every value.
   int threads{0};

@@ -23,14 +23,16 @@ std::vector<TestReport> TestSavedModels(const std::vector<SavedModel>& models,
                                         const TrainConfig& config, const RobotParams& robot,
                                         SimKind sim, const std::vector<Pose2>& goals, int threads);
 
-// The index of the best report (highest success, the earliest of equals).
-std::size_t BestReport(const std::vector<TestReport>& reports);
+// The index of the best report by `rule` (TrainingLoopConfig::best_model).
+std::size_t BestReport(const std::vector<TestReport>& reports, BestModelRule rule);
 // tests.csv: a row per model with its success (also at the looser tolerances), final distances,
 // effort and steering reversals.
 std::string TestsTableCsv(const std::vector<SavedModel>& models,
                           const std::vector<TestReport>& reports);
-// The same for the console, a line per model, the best marked.
+// The same for the console, a line per model (success, median time to the goal, steering
+// reversals per episode), the best by `rule` marked.
 std::string TestsTableText(const std::vector<SavedModel>& models,
-                           const std::vector<TestReport>& reports);
+                           const std::vector<TestReport>& reports, BestModelRule rule,
+                           double control_dt_s);
 
 }  // namespace serl
