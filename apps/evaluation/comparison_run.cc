@@ -43,6 +43,9 @@ ComparisonResult RunComparison(const ComparisonSetup& setup, std::ostream& progr
   CompareWithFirst(&result.rows);
   const ClassifierConfig classifier = setup.controllers.front().config.Classifier();
   result.bound_s = TimeBoundsS(setup.robot, setup.goals, classifier);
+  for (const ComparisonRow& row : result.rows)
+    for (std::size_t g = 0; g < setup.goals.size(); ++g)
+      result.cells_beating_bound += row.reached[g] && row.time_s[g] < result.bound_s[g];
   if (!setup.minimum_time) return result;
   progress << "minimum time to each goal (eq. K11) ...\n" << std::flush;
   result.optimum =
@@ -62,8 +65,17 @@ std::string TimeReferencesText(const ComparisonResult& result) {
                 "lower bound on the time to goal (eq. K10: every wheel's contact point at most "
                 "at the wheel speed limit): median %.2f s, p95 %.2f s\n",
                 Quantile(bounds, 0.5), Quantile(bounds, 0.95));
-  if (optimum.time_s.empty()) return text;
   std::string lines = text;
+  if (result.cells_beating_bound > 0) {
+    std::snprintf(text, sizeof text,
+                  "WARNING: %d (controller, scenario, goal) cells reached the goal sooner than "
+                  "eq. K10 allows: their plant moved a contact point faster than its wheel rolls "
+                  "(on ODE, wheels that disagree slide so), which K10 and K11 exclude; see "
+                  "docs/control.md \"Minimum time\"\n",
+                  result.cells_beating_bound);
+    lines += text;
+  }
+  if (optimum.time_s.empty()) return lines;
   std::snprintf(text, sizeof text,
                 "minimum time of the kinematic model (eq. K11: speed and steering-rate limits, "
                 "from rest with the wheels straight): median %.2f s, p95 %.2f s; the optimizer "

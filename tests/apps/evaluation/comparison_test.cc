@@ -5,12 +5,14 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <sstream>
 
 #include "serl/agents/checkpoint.h"
 #include "serl/cli/command.h"
 #include "serl/dynamics/simulator_factory.h"
 #include "serl/evaluation/actor_policy.h"
 #include "serl/evaluation/analytic_policy.h"
+#include "serl/evaluation/comparison_run.h"
 #include "serl/evaluation/environment_factory.h"
 #include "serl/evaluation/statistics.h"
 #include "serl/evaluation/test_protocol.h"
@@ -192,6 +194,40 @@ TEST_CASE("no controller reaches a goal sooner than the time bound or the minimu
   INFO("the screw law, against the optimum started from it too");
   check(screw, warm);
   for (std::size_t g = 0; g < goals.size(); ++g) CHECK(warm[g] >= bounds[g]);
+}
+
+// A plant faster than the robot file says (wheels a quarter larger, and their speed limit with
+// them) reaches long goals sooner than eq. (K10) allows for the file: compare counts those cells
+// and says so.
+TEST_CASE("compare warns of cells that beat the time bound, and only then", "[apps][compare]") {
+  const fs::path dir = testing::FreshTempDir("compare_beating_bound");
+  const std::string data = SERL_TEST_DATA_DIR;
+  std::string robot_text = ReadFile(data + "/robots/default.yaml");
+  for (std::size_t at = robot_text.find("radius_m: 0.10"); at != std::string::npos;
+       at = robot_text.find("radius_m: 0.10", at))
+    robot_text.replace(at, 14, "radius_m: 0.125");
+  const std::size_t limit = robot_text.find("wheel_speed_mps: 1.0");
+  REQUIRE(limit != std::string::npos);
+  robot_text.replace(limit, 20, "wheel_speed_mps: 1.25");
+  const std::string big_wheels = (dir / "big_wheels.yaml").string();
+  WriteFileAtomically(big_wheels, robot_text);
+  ComparisonSetup setup;
+  setup.controllers = {{"analytic", TrainConfig{},
+                        LoadGainsFile(data + "/controllers/analytic.yaml"), std::nullopt}};
+  setup.scenarios = {Scenario::kNominal};
+  setup.goals = {Pose2{2.5, 0.0, 0.0}, Pose2{-2.0, 2.0, 1.0}, Pose2{0.0, -2.5, -0.5}};
+  setup.sim = SimKind::kKinematic;
+  setup.minimum_time = false;
+  std::ostringstream progress;
+  const ComparisonResult honest = RunComparison(setup, progress);
+  CHECK(honest.cells_beating_bound == 0);
+  CHECK_THAT(TimeReferencesText(honest), !Catch::Contains("WARNING"));
+  setup.plant_robot_path = big_wheels;
+  const ComparisonResult fast = RunComparison(setup, progress);
+  CHECK(fast.cells_beating_bound == 3);
+  CHECK_THAT(TimeReferencesText(fast),
+             Catch::Contains("WARNING: 3 (controller, scenario, goal) cells reached the goal "
+                             "sooner than eq. K10 allows"));
 }
 
 TEST_CASE("the mismatch scenario shrinks the front-left wheel and turns the front-right encoder",

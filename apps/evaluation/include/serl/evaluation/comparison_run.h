@@ -41,6 +41,10 @@ struct ComparisonResult {
   std::vector<double> bound_s;   // eq. (K10) per goal
   MinimumTimes optimum;          // eq. (K11) per goal (none without setup.minimum_time)
   int cells_beating_optimum{0};  // (controller, scenario, goal) cells faster than the optimum
+  // Cells faster than the bound: the plant moved a contact point faster than its wheel rolls,
+  // which K10 and K11 exclude (on ODE, wheels that disagree slide so; docs/control.md "Minimum
+  // time").
+  int cells_beating_bound{0};
 };
 
 // Runs every (controller, scenario) cell, each its own environment and episodes, `threads` at
