@@ -32,9 +32,10 @@ constexpr char kUsage[] =
     "ode|kinematic]\n"
     "                    [--robot FILE] [--plant-robot FILE] [--out DIR] [--plot-goals N]\n"
     "                    [--env NAME=ENV.yaml ...] [--threads N] [--no-minimum-time]\n"
-    "SPEC is analytic (the shipped tuned gains), analytic=GAINS.yaml, NAME=analytic:CONFIG (the\n"
-    "gains and env keys of a preset or config file, e.g. a residual preset's base alone), or\n"
-    "NAME=POLICY (a trained policy file; its environment comes from its provenance). Every\n"
+    "SPEC is analytic (the shipped tuned gains), analytic=GAINS.yaml, NAME=analytic=GAINS.yaml\n"
+    "(e.g. screw=analytic=data/controllers/screw.yaml), NAME=analytic:CONFIG (the gains and env\n"
+    "keys of a preset or config file, e.g. a residual preset's base alone), or NAME=POLICY (a\n"
+    "trained policy file; its environment comes from its provenance). Every\n"
     "controller believes the robot file; each scenario changes the simulated robot (default:\n"
     "all four). Prints the table and writes DIR/table.csv, DIR/goals.csv (per goal: time, eq.\n"
     "K10's bound, eq. K11's minimum time), DIR/ccdf.png, DIR/trajectories.png, DIR/success.png.\n"
@@ -54,9 +55,14 @@ ComparedController ParseContender(const std::string& spec) {
   }
   if (name.empty() || file.empty())
     throw ConfigError(
-        "--controller: expected analytic, analytic=GAINS, NAME=analytic:CONFIG or "
-        "NAME=POLICY, got '" +
+        "--controller: expected analytic, analytic=GAINS, NAME=analytic=GAINS, "
+        "NAME=analytic:CONFIG or NAME=POLICY, got '" +
         spec + "'");
+  constexpr std::string_view kAnalyticGains = "analytic=";
+  if (file.rfind(kAnalyticGains, 0) == 0) {
+    c.analytic = LoadGainsFile(file.substr(kAnalyticGains.size()));
+    return c;
+  }
   constexpr std::string_view kAnalyticOn = "analytic:";
   if (file.rfind(kAnalyticOn, 0) == 0) {
     // The analytic controller as a config runs it (e.g. a residual preset's base alone): the
@@ -101,7 +107,8 @@ int RunCompare(const CommandArgs& args) {
     bool no_minimum_time = false;
     po::options_description options("options");
     options.add_options()("controller", po::value(&specs),
-                          "analytic[=GAINS], NAME=analytic:CONFIG or NAME=POLICY; repeat "
+                          "analytic[=GAINS], NAME=analytic=GAINS, NAME=analytic:CONFIG or "
+                          "NAME=POLICY; repeat "
                           "(default: analytic and the shipped ours_deploy and residual_deploy "
                           "policies, data/policies/)")(
         "goals", po::value(&goals_path)->default_value(DataPath("goals/test200.csv")), "goal file")(

@@ -344,6 +344,18 @@ TEST_CASE("serl compare on two controllers and two goals writes the table and ev
   for (const char* column : {"success_rate", "time_median_s", "path_mean_m", "final_lin_median_m",
                              "effort", "steering_reversals"})
     CHECK(same.Number(0, column) == same.Number(1, column));
+  // Two gains files in one run, each under its name: the shipped screw law's drives otherwise.
+  REQUIRE(
+      RunCompare({"--controller", "analytic", "--controller",
+                  "screw=analytic=" + std::string(SERL_TEST_DATA_DIR) + "/controllers/screw.yaml",
+                  "--goals", goals, "--sim", "kinematic", "--scenario", "nominal", "--out",
+                  out + "_screw", "--no-minimum-time"}) == 0);
+  const CsvTable laws = CsvTable::Read(out + "_screw/table.csv");
+  REQUIRE(laws.rows() == 2);
+  CHECK(laws.Text(1, "controller") == "screw");
+  CHECK(laws.Number(1, "success_rate") == 1.0);
+  CHECK(laws.Number(1, "path_mean_m") != laws.Number(0, "path_mean_m"));
+  CHECK(RunCompare({"--controller", "screw=analytic=" + goals, "--goals", goals}) == 1);
   // Without eq. K11: the same table otherwise, its optimum cells empty, no optimum line.
   REQUIRE(RunCompare({"--controller", "analytic", "--controller", "base=analytic:" + base,
                       "--goals", goals, "--sim", "kinematic", "--scenario", "nominal", "--out",
