@@ -70,8 +70,8 @@ std::string TimeReferencesText(const ComparisonResult& result) {
     std::snprintf(text, sizeof text,
                   "WARNING: %d (controller, scenario, goal) cells reached the goal sooner than "
                   "eq. K10 allows: their plant moved a contact point faster than its wheel rolls "
-                  "(on ODE, wheels that disagree slide so), which K10 and K11 exclude; see "
-                  "docs/control.md \"Minimum time\"\n",
+                  "(wheels pointing apart drag one another so, on either simulator), which K10 "
+                  "and K11 exclude; see docs/control.md \"Minimum time\"\n",
                   result.cells_beating_bound);
     lines += text;
   }

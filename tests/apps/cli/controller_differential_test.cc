@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "serl/agents/checkpoint.h"
 #include "serl/evaluation/analytic_policy.h"
 #include "serl/evaluation/comparison.h"
 #include "serl/evaluation/environment_factory.h"
@@ -133,32 +134,62 @@ void CheckHeaderReplaysBitForBit(const std::string& driver, const std::vector<Ep
   CHECK(differing == 0);
 }
 
+// The policy file's controller, installed and through its exported header, replays serl
+// compare's episodes of it in every scenario, bit for bit.
+void CheckDrivesAsCompare(const std::string& path, const fs::path& dir) {
+  const Policy policy = ParsePolicyFile(ReadFile(path), path);
+  const TrainConfig config = PolicyTrainConfig(policy, path);
+  // Without FMA (the baseline instruction set), and with it and contraction asked for: the
+  // header turns contraction off as serl is built, so both are serl's bits.
+  const std::vector<std::string> drivers = {
+      CompileHeaderDriver(path, dir, "driver_O1", "-O1"),
+      CompileHeaderDriver(path, dir, "driver_native", "-O2 -march=native -ffp-contract=fast")};
+  for (const Scenario scenario :
+       {Scenario::kNominal, Scenario::kMismatch, Scenario::kWheelFault, Scenario::kNoise}) {
+    INFO(path << " " << ToString(scenario));
+    const std::vector<Episode> episodes =
+        CompareEpisodes(config, ConfigPolicy(config, policy.actor), scenario);
+    Controller installed = LoadPolicyController(path, kData + "/robots/default.yaml");
+    CheckReplaysBitForBit(installed, episodes);
+    for (const std::string& driver : drivers) {
+      INFO(driver);
+      CheckHeaderReplaysBitForBit(driver, episodes, dir);
+    }
+  }
+}
+
 }  // namespace
 
 TEST_CASE("every shipped policy's controller, installed and exported, drives as serl compare did") {
   const fs::path dir = testing::FreshTempDir("controller_differential");
-  for (const std::string name : {"ours", "ours_deploy", "residual_deploy"}) {
-    const std::string path = kData + "/policies/" + name + ".policy";
-    const Policy policy = ParsePolicyFile(ReadFile(path), path);
-    const TrainConfig config = PolicyTrainConfig(policy, path);
-    // Without FMA (the baseline instruction set), and with it and contraction asked for: the
-    // header turns contraction off as serl is built, so both are serl's bits.
-    const std::vector<std::string> drivers = {
-        CompileHeaderDriver(path, dir, "driver_O1", "-O1"),
-        CompileHeaderDriver(path, dir, "driver_native", "-O2 -march=native -ffp-contract=fast")};
-    for (const Scenario scenario :
-         {Scenario::kNominal, Scenario::kMismatch, Scenario::kWheelFault, Scenario::kNoise}) {
-      INFO(name << " " << ToString(scenario));
-      const std::vector<Episode> episodes =
-          CompareEpisodes(config, ConfigPolicy(config, policy.actor), scenario);
-      Controller installed = LoadPolicyController(path, kData + "/robots/default.yaml");
-      CheckReplaysBitForBit(installed, episodes);
-      for (const std::string& driver : drivers) {
-        INFO(driver);
-        CheckHeaderReplaysBitForBit(driver, episodes, dir);
-      }
-    }
-  }
+  for (const std::string name : {"ours", "ours_deploy", "residual_deploy"})
+    CheckDrivesAsCompare(kData + "/policies/" + name + ".policy", dir);
+}
+
+TEST_CASE(
+    "a residual on the screw law through rigid wheels that drive while they steer, "
+    "installed and exported, drives as serl compare did") {
+  // No shipped policy has these stages' other branches: an untrained actor (PyTorch's
+  // initialization) drives them.
+  const fs::path dir = testing::FreshTempDir("controller_differential_screw");
+  Mlp<float> actor({14, 16, kActionSize}, OutputActivation::kTanh);
+  Rng rng(11);
+  actor.InitPyTorchDefault(rng);
+  const std::string path = (dir / "screw_rigid.policy").string();
+  WriteFileAtomically(path, PolicyFileBytes(actor,
+                                            "config:\n"
+                                            "  residual:\n"
+                                            "    enabled: true\n"
+                                            "    scale: 0.3\n"
+                                            "  analytic:\n"
+                                            "    position_gain_per_s: 10\n"
+                                            "    heading_gain_per_s: 7\n"
+                                            "    law: screw\n"
+                                            "  env:\n"
+                                            "    observation: paper\n"
+                                            "    wheel_commands: rigid_paced\n"
+                                            "    drive_while_steering: true\n"));
+  CheckDrivesAsCompare(path, dir);
 }
 
 TEST_CASE("the analytic controller from its gains file drives as serl compare did, either law") {

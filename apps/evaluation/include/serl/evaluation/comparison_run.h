@@ -42,8 +42,8 @@ struct ComparisonResult {
   MinimumTimes optimum;          // eq. (K11) per goal (none without setup.minimum_time)
   int cells_beating_optimum{0};  // (controller, scenario, goal) cells faster than the optimum
   // Cells faster than the bound: the plant moved a contact point faster than its wheel rolls,
-  // which K10 and K11 exclude (on ODE, wheels that disagree slide so; docs/control.md "Minimum
-  // time").
+  // which K10 and K11 exclude (wheels pointing apart drag one another so, on either simulator;
+  // docs/control.md "Minimum time").
   int cells_beating_bound{0};
 };
 
