@@ -543,7 +543,10 @@ int RunCommission(const CommandArgs& args) {
                      LoadGainsFile(DataPath("controllers/analytic.yaml")), 60, gains_out});
     });
     run_stage(2, fs::exists(policy_out), [&] {
-      const TrainConfig first = LoadPresetWithConfig(preset, false, train_config);
+      TrainConfig first = LoadPresetWithConfig(preset, false, train_config);
+      // A residual learns on the law tuned for this robot (stage 2), not on its preset's, and is
+      // compared with that law; the run's config.yaml records the gains.
+      if (first.residual.enabled) first.analytic = LoadGainsFile(gains_out);
       const RunOutcome outcome =
           TrainInModel(train_dir, first, calibrated, threads, most_episodes, true);
       // The tuned law's median time in the model, what the candidates' times are measured by.

@@ -7,6 +7,7 @@
 #include "serl/cli/command.h"
 #include "serl/io/atomic_file.h"
 #include "serl/io/csv_table.h"
+#include "serl/io/gains_file.h"
 #include "serl/io/robot_file.h"
 #include "serl/io/train_config.h"
 #include "support/temp_paths.h"
@@ -197,6 +198,19 @@ TEST_CASE(
   CHECK_THAT(ReadFile(out + "/controller_choice.txt"),
              Catch::Contains("train/models/ep000002_final.policy: 50.0% in the model"));
   CHECK_THAT(ReadFile(out + "/train_2/config.yaml"), Catch::Contains("seed: 2"));
+  // Both runs' residuals learned on the law tuned for this robot, not on the preset's.
+  const AnalyticGains tuned = LoadGainsFile(out + "/analytic.yaml");
+  const AnalyticGains preset = LoadPreset("residual_deploy").analytic;
+  CHECK((tuned.position_gain_per_s != preset.position_gain_per_s ||
+         tuned.heading_gain_per_s != preset.heading_gain_per_s));
+  for (const char* run : {"/train/best.model", "/train_2/best.model", "/controller.policy"}) {
+    INFO(run);
+    const std::string path = out + run;
+    const AnalyticGains base =
+        PolicyTrainConfig(ParsePolicyFile(ReadFile(path), path), path).analytic;
+    CHECK(base.position_gain_per_s == tuned.position_gain_per_s);
+    CHECK(base.heading_gain_per_s == tuned.heading_gain_per_s);
+  }
   // The shipped actor is the named run's model; the report quotes the choice.
   const std::string shipped = ShippedModel(out);
   CHECK(ActorOf(out + "/" + shipped) == ActorOf(out + "/controller.policy"));
