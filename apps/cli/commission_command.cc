@@ -543,16 +543,17 @@ int RunCommission(const CommandArgs& args) {
                      LoadGainsFile(DataPath("controllers/analytic.yaml")), 60, gains_out});
     });
     run_stage(2, fs::exists(policy_out), [&] {
+      const AnalyticGains tuned = LoadGainsFile(gains_out);
       TrainConfig first = LoadPresetWithConfig(preset, false, train_config);
       // A residual learns on the law tuned for this robot (stage 2), not on its preset's, and is
       // compared with that law; the run's config.yaml records the gains.
-      if (first.residual.enabled) first.analytic = LoadGainsFile(gains_out);
+      if (first.residual.enabled) first.analytic = tuned;
       const RunOutcome outcome =
           TrainInModel(train_dir, first, calibrated, threads, most_episodes, true);
       // The tuned law's median time in the model, what the candidates' times are measured by.
       const TrainConfig law;  // serl compare's environment for a gains file
       ControlPolicy law_policy;
-      law_policy.analytic = LoadGainsFile(gains_out);
+      law_policy.analytic = tuned;
       PoseRegulationEnv law_env =
           MakeEnvironment(law, calibrated, SimKind::kKinematic, std::move(law_policy));
       const double analytic_steps =

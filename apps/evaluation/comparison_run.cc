@@ -8,6 +8,19 @@
 #include "serl/evaluation/analytic_policy.h"
 
 namespace serl {
+namespace {
+
+// The (controller, scenario, goal) cells reached sooner than `reference_s` of their goal.
+int CellsFasterThan(const std::vector<ComparisonRow>& rows,
+                    const std::vector<double>& reference_s) {
+  int cells = 0;
+  for (const ComparisonRow& row : rows)
+    for (std::size_t g = 0; g < reference_s.size(); ++g)
+      cells += row.reached[g] && row.time_s[g] < reference_s[g];
+  return cells;
+}
+
+}  // namespace
 
 ComparisonResult RunComparison(const ComparisonSetup& setup, std::ostream& progress) {
   const std::size_t scenarios = setup.scenarios.size();
@@ -43,17 +56,13 @@ ComparisonResult RunComparison(const ComparisonSetup& setup, std::ostream& progr
   CompareWithFirst(&result.rows);
   const ClassifierConfig classifier = setup.controllers.front().config.Classifier();
   result.bound_s = TimeBoundsS(setup.robot, setup.goals, classifier);
-  for (const ComparisonRow& row : result.rows)
-    for (std::size_t g = 0; g < setup.goals.size(); ++g)
-      result.cells_beating_bound += row.reached[g] && row.time_s[g] < result.bound_s[g];
+  result.cells_beating_bound = CellsFasterThan(result.rows, result.bound_s);
   if (!setup.minimum_time) return result;
   progress << "minimum time to each goal (eq. K11) ...\n" << std::flush;
   result.optimum =
       ComputeMinimumTimes(setup.robot, setup.goals, classifier, result.rows, setup.threads);
   AddMinimumTimes(result.optimum.time_s, &result.rows);
-  for (const ComparisonRow& row : result.rows)
-    for (std::size_t g = 0; g < setup.goals.size(); ++g)
-      result.cells_beating_optimum += row.reached[g] && row.time_s[g] < result.optimum.time_s[g];
+  result.cells_beating_optimum = CellsFasterThan(result.rows, result.optimum.time_s);
   return result;
 }
 

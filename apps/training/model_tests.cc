@@ -69,9 +69,8 @@ std::string TestsTableCsv(const std::vector<SavedModel>& models,
 }
 
 std::string TestsTableText(const std::vector<SavedModel>& models,
-                           const std::vector<TestReport>& reports, BestModelRule rule,
+                           const std::vector<TestReport>& reports, std::size_t best,
                            double control_dt_s) {
-  const std::size_t best = BestReport(reports, rule);
   std::string text;
   for (std::size_t m = 0; m < models.size(); ++m) {
     char line[240];

@@ -466,8 +466,7 @@ class TrainingRun {
         SummaryJson(best_report, "  \"best_model\": \"" + models[best].file +
                                      "\",\n  \"episodes\": " + std::to_string(episode_) +
                                      ",\n  \"env_steps\": " + std::to_string(env_steps_)));
-    progress_ << TestsTableText(models, reports, config_.training.best_model,
-                                config_.env.control_dt_s);
+    progress_ << TestsTableText(models, reports, best, config_.env.control_dt_s);
     return reports[best].success_rate;
   }
 

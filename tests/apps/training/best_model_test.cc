@@ -38,8 +38,10 @@ TEST_CASE("the console's test table marks the model the rule keeps, with its tim
   const std::vector<SavedModel> models = {{"10", "0", "level0", "models/a.policy"},
                                           {"20", "1", "level1", "models/b.policy"}};
   const std::vector<TestReport> reports = {Report(1.0, 62, 2.25), Report(1.0, 60, 14.5)};
-  const std::string earliest = TestsTableText(models, reports, BestModelRule::kEarliest, 0.05);
-  const std::string fastest = TestsTableText(models, reports, BestModelRule::kFastest, 0.05);
+  const std::string earliest =
+      TestsTableText(models, reports, BestReport(reports, BestModelRule::kEarliest), 0.05);
+  const std::string fastest =
+      TestsTableText(models, reports, BestReport(reports, BestModelRule::kFastest), 0.05);
   CHECK_THAT(earliest, Catch::Contains("models/a.policy") && Catch::Contains("3.100 s") &&
                            Catch::Contains("2.2 rev  <- best.model"));
   CHECK_THAT(fastest, Catch::Contains("3.000 s   14.5 rev  <- best.model"));

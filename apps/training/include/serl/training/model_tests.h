@@ -30,9 +30,9 @@ std::size_t BestReport(const std::vector<TestReport>& reports, BestModelRule rul
 std::string TestsTableCsv(const std::vector<SavedModel>& models,
                           const std::vector<TestReport>& reports);
 // The same for the console, a line per model (success, median time to the goal, steering
-// reversals per episode), the best by `rule` marked.
+// reversals per episode), model `best` (BestReport's) marked.
 std::string TestsTableText(const std::vector<SavedModel>& models,
-                           const std::vector<TestReport>& reports, BestModelRule rule,
+                           const std::vector<TestReport>& reports, std::size_t best,
                            double control_dt_s);
 
 }  // namespace serl
