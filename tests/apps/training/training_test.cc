@@ -448,7 +448,9 @@ TEST_CASE("A timed run charges its wall time to the parts of the training loop",
           "[apps][training]") {
   const fs::path dir = Scratch("time_split");
   TrainConfig config = LoadPreset("ours");
-  ApplyTrainConfigFile(SmallConfig(dir, "kinematic", 6).string(), &config);
+  // Long enough that the run's set-up before the split starts (its first checkpoint, the run
+  // files) is well under a fifth of it: at 6 episodes it was about a fifth.
+  ApplyTrainConfigFile(SmallConfig(dir, "kinematic", 16).string(), &config);
   TimeSplit split;
   const auto start = std::chrono::steady_clock::now();
   std::ostringstream progress;
