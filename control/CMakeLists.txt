@@ -6,5 +6,5 @@ serl_library(control
   SOURCES env_config.cc action_codec.cc observation.cc stage_list.cc deployed_actor.cc
           controller.cc
           stages/steer_average.cc stages/steer_filter.cc stages/residual_base.cc stages/decode.cc
-          stages/rigid_twist.cc stages/steer_deadband.cc
+          stages/rigid_twist.cc stages/steer_deadband.cc stages/steer_then_drive.cc
   PUBLIC_DEPS serl::kinematics serl::agents)

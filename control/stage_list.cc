@@ -14,8 +14,8 @@ std::string CppDouble(double value) {
 const std::vector<const StageDeclaration*>& StageList() {
   // The chain's order: a new stage is its file in control/stages/ and one line here.
   static const std::vector<const StageDeclaration*> list = {
-      &kSteerAverageStage, &kSteerFilterStage, &kResidualBaseStage,
-      &kDecodeStage,       &kRigidTwistStage,  &kSteerDeadbandStage,
+      &kSteerAverageStage, &kSteerFilterStage,   &kResidualBaseStage,   &kDecodeStage,
+      &kRigidTwistStage,   &kSteerDeadbandStage, &kSteerThenDriveStage,
   };
   return list;
 }

@@ -1,12 +1,10 @@
 // Rigid wheel commands (env.wheel_commands, docs/control.md "Time"): the least-squares body twist
 // of the eight commanded contact-velocity components (eq. K3), then that twist's wheel commands
-// (K2, from the measured steer) with each speed times the cosine of its remaining steering error,
-// as eq. (A1) drives, or unscaled while the wheels steer (env.drive_while_steering), as eq. (A2)
-// drives. Paced: the twist scaled so that its fastest wheel moves as fast as the fastest
-// commanded speed.
+// (K2, from the measured steer). Paced: the twist scaled so that its fastest wheel moves as fast
+// as the fastest commanded speed. Whether a wheel waits while it steers is the steer_then_drive
+// stage's, after the deadbands.
 #include <algorithm>
 
-#include "serl/kinematics/steer_then_drive.h"
 #include "stages.h"
 
 namespace serl {
@@ -14,13 +12,11 @@ namespace {
 
 class RigidTwist final : public ActionStage {
  public:
-  RigidTwist(bool paced, bool drive_while_steering)
-      : paced_(paced), drive_while_steering_(drive_while_steering) {}
+  explicit RigidTwist(bool paced) : paced_(paced) {}
 
   const StageDeclaration& declaration() const override { return kRigidTwistStage; }
   std::vector<StageParameter> Parameters() const override {
-    return {{"paced", paced_ ? 1.0 : 0.0},
-            {"drive_while_steering", drive_while_steering_ ? 1.0 : 0.0}};
+    return {{"paced", paced_ ? 1.0 : 0.0}};
   }
 
   void Apply(const StageInputs& in, ChainSignal* signal) override {
@@ -42,8 +38,6 @@ class RigidTwist final : public ActionStage {
     }
     V = kinematics.Desaturate(V);
     signal->commands = kinematics.ToWheelCommandsFrom(V, in.measured);
-    if (!drive_while_steering_)
-      signal->commands = CompensateMisalignment(signal->commands, in.measured);
   }
 
   std::optional<StageCpp> Cpp() const override {
@@ -69,17 +63,14 @@ class RigidTwist final : public ActionStage {
     }
     apply +=
         "      V = detail::Desaturate(V);\n"
-        "      detail::TwistCommands(V, m.steer_rad, commands);\n";
-    if (!drive_while_steering_)
-      apply += "      detail::CompensateMisalignment(m.steer_rad, commands);\n";
-    apply += "    }\n";
+        "      detail::TwistCommands(V, m.steer_rad, commands);\n"
+        "    }\n";
     return StageCpp{"", "", apply};
   }
 
  private:
   static constexpr double kNoFit_mps = 1e-9;  // asks that cancel out fit no direction to pace
   bool paced_;
-  bool drive_while_steering_;
 };
 
 }  // namespace
@@ -90,12 +81,10 @@ const StageDeclaration kRigidTwistStage{
     "fastest commanded speed)",
     [](ConfigVisitor& v, ControllerConfig* c) {
       EnumField(v, "wheel_commands", &c->wheel_commands, "independent, rigid, rigid_paced");
-      v.Field("drive_while_steering", &c->drive_while_steering);
     },
     [](const StageSetup& s) -> std::unique_ptr<ActionStage> {
       if (s.config.wheel_commands == WheelCommandMode::kIndependent) return nullptr;
-      return std::make_unique<RigidTwist>(s.config.wheel_commands == WheelCommandMode::kRigidPaced,
-                                          s.config.drive_while_steering);
+      return std::make_unique<RigidTwist>(s.config.wheel_commands == WheelCommandMode::kRigidPaced);
     },
     false};
 

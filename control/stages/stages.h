@@ -11,6 +11,7 @@ extern const StageDeclaration kResidualBaseStage;
 extern const StageDeclaration kDecodeStage;
 extern const StageDeclaration kRigidTwistStage;
 extern const StageDeclaration kSteerDeadbandStage;
+extern const StageDeclaration kSteerThenDriveStage;
 
 // The components <w>_sin, <w>_cos of wheel w's triple: what the steering stages smooth.
 inline constexpr std::size_t kSteerComponents[] = {1, 2};

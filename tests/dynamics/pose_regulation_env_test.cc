@@ -804,6 +804,37 @@ TEST_CASE("Rigid wheels driving while they steer keep the twist's speeds, and on
   CHECK_THAT(ValidationError(config), Catch::StartsWith("drive_while_steering"));
 }
 
+TEST_CASE(
+    "The cross-speed band reads the speed a rigid wheel is asked for, not what the cosine "
+    "leaves it while it steers",
+    "[dynamics][env]") {
+  // Straight sideways from wheels pointing ahead: the cosine gives each wheel nothing until it
+  // has steered. Had the band read that nothing as a slow wheel, it would hold the steer ahead,
+  // and the robot would stand still with every wheel asked for 0.6 of the speed limit.
+  EnvConfig config;
+  config.wheel_commands = GENERATE(WheelCommandMode::kRigid, WheelCommandMode::kRigidPaced);
+  config.steer_deadband_cross_speed = 0.1;
+  PoseRegulationEnv env = KinematicEnv(config);
+  env.Reset(Pose2{3.0, 1.0, 0.5}, 0);
+  const Pose2 start = env.simulator().TruePose();
+  env.Step(Uniform(0.6, kPi / 2));
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    CHECK(std::abs(env.applied_commands()[i].steer_rad) == Approx(kPi / 2).margin(1e-9));
+    CHECK(env.applied_commands()[i].spin_rate_radps == Approx(0.0).margin(1e-9));
+  }
+  for (int k = 0; k < 19; ++k) env.Step(Uniform(0.6, kPi / 2));
+  // Steered within 0.39 s at 4 rad/s, then 0.6 m/s sideways: well over 0.25 m in the second.
+  const Pose2 end = env.simulator().TruePose();
+  CHECK(std::hypot(end.x_m - start.x_m, end.y_m - start.y_m) > 0.25);
+  // Once steered, the band reads the asked speed too: a swing of 0.15 rad at 0.6 leaves
+  // 0.09 m/s across and is held; the wheel, pointing where it is told, gets its whole speed.
+  const double held = env.applied_commands()[0].steer_rad;
+  env.Step(Uniform(0.6, kPi / 2 - 0.15));
+  CHECK(env.applied_commands()[0].steer_rad == held);
+  CHECK(std::abs(env.applied_commands()[0].spin_rate_radps) * RobotParams{}.wheels[0].radius_m ==
+        Approx(0.6 * RobotParams{}.limits.wheel_speed_mps).epsilon(1e-3));
+}
+
 TEST_CASE("Paced rigid commands keep the fastest ask's speed where the asks disagree in direction",
           "[dynamics][env]") {
   // Every wheel asks for speed s, the left ones 30° to the left, the right ones 30° to the
