@@ -50,7 +50,8 @@ Twist2 AnalyticController::Twist(const Pose2& X_WR, const Pose2& X_WG) const {
 WheelCommands AnalyticController::Command(const Pose2& X_WR, const Pose2& X_WG,
                                           const WheelStates& measured) const {
   const WheelCommands commands = kinematics_.ToWheelCommandsFrom(Twist(X_WR, X_WG), measured);
-  return gains_.law == AnalyticLaw::kScrew ? commands : CompensateMisalignment(commands, measured);
+  return gains_.law == AnalyticLaw::kScrew ? LimitDrag(kinematics_, commands, measured)
+                                           : CompensateMisalignment(commands, measured);
 }
 
 }  // namespace serl

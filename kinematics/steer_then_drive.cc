@@ -31,6 +31,19 @@ WheelCommands AlignBeforeDriving(WheelCommands commands, const WheelStates& meas
   return commands;
 }
 
+WheelCommands LimitDrag(const SwerveKinematics& kinematics, WheelCommands commands,
+                        const WheelStates& measured) {
+  WheelStates asked;
+  for (std::size_t i = 0; i < kNumWheels; ++i)
+    asked[i] = {measured[i].steer_rad, commands[i].spin_rate_radps};
+  const double fastest_mps = kinematics.MaxWheelSpeed(kinematics.ToBodyTwist(asked).twist);
+  const double limit_mps = kinematics.robot().limits.wheel_speed_mps;
+  if (fastest_mps <= limit_mps) return commands;
+  const double scale = limit_mps / fastest_mps;
+  for (WheelCommand& c : commands) c.spin_rate_radps *= scale;
+  return commands;
+}
+
 WheelCommands CompensateMisalignment(WheelCommands commands, const WheelStates& measured) {
   for (std::size_t i = 0; i < kNumWheels; ++i) {
     commands[i].spin_rate_radps *=

@@ -44,7 +44,8 @@ const std::map<std::string, std::string>& Meanings() {
        "stage rigid_twist: independent wheels, rigid (their least-squares twist) or "
        "rigid_paced (that twist at the fastest commanded speed)"},
       {"env.drive_while_steering",
-       "stage steer_then_drive: wheels drive while they steer (A2), not times the cosine (A1)"},
+       "stage steer_then_drive: wheels drive while they steer (A2, no contact point dragged past "
+       "the limit), not times the cosine (A1)"},
       {"env.steer_deadband_rad", "stage steer_deadband: steer held within this angle"},
       {"env.steer_deadband_cross_speed",
        "stage steer_deadband: steer held while the cross-track speed is within this × v_max"},

@@ -73,6 +73,16 @@ inline void CompensateMisalignment(const double measured_steer[4], WheelCommand 
   for (int i = 0; i < 4; ++i)
     c[i].spin_radps *= Max(0.0, std::cos(Wrap(c[i].steer_rad - measured_steer[i])));
 }
+// A2's wheels drive unscaled unless their least-squares twist, as they point now, would drag a
+// contact point faster than the limit: then one factor scales every speed down to it.
+inline void LimitDrag(const double measured_steer[4], WheelCommand c[4]) {
+  double spin[4];
+  for (int i = 0; i < 4; ++i) spin[i] = c[i].spin_radps;
+  const double fastest = MaxWheelSpeed(BodyTwist(measured_steer, spin));
+  if (fastest <= kMaxWheelSpeed) return;
+  const double scale = kMaxWheelSpeed / fastest;
+  for (int i = 0; i < 4; ++i) c[i].spin_radps *= scale;
+}
 inline Pose Between(const Pose& a, const Pose& b) {
   const double c = std::cos(a.theta), s = std::sin(a.theta);
   const double dx = b.x - a.x, dy = b.y - a.y;
@@ -112,6 +122,7 @@ inline void AnalyticCommands(const Pose& pose, const Pose& goal, const double me
   const Pose e = Between(pose, goal);
   if (screw) {
     TwistCommands(Desaturate({kp * e.x, kp * e.y, ktheta * e.theta}), measured_steer, out);
+    LimitDrag(measured_steer, out);
     return;
   }
   double vx = kp * e.x, vy = kp * e.y;

@@ -1,11 +1,12 @@
-// A wheel drives as far as it points where it is going (eq. A1's cosine, docs/control.md
-// "Time"): each rigid wheel's speed times the cosine of the steer it has still to turn, after
-// the deadbands decided that steer. Off with independent wheels and with
-// env.drive_while_steering (eq. A2). The cosine comes after the deadbands, not inside the rigid
-// twist, so that a band reads the speed a wheel is asked for, not the speed it is allowed while
-// it steers: with the cosine first, a wheel a quarter turn from its new steer got no speed, so
-// the cross-speed band held its steer, so it stayed a quarter turn off, and a robot with a dead
-// motor could stand still until its episode ran out.
+// How rigid wheels drive while they steer (docs/control.md "Time"), after the deadbands decided
+// the steer: eq. (A1) scales each wheel's speed by the cosine of the steer it has still to turn;
+// with env.drive_while_steering, eq. (A2), every wheel drives at once, its speeds scaled down
+// only where the wheels, pointing where they point now, would drag a contact point faster than
+// the limit (LimitDrag). Off with independent wheels. It comes after the deadbands, not inside
+// the rigid twist, so that a band reads the speed a wheel is asked for, not the speed it is
+// allowed while it steers: with the cosine first, a wheel a quarter turn from its new steer got
+// no speed, so the cross-speed band held its steer, so it stayed a quarter turn off, and a
+// robot with a dead motor could stand still until its episode ran out.
 #include "serl/kinematics/steer_then_drive.h"
 
 #include "stages.h"
@@ -13,37 +14,46 @@
 namespace serl {
 namespace {
 
-class CosineDrive final : public ActionStage {
+class RigidWheelDrive final : public ActionStage {
  public:
+  explicit RigidWheelDrive(bool drive_while_steering)
+      : drive_while_steering_(drive_while_steering) {}
+
   const StageDeclaration& declaration() const override { return kSteerThenDriveStage; }
-  std::vector<StageParameter> Parameters() const override { return {}; }
+  std::vector<StageParameter> Parameters() const override {
+    return {{"drive_while_steering", drive_while_steering_ ? 1.0 : 0.0}};
+  }
 
   void Apply(const StageInputs& in, ChainSignal* signal) override {
-    signal->commands = CompensateMisalignment(signal->commands, in.measured);
+    signal->commands = drive_while_steering_
+                           ? LimitDrag(in.kinematics, signal->commands, in.measured)
+                           : CompensateMisalignment(signal->commands, in.measured);
   }
 
   std::optional<StageCpp> Cpp() const override {
-    return StageCpp{
-        "", "",
-        "    detail::CompensateMisalignment(m.steer_rad, commands);  // steer_then_drive: "
-        "speed times cos(steer error)\n"};
+    return StageCpp{"", "",
+                    drive_while_steering_
+                        ? "    detail::LimitDrag(m.steer_rad, commands);  // steer_then_drive: A2\n"
+                        : "    detail::CompensateMisalignment(m.steer_rad, commands);  // "
+                          "steer_then_drive: A1\n"};
   }
+
+ private:
+  bool drive_while_steering_;
 };
 
 }  // namespace
 
 const StageDeclaration kSteerThenDriveStage{
     "steer_then_drive",
-    "each rigid wheel's speed times the cosine of its remaining steering error (A1), unless the "
-    "wheels drive while they steer (A2)",
+    "rigid wheels' speeds times the cosine of their remaining steering error (A1), or unscaled "
+    "while they steer unless they would drag a contact point past the limit (A2)",
     [](ConfigVisitor& v, ControllerConfig* c) {
       v.Field("drive_while_steering", &c->drive_while_steering);
     },
     [](const StageSetup& s) -> std::unique_ptr<ActionStage> {
-      if (s.config.wheel_commands == WheelCommandMode::kIndependent ||
-          s.config.drive_while_steering)
-        return nullptr;
-      return std::make_unique<CosineDrive>();
+      if (s.config.wheel_commands == WheelCommandMode::kIndependent) return nullptr;
+      return std::make_unique<RigidWheelDrive>(s.config.drive_while_steering);
     },
     false};
 

@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <random>
 
 #include "serl/kinematics/robot_params.h"
 #include "support/wheel_commands.h"
@@ -75,6 +76,46 @@ TEST_CASE("SteerThenDrive sends eq. (K2)'s commands to wheels that already point
   // From wheels pointing straight ahead, the same twist first steers without driving.
   const WheelCommands first = SteerThenDrive(kinematics, V, Measured(0.0, 0.0));
   for (std::size_t i = 0; i < kNumWheels; ++i) CHECK(first[i].spin_rate_radps == 0.0);
+}
+
+TEST_CASE(
+    "LimitDrag scales every speed by one factor so that no contact point is dragged past "
+    "the limit",
+    "[kinematics][steer]") {
+  // A2's commands for twists at the speed limit, sent to wheels still pointing elsewhere: their
+  // least-squares twist (K3) may move a contact point faster than any wheel rolls.
+  const SwerveKinematics kinematics{RobotParams{}};
+  const double v_max = RobotParams{}.limits.wheel_speed_mps;
+  const auto fastest_contact = [&](const WheelCommands& c, const WheelStates& measured) {
+    WheelStates rolling;
+    for (std::size_t i = 0; i < kNumWheels; ++i)
+      rolling[i] = {measured[i].steer_rad, c[i].spin_rate_radps};
+    return kinematics.MaxWheelSpeed(kinematics.ToBodyTwist(rolling).twist);
+  };
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int limited = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Twist2 V = kinematics.Desaturate({3.0 * unit(rng), 3.0 * unit(rng), 6.0 * unit(rng)});
+    WheelStates measured;
+    for (WheelState& s : measured) s = {1.5 * unit(rng), 0.0};
+    const WheelCommands asked = kinematics.ToWheelCommandsFrom(V, measured);
+    const WheelCommands sent = LimitDrag(kinematics, asked, measured);
+    const double before = fastest_contact(asked, measured);
+    CHECK(fastest_contact(sent, measured) <= v_max * (1.0 + 1e-12));
+    for (std::size_t i = 0; i < kNumWheels; ++i) CHECK(sent[i].steer_rad == asked[i].steer_rad);
+    if (before <= v_max) {
+      for (std::size_t i = 0; i < kNumWheels; ++i)
+        CHECK(sent[i].spin_rate_radps == asked[i].spin_rate_radps);
+      continue;
+    }
+    ++limited;
+    CHECK(fastest_contact(sent, measured) == Approx(v_max));
+    for (std::size_t i = 0; i < kNumWheels; ++i)
+      CHECK(sent[i].spin_rate_radps == Approx(asked[i].spin_rate_radps * v_max / before));
+  }
+  CAPTURE(limited);
+  CHECK(limited > 10);  // 18 of these 300: not a corner case
 }
 
 }  // namespace

@@ -18,6 +18,14 @@ WheelCommands AlignBeforeDriving(WheelCommands commands, const WheelStates& meas
 // remaining steering error (so a misaligned wheel pushes less sideways).
 WheelCommands CompensateMisalignment(WheelCommands commands, const WheelStates& measured);
 
+// Every wheel drives at once at its commanded speed (eq. A2), unless the wheels, pointing where
+// they point now, disagree so much that their least-squares twist (K3) would move a contact
+// point faster than the speed limit: a wheel dragged faster than it rolls by the others, which
+// eq. K10 and K11 exclude and a tyre pays for in scrub. Then every speed is scaled by one factor
+// until none does.
+WheelCommands LimitDrag(const SwerveKinematics& kinematics, WheelCommands commands,
+                        const WheelStates& measured);
+
 // Eq. (K2) commands for V from the measured steer, through AlignBeforeDriving.
 WheelCommands SteerThenDrive(const SwerveKinematics& kinematics, const Twist2& V,
                              const WheelStates& measured);
