@@ -273,8 +273,11 @@ MinimumTimeResult SolveMinimumTime(const RobotParams& robot, const Pose2& X_WS, 
                                    const MinimumTimeOptions& options,
                                    const std::vector<PosePath>& warm_starts) {
   MinimumTimeResult result;
-  if (!(tolerance.distance_m > 0.0 && tolerance.angle_rad > 0.0) || options.intervals < 2) {
-    result.failure = "the goal tolerance must be positive and the intervals at least 2";
+  if (!(tolerance.distance_m > 0.0 && tolerance.angle_rad > 0.0) || options.intervals < 2 ||
+      options.refined_answers < 1) {
+    result.failure =
+        "the goal tolerance must be positive, the intervals at least 2 and the refined answers at "
+        "least 1";
     return result;
   }
   const Pose2 X_SG = Between(X_WS, X_WG);
@@ -309,30 +312,39 @@ MinimumTimeResult SolveMinimumTime(const RobotParams& robot, const Pose2& X_WS, 
     if (path.poses.size() >= 2 && path.period_s > 0.0)
       starts.push_back(PathStart(path, X_WS, coarse));
   double least_violation = std::numeric_limits<double>::infinity();
-  auto attempt_from = [&](Start start) {
+  const auto solve = [&](Start start) {
     if (start.beta.empty()) FollowDirections(robot, &start);
-    const Attempt attempt = Solve(robot, X_SG, tolerance, options, start);
+    Attempt attempt = Solve(robot, X_SG, tolerance, options, start);
     result.evaluations += attempt.evaluations;
     least_violation = std::min(least_violation, attempt.violation);
-    if (attempt.feasible &&
-        (!result.found || attempt.trajectory.time_s < result.trajectory.time_s)) {
-      result.found = true;
-      result.trajectory = attempt.trajectory;
-      result.max_violation = attempt.violation;
-    }
+    return attempt;
   };
-  for (const Start& start : starts) attempt_from(start);
-  for (int n = coarse; result.found && n < options.intervals;) {
-    n = std::min(2 * n, options.intervals);
-    // The finer grid's answer replaces the coarser one (it is the better model) where feasible.
-    const MinimumTimeResult coarser = result;
-    result.found = false;
-    attempt_from(RefinedStart(coarser.trajectory, n));
-    if (!result.found) {
-      const int evaluations = result.evaluations;
-      result = coarser;
-      result.evaluations = evaluations;
-      break;
+  std::vector<Attempt> coarse_answers;
+  for (const Start& start : starts) {
+    Attempt attempt = solve(start);
+    if (attempt.feasible) coarse_answers.push_back(std::move(attempt));
+  }
+  std::sort(coarse_answers.begin(), coarse_answers.end(), [](const Attempt& a, const Attempt& b) {
+    return a.trajectory.time_s < b.trajectory.time_s;
+  });
+  // The fastest options.refined_answers coarse answers are each refined on grids of twice as many
+  // intervals up to the full one; a finer grid's answer replaces its coarser one (it is the
+  // better model) where feasible. The fastest refined answer is T*. Refining the fastest coarse
+  // answer alone stopped up to 0.1 s above a controller's time on far goals: the coarse grid
+  // ranks starts by how well 4 intervals fit them, not by where they lead.
+  if (coarse_answers.size() > static_cast<std::size_t>(options.refined_answers))
+    coarse_answers.resize(static_cast<std::size_t>(options.refined_answers));
+  for (Attempt& answer : coarse_answers) {
+    for (int n = coarse; n < options.intervals;) {
+      n = std::min(2 * n, options.intervals);
+      Attempt finer = solve(RefinedStart(answer.trajectory, n));
+      if (!finer.feasible) break;
+      answer = std::move(finer);
+    }
+    if (!result.found || answer.trajectory.time_s < result.trajectory.time_s) {
+      result.found = true;
+      result.trajectory = answer.trajectory;
+      result.max_violation = answer.violation;
     }
   }
   if (!result.found) {

@@ -171,6 +171,31 @@ TEST_CASE("From inside the goal set the minimum time is zero", "[kinematics]") {
   CHECK(EndPose(result.trajectory, Pose2{1.0, 2.0, 0.3}).x_m == 1.0);
 }
 
+TEST_CASE("Refining the three fastest coarse answers finds a T* no slower than refining one",
+          "[kinematics]") {
+  // Far goals for a robot that steers slowly: 4 intervals rank the starts by how well they fit
+  // them, so the fastest coarse answer need not lead to the fastest refined one.
+  RobotParams robot;
+  robot.limits.wheel_speed_mps = 0.5;
+  robot.limits.steer_rate_radps = 2.0;
+  MinimumTimeOptions one;
+  one.refined_answers = 1;
+  int lower = 0;
+  for (const Pose2& goal : {Pose2{0.31, -3.64, 2.16}, Pose2{-0.36, 5.61, -2.06},
+                            Pose2{0.29, -4.14, -2.33}, Pose2{-5.42, -5.36, 1.76}}) {
+    const MinimumTimeResult three = SolveMinimumTime(robot, Pose2{}, goal, kTolerance);
+    const MinimumTimeResult single = SolveMinimumTime(robot, Pose2{}, goal, kTolerance, one);
+    REQUIRE(three.found);
+    REQUIRE(single.found);
+    CAPTURE(goal.x_m, three.trajectory.time_s, single.trajectory.time_s);
+    CHECK(three.trajectory.time_s <= single.trajectory.time_s);
+    lower += three.trajectory.time_s < single.trajectory.time_s - 1e-3;
+  }
+  CHECK(lower >= 1);
+  one.refined_answers = 0;
+  CHECK_FALSE(SolveMinimumTime(robot, Pose2{}, Pose2{1.0, 0.0, 0.0}, kTolerance, one).found);
+}
+
 TEST_CASE("The minimum time refuses a goal set of zero size", "[kinematics]") {
   const MinimumTimeResult result =
       SolveMinimumTime(RobotParams{}, Pose2{}, Pose2{1.0, 0.0, 0.0}, {0.0, 0.05});

@@ -33,6 +33,7 @@ struct MinimumTimeTrajectory {
 
 struct MinimumTimeOptions {
   int intervals{8};           // N, of the finest grid (the starts run on 4)
+  int refined_answers{3};     // the fastest coarse answers each refined up to N
   int max_evaluations{1500};  // per start and per refinement
   // Each constraint's tolerance after scaling (about 1), and the relative step that ends the
   // optimizer.
