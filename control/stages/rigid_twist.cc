@@ -38,6 +38,8 @@ class RigidTwist final : public ActionStage {
     }
     V = kinematics.Desaturate(V);
     signal->commands = kinematics.ToWheelCommandsFrom(V, in.measured);
+    for (std::size_t i = 0; i < kNumWheels; ++i)
+      signal->asked_steer_rad[i] = signal->commands[i].steer_rad;
   }
 
   std::optional<StageCpp> Cpp() const override {
@@ -64,8 +66,10 @@ class RigidTwist final : public ActionStage {
     apply +=
         "      V = detail::Desaturate(V);\n"
         "      detail::TwistCommands(V, m.steer_rad, commands);\n"
+        "      for (int i = 0; i < 4; ++i) asked_steer_[i] = commands[i].steer_rad;\n"
         "    }\n";
-    return StageCpp{"", "", apply};
+    return StageCpp{"  double asked_steer_[4] = {};  // rigid_twist's steers, before a band\n", "",
+                    apply};
   }
 
  private:

@@ -1,5 +1,6 @@
-// How rigid wheels drive while they steer (docs/control.md "Time"), after the deadbands decided
-// the steer: eq. (A1) scales each wheel's speed by the cosine of the steer it has still to turn;
+// How rigid wheels drive while they steer (docs/control.md "Time"): eq. (A1) drives each wheel
+// at the part of its asked velocity along where it points now, its speed times the cosine
+// between the twist's steer and the measured one (whether or not a deadband then held the steer);
 // with env.drive_while_steering, eq. (A2), every wheel drives at once, its speeds scaled down
 // only where the wheels, pointing where they point now, would drag a contact point faster than
 // the limit (LimitDrag). Off with independent wheels. It comes after the deadbands, not inside
@@ -25,17 +26,29 @@ class RigidWheelDrive final : public ActionStage {
   }
 
   void Apply(const StageInputs& in, ChainSignal* signal) override {
-    signal->commands = drive_while_steering_
-                           ? LimitDrag(in.kinematics, signal->commands, in.measured)
-                           : CompensateMisalignment(signal->commands, in.measured);
+    if (drive_while_steering_) {
+      signal->commands = LimitDrag(in.kinematics, signal->commands, in.measured);
+      return;
+    }
+    WheelCommands asked = signal->commands;
+    for (std::size_t i = 0; i < kNumWheels; ++i) asked[i].steer_rad = signal->asked_steer_rad[i];
+    asked = CompensateMisalignment(asked, in.measured);
+    for (std::size_t i = 0; i < kNumWheels; ++i)
+      signal->commands[i].spin_rate_radps = asked[i].spin_rate_radps;
   }
 
   std::optional<StageCpp> Cpp() const override {
     return StageCpp{"", "",
                     drive_while_steering_
                         ? "    detail::LimitDrag(m.steer_rad, commands);  // steer_then_drive: A2\n"
-                        : "    detail::CompensateMisalignment(m.steer_rad, commands);  // "
-                          "steer_then_drive: A1\n"};
+                        : "    {  // steer_then_drive: A1, the cosine from the twist's steer\n"
+                          "      WheelCommand asked[4];\n"
+                          "      for (int i = 0; i < 4; ++i) asked[i] = {asked_steer_[i], "
+                          "commands[i].spin_radps};\n"
+                          "      detail::CompensateMisalignment(m.steer_rad, asked);\n"
+                          "      for (int i = 0; i < 4; ++i) commands[i].spin_radps = "
+                          "asked[i].spin_radps;\n"
+                          "    }\n"};
   }
 
  private:

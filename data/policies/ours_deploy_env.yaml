@@ -12,8 +12,9 @@
 # per episode 56.7 -> 17.8 (22.1 with the angle band alone), median time 3.425 -> 3.45 s,
 # success 100 / 99.5 / 100 / 100% -> 99.0 / 99.5 / 97.0 / 99.5% (docs/results.md "Controllers to
 # deploy"), with a cross-speed band of 0.1. Since the bands read the speed a wheel is asked for,
-# not what the cosine leaves it while it steers (docs/control.md "Smoothness"), 0.1 held fewer
-# steers: 21.0-21.8 reversals. At 0.2: 16.7-18.2 reversals, 3.55 s, 99.5 / 98.5 / 99.5 / 100%.
+# not what the cosine leaves it while it steers (docs/control.md "Smoothness"), 0.1 holds fewer
+# steers: 20.5-21.8 reversals, 100% in all four. At 0.2: 17.0-18.4 reversals, 3.50 s, 100% in
+# all four.
 env:
   steer_deadband_rad: 0.2
   steer_deadband_cross_speed: 0.2

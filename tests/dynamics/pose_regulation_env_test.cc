@@ -827,12 +827,13 @@ TEST_CASE(
   const Pose2 end = env.simulator().TruePose();
   CHECK(std::hypot(end.x_m - start.x_m, end.y_m - start.y_m) > 0.25);
   // Once steered, the band reads the asked speed too: a swing of 0.15 rad at 0.6 leaves
-  // 0.09 m/s across and is held; the wheel, pointing where it is told, gets its whole speed.
+  // 0.09 m/s across and is held; the held wheel drives at the part of the asked velocity along
+  // where it points, as eq. (A1) drives a wheel still steering: 0.6 cos 0.15.
   const double held = env.applied_commands()[0].steer_rad;
   env.Step(Uniform(0.6, kPi / 2 - 0.15));
   CHECK(env.applied_commands()[0].steer_rad == held);
   CHECK(std::abs(env.applied_commands()[0].spin_rate_radps) * RobotParams{}.wheels[0].radius_m ==
-        Approx(0.6 * RobotParams{}.limits.wheel_speed_mps).epsilon(1e-3));
+        Approx(0.6 * std::cos(0.15) * RobotParams{}.limits.wheel_speed_mps).epsilon(1e-3));
 }
 
 TEST_CASE("Paced rigid commands keep the fastest ask's speed where the asks disagree in direction",

@@ -19,10 +19,13 @@ inline constexpr int kActionSize = 12;
 using Action = std::array<double, kActionSize>;
 
 // What the action stages pass along: the policy's 12 values as the stages so far made them,
-// then (from the decoding on) the wheel commands they mean.
+// then (from the decoding on) the wheel commands they mean; for rigid wheels, also each wheel's
+// steer as the twist asks it, before a deadband holds it (rigid_twist writes it, steer_then_drive
+// reads it).
 struct ChainSignal {
   Action action{};
   WheelCommands commands{};
+  std::array<double, kNumWheels> asked_steer_rad{};
 };
 
 // What a stage reads besides the signal: the model, this step's readings and estimate, the goal,
