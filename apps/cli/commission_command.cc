@@ -619,7 +619,7 @@ int RunCommission(const CommandArgs& args) {
                              "learned=" + policy_out, "--robot", robot_out, "--goals", goals_path,
                              "--out", compare_dir, "--threads", std::to_string(threads),
                              // The report compares the two controllers; eq. K11 would cost
-                             // a quarter of the commission (0.3 s a goal).
+                             // most of the commission (about 1 s a goal).
                              "--no-minimum-time"};
       if (RunCompare(compare) != 0) throw ConfigError("stage 4 (compare) failed; see above");
     });

@@ -41,7 +41,7 @@ constexpr char kUsage[] =
     "K10's bound, eq. K11's minimum time), DIR/ccdf.png, DIR/trajectories.png, DIR/success.png.\n"
     "--env NAME=ENV.yaml puts the env: section of ENV.yaml on top of controller NAME's\n"
     "environment (e.g. a steering deadband or a stop tolerance tried on a trained policy).\n"
-    "--no-minimum-time skips eq. K11 (about 0.3 s a goal): no t/opt, no optimum_s.";
+    "--no-minimum-time skips eq. K11 (about 1 s a goal): no t/opt, no optimum_s.";
 
 ComparedController ParseContender(const std::string& spec) {
   const std::size_t eq = spec.find('=');

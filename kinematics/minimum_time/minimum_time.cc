@@ -130,10 +130,10 @@ Start PathStart(const PosePath& path, const Pose2& X_WS, int n) {
 }
 
 // `coarse` resampled on `n` intervals (more than it has): each fine interval holds the wheel
-// speeds of the coarse interval its middle lies in, and each wheel's direction is interpolated
-// between the coarse intervals' middles (straight at the start), so that the steering stays
-// within the finer grid's limit.
-Start RefinedStart(const MinimumTimeTrajectory& coarse, int n) {
+// speeds of the coarse interval its middle lies in, and each wheel's direction is the coarse
+// one at the fine middle (interpolated between the coarse middles; before the first, steering
+// from straight at the rate ρ), so that the steering stays within the finer grid's limit.
+Start RefinedStart(const MinimumTimeTrajectory& coarse, int n, double steer_rate_radps) {
   const int m = static_cast<int>(coarse.directions_rad.size());
   const double H = coarse.interval_s();
   const double h = coarse.time_s / n;
@@ -151,8 +151,9 @@ Start RefinedStart(const MinimumTimeTrajectory& coarse, int n) {
     std::array<double, kNumWheels> beta{};
     for (std::size_t i = 0; i < kNumWheels; ++i) {
       const double after = coarse.directions_rad[std::min(k + 1, m - 1)][i];
-      // Before the first middle: from straight at t = 0 to the first direction.
-      beta[i] = k < 0 ? 2.0 * s * after
+      // Before the first middle: from straight at t = 0 toward the first direction at the rate.
+      const double reach = steer_rate_radps * s * H;
+      beta[i] = k < 0 ? std::clamp(after, -reach, reach)
                       : coarse.directions_rad[k][i] + f * (after - coarse.directions_rad[k][i]);
     }
     start.beta.push_back(beta);
@@ -274,10 +275,10 @@ MinimumTimeResult SolveMinimumTime(const RobotParams& robot, const Pose2& X_WS, 
                                    const std::vector<PosePath>& warm_starts) {
   MinimumTimeResult result;
   if (!(tolerance.distance_m > 0.0 && tolerance.angle_rad > 0.0) || options.intervals < 2 ||
-      options.refined_answers < 1) {
+      options.refined_answers < 0) {
     result.failure =
-        "the goal tolerance must be positive, the intervals at least 2 and the refined answers at "
-        "least 1";
+        "the goal tolerance must be positive, the intervals at least 2 and the refined answers not "
+        "negative";
     return result;
   }
   const Pose2 X_SG = Between(X_WS, X_WG);
@@ -327,17 +328,18 @@ MinimumTimeResult SolveMinimumTime(const RobotParams& robot, const Pose2& X_WS, 
   std::sort(coarse_answers.begin(), coarse_answers.end(), [](const Attempt& a, const Attempt& b) {
     return a.trajectory.time_s < b.trajectory.time_s;
   });
-  // The fastest options.refined_answers coarse answers are each refined on grids of twice as many
-  // intervals up to the full one; a finer grid's answer replaces its coarser one (it is the
+  // Every coarse answer (or the fastest options.refined_answers) is refined on grids of twice as
+  // many intervals up to the full one; a finer grid's answer replaces its coarser one (it is the
   // better model) where feasible. The fastest refined answer is T*. Refining the fastest coarse
-  // answer alone stopped up to 0.1 s above a controller's time on far goals: the coarse grid
-  // ranks starts by how well 4 intervals fit them, not by where they lead.
-  if (coarse_answers.size() > static_cast<std::size_t>(options.refined_answers))
+  // answer alone stopped up to 0.8 s above another's on far goals: the coarse grid ranks starts
+  // by how well 4 intervals fit them, not by where they lead.
+  if (options.refined_answers > 0 &&
+      coarse_answers.size() > static_cast<std::size_t>(options.refined_answers))
     coarse_answers.resize(static_cast<std::size_t>(options.refined_answers));
   for (Attempt& answer : coarse_answers) {
     for (int n = coarse; n < options.intervals;) {
       n = std::min(2 * n, options.intervals);
-      Attempt finer = solve(RefinedStart(answer.trajectory, n));
+      Attempt finer = solve(RefinedStart(answer.trajectory, n, robot.limits.steer_rate_radps));
       if (!finer.feasible) break;
       answer = std::move(finer);
     }

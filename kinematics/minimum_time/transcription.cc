@@ -92,7 +92,7 @@ Transcription::Transcription(const RobotParams& robot, const Pose2& X_SG,
     for (int m = 0; m < kSubSteps; ++m) {
       const double t = k + (m + 0.5) / kSubSteps;  // in intervals
       if (t < 0.5) {
-        steps_.push_back({k, -1, 0, 1.0 - 2.0 * t, 2.0 * t});
+        steps_.push_back({k, -1, 0, 0.0, 1.0, t / n_});
         continue;
       }
       const int a = std::min(static_cast<int>(std::floor(t - 0.5)), n_ - 1);
@@ -105,17 +105,28 @@ Transcription::Transcription(const RobotParams& robot, const Pose2& X_SG,
   steer_scale_ = std::pow(robot.limits.steer_rate_radps * start_time_s / n_, 2);
   scratch_.twist.resize(steps_.size());
   scratch_.jacobian.resize(steps_.size());
+  scratch_.by_time.resize(steps_.size());
   scratch_.position.assign(steps_.size() + 1, Eigen::Vector2d::Zero());
   scratch_.displacement.resize(steps_.size());
   scratch_.heading.assign(steps_.size() + 1, 0.0);
 }
 
 Eigen::Vector3d Transcription::Twist(const double* x, const Step& step,
-                                     Eigen::Matrix<double, 3, 12>* jacobian) const {
+                                     Eigen::Matrix<double, 3, 12>* jacobian,
+                                     Eigen::Vector3d* by_time) const {
   Eigen::Vector3d t = Eigen::Vector3d::Zero();
+  if (by_time != nullptr) by_time->setZero();
+  // Before the first middle the wheel has turned at most ρ times the time since the start.
+  const double reach = robot_.limits.steer_rate_radps * x[0] * step.ramp;
   for (std::size_t i = 0; i < kNumWheels; ++i) {
     const double b_a = step.a < 0 ? 0.0 : x[beta(step.a, i)];
-    const double b = step.w_a * b_a + step.w_b * x[beta(step.b, i)];
+    double b = step.w_a * b_a + step.w_b * x[beta(step.b, i)];
+    double w_b = step.w_b, by_reach = 0.0;
+    if (step.a < 0 && std::abs(b) > reach) {
+      by_reach = std::copysign(1.0, b);
+      b = by_reach * reach;
+      w_b = 0.0;
+    }
     const double s = x[speed(step.interval, i)];
     const Eigen::Vector2d along(std::cos(b), std::sin(b));
     const auto L_i = L_.middleCols<2>(2 * static_cast<int>(i));
@@ -124,8 +135,10 @@ Eigen::Vector3d Transcription::Twist(const double* x, const Step& step,
     const Eigen::Vector3d turn = L_i * (s * Eigen::Vector2d(-along.y(), along.x()));
     const int col = static_cast<int>(i);
     jacobian->col(col) = step.w_a * turn;
-    jacobian->col(col + 4) = step.w_b * turn;
+    jacobian->col(col + 4) = w_b * turn;
     jacobian->col(col + 8) = L_i * along;
+    if (by_time != nullptr)
+      *by_time += by_reach * robot_.limits.steer_rate_radps * step.ramp * turn;
   }
   return t;
 }
@@ -148,14 +161,16 @@ void Transcription::Constraints(double* c, const double* x, double* grad) const 
   const double rho_step = robot_.limits.steer_rate_radps / n_;
   int row = 0;
   Eigen::Matrix<double, 3, 12> J;
+  Eigen::Vector3d J_T;
   for (const Step& step : steps_) {
-    const Eigen::Vector3d t = Twist(x, step, &J);
+    const Eigen::Vector3d t = Twist(x, step, &J, &J_T);
     for (std::size_t j = 0; j < kNumWheels; ++j, ++row) {
       const Eigen::Matrix<double, 2, 3> A = ContactJacobian(robot_.wheels[j].position_m);
       const Eigen::Vector2d a = A * t;
       c[row] = (a.squaredNorm() - v2) / speed_scale_;
-      if (grad != nullptr)
-        Scatter(step, 2.0 * a.transpose() * A * J / speed_scale_, grad + row * n);
+      if (grad == nullptr) continue;
+      Scatter(step, 2.0 * a.transpose() * A * J / speed_scale_, grad + row * n);
+      grad[row * n] += 2.0 * a.dot(A * J_T) / speed_scale_;
     }
   }
   for (int k = 0; k < n_; ++k) {
@@ -176,17 +191,20 @@ void Transcription::Constraints(double* c, const double* x, double* grad) const 
 // ‖p_N − p_G‖² ≤ ε_lin² and (θ_N − θ*)² ≤ ε_ang², over the steps j with ξ_j = t̂_j τ (τ = T/(N M)).
 // With p_{j+1} = p_j + R(θ_j) d(ξ_j) and θ_{j+1} = θ_j + φ_j: ∂p/∂ξ_j = R(θ_j) ∂d/∂ξ_j, plus
 // J (p_end − p_{j+1}) in the φ_j column (every later step turns with θ; J the quarter turn);
-// then ∂ξ_j/∂(β, s) = τ ∂t̂_j and ∂ξ_j/∂T = t̂_j / (N M).
+// then ∂ξ_j/∂(β, s) = τ ∂t̂_j and ∂ξ_j/∂T = t̂_j / (N M) + τ ∂t̂_j/∂T (the first steering's reach
+// grows with T).
 void Transcription::GoalRows(double* c, const double* x, double* grad) const {
   const std::size_t count = steps_.size();
   const double tau = x[0] / static_cast<double>(count);
   std::vector<Eigen::Vector3d>& twist = scratch_.twist;
   std::vector<Eigen::Matrix<double, 3, 12>>& jacobian = scratch_.jacobian;
+  std::vector<Eigen::Vector3d>& by_time = scratch_.by_time;
   std::vector<Eigen::Vector2d>& p = scratch_.position;
   std::vector<Displacement>& d = scratch_.displacement;
   std::vector<double>& theta = scratch_.heading;
   for (std::size_t j = 0; j < count; ++j) {
-    twist[j] = Twist(x, steps_[j], grad == nullptr ? nullptr : &jacobian[j]);
+    twist[j] = Twist(x, steps_[j], grad == nullptr ? nullptr : &jacobian[j],
+                     grad == nullptr ? nullptr : &by_time[j]);
     d[j] = Exp(twist[j] * tau);
     p[j + 1] = p[j] + Rotation(theta[j]) * d[j].d;
     theta[j + 1] = theta[j] + twist[j].z() * tau;
@@ -208,8 +226,8 @@ void Transcription::GoalRows(double* c, const double* x, double* grad) const {
     const Eigen::RowVector3d ang_xi(0.0, 0.0, 2.0 * turn_miss / ang2);
     Scatter(steps_[j], tau * lin_xi * jacobian[j], g_lin);
     Scatter(steps_[j], tau * ang_xi * jacobian[j], g_ang);
-    g_lin[0] += lin_xi.dot(twist[j]) / static_cast<double>(count);
-    g_ang[0] += ang_xi.dot(twist[j]) / static_cast<double>(count);
+    g_lin[0] += lin_xi.dot(twist[j]) / static_cast<double>(count) + tau * lin_xi.dot(by_time[j]);
+    g_ang[0] += ang_xi.dot(twist[j]) / static_cast<double>(count) + tau * ang_xi.dot(by_time[j]);
   }
 }
 

@@ -31,12 +31,13 @@ double RollingDirection(const Eigen::Vector2d& u, double near);
 
 // x = (T, β_0..β_{N−1}, s_0..s_{N−1}): the duration, and per interval each wheel's direction at
 // the interval's middle and its signed rolling speed (|s| ≤ v_max is the optimizer's box). Each
-// wheel's direction runs linearly between the middles (from straight at t = 0), as a steering
-// motor at its rate limit would follow it; the body moves with the least-squares twist of its
-// wheels, eq. (K3): t̂ = L u, u_i = s_i (cos β_i, sin β_i), the kinematic simulator's motion, in
-// which wheels that disagree slip. Each interval is integrated in kSubSteps steps (eq. K5), the
-// directions taken at each step's middle. Every constraint is divided by a fixed scale of its
-// size at `start_time_s`, so that all are about 1.
+// wheel's direction runs linearly between the middles, as a steering motor at its rate limit
+// would follow it; before the first middle it steers from straight at the full rate ρ, then
+// holds (a linear ramp over the half interval would hold a fast-steering wheel back); the body
+// moves with the least-squares twist of its wheels, eq. (K3): t̂ = L u, u_i = s_i (cos β_i, sin
+// β_i), the kinematic simulator's motion, in which wheels that disagree slip. Each interval is
+// integrated in kSubSteps steps (eq. K5), the directions taken at each step's middle. Every
+// constraint is divided by a fixed scale of its size at `start_time_s`, so that all are about 1.
 class Transcription {
  public:
   static constexpr int kSubSteps = 3;
@@ -74,14 +75,18 @@ class Transcription {
   MinimumTimeTrajectory Trajectory(const std::vector<double>& x) const;
 
  private:
-  // A step of an interval: the directions at its middle are w_a β_a + w_b β_b (a = −1: straight).
+  // A step of an interval: the directions at its middle are w_a β_a + w_b β_b; before the first
+  // middle (a = −1, from straight) β_0 clamped to ± ρ T `ramp`, `ramp` being the step's middle
+  // over T.
   struct Step {
     int interval, a, b;
     double w_a, w_b;
+    double ramp{0.0};
   };
-  // t̂ of a step, and its derivatives by each wheel's β_a, β_b and s (columns 0..3, 4..7, 8..11).
-  Eigen::Vector3d Twist(const double* x, const Step& step,
-                        Eigen::Matrix<double, 3, 12>* jacobian) const;
+  // t̂ of a step, its derivatives by each wheel's β_a, β_b and s (columns 0..3, 4..7, 8..11), and
+  // by T (through the clamped first steering; null: not wanted).
+  Eigen::Vector3d Twist(const double* x, const Step& step, Eigen::Matrix<double, 3, 12>* jacobian,
+                        Eigen::Vector3d* by_time = nullptr) const;
   // Adds row · ∂t̂/∂(β, s) of `step` to the gradient row g.
   void Scatter(const Step& step, const Eigen::Matrix<double, 1, 12>& row, double* g) const;
   // The goal set's two rows of Constraints.
@@ -99,6 +104,7 @@ class Transcription {
   struct Scratch {
     std::vector<Eigen::Vector3d> twist;
     std::vector<Eigen::Matrix<double, 3, 12>> jacobian;
+    std::vector<Eigen::Vector3d> by_time;
     std::vector<Eigen::Vector2d> position;
     std::vector<Displacement> displacement;
     std::vector<double> heading;

@@ -38,9 +38,10 @@ double WorstGradientError(const minimum_time::Transcription& problem, int rows, 
 }
 
 // Drives the trajectory open loop on the kinematic simulator: each wheel's steering target runs
-// through its directions at the intervals' middles (straight at the start; the simulator's rate
-// limit then follows it), its spin is the interval's rolling speed. Returns the first time the
-// true pose is in the goal set (or a large value).
+// through its directions at the intervals' middles (the first from the start, which the
+// simulator's rate limit turns into the full-rate steering the transcription assumes), its spin is
+// the interval's rolling speed. Returns the first time the true pose is in the goal set (or a large
+// value).
 double FeedForwardArrival(const RobotParams& robot, const MinimumTimeTrajectory& trajectory,
                           const Pose2& goal) {
   constexpr double kPeriod = 0.005;
@@ -61,8 +62,8 @@ double FeedForwardArrival(const RobotParams& robot, const MinimumTimeTrajectory&
         return j < 0 ? 0.0 : trajectory.directions_rad[std::min(j, intervals - 1)][i];
       };
       const double before = a < 0 ? 0.0 : direction(a);
-      const double target =
-          a < 0 ? direction(0) * (t / (h / 2.0)) : before + f * (direction(a + 1) - before);
+      // Before the first middle the wheel steers to it at the simulator's rate limit.
+      const double target = a < 0 ? direction(0) : before + f * (direction(a + 1) - before);
       commands[i] = {WrapAngle(target), trajectory.speeds_mps[k][i] / robot.wheels[i].radius_m};
     }
     sim.Command(commands);
@@ -86,6 +87,13 @@ TEST_CASE("The minimum-time constraints' gradients match finite differences", "[
   Eigen::VectorXd x(problem.size());
   for (Eigen::Index k = 0; k < x.size(); ++k) x[k] = u(rng);
   x[0] = 2.5;
+  CHECK(WorstGradientError(
+            problem, problem.constraints(), x,
+            [&](double* c, const double* v, double* g) { problem.Constraints(c, v, g); }) < 1e-6);
+  // First directions beyond what the wheels reach at the full rate by the first step's middle
+  // (ρ T / (6 N) = 0.28 rad here): the clamp, and its dependence on T.
+  for (std::size_t i = 0; i < kNumWheels; ++i)
+    x[problem.beta(0, i)] = (i % 2 == 0 ? 1.0 : -1.0) * (0.4 + 0.1 * static_cast<double>(i));
   CHECK(WorstGradientError(
             problem, problem.constraints(), x,
             [&](double* c, const double* v, double* g) { problem.Constraints(c, v, g); }) < 1e-6);
@@ -171,28 +179,30 @@ TEST_CASE("From inside the goal set the minimum time is zero", "[kinematics]") {
   CHECK(EndPose(result.trajectory, Pose2{1.0, 2.0, 0.3}).x_m == 1.0);
 }
 
-TEST_CASE("Refining the three fastest coarse answers finds a T* no slower than refining one",
+TEST_CASE("Refining every coarse answer finds a T* no slower than refining the fastest one",
           "[kinematics]") {
-  // Far goals for a robot that steers slowly: 4 intervals rank the starts by how well they fit
-  // them, so the fastest coarse answer need not lead to the fastest refined one.
+  // Far goals with large turns for a robot that steers slowly: 4 intervals rank the starts by how
+  // well they fit them, so the fastest coarse answer need not lead to the fastest refined one
+  // (here by 0.8 and 0.14 s).
   RobotParams robot;
   robot.limits.wheel_speed_mps = 0.5;
   robot.limits.steer_rate_radps = 2.0;
   MinimumTimeOptions one;
   one.refined_answers = 1;
   int lower = 0;
-  for (const Pose2& goal : {Pose2{0.31, -3.64, 2.16}, Pose2{-0.36, 5.61, -2.06},
-                            Pose2{0.29, -4.14, -2.33}, Pose2{-5.42, -5.36, 1.76}}) {
-    const MinimumTimeResult three = SolveMinimumTime(robot, Pose2{}, goal, kTolerance);
+  for (const Pose2& goal : {Pose2{5.648475089121221, -1.4130851774527926, 1.1244096130609691},
+                            Pose2{-1.2460830623459966, -2.7406726480363846, -2.9314308136320268},
+                            Pose2{0.31, -3.64, 2.16}}) {
+    const MinimumTimeResult every = SolveMinimumTime(robot, Pose2{}, goal, kTolerance);
     const MinimumTimeResult single = SolveMinimumTime(robot, Pose2{}, goal, kTolerance, one);
-    REQUIRE(three.found);
+    REQUIRE(every.found);
     REQUIRE(single.found);
-    CAPTURE(goal.x_m, three.trajectory.time_s, single.trajectory.time_s);
-    CHECK(three.trajectory.time_s <= single.trajectory.time_s);
-    lower += three.trajectory.time_s < single.trajectory.time_s - 1e-3;
+    CAPTURE(goal.x_m, every.trajectory.time_s, single.trajectory.time_s);
+    CHECK(every.trajectory.time_s <= single.trajectory.time_s);
+    lower += every.trajectory.time_s < single.trajectory.time_s - 1e-3;
   }
-  CHECK(lower >= 1);
-  one.refined_answers = 0;
+  CHECK(lower >= 2);
+  one.refined_answers = -1;
   CHECK_FALSE(SolveMinimumTime(robot, Pose2{}, Pose2{1.0, 0.0, 0.0}, kTolerance, one).found);
 }
 

@@ -21,7 +21,8 @@ struct MinimumTimeTrajectory {
   // Per interval, each wheel's rolling direction at the interval's middle in the body frame
   // (true, not the encoder's: the steering offsets do not enter; unwrapped, so that consecutive
   // entries differ by the steering done) and its signed rolling speed. The directions run
-  // linearly between the middles, from straight at the start.
+  // linearly between the middles; before the first, each wheel steers from straight at the full
+  // steering rate, then holds.
   std::vector<std::array<double, kNumWheels>> directions_rad;
   std::vector<std::array<double, kNumWheels>> speeds_mps;
   // The body twist of each integration step, several per interval.
@@ -33,7 +34,7 @@ struct MinimumTimeTrajectory {
 
 struct MinimumTimeOptions {
   int intervals{8};           // N, of the finest grid (the starts run on 4)
-  int refined_answers{3};     // the fastest coarse answers each refined up to N
+  int refined_answers{0};     // the fastest coarse answers each refined up to N (0: all)
   int max_evaluations{1500};  // per start and per refinement
   // Each constraint's tolerance after scaling (about 1), and the relative step that ends the
   // optimizer.

@@ -30,7 +30,7 @@ struct ComparisonSetup {
   std::string plant_robot_path;  // the simulated robot's file, which scenarios alter ("": robot)
   SimKind sim{SimKind::kOde};
   int threads{1};  // cells and minimum-time solves at once
-  // Whether to solve eq. (K11) per goal (about 0.3 s a goal on one core).
+  // Whether to solve eq. (K11) per goal (about 1 s a goal on one core).
   bool minimum_time{true};
 };
 
