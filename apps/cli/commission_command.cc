@@ -110,10 +110,10 @@ constexpr double kDeployDeadbands_rad[] = {0.05, 0.03, 0.02};
 // whose controller had 12.1 in the model and 12.5-15.0 on ODE fell to 95-98.5% with it. ODE
 // showed up to 5.8 more reversals than the model (with sensor noise), so above 14 a controller
 // may miss the 20 of the targets. Nor on one slower than kModelTimeRatioTarget in the model: the
-// band trades time for smoothness, and the 1.5 m/s robot's controller, 1.17x the law there, went
-// from 1.28-1.34x to 1.30-1.36x the law's time on ODE with it. (It also fell from 100% to 89-94%
-// then, but that was the band holding wheels a quarter turn off their steer, since mended:
-// docs/control.md "Smoothness".)
+// band trades time for smoothness: the 1.5 m/s robot's controller, 1.17x the law there, was up
+// to 0.06x the law's time slower on ODE with it. (It also fell from 100% to 89-94% then, but that
+// was the band holding wheels a quarter turn off their steer, since mended: docs/control.md
+// "Smoothness".)
 constexpr double kDeployCrossSpeedBand = 0.1;
 constexpr double kReversalsForCrossSpeedBand = 14.0;
 // The deploy targets as the calibrated model sees them, which decide whether a second run (the
