@@ -151,9 +151,10 @@ Start RefinedStart(const MinimumTimeTrajectory& coarse, int n, double steer_rate
     std::array<double, kNumWheels> beta{};
     for (std::size_t i = 0; i < kNumWheels; ++i) {
       const double after = coarse.directions_rad[std::min(k + 1, m - 1)][i];
-      // Before the first middle: from straight at t = 0 toward the first direction at the rate.
+      // Before the first middle: from straight at t = 0 toward the first direction, within the
+      // rate (the transcription's r tanh(β / r)).
       const double reach = steer_rate_radps * s * H;
-      beta[i] = k < 0 ? std::clamp(after, -reach, reach)
+      beta[i] = k < 0 ? reach * std::tanh(after / reach)
                       : coarse.directions_rad[k][i] + f * (after - coarse.directions_rad[k][i]);
     }
     start.beta.push_back(beta);

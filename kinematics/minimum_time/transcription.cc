@@ -116,16 +116,19 @@ Eigen::Vector3d Transcription::Twist(const double* x, const Step& step,
                                      Eigen::Vector3d* by_time) const {
   Eigen::Vector3d t = Eigen::Vector3d::Zero();
   if (by_time != nullptr) by_time->setZero();
-  // Before the first middle the wheel has turned at most ρ times the time since the start.
+  // Before the first middle the wheel has turned at most ρ times the time since the start, r:
+  // its direction is r tanh(β_0 / r), within both r and β_0 (a smooth stand-in for the full-rate
+  // clamp, which SLSQP's linearizations handled badly: starts ended just outside the goal set).
   const double reach = robot_.limits.steer_rate_radps * x[0] * step.ramp;
   for (std::size_t i = 0; i < kNumWheels; ++i) {
     const double b_a = step.a < 0 ? 0.0 : x[beta(step.a, i)];
     double b = step.w_a * b_a + step.w_b * x[beta(step.b, i)];
     double w_b = step.w_b, by_reach = 0.0;
-    if (step.a < 0 && std::abs(b) > reach) {
-      by_reach = std::copysign(1.0, b);
-      b = by_reach * reach;
-      w_b = 0.0;
+    if (step.a < 0) {
+      const double u = b / reach, th = std::tanh(u), sech2 = 1.0 - th * th;
+      b = reach * th;
+      w_b = sech2;
+      by_reach = th - u * sech2;  // ∂b/∂r
     }
     const double s = x[speed(step.interval, i)];
     const Eigen::Vector2d along(std::cos(b), std::sin(b));
@@ -138,7 +141,7 @@ Eigen::Vector3d Transcription::Twist(const double* x, const Step& step,
     jacobian->col(col + 4) = w_b * turn;
     jacobian->col(col + 8) = L_i * along;
     if (by_time != nullptr)
-      *by_time += by_reach * robot_.limits.steer_rate_radps * step.ramp * turn;
+      *by_time += by_reach * robot_.limits.steer_rate_radps * step.ramp * turn;  // ∂r/∂T = ρ ramp
   }
   return t;
 }

@@ -62,8 +62,10 @@ double FeedForwardArrival(const RobotParams& robot, const MinimumTimeTrajectory&
         return j < 0 ? 0.0 : trajectory.directions_rad[std::min(j, intervals - 1)][i];
       };
       const double before = a < 0 ? 0.0 : direction(a);
-      // Before the first middle the wheel steers to it at the simulator's rate limit.
-      const double target = a < 0 ? direction(0) : before + f * (direction(a + 1) - before);
+      // Before the first middle the transcription's r tanh(β_0 / r), r = ρ t: within the rate.
+      const double reach = robot.limits.steer_rate_radps * std::max(t, 1e-9);
+      const double target = a < 0 ? reach * std::tanh(direction(0) / reach)
+                                  : before + f * (direction(a + 1) - before);
       commands[i] = {WrapAngle(target), trajectory.speeds_mps[k][i] / robot.wheels[i].radius_m};
     }
     sim.Command(commands);
@@ -183,15 +185,15 @@ TEST_CASE("Refining every coarse answer finds a T* no slower than refining the f
           "[kinematics]") {
   // Far goals with large turns for a robot that steers slowly: 4 intervals rank the starts by how
   // well they fit them, so the fastest coarse answer need not lead to the fastest refined one
-  // (here by 0.8 and 0.14 s).
+  // (here by 0.14 and 0.06 s).
   RobotParams robot;
   robot.limits.wheel_speed_mps = 0.5;
   robot.limits.steer_rate_radps = 2.0;
   MinimumTimeOptions one;
   one.refined_answers = 1;
   int lower = 0;
-  for (const Pose2& goal : {Pose2{5.648475089121221, -1.4130851774527926, 1.1244096130609691},
-                            Pose2{-1.2460830623459966, -2.7406726480363846, -2.9314308136320268},
+  for (const Pose2& goal : {Pose2{-5.735598689939958, -2.3759847672779451, 0.16254228196268214},
+                            Pose2{-2.7506134759628531, 3.5528507604931279, -3.0657872937715744},
                             Pose2{0.31, -3.64, 2.16}}) {
     const MinimumTimeResult every = SolveMinimumTime(robot, Pose2{}, goal, kTolerance);
     const MinimumTimeResult single = SolveMinimumTime(robot, Pose2{}, goal, kTolerance, one);
