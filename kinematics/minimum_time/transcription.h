@@ -32,8 +32,9 @@ double RollingDirection(const Eigen::Vector2d& u, double near);
 // x = (T, β_0..β_{N−1}, s_0..s_{N−1}): the duration, and per interval each wheel's direction at
 // the interval's middle and its signed rolling speed (|s| ≤ v_max is the optimizer's box). Each
 // wheel's direction runs linearly between the middles, as a steering motor at its rate limit
-// would follow it; before the first middle it steers from straight at the full rate ρ, then
-// holds (a linear ramp over the half interval would hold a fast-steering wheel back); the body
+// would follow it; before the first middle it steers from straight within the rate ρ, as
+// r tanh(β_0 / r) with r = ρ t (a linear ramp over the half interval would hold a fast-steering
+// wheel back, and the exact full-rate clamp is not smooth); the body
 // moves with the least-squares twist of its wheels, eq. (K3): t̂ = L u, u_i = s_i (cos β_i, sin
 // β_i), the kinematic simulator's motion, in which wheels that disagree slip. Each interval is
 // integrated in kSubSteps steps (eq. K5), the directions taken at each step's middle. Every
@@ -76,15 +77,15 @@ class Transcription {
 
  private:
   // A step of an interval: the directions at its middle are w_a β_a + w_b β_b; before the first
-  // middle (a = −1, from straight) β_0 clamped to ± ρ T `ramp`, `ramp` being the step's middle
-  // over T.
+  // middle (a = −1, from straight) r tanh(β_0 / r) with r = ρ T `ramp`, `ramp` being the step's
+  // middle over T.
   struct Step {
     int interval, a, b;
     double w_a, w_b;
     double ramp{0.0};
   };
   // t̂ of a step, its derivatives by each wheel's β_a, β_b and s (columns 0..3, 4..7, 8..11), and
-  // by T (through the clamped first steering; null: not wanted).
+  // by T (through the first steering's reach r; null: not wanted).
   Eigen::Vector3d Twist(const double* x, const Step& step, Eigen::Matrix<double, 3, 12>* jacobian,
                         Eigen::Vector3d* by_time = nullptr) const;
   // Adds row · ∂t̂/∂(β, s) of `step` to the gradient row g.

@@ -21,8 +21,8 @@ struct MinimumTimeTrajectory {
   // Per interval, each wheel's rolling direction at the interval's middle in the body frame
   // (true, not the encoder's: the steering offsets do not enter; unwrapped, so that consecutive
   // entries differ by the steering done) and its signed rolling speed. The directions run
-  // linearly between the middles; before the first, each wheel steers from straight at the full
-  // steering rate, then holds.
+  // linearly between the middles; before the first, each wheel steers from straight within the
+  // steering rate ρ, as r tanh(β / r) with r = ρ t.
   std::vector<std::array<double, kNumWheels>> directions_rad;
   std::vector<std::array<double, kNumWheels>> speeds_mps;
   // The body twist of each integration step, several per interval.
