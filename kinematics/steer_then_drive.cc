@@ -44,11 +44,13 @@ WheelCommands LimitDrag(const SwerveKinematics& kinematics, WheelCommands comman
   return commands;
 }
 
+double MisalignmentScale(double asked_rad, double measured_rad) {
+  return std::max(0.0, std::cos(WrapAngle(asked_rad - measured_rad)));
+}
+
 WheelCommands CompensateMisalignment(WheelCommands commands, const WheelStates& measured) {
-  for (std::size_t i = 0; i < kNumWheels; ++i) {
-    commands[i].spin_rate_radps *=
-        std::max(0.0, std::cos(WrapAngle(commands[i].steer_rad - measured[i].steer_rad)));
-  }
+  for (std::size_t i = 0; i < kNumWheels; ++i)
+    commands[i].spin_rate_radps *= MisalignmentScale(commands[i].steer_rad, measured[i].steer_rad);
   return commands;
 }
 

@@ -69,9 +69,12 @@ inline void TwistCommands(const Twist& V, const double current_steer[4], WheelCo
     out[i] = {steer, spin};
   }
 }
+// A1's cosine: the part of a wheel's asked velocity along where it points.
+inline double MisalignmentScale(double asked, double measured) {
+  return Max(0.0, std::cos(Wrap(asked - measured)));
+}
 inline void CompensateMisalignment(const double measured_steer[4], WheelCommand c[4]) {
-  for (int i = 0; i < 4; ++i)
-    c[i].spin_radps *= Max(0.0, std::cos(Wrap(c[i].steer_rad - measured_steer[i])));
+  for (int i = 0; i < 4; ++i) c[i].spin_radps *= MisalignmentScale(c[i].steer_rad, measured_steer[i]);
 }
 // A2's wheels drive unscaled unless their least-squares twist, as they point now, would drag a
 // contact point faster than the limit: then one factor scales every speed down to it.

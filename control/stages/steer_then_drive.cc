@@ -30,25 +30,20 @@ class RigidWheelDrive final : public ActionStage {
       signal->commands = LimitDrag(in.kinematics, signal->commands, in.measured);
       return;
     }
-    WheelCommands asked = signal->commands;
-    for (std::size_t i = 0; i < kNumWheels; ++i) asked[i].steer_rad = signal->asked_steer_rad[i];
-    asked = CompensateMisalignment(asked, in.measured);
     for (std::size_t i = 0; i < kNumWheels; ++i)
-      signal->commands[i].spin_rate_radps = asked[i].spin_rate_radps;
+      signal->commands[i].spin_rate_radps *=
+          MisalignmentScale(signal->asked_steer_rad[i], in.measured[i].steer_rad);
   }
 
   std::optional<StageCpp> Cpp() const override {
-    return StageCpp{"", "",
-                    drive_while_steering_
-                        ? "    detail::LimitDrag(m.steer_rad, commands);  // steer_then_drive: A2\n"
-                        : "    {  // steer_then_drive: A1, the cosine from the twist's steer\n"
-                          "      WheelCommand asked[4];\n"
-                          "      for (int i = 0; i < 4; ++i) asked[i] = {asked_steer_[i], "
-                          "commands[i].spin_radps};\n"
-                          "      detail::CompensateMisalignment(m.steer_rad, asked);\n"
-                          "      for (int i = 0; i < 4; ++i) commands[i].spin_radps = "
-                          "asked[i].spin_radps;\n"
-                          "    }\n"};
+    return StageCpp{
+        "", "",
+        drive_while_steering_
+            ? "    detail::LimitDrag(m.steer_rad, commands);  // steer_then_drive: A2\n"
+            : "    for (int i = 0; i < 4; ++i)  // steer_then_drive: A1, the twist's "
+              "steer's cosine\n"
+              "      commands[i].spin_radps *= detail::MisalignmentScale(asked_steer_[i], "
+              "m.steer_rad[i]);\n"};
   }
 
  private:

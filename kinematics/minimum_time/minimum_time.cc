@@ -14,6 +14,7 @@ namespace serl {
 namespace {
 
 using minimum_time::ContactMotion;
+using minimum_time::FirstSteeringRad;
 using minimum_time::Log;
 using minimum_time::RollingDirection;
 using minimum_time::Transcription;
@@ -152,9 +153,9 @@ Start RefinedStart(const MinimumTimeTrajectory& coarse, int n, double steer_rate
     for (std::size_t i = 0; i < kNumWheels; ++i) {
       const double after = coarse.directions_rad[std::min(k + 1, m - 1)][i];
       // Before the first middle: from straight at t = 0 toward the first direction, within the
-      // rate (the transcription's r tanh(β / r)).
+      // rate.
       const double reach = steer_rate_radps * s * H;
-      beta[i] = k < 0 ? reach * std::tanh(after / reach)
+      beta[i] = k < 0 ? FirstSteeringRad(after, reach).rad
                       : coarse.directions_rad[k][i] + f * (after - coarse.directions_rad[k][i]);
     }
     start.beta.push_back(beta);

@@ -57,6 +57,11 @@ Eigen::Vector2d ContactMotion(const Eigen::Vector2d& q, const Eigen::Vector3d& x
   return ContactJacobian(q) * xi;
 }
 
+FirstSteering FirstSteeringRad(double beta0_rad, double reach_rad) {
+  const double u = beta0_rad / reach_rad, th = std::tanh(u), sech2 = 1.0 - th * th;
+  return {reach_rad * th, sech2, th - u * sech2};
+}
+
 double RollingDirection(const Eigen::Vector2d& u, double near) {
   // Eq. (K2)'s flip for a wheel without offset, unwrapped to lie next to `near`.
   const WheelGeometry unit{{0.0, 0.0}, 1.0, 0.0};
@@ -116,19 +121,18 @@ Eigen::Vector3d Transcription::Twist(const double* x, const Step& step,
                                      Eigen::Vector3d* by_time) const {
   Eigen::Vector3d t = Eigen::Vector3d::Zero();
   if (by_time != nullptr) by_time->setZero();
-  // Before the first middle the wheel has turned at most ρ times the time since the start, r:
-  // its direction is r tanh(β_0 / r), within both r and β_0 (a smooth stand-in for the full-rate
-  // clamp, which SLSQP's linearizations handled badly: starts ended just outside the goal set).
+  // Before the first middle the wheel has turned at most ρ times the time since the start
+  // (FirstSteeringRad; the exact full-rate clamp left SLSQP's starts just outside the goal set).
   const double reach = robot_.limits.steer_rate_radps * x[0] * step.ramp;
   for (std::size_t i = 0; i < kNumWheels; ++i) {
     const double b_a = step.a < 0 ? 0.0 : x[beta(step.a, i)];
     double b = step.w_a * b_a + step.w_b * x[beta(step.b, i)];
     double w_b = step.w_b, by_reach = 0.0;
     if (step.a < 0) {
-      const double u = b / reach, th = std::tanh(u), sech2 = 1.0 - th * th;
-      b = reach * th;
-      w_b = sech2;
-      by_reach = th - u * sech2;  // ∂b/∂r
+      const FirstSteering first = FirstSteeringRad(b, reach);
+      b = first.rad;
+      w_b = first.by_beta0;
+      by_reach = first.by_reach;
     }
     const double s = x[speed(step.interval, i)];
     const Eigen::Vector2d along(std::cos(b), std::sin(b));

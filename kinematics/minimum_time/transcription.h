@@ -29,6 +29,14 @@ Eigen::Vector2d ContactMotion(const Eigen::Vector2d& q, const Eigen::Vector3d& x
 // flip); `near` itself when u is about zero.
 double RollingDirection(const Eigen::Vector2d& u, double near);
 
+// A wheel's direction before the first middle, steering from straight toward beta0 within the
+// rate: r tanh(beta0 / r) with r = ρ t the most it can have turned, which never exceeds r nor
+// beta0 and changes at most at ρ (the exact full-rate clamp is not smooth); and its derivatives.
+struct FirstSteering {
+  double rad, by_beta0, by_reach;
+};
+FirstSteering FirstSteeringRad(double beta0_rad, double reach_rad);
+
 // x = (T, β_0..β_{N−1}, s_0..s_{N−1}): the duration, and per interval each wheel's direction at
 // the interval's middle and its signed rolling speed (|s| ≤ v_max is the optimizer's box). Each
 // wheel's direction runs linearly between the middles, as a steering motor at its rate limit

@@ -62,9 +62,9 @@ double FeedForwardArrival(const RobotParams& robot, const MinimumTimeTrajectory&
         return j < 0 ? 0.0 : trajectory.directions_rad[std::min(j, intervals - 1)][i];
       };
       const double before = a < 0 ? 0.0 : direction(a);
-      // Before the first middle the transcription's r tanh(β_0 / r), r = ρ t: within the rate.
+      // Before the first middle the transcription's first steering, within the rate.
       const double reach = robot.limits.steer_rate_radps * std::max(t, 1e-9);
-      const double target = a < 0 ? reach * std::tanh(direction(0) / reach)
+      const double target = a < 0 ? minimum_time::FirstSteeringRad(direction(0), reach).rad
                                   : before + f * (direction(a + 1) - before);
       commands[i] = {WrapAngle(target), trajectory.speeds_mps[k][i] / robot.wheels[i].radius_m};
     }

@@ -18,6 +18,10 @@ WheelCommands AlignBeforeDriving(WheelCommands commands, const WheelStates& meas
 // remaining steering error (so a misaligned wheel pushes less sideways).
 WheelCommands CompensateMisalignment(WheelCommands commands, const WheelStates& measured);
 
+// That cosine for one wheel asked to steer to `asked_rad` and pointing at `measured_rad`: the
+// part of its asked velocity along where it points (0 beyond a quarter turn).
+double MisalignmentScale(double asked_rad, double measured_rad);
+
 // Every wheel drives at once at its commanded speed (eq. A2), unless the wheels, pointing where
 // they point now, disagree so much that their least-squares twist (K3) would move a contact
 // point faster than the speed limit: a wheel dragged faster than it rolls by the others, which
