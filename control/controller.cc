@@ -86,6 +86,7 @@ void Controller::Reset(const Pose2& goal) {
 
 void Controller::Sense(const Measurement& m) {
   wheels_ = m.wheels;
+  measured_pose_ = m.pose;
   if (!started_) {
     estimate_ = m.pose;
     if (pose_filter_) pose_filter_->Reset(m.pose, m.wheels);
@@ -134,9 +135,18 @@ const WheelCommands& Controller::Command(const Action& policy_action) {
   return commands_;
 }
 
+bool InStopSet(const ControllerConfig& config, const Pose2& estimate, const Pose2& measured,
+               const Pose2& goal) {
+  const bool estimate_inside =
+      LinearDistance(estimate, goal) < config.stop_tolerance_scale * config.success_distance_m &&
+      AngularDistance(estimate, goal) < config.stop_tolerance_scale * config.success_angle_rad;
+  return estimate_inside && (!config.stop_checks_measurement ||
+                             (LinearDistance(measured, goal) < config.success_distance_m &&
+                              AngularDistance(measured, goal) < config.success_angle_rad));
+}
+
 bool Controller::InStopSet() const {
-  return serl::InStopSet(config_, LinearDistance(estimate_, goal_),
-                         AngularDistance(estimate_, goal_));
+  return serl::InStopSet(config_, estimate_, measured_pose_, goal_);
 }
 
 const WheelCommands& Controller::Halt(StopReason reason) {

@@ -65,6 +65,7 @@ void VisitControllerConfig(ConfigVisitor& v, ControllerConfig* c) {
   EnumField(v, "pose_estimate", &c->pose_estimate, "measured, filtered");
   v.Field("pose_filter_gain", &c->pose_filter_gain);
   v.Field("stop_tolerance_scale", &c->stop_tolerance_scale);
+  v.Field("stop_checks_measurement", &c->stop_checks_measurement);
   v.Section("ideal", [&] {
     v.Field("slow_down_distance_m", &c->ideal.slow_down_distance_m);
     v.Field("slow_down_angle_rad", &c->ideal.slow_down_angle_rad);
@@ -91,8 +92,8 @@ void VisitEnvConfig(ConfigVisitor& v, EnvConfig* c) {
 bool TunableAfterTraining(std::string_view key) {
   // The stop, the estimate and the episode's length surround the policy; none of them changes
   // what an observation value or an action value means.
-  for (const std::string_view tunable :
-       {"stop_tolerance_scale", "pose_estimate", "pose_filter_gain", "max_steps"})
+  for (const std::string_view tunable : {"stop_tolerance_scale", "stop_checks_measurement",
+                                         "pose_estimate", "pose_filter_gain", "max_steps"})
     if (key == tunable) return true;
   KeyNames names;
   ControllerConfig config;

@@ -84,7 +84,7 @@ const StepResult& PoseRegulationEnv::Step(const Action& policy_action) {
   result_.reward =
       Reward(ideal_before, pose_before, sensed_, goal(), result_.distance_m, result_.angle_rad,
              SteerChange(commanded_before, controller_.held_steer_rad()));
-  result_.terminated = InStopSet(config_, result_.distance_m, result_.angle_rad);
+  result_.terminated = controller_.InStopSet();
   result_.truncation = Truncation::kNone;
   result_.truncation_reason.clear();
   if (!simulator_->Healthy() || !SensedFinite()) {
@@ -123,7 +123,7 @@ RelabeledStep PoseRegulationEnv::Relabel(const EnvSnapshot& before, const EnvSna
   const double angle_rad = AngularDistance(after.state.pose, goal);
   return {Reward(ideal_before, before.state.pose, after.state, goal, distance_m, angle_rad,
                  SteerChange(before.commanded_steer_rad, after.commanded_steer_rad)),
-          InStopSet(config_, distance_m, angle_rad)};
+          InStopSet(config_, after.state.pose, after.measured_pose, goal)};
 }
 
 double PoseRegulationEnv::Reward(const Twist2& ideal_before, const Pose2& pose_before,

@@ -35,6 +35,9 @@ const std::map<std::string, std::string>& Meanings() {
       {"env.pose_filter_gain", "g of the pose filter (K8): the share of the sensor per step"},
       {"env.stop_tolerance_scale",
        "the controller stops at this fraction of the success tolerances"},
+      {"env.stop_checks_measurement",
+       "the stop also needs the measured pose inside the success tolerances (a filtered "
+       "estimate lags slipping wheels)"},
       {"env.ideal.slow_down_distance_m", "the ideal reference slows down within this distance"},
       {"env.ideal.slow_down_angle_rad", "the ideal yaw rate slows down within this angle"},
       {"env.steer_average_steps", "stage steer_average: binomial mean of the last N steerings"},

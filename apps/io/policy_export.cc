@@ -217,7 +217,13 @@ void ControllerHeaderText(const PolicyExport& policy, std::ostringstream* out) {
     << "    if (std::hypot(goal_.x - estimate_.x, goal_.y - estimate_.y) < "
     << CppDouble(c.stop_tolerance_scale * c.success_distance_m) << " &&\n"
     << "        std::fabs(detail::Wrap(goal_.theta - estimate_.theta)) < "
-    << CppDouble(c.stop_tolerance_scale * c.success_angle_rad) << ")\n"
+    << CppDouble(c.stop_tolerance_scale * c.success_angle_rad);
+  if (c.stop_checks_measurement)
+    h << " &&\n        std::hypot(goal_.x - m.x_m, goal_.y - m.y_m) < "
+      << CppDouble(c.success_distance_m) << " &&\n"
+      << "        std::fabs(detail::Wrap(goal_.theta - m.theta_rad)) < "
+      << CppDouble(c.success_angle_rad);
+  h << ")\n"
     << "      return Stop(commands);\n"
     << "    double action[kActionSize];\n"
     << "    Act(observation_, action);\n"
@@ -305,7 +311,9 @@ std::string ControllerChainJson(const PolicyExport& policy) {
     << ", \"slow_down_angle_rad\": " << CppDouble(c.ideal.slow_down_angle_rad)
     << ", \"stop_distance_m\": " << CppDouble(c.stop_tolerance_scale * c.success_distance_m)
     << ", \"stop_angle_rad\": " << CppDouble(c.stop_tolerance_scale * c.success_angle_rad)
-    << ", \"stages\": [";
+    << ", \"stop_checks_measurement\": " << (c.stop_checks_measurement ? "true" : "false")
+    << ", \"success_distance_m\": " << CppDouble(c.success_distance_m)
+    << ", \"success_angle_rad\": " << CppDouble(c.success_angle_rad) << ", \"stages\": [";
   bool first = true;
   for (const auto& stage : StagesOf(policy)) {
     j << (first ? "" : ", ") << "{\"name\": \"" << stage->declaration().name << "\"";

@@ -95,6 +95,47 @@ TEST_CASE("the controller stops the wheels, steering held, and says why") {
   }
 }
 
+TEST_CASE(
+    "with stop_checks_measurement a filtered estimate inside the stop set stops the robot only "
+    "once the measured pose is inside the tolerance too") {
+  // Wheels that spin while the pose sensor sees the robot stand still (it slips): odometry
+  // carries the estimate to the goal, the sensor corrects 1% of the difference per step.
+  ControllerConfig config;
+  config.pose_estimate = PoseEstimate::kFiltered;
+  config.pose_filter_gain = 0.01;
+  config.stop_tolerance_scale = 0.6;
+  config.stop_checks_measurement = GENERATE(false, true);
+  ControlPolicy law;
+  law.analytic = AnalyticGains{2.0, 2.0};
+  Controller controller(RobotParams{}, config, law);
+  std::string why;
+  REQUIRE(controller.Configure(&why));
+  controller.Activate();
+  const Pose2 goal{0.1, 0.0, 0.0};
+  controller.Reset(goal);
+  WheelCommands commands;
+  REQUIRE(controller.Update(AtRest(0.0), &commands));
+  Measurement slipping = AtRest(0.0);
+  for (WheelState& w : slipping.wheels) w.spin_rate_radps = 5.0;  // 0.5 m/s forward
+  bool driving = true;
+  for (int step = 1; step < 40 && LinearDistance(controller.estimate(), goal) >= 0.03; ++step) {
+    REQUIRE(driving);
+    slipping.time_s = 0.05 * step;
+    driving = controller.Update(slipping, &commands);
+  }
+  INFO("stop_checks_measurement " << config.stop_checks_measurement);
+  // The estimate reached the stop set, the measured pose 0.1 m short of the goal.
+  REQUIRE(LinearDistance(controller.estimate(), goal) < 0.03);
+  CHECK(driving == config.stop_checks_measurement);
+  CHECK(controller.stop_reason() ==
+        (config.stop_checks_measurement ? StopReason::kNone : StopReason::kGoalReached));
+  // The sensor then sees the robot at the goal: a stop either way.
+  Measurement arrived = AtRest(slipping.time_s + 0.05);
+  arrived.pose = goal;
+  CHECK_FALSE(controller.Update(arrived, &commands));
+  CHECK(controller.stop_reason() == StopReason::kGoalReached);
+}
+
 TEST_CASE("an actor whose output is not finite is a policy fault, not a command") {
   Mlp<float> actor({14, 8, kActionSize}, OutputActivation::kLinear);
   actor.parameters().setConstant(std::numeric_limits<float>::infinity());  // a corrupt actor

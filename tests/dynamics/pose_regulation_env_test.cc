@@ -450,6 +450,10 @@ TEST_CASE("A relabeled step equals the step taken toward that goal", "[dynamics]
   config.steer_filter_gain = GENERATE(1.0, 0.3);  // the filter's state is in the snapshot
   config.reward.steer_change = 0.3;  // the relabeled reward carries the steering term too
   config.reward.time_lost = 0.2;     // and the time lost toward its own goal
+  // The stop by the estimate, and by the estimate and the measured pose: the snapshot has both.
+  const int stop = GENERATE(0, 1, 2);
+  config.pose_estimate = stop == 0 ? PoseEstimate::kMeasured : PoseEstimate::kFiltered;
+  config.stop_checks_measurement = stop == 2;
   PlantOptions noisy;
   noisy.pose_noise_m = 0.003;
   noisy.spin_noise_radps = 0.02;
@@ -494,6 +498,12 @@ TEST_CASE("A relabeled step equals the step taken toward that goal", "[dynamics]
     CHECK(ended ==
           (goal.x_m == snapshots[12].state.pose.x_m || goal.x_m == snapshots[30].state.pose.x_m));
   }
+  // A step whose estimate reached the goal while the sensor read the robot 0.2 m short ends
+  // only on the estimate's word.
+  EnvSnapshot short_of_it = snapshots[12];
+  short_of_it.measured_pose.x_m -= 0.2;
+  CHECK(recorded.Relabel(snapshots[11], short_of_it, snapshots[12].state.pose, &obs, &next)
+            .terminated == !config.stop_checks_measurement);
 }
 
 }  // namespace

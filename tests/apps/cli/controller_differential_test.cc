@@ -1,11 +1,13 @@
 // The controller a robot runs is the controller serl compare evaluated: serl compare's episodes
 // (the environment's chain), the installed serl::Controller loaded from the same files, and the
 // exported header's serl_policy::Controller, fed the same measurements, step by step.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -37,6 +39,7 @@ struct Step {
 struct Episode {
   Pose2 goal;
   std::vector<Step> steps;
+  std::optional<Measurement> stopped_at;  // the measurement the episode ended in the goal set at
 };
 
 // serl compare's episodes of one cell: the first kGoals goals of test200, episode seed k.
@@ -49,11 +52,13 @@ std::vector<Episode> CompareEpisodes(const TrainConfig& trained, ControlPolicy p
   const std::vector<Pose2> goals = LoadGoalFile(kData + "/goals/test200.csv");
   std::vector<Episode> episodes;
   for (int g = 0; g < kGoals; ++g) {
-    Episode episode{goals[static_cast<std::size_t>(g)], {}};
-    RunEpisode(env, episode.goal, static_cast<std::uint64_t>(g), ControllerPolicy(),
-               config.Classifier(), nullptr, [&](const PoseRegulationEnv& e) {
-                 episode.steps.push_back({e.commanded_from(), e.applied_commands()});
-               });
+    Episode episode{goals[static_cast<std::size_t>(g)], {}, std::nullopt};
+    const EpisodeResult result =
+        RunEpisode(env, episode.goal, static_cast<std::uint64_t>(g), ControllerPolicy(),
+                   config.Classifier(), nullptr, [&](const PoseRegulationEnv& e) {
+                     episode.steps.push_back({e.commanded_from(), e.applied_commands()});
+                   });
+    if (result.truncation == Truncation::kNone) episode.stopped_at = env.measurement();
     episodes.push_back(std::move(episode));
   }
   return episodes;
@@ -71,6 +76,12 @@ void CheckReplaysBitForBit(Controller& controller, const std::vector<Episode>& e
         REQUIRE(commands[i].steer_rad == step.commands[i].steer_rad);
         REQUIRE(commands[i].spin_rate_radps == step.commands[i].spin_rate_radps);
       }
+    }
+    // And it stops where the episode ended.
+    if (episode.stopped_at) {
+      WheelCommands commands;
+      CHECK_FALSE(controller.Update(*episode.stopped_at, &commands));
+      CHECK(controller.stop_reason() == StopReason::kGoalReached);
     }
   }
 }
@@ -99,16 +110,16 @@ void CheckHeaderReplaysBitForBit(const std::string& driver, const std::vector<Ep
                                  const fs::path& dir) {
   std::ostringstream stream;
   stream.precision(17);
+  const auto write = [&](const Measurement& m) {
+    stream << "M " << m.time_s << " " << m.pose.x_m << " " << m.pose.y_m << " " << m.pose.theta_rad;
+    for (const WheelState& w : m.wheels) stream << " " << w.steer_rad;
+    for (const WheelState& w : m.wheels) stream << " " << w.spin_rate_radps;
+    stream << "\n";
+  };
   for (const Episode& e : episodes) {
     stream << "R " << e.goal.x_m << " " << e.goal.y_m << " " << e.goal.theta_rad << "\n";
-    for (const Step& s : e.steps) {
-      const Measurement& m = s.measurement;
-      stream << "M " << m.time_s << " " << m.pose.x_m << " " << m.pose.y_m << " "
-             << m.pose.theta_rad;
-      for (const WheelState& w : m.wheels) stream << " " << w.steer_rad;
-      for (const WheelState& w : m.wheels) stream << " " << w.spin_rate_radps;
-      stream << "\n";
-    }
+    for (const Step& s : e.steps) write(s.measurement);
+    if (e.stopped_at) write(*e.stopped_at);
   }
   const std::string in = (dir / "measurements.txt").string(), out = (dir / "commands.csv").string();
   WriteFileAtomically(in, stream.str());
@@ -130,6 +141,11 @@ void CheckHeaderReplaysBitForBit(const std::string& driver, const std::vector<Ep
         }
       }
     }
+    if (e.stopped_at) {  // the header stops there too
+      std::string line;
+      REQUIRE(std::getline(rows, line));
+      CHECK(line.substr(0, 2) == "0,");
+    }
   }
   CHECK(differing == 0);
 }
@@ -149,6 +165,8 @@ void CheckDrivesAsCompare(const std::string& path, const fs::path& dir) {
     INFO(path << " " << ToString(scenario));
     const std::vector<Episode> episodes =
         CompareEpisodes(config, ConfigPolicy(config, policy.actor), scenario);
+    REQUIRE(std::any_of(episodes.begin(), episodes.end(),
+                        [](const Episode& e) { return e.stopped_at.has_value(); }));
     Controller installed = LoadPolicyController(path, kData + "/robots/default.yaml");
     CheckReplaysBitForBit(installed, episodes);
     for (const std::string& driver : drivers) {
@@ -167,10 +185,11 @@ TEST_CASE("every shipped policy's controller, installed and exported, drives as 
 }
 
 TEST_CASE(
-    "a residual on the screw law through rigid wheels that drive while they steer, "
-    "installed and exported, drives as serl compare did") {
-  // No shipped policy has these stages' other branches: an untrained actor (PyTorch's
-  // initialization) drives them.
+    "a residual on the screw law through rigid wheels that drive while they steer, stopping "
+    "once the measured pose confirms the estimate, installed and exported, drives and stops as "
+    "serl compare did") {
+  // No shipped policy has these stages' other branches, nor a stop the measured pose confirms:
+  // an untrained actor (PyTorch's initialization) drives them.
   const fs::path dir = testing::FreshTempDir("controller_differential_screw");
   Mlp<float> actor({14, 16, kActionSize}, OutputActivation::kTanh);
   Rng rng(11);
@@ -188,7 +207,11 @@ TEST_CASE(
                                             "  env:\n"
                                             "    observation: paper\n"
                                             "    wheel_commands: rigid_paced\n"
-                                            "    drive_while_steering: true\n"));
+                                            "    drive_while_steering: true\n"
+                                            "    pose_estimate: filtered\n"
+                                            "    pose_filter_gain: 0.02\n"
+                                            "    stop_tolerance_scale: 0.6\n"
+                                            "    stop_checks_measurement: true\n"));
   CheckDrivesAsCompare(path, dir);
 }
 

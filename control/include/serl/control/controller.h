@@ -45,11 +45,10 @@ struct ControlPolicy {
 Action AnalyticAction(const AnalyticController& law, const ControllerConfig& config,
                       const Pose2& estimate, const Pose2& goal, const WheelStates& measured);
 
-// The stop set: both distances within stop_tolerance_scale of the success tolerances.
-inline bool InStopSet(const ControllerConfig& config, double distance_m, double angle_rad) {
-  return distance_m < config.stop_tolerance_scale * config.success_distance_m &&
-         angle_rad < config.stop_tolerance_scale * config.success_angle_rad;
-}
+// The stop set: both distances of the estimate within stop_tolerance_scale of the success
+// tolerances and, with stop_checks_measurement, both of the measured pose within the tolerances.
+bool InStopSet(const ControllerConfig& config, const Pose2& estimate, const Pose2& measured,
+               const Pose2& goal);
 
 // The whole robot-side chain (docs/control.md "The controller"): a measurement in, then the pose
 // estimate (K8), the observation with the ideal reference (K6), the policy, every action stage
@@ -126,7 +125,7 @@ class Controller {
   double timeout_s_;     // kTimeoutPeriods control periods: a later measurement stops the robot
   double last_time_s_{0.0};
   StopReason stop_reason_{StopReason::kInactive};
-  Pose2 goal_, start_, estimate_;
+  Pose2 goal_, start_, estimate_, measured_pose_;
   WheelStates wheels_{};
   Twist2 ideal_;
   Eigen::VectorXd observation_;

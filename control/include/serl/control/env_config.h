@@ -128,6 +128,12 @@ struct ControllerConfig {
   // Below 1 a controller keeps driving past the tolerance's edge, so that a few mm of
   // estimate error still leave the true pose, on which success is scored, inside it.
   double stop_tolerance_scale{1.0};
+  // The stop also asks the measured pose to be inside the success tolerances themselves. A
+  // filtered estimate (K8) integrates the encoders, which overstate a turn that slipping wheels
+  // made, and corrects only g of the difference each step; the estimate can then be inside the
+  // stop set while the robot is outside the tolerance. The sensor confirms the arrival, and
+  // until it does the controller drives on. false (the default) stops on the estimate alone.
+  bool stop_checks_measurement{false};
 
   bool Validate(std::string* error) const;
 };

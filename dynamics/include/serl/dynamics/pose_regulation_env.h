@@ -39,7 +39,8 @@ struct StepResult {
 // this is enough to compute both for any other goal (goal relabeling, docs/algorithms.md "Goal
 // relabeling").
 struct EnvSnapshot {
-  SimState state;
+  SimState state;       // its pose the controller's estimate
+  Pose2 measured_pose;  // the sensor's reading of it
   Action previous_action{};
   std::array<double, kNumWheels> commanded_steer_rad{};  // at a reset: the measured steer
 };
@@ -80,9 +81,13 @@ class PoseRegulationEnv {
   const SimState& sensed_state() const { return sensed_; }
   // The measurement the last command was computed from (after a reset: the reset's).
   const Measurement& commanded_from() const { return commanded_from_; }
+  // The measurement of the state the last step reached: the one the next command (or the stop)
+  // is decided on.
+  const Measurement& measurement() const { return measurement_; }
   // The state the next step starts from, and the (sensed) pose the episode started at.
   EnvSnapshot Snapshot() const {
-    return {sensed_, controller_.previous_action(), controller_.held_steer_rad()};
+    return {sensed_, measurement_.pose, controller_.previous_action(),
+            controller_.held_steer_rad()};
   }
   const Pose2& start_pose() const { return controller_.start(); }
   // The step from `before` to `after` (both of the current episode, the one since the last
