@@ -56,9 +56,10 @@ constexpr char kUsage[] =
     "               each step's time lost against eq. K10 priced (DIR/train.yaml), on to\n"
     "               --most-episodes while no model reaches 99% in the model ->\n"
     "               DIR/train/, DIR/controller.policy (of the most successful\n"
-    "               models, the one with the fewest steering reversals, with the widest\n"
-    "               steering deadband up to 0.05 rad that keeps its success in the model,\n"
-    "               and a 0.1 cross-speed band on top for a chattering one if it keeps it);\n"
+    "               models, the one with the fewest steering reversals, its stop confirmed\n"
+    "               by the measured pose, with the widest steering deadband up to 0.05 rad\n"
+    "               that keeps its success in the model, and a 0.1 cross-speed band on top\n"
+    "               for a chattering one if it keeps it);\n"
     "               a short first run far from the deploy targets in the model, or one\n"
     "               whose training episodes reached the goal in fewer than 7.5% of its\n"
     "               first half (stopped there), is followed by one of the next seed\n"
@@ -270,11 +271,15 @@ ShippedModel SmoothestOfTheBest(const fs::path& train_dir) {
   return {(train_dir / tests.Text(best, "model")).string(), tests.Number(best, "success_rate")};
 }
 
-// A run's shipped model as it would deploy: its environment with the widest of
+// A run's shipped model as it would deploy: its environment with the stop confirmed by the
+// measured pose (env.stop_checks_measurement: the model's wheels never slip, so the policy never
+// met an estimate that lags a slip as ODE's does; every episode the narrow robot's controllers
+// failed on ODE, up to 23 of 800, and 240 of 800 of a 1.8 m/s robot's were such stops outside
+// the tolerance: docs/commissioning.md "The stop the sensor confirms"), the widest of
 // kDeployDeadbands_rad that keeps its success on `goals` (the comparison's, --goals) in the
-// calibrated kinematic model (its own if none does, or if it was trained with as wide a
-// deadband), then kDeployCrossSpeedBand on top if its reversals need it and that keeps the
-// success too, and that environment's test in the model.
+// calibrated kinematic model (its own if none does, or if it was trained with as wide a deadband),
+// then kDeployCrossSpeedBand on top if its reversals need it and that keeps the success too, and
+// that environment's test in the model.
 struct Candidate {
   std::string model;
   Policy policy;
@@ -293,7 +298,8 @@ Candidate DeployCandidate(const fs::path& train_dir, const RobotParams& robot,
     return RunTestProtocol(env, goals, ControllerPolicy(), config.Classifier(), false);
   };
   TrainConfig deployed = trained;
-  TestReport in_model = test(trained);
+  deployed.env.stop_checks_measurement = true;
+  TestReport in_model = test(deployed);
   // Deploys `banded` if its success in the model is not below the deployed environment's.
   const auto deploy_if_as_successful = [&](const TrainConfig& banded) {
     TestReport report = test(banded);
@@ -304,7 +310,7 @@ Candidate DeployCandidate(const fs::path& train_dir, const RobotParams& robot,
   };
   for (const double band : kDeployDeadbands_rad) {
     if (band <= trained.env.steer_deadband_rad) break;
-    TrainConfig wider = trained;
+    TrainConfig wider = deployed;
     wider.env.steer_deadband_rad = band;
     if (deploy_if_as_successful(wider)) break;
   }

@@ -122,6 +122,9 @@ TEST_CASE(
   CHECK((band == 0.01 || band == 0.02 || band == 0.03 || band == 0.05));
   CHECK((band > 0.01) == (deployed.provenance.find("env.steer_deadband_rad") != std::string::npos &&
                           deployed.provenance.find("env_after_training") != std::string::npos));
+  // Its stop waits for the measured pose to confirm the estimate, said there too.
+  CHECK(trained_with.env.stop_checks_measurement);
+  CHECK(deployed.provenance.find("env.stop_checks_measurement: true") != std::string::npos);
   // The cross-speed band is the preset's or the one tried after training, said there too.
   const double cross = trained_with.env.steer_deadband_cross_speed;
   INFO("cross-speed band " << cross);
