@@ -79,16 +79,17 @@ std::string CommissionReportMarkdown(const CommissionSummary& s) {
       "(`train.yaml`; the run in `train/`):\n\n";
   md += Fenced(s.training_config);
   md +=
-      "\nOf each run's models tested on the goal set in the model (`train/tests.csv`), the most "
-      "successful, and of those the one with the fewest steering reversals, is its candidate, "
-      "with the widest steering deadband that keeps its success in the model (and, for one that "
-      "chatters there, a cross-speed band that keeps it too). A first run whose candidate is far "
-      "from the deploy targets as the model sees them, and which was short enough, or whose "
-      "training episodes reached the goal too rarely over its first half (which stops it there; "
-      "the first line below has the thresholds), is followed by one of the next seed "
-      "(`train_2/`); "
-      "the more successful candidate ships, then the nearer the targets "
-      "(`controller_choice.txt`):\n\n";
+      "\nOf each run's models tested on the goal set in the model (`train/tests.csv`), the "
+      "most successful, and of those the one with the fewest steering reversals, is its "
+      "candidate. It is deployed to stop only once the measured pose confirms its estimate "
+      "inside the tolerance (`env.stop_checks_measurement`: the model's wheels never slip, a "
+      "robot's do), and with the widest steering deadband that keeps its success in the model "
+      "(and, for one that chatters there, a cross-speed band that keeps it too). A first run "
+      "whose candidate is far from the deploy targets as the model sees them, and which was "
+      "short enough, or whose training episodes reached the goal too rarely over its first "
+      "half (which stops it there; the first line below has the thresholds), is followed by "
+      "one of the next seed (`train_2/`); the more successful candidate ships, then the "
+      "nearer the targets (`controller_choice.txt`):\n\n";
   md += Fenced(s.controller_choice);
   md +=
       "\nTraining success and return over the episodes of each run, `train/` and `train_2/` if "
