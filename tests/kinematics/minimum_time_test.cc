@@ -38,10 +38,9 @@ double WorstGradientError(const minimum_time::Transcription& problem, int rows, 
 }
 
 // Drives the trajectory open loop on the kinematic simulator: each wheel's steering target runs
-// through its directions at the intervals' middles (the first from the start, which the
-// simulator's rate limit turns into the full-rate steering the transcription assumes), its spin is
-// the interval's rolling speed. Returns the first time the true pose is in the goal set (or a large
-// value).
+// through its directions at the intervals' middles (before the first, the transcription's first
+// steering from straight, r tanh(β_0 / r)), its spin is the interval's rolling speed. Returns the
+// first time the true pose is in the goal set (or a large value).
 double FeedForwardArrival(const RobotParams& robot, const MinimumTimeTrajectory& trajectory,
                           const Pose2& goal) {
   constexpr double kPeriod = 0.005;
@@ -93,7 +92,7 @@ TEST_CASE("The minimum-time constraints' gradients match finite differences", "[
             problem, problem.constraints(), x,
             [&](double* c, const double* v, double* g) { problem.Constraints(c, v, g); }) < 1e-6);
   // First directions beyond what the wheels reach at the full rate by the first step's middle
-  // (ρ T / (6 N) = 0.28 rad here): the clamp, and its dependence on T.
+  // (ρ T / (6 N) = 0.28 rad here): r tanh(β_0 / r) where it saturates, and its dependence on T.
   for (std::size_t i = 0; i < kNumWheels; ++i)
     x[problem.beta(0, i)] = (i % 2 == 0 ? 1.0 : -1.0) * (0.4 + 0.1 * static_cast<double>(i));
   CHECK(WorstGradientError(
