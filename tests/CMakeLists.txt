@@ -77,6 +77,7 @@ serl_test_suite(experiments
 serl_test_suite(cli
   SOURCES apps/cli/cli_test.cc apps/cli/calibration_cli_test.cc apps/cli/export_test.cc
           apps/cli/controller_differential_test.cc apps/cli/commission_test.cc
+          apps/cli/commission_targets_test.cc
   DEPS serl::cli serl::figures serl::io)
 # The export test compiles an exported header with this compiler and, where scripts/setup.sh
 # installed it, runs an exported ONNX model in ONNX Runtime (npm onnxruntime-node, Node).

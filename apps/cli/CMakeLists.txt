@@ -4,7 +4,7 @@ serl_library(cli
   SOURCES cli_options.cc drive_command.cc check_env_command.cc train_command.cc eval_command.cc
           goals_command.cc plot_command.cc log_command.cc calibrate_command.cc tune_command.cc
           compare_command.cc sweep_command.cc export_command.cc act_command.cc
-          command_steps.cc commission_command.cc commission_report.cc
+          command_steps.cc commission_command.cc commission_report.cc commission_targets.cc
   PUBLIC_DEPS Boost::program_options
   PRIVATE_DEPS serl::training serl::experiments serl::figures serl::evaluation serl::io)
 

@@ -14,6 +14,7 @@
 #include "serl/cli/cli_options.h"
 #include "serl/cli/command_steps.h"
 #include "serl/cli/commission_report.h"
+#include "serl/cli/commission_targets.h"
 #include "serl/control/env_config.h"
 #include "serl/evaluation/analytic_policy.h"
 #include "serl/evaluation/environment_factory.h"
@@ -57,10 +58,11 @@ constexpr char kUsage[] =
     "               --most-episodes while no model reaches 99% in the model ->\n"
     "               DIR/train/, DIR/controller.policy (of the most successful\n"
     "               models, the one with the fewest steering reversals, its stop confirmed\n"
-    "               by the measured pose, with the widest steering deadband up to 0.05 rad\n"
+    "               by the measured pose and its estimate stopping at 0.8 of the tolerance,\n"
+    "               with the widest steering deadband up to 0.05 rad\n"
     "               that keeps its success in the model, and a 0.1 cross-speed band on top\n"
     "               for a chattering one if it keeps it);\n"
-    "               a short first run far from the deploy targets in the model, or one\n"
+    "               a short first run that misses the deploy targets in the model, or one\n"
     "               whose training episodes reached the goal in fewer than 7.5% of its\n"
     "               first half (stopped there), is followed by one of the next seed\n"
     "               (DIR/train_2/), and the better ships (DIR/controller_choice.txt)\n"
@@ -79,10 +81,7 @@ constexpr double kLeastOffsetSpread = 0.005, kMostOffsetSpread = 0.1;
 // ours_deploy in the kinematic model has its first 100% model of test200 at about episode 80
 // (docs/commissioning.md); its 400 would take most of the three minutes a commission may.
 constexpr int kDefaultEpisodes = 80;
-// A run whose best model reaches less than this on the goal set in the model trains on, half
-// its first episodes at a time, up to --most-episodes: CAPS slows learning, and on one robot
-// of four an 80-episode run never passed its first level (87% in the model, 82% on ODE).
-constexpr double kModelSuccessTarget = 0.99;
+// Training goes on up to this many episodes while no model reaches kModelSuccessTarget.
 constexpr int kDefaultMostEpisodes = 160;
 // The kinematic model's wheels follow every steering command at once, so a policy that
 // chatters loses nothing there and learns to (its reversals per episode grew from 45 at
@@ -101,6 +100,16 @@ constexpr double kModelTimeLostWeight = 1.0;
 // training it cost the default robot nothing on ODE and took its reversals from 21-29 to 15-17
 // per episode at 0.05 rad (trained with it, the small robot lost success: docs/commissioning.md).
 constexpr double kDeployDeadbands_rad[] = {0.05, 0.03, 0.02};
+// The estimate's stop set the candidate deploys with, widened from the preset's 0.6 of the
+// tolerance: the measured pose confirming the stop (env.stop_checks_measurement) now guards what
+// the narrower set guarded, an estimate that lags a slip, and the narrow set made a fast robot
+// creep (at 1.8 m/s it moves 9 cm a step, and the estimate had to land within 3 cm). On the 12
+// commissions that shipped the same model either way, 0.8 took up to 0.13x of the law's time
+// (0.01-0.06x on most) and 0.3-10 reversals off on ODE, every success the same but with sensor
+// noise (-1.5 to +3 points). 1.0, tried on 8 of them, took 0-0.03x more off and cost 0.5-6.5 points
+// of the noise success against 0.8: a noisy reading inside the tolerance confirms a robot just
+// outside it (docs/commissioning.md "A wider stop, now that the sensor confirms it").
+constexpr double kDeployStopToleranceScale = 0.8;
 // Then the cross-speed band (env.steer_deadband_cross_speed: the steer holds while the velocity
 // it misses is within this fraction of the speed limit), tried the same way on top of the angle
 // band. With the time priced the controllers had time to spare and reversals to lose: at 0.1
@@ -117,18 +126,8 @@ constexpr double kDeployDeadbands_rad[] = {0.05, 0.03, 0.02};
 // "Smoothness".)
 constexpr double kDeployCrossSpeedBand = 0.1;
 constexpr double kReversalsForCrossSpeedBand = 14.0;
-// The deploy targets as the calibrated model sees them, which decide whether a second run (the
-// next seed) is trained: a shipped candidate's reversals and time in the model were 2-4 fewer
-// and 0-0.02x less than on ODE for the default robot (docs/commissioning.md), so the model asks
-// a margin below the targets of <= 20 reversals and <= 1.15x the tuned law's median time.
-constexpr double kModelReversalTarget = 16.0;
-constexpr double kModelTimeRatioTarget = 1.12;
-// A second run is trained only for a first run far from those targets: below kModelSuccessTarget,
-// or reversals or time this many times the target. Near misses ship without one: on three robots
-// the second run of a near miss never shipped (docs/commissioning.md), and it costs a minute of
-// the three; a run like the default robot's seed 3 (130-215 reversals on ODE) is what it is for.
-constexpr double kSecondRunShortfall = 1.5;
-// ... and only after a first of at most this many steps of the model: the default robot's 80
+// A first run that misses the deploy targets in the model (serl/cli/commission_targets.h) is
+// followed by a second only if it took at most this many steps of the model: the default robot's 80
 // episodes took 17 823 at about 365 steps/s on 2 cores, so two such runs leave the commission
 // within its three minutes. Counted in steps, not seconds, so that the same inputs make the
 // same commission on any machine.
@@ -275,7 +274,8 @@ ShippedModel SmoothestOfTheBest(const fs::path& train_dir) {
 // measured pose (env.stop_checks_measurement: the model's wheels never slip, so the policy never
 // met an estimate that lags a slip as ODE's does; every episode the narrow robot's controllers
 // failed on ODE, up to 23 of 800, and 240 of 800 of a 1.8 m/s robot's were such stops outside
-// the tolerance: docs/commissioning.md "The stop the sensor confirms"), the widest of
+// the tolerance: docs/commissioning.md "The stop the sensor confirms") and the estimate's stop
+// set at kDeployStopToleranceScale of the tolerance, the widest of
 // kDeployDeadbands_rad that keeps its success on `goals` (the comparison's, --goals) in the
 // calibrated kinematic model (its own if none does, or if it was trained with as wide a deadband),
 // then kDeployCrossSpeedBand on top if its reversals need it and that keeps the success too, and
@@ -299,6 +299,8 @@ Candidate DeployCandidate(const fs::path& train_dir, const RobotParams& robot,
   };
   TrainConfig deployed = trained;
   deployed.env.stop_checks_measurement = true;
+  deployed.env.stop_tolerance_scale =
+      std::max(trained.env.stop_tolerance_scale, kDeployStopToleranceScale);
   TestReport in_model = test(deployed);
   // Deploys `banded` if its success in the model is not below the deployed environment's.
   const auto deploy_if_as_successful = [&](const TrainConfig& banded) {
@@ -328,31 +330,20 @@ Candidate DeployCandidate(const fs::path& train_dir, const RobotParams& robot,
   return {model, std::move(policy), trained, deployed, std::move(in_model), ratio};
 }
 
-// How far a candidate is from the reversal and time targets in the model (1: at them).
-double Shortfall(const Candidate& c) {
-  return std::max(c.in_model.steering_reversals_per_episode / kModelReversalTarget,
-                  c.time_ratio / kModelTimeRatioTarget);
-}
-
-bool FarFromTargetsInModel(const Candidate& c) {
-  return c.in_model.success_rate < kModelSuccessTarget || Shortfall(c) > kSecondRunShortfall;
-}
-
-// The more successful in the model, then the nearer the reversal and time targets.
-bool Better(const Candidate& a, const Candidate& b) {
-  if (a.in_model.success_rate != b.in_model.success_rate)
-    return a.in_model.success_rate > b.in_model.success_rate;
-  return Shortfall(a) < Shortfall(b);
+InModelFigures Figures(const Candidate& c) {
+  return {c.in_model.success_rate, c.in_model.steering_reversals_per_episode, c.time_ratio};
 }
 
 std::string CandidateLine(const Candidate& c, const fs::path& dir) {
   char text[256];
   std::snprintf(text, sizeof text,
                 "%s: %.1f%% in the model, %.1f steering reversals, %.3fx the analytic law's "
-                "median time, deadband %.2f rad, cross-speed band %.2f",
+                "median time, deadband %.2f rad, cross-speed band %.2f, stop at %.1f of the "
+                "tolerance",
                 fs::relative(c.model, dir).string().c_str(), 100.0 * c.in_model.success_rate,
                 c.in_model.steering_reversals_per_episode, c.time_ratio,
-                c.deployed.env.steer_deadband_rad, c.deployed.env.steer_deadband_cross_speed);
+                c.deployed.env.steer_deadband_rad, c.deployed.env.steer_deadband_cross_speed,
+                c.deployed.env.stop_tolerance_scale);
   return text;
 }
 
@@ -570,13 +561,12 @@ int RunCommission(const CommandArgs& args) {
       char targets[384];
       std::snprintf(targets, sizeof targets,
                     "targets in the model: >= %.0f%% successes, <= %.0f steering reversals, <= "
-                    "%.2fx the analytic law's median time; a second run after a first below "
-                    "%.0f%% or at more than %.1f times the others, of <= %ld steps, that needed "
-                    "no more episodes, or after one that reached the goal in fewer than %.1f%% "
-                    "of its first half's training episodes\n",
+                    "%.2fx the analytic law's median time; a second run after a first that "
+                    "misses one, of <= %ld steps, that needed no more episodes, or after one "
+                    "that reached the goal in fewer than %.1f%% of its first half's training "
+                    "episodes\n",
                     100 * kModelSuccessTarget, kModelReversalTarget, kModelTimeRatioTarget,
-                    100 * kModelSuccessTarget, kSecondRunShortfall, kSecondRunStepBudget,
-                    100 * kLeastTrainingSuccessAtHalf);
+                    kSecondRunStepBudget, 100 * kLeastTrainingSuccessAtHalf);
       std::string choice =
           std::string(targets) + "run 1 (seed " + std::to_string(first.seed) + "): ";
       // A run that did not learn has no tested model to ship.
@@ -587,17 +577,17 @@ int RunCommission(const CommandArgs& args) {
         chosen = DeployCandidate(train_dir, calibrated, goals, analytic_steps);
         choice += CandidateLine(*chosen, dir) + "\n";
       }
-      // A run far from the targets in the model, which needed no more episodes than its first
+      // A run that misses the targets in the model, which needed no more episodes than its first
       // and no more steps than kSecondRunStepBudget (so that a second fits in the commission's
       // time), is followed by one of the next seed; so is a run that did not learn, at any cost.
-      const bool far_and_short = outcome == RunOutcome::kFirstEpisodes &&
-                                 FarFromTargetsInModel(*chosen) &&
-                                 EnvStepsLogged(train_dir) <= kSecondRunStepBudget;
-      if (far_and_short || !chosen) {
+      const bool missed_and_short = outcome == RunOutcome::kFirstEpisodes &&
+                                    MissesTargetsInModel(Figures(*chosen)) &&
+                                    EnvStepsLogged(train_dir) <= kSecondRunStepBudget;
+      if (missed_and_short || !chosen) {
         TrainConfig next = first;
         next.seed = first.seed + 1;
         const std::string why =
-            chosen ? CandidateLine(*chosen, dir) + ": far from the targets in the model"
+            chosen ? CandidateLine(*chosen, dir) + ": misses the targets in the model"
                    : "the run did not learn";
         std::printf("[commission 3/%d train] %s, a second run (seed %llu)\n", kStageCount,
                     why.c_str(), static_cast<unsigned long long>(next.seed));
@@ -609,7 +599,7 @@ int RunCommission(const CommandArgs& args) {
         Candidate other = DeployCandidate(second_train_dir, calibrated, goals, analytic_steps);
         choice +=
             "run 2 (seed " + std::to_string(next.seed) + "): " + CandidateLine(other, dir) + "\n";
-        if (!chosen || Better(other, *chosen)) chosen = std::move(other);
+        if (!chosen || BetterInModel(Figures(other), Figures(*chosen))) chosen = std::move(other);
       }
       choice += "shipped: " + fs::relative(chosen->model, dir).string() + "\n";
       std::printf("[commission 3/%d train] ships %s\n", kStageCount,

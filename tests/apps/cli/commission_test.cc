@@ -125,6 +125,12 @@ TEST_CASE(
   // Its stop waits for the measured pose to confirm the estimate, said there too.
   CHECK(trained_with.env.stop_checks_measurement);
   CHECK(deployed.provenance.find("env.stop_checks_measurement: true") != std::string::npos);
+  // ... and its estimate stops at 0.8 of the tolerance, not at the preset's 0.6.
+  REQUIRE(LoadPreset("ours_deploy").env.stop_tolerance_scale == 0.6);
+  CHECK(trained_with.env.stop_tolerance_scale == 0.8);
+  CHECK(deployed.provenance.find("env.stop_tolerance_scale: 0.8") != std::string::npos);
+  CHECK_THAT(ReadFile(out + "/controller_choice.txt"),
+             Catch::Contains("stop at 0.8 of the tolerance"));
   // The cross-speed band is the preset's or the one tried after training, said there too.
   const double cross = trained_with.env.steer_deadband_cross_speed;
   INFO("cross-speed band " << cross);
