@@ -116,16 +116,19 @@ constexpr double kDeployStopToleranceScale = 0.8;
 // the default robot's seeds 1 and 5 went from 17.6-24.6 reversals on ODE to 11.2-15.8, at
 // 1.06-1.14x the law's time instead of 1.04-1.09x and 97.5-100% success (0.15 cost up to 5.5
 // points of it; docs/commissioning.md). It is tried only on a candidate whose reversals in the
-// model are above kReversalsForCrossSpeedBand: it costs time and success, and a 1.2 m/s robot
-// whose controller had 12.1 in the model and 12.5-15.0 on ODE fell to 95-98.5% with it. ODE
-// showed up to 5.8 more reversals than the model (with sensor noise), so above 14 a controller
-// may miss the 20 of the targets. Nor on one slower than kModelTimeRatioTarget in the model: the
-// band trades time for smoothness: the 1.5 m/s robot's controller, 1.17x the law there, was up
-// to 0.06x the law's time slower on ODE with it. (It also fell from 100% to 89-94% then, but that
-// was the band holding wheels a quarter turn off their steer, since mended: docs/control.md
-// "Smoothness".)
+// model are above kReversalsForCrossSpeedBand: it costs time, and it cost success before the
+// deadlock below was mended (a 1.2 m/s robot whose controller had 12.1 in the model fell to
+// 95-98.5% with it). ODE showed up to 7.1 more reversals than the model (a 0.7 m/s robot's
+// controller, 13.3 there and 20.4 on ODE with sensor noise), so above 12 a controller may miss
+// the 20 of the targets; four at 13.1-14.0 in the model, given the band with serl compare --env,
+// lost 5-7 reversals on ODE at 0.01-0.03x the law's time and no success (docs/commissioning.md "A
+// wider stop, now that the sensor confirms it"). Nor on one slower than kModelTimeRatioTarget in
+// the model: the band trades time for smoothness: the 1.5 m/s robot's controller, 1.17x the law
+// there, was up to 0.06x the law's time slower on ODE with it. (It also fell from 100% to 89-94%
+// then, but that was the band holding wheels a quarter turn off their steer, since mended:
+// docs/control.md "Smoothness".)
 constexpr double kDeployCrossSpeedBand = 0.1;
-constexpr double kReversalsForCrossSpeedBand = 14.0;
+constexpr double kReversalsForCrossSpeedBand = 12.0;
 // A first run that misses the deploy targets in the model (serl/cli/commission_targets.h) is
 // followed by a second only if it took at most this many steps of the model: the default robot's 80
 // episodes took 17 823 at about 365 steps/s on 2 cores, so two such runs leave the commission
