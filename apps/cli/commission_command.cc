@@ -103,9 +103,9 @@ constexpr double kDeployDeadbands_rad[] = {0.05, 0.03, 0.02};
 // The estimate's stop set the candidate deploys with, widened from the preset's 0.6 of the
 // tolerance: the measured pose confirming the stop (env.stop_checks_measurement) now guards what
 // the narrower set guarded, an estimate that lags a slip, and the narrow set made a fast robot
-// creep (at 1.8 m/s it moves 9 cm a step, and the estimate had to land within 3 cm). On the 12
+// creep (at 1.8 m/s it moves 9 cm a step, and the estimate had to land within 3 cm). On the 14
 // commissions that shipped the same model either way, 0.8 took up to 0.13x of the law's time
-// (0.01-0.06x on most) and 0.3-10 reversals off on ODE, every success the same but with sensor
+// (0.01-0.06x on most) and 0.2-10 reversals off on ODE, every success the same but with sensor
 // noise (-1.5 to +3 points). 1.0, tried on 8 of them, took 0-0.03x more off and cost 0.5-6.5 points
 // of the noise success against 0.8: a noisy reading inside the tolerance confirms a robot just
 // outside it (docs/commissioning.md "A wider stop, now that the sensor confirms it").
