@@ -132,8 +132,10 @@ constexpr double kReversalsForCrossSpeedBand = 12.0;
 // A first run that misses the deploy targets in the model (serl/cli/commission_targets.h) is
 // followed by a second only if it took at most this many steps of the model: the default robot's 80
 // episodes took 17 823 at about 365 steps/s on 2 cores, so two such runs leave the commission
-// within its three minutes. Counted in steps, not seconds, so that the same inputs make the
-// same commission on any machine.
+// within its three minutes. (Not on every machine of the kind: on one that trained at 220-260
+// steps/s, an 80 kg robot's two runs of 19 152 and 19 932 steps took 153 s and its commission
+// 3 min 5 s.) Counted in steps, not seconds, so that the same inputs make the same commission on
+// any machine.
 constexpr long kSecondRunStepBudget = 22000;
 // A first run whose training episodes reached the goal less often than this over its first half
 // has not begun to learn the task: it stops there, and the next seed's run takes over, whatever
