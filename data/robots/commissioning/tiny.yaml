@@ -1,0 +1,22 @@
+# "tiny", a robot made up for docs/commissioning.md ("A wider stop, now that the sensor
+# confirms it"): the start file its commission begins from
+# (serl commission --robot). SI units, radians; every key is required.
+name: tiny
+chassis:
+  length_m: 0.520
+  width_m: 0.380
+  height_m: 0.2
+  mass_kg: 12.0
+wheel_body:
+  mass_kg: 2
+  width_m: 0.06
+wheels:
+  fl: {x_m: 0.160, y_m: 0.140, radius_m: 0.06000, steer_offset_rad: 0.0}
+  fr: {x_m: 0.160, y_m: -0.140, radius_m: 0.06000, steer_offset_rad: 0.0}
+  rl: {x_m: -0.160, y_m: 0.140, radius_m: 0.06000, steer_offset_rad: 0.0}
+  rr: {x_m: -0.160, y_m: -0.140, radius_m: 0.06000, steer_offset_rad: 0.0}
+limits:
+  wheel_speed_mps: 0.7
+  steer_rate_radps: 7.0
+  drive_torque_nm: 1.8
+  steer_torque_nm: 10
