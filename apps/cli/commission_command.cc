@@ -289,8 +289,7 @@ struct Candidate {
   std::string model;
   Policy policy;
   TrainConfig trained, deployed;
-  TestReport in_model;
-  double time_ratio{0.0};  // median steps to the goal over the analytic law's, in the model
+  InModelFigures in_model;  // on `goals` in the calibrated kinematic model, as deployed
 };
 Candidate DeployCandidate(const fs::path& train_dir, const RobotParams& robot,
                           const std::vector<Pose2>& goals, double analytic_steps) {
@@ -331,12 +330,11 @@ Candidate DeployCandidate(const fs::path& train_dir, const RobotParams& robot,
     banded.env.steer_deadband_cross_speed = kDeployCrossSpeedBand;
     deploy_if_as_successful(banded);
   }
-  const double ratio = time_ratio(in_model);
-  return {model, std::move(policy), trained, deployed, std::move(in_model), ratio};
-}
-
-InModelFigures Figures(const Candidate& c) {
-  return {c.in_model.success_rate, c.in_model.steering_reversals_per_episode, c.time_ratio};
+  return {model,
+          std::move(policy),
+          trained,
+          deployed,
+          {in_model.success_rate, in_model.steering_reversals_per_episode, time_ratio(in_model)}};
 }
 
 std::string CandidateLine(const Candidate& c, const fs::path& dir) {
@@ -346,7 +344,7 @@ std::string CandidateLine(const Candidate& c, const fs::path& dir) {
                 "median time, deadband %.2f rad, cross-speed band %.2f, stop at %.1f of the "
                 "tolerance",
                 fs::relative(c.model, dir).string().c_str(), 100.0 * c.in_model.success_rate,
-                c.in_model.steering_reversals_per_episode, c.time_ratio,
+                c.in_model.reversals_per_episode, c.in_model.time_ratio,
                 c.deployed.env.steer_deadband_rad, c.deployed.env.steer_deadband_cross_speed,
                 c.deployed.env.stop_tolerance_scale);
   return text;
@@ -586,7 +584,7 @@ int RunCommission(const CommandArgs& args) {
       // and no more steps than kSecondRunStepBudget (so that a second fits in the commission's
       // time), is followed by one of the next seed; so is a run that did not learn, at any cost.
       const bool missed_and_short = outcome == RunOutcome::kFirstEpisodes &&
-                                    MissesTargetsInModel(Figures(*chosen)) &&
+                                    MissesTargetsInModel(chosen->in_model) &&
                                     EnvStepsLogged(train_dir) <= kSecondRunStepBudget;
       if (missed_and_short || !chosen) {
         TrainConfig next = first;
@@ -604,7 +602,7 @@ int RunCommission(const CommandArgs& args) {
         Candidate other = DeployCandidate(second_train_dir, calibrated, goals, analytic_steps);
         choice +=
             "run 2 (seed " + std::to_string(next.seed) + "): " + CandidateLine(other, dir) + "\n";
-        if (!chosen || BetterInModel(Figures(other), Figures(*chosen))) chosen = std::move(other);
+        if (!chosen || BetterInModel(other.in_model, chosen->in_model)) chosen = std::move(other);
       }
       choice += "shipped: " + fs::relative(chosen->model, dir).string() + "\n";
       std::printf("[commission 3/%d train] ships %s\n", kStageCount,
