@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "serl/agents/lane_pool.h"
 #include "serl/evaluation/environment_factory.h"
 #include "serl/figures/calibration_report.h"
 #include "serl/figures/gnuplot.h"
@@ -81,9 +82,11 @@ TuningResult RunTuningStep(const RobotParams& robot, const std::vector<Pose2>& g
                            const TuningStep& step) {
   TrainConfig config;
   config.sim = step.sim;
-  PoseRegulationEnv env = MakeEnvironment(config, robot, ParseSimKind(step.sim));
+  std::vector<PoseRegulationEnv> envs;
+  for (int t = 0; t < ResolveThreads(step.threads); ++t)
+    envs.push_back(MakeEnvironment(config, robot, ParseSimKind(step.sim)));
   const TuningResult result =
-      TuneAnalyticGains(env, goals, config.Classifier(), step.start, step.evaluations);
+      TuneAnalyticGains(envs, goals, config.Classifier(), step.start, step.evaluations);
   char comment[600];
   std::snprintf(comment, sizeof comment,
                 "# Analytic controller gains (eq. %s), from: serl tune --goals %s --sim %s "

@@ -445,7 +445,7 @@ int RunCommission(const CommandArgs& args) {
         "tune-goals", po::value(&tune_goals_path)->default_value(DataPath("goals/tune20.csv")),
         "goals of the analytic controller's tuning (stage 2)")(
         "threads", po::value(&threads)->default_value(0),
-        "threads of training and comparison (0: all cores)")(
+        "threads of tuning, training and comparison (0: all cores)")(
         "steer-deadband", po::value(&steer_deadband_rad)->default_value(0.0),
         "a steering deadband (rad) to train with, the preset's if 0 (docs/commissioning.md: "
         "fewer steering reversals on the plant)")(
@@ -542,7 +542,7 @@ int RunCommission(const CommandArgs& args) {
     run_stage(1, fs::exists(gains_out), [&] {
       RunTuningStep(calibrated, tune_goals,
                     {robot_out, tune_goals_path, "ode",
-                     LoadGainsFile(DataPath("controllers/analytic.yaml")), 60, gains_out});
+                     LoadGainsFile(DataPath("controllers/analytic.yaml")), 60, gains_out, threads});
     });
     run_stage(2, fs::exists(policy_out), [&] {
       const AnalyticGains tuned = LoadGainsFile(gains_out);

@@ -17,16 +17,18 @@ constexpr double kErrorWeight_s = 10.0;  // per metre or radian left at the end
 constexpr double kMinGain = 0.1, kMaxGain = 10.0;
 
 struct Search {
-  PoseRegulationEnv* env;
+  std::span<PoseRegulationEnv> envs;
   const std::vector<Pose2>* goals;
   const ClassifierConfig* classifier;
   TuningResult result;
 
   double Cost(const AnalyticGains& gains) {
-    const AnalyticController controller(env->kinematics().robot(), gains);
+    const PoseRegulationEnv& env = envs.front();
+    const AnalyticController controller(env.kinematics().robot(), gains);
     ++result.evaluations;
-    return TuningCost(RunTestProtocol(*env, *goals, AnalyticPolicy(controller), *classifier, false),
-                      env->config().control_dt_s);
+    TestReport report;
+    report.episodes = RunEpisodesAcross(envs, *goals, AnalyticPolicy(controller), *classifier);
+    return TuningCost(report, env.config().control_dt_s);
   }
 };
 
@@ -56,13 +58,14 @@ double TuningCost(const TestReport& report, double control_dt_s) {
   return report.episodes.empty() ? 0.0 : total / static_cast<double>(report.episodes.size());
 }
 
-TuningResult TuneAnalyticGains(PoseRegulationEnv& env, const std::vector<Pose2>& goals,
+TuningResult TuneAnalyticGains(std::span<PoseRegulationEnv> envs, const std::vector<Pose2>& goals,
                                const ClassifierConfig& classifier, const AnalyticGains& start,
                                int evaluations) {
   if (evaluations < kMinTuningEvaluations)
     throw std::invalid_argument("TuneAnalyticGains: needs at least " +
                                 std::to_string(kMinTuningEvaluations) + " evaluations");
-  Search search{&env, &goals, &classifier, {}};
+  if (envs.empty()) throw std::invalid_argument("TuneAnalyticGains: needs an environment");
+  Search search{envs, &goals, &classifier, {}};
   search.result.gains = start;
   search.result.start_cost = search.result.best_cost = search.Cost(start);
   // BOBYQA is local, and the cost is a staircase in the gains (an episode lasts whole control

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <mutex>
 #include <sstream>
+#include <stdexcept>
 
+#include "serl/agents/lane_pool.h"
 #include "serl/evaluation/control_smoothness.h"
 #include "serl/evaluation/statistics.h"
 
@@ -48,6 +51,30 @@ TestReport RunTestProtocol(PoseRegulationEnv& env, const std::vector<Pose2>& goa
   report.mean_effort = smoothness.mean_effort();
   report.steering_reversals_per_episode = smoothness.reversals_per_episode();
   return report;
+}
+
+std::vector<EpisodeResult> RunEpisodesAcross(std::span<PoseRegulationEnv> envs,
+                                             const std::vector<Pose2>& goals,
+                                             const PolicyFn& policy,
+                                             const ClassifierConfig& classifier) {
+  if (envs.empty()) throw std::invalid_argument("RunEpisodesAcross: needs an environment");
+  std::vector<EpisodeResult> episodes(goals.size());
+  std::mutex mutex;
+  std::vector<PoseRegulationEnv*> idle;
+  for (PoseRegulationEnv& env : envs) idle.push_back(&env);
+  // At most envs.size() episodes run at once, so an idle environment is always there.
+  ParallelFor(static_cast<int>(goals.size()), static_cast<int>(envs.size()), [&](int k) {
+    PoseRegulationEnv* env;
+    {
+      const std::lock_guard<std::mutex> lock(mutex);
+      env = idle.back();
+      idle.pop_back();
+    }
+    episodes[k] = RunEpisode(*env, goals[k], k, policy, classifier);
+    const std::lock_guard<std::mutex> lock(mutex);
+    idle.push_back(env);
+  });
+  return episodes;
 }
 
 std::string TestEpisodesCsv(const TestReport& report, const ClassifierConfig& classifier) {

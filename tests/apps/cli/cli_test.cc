@@ -124,8 +124,10 @@ TEST_CASE("An output file in a missing directory or on a directory is refused be
   CHECK(std::filesystem::is_empty(dir / "sub"));
 }
 
-TEST_CASE("serl tune refuses a budget smaller than its grid, and writes nothing then",
-          "[apps][cli]") {
+TEST_CASE(
+    "serl tune refuses a budget smaller than its grid or a negative thread count, and writes "
+    "nothing then",
+    "[apps][cli]") {
   const std::filesystem::path dir = testing::FreshTempDir("tune_budget");
   const std::string out = (dir / "gains.yaml").string();
   for (const char* evaluations : {"26", "0", "-3"}) {
@@ -133,6 +135,8 @@ TEST_CASE("serl tune refuses a budget smaller than its grid, and writes nothing 
     CHECK(RunTune({"--controller", "analytic", "--sim", "kinematic", "--evaluations", evaluations,
                    "--out", out}) == 1);
   }
+  CHECK(RunTune({"--controller", "analytic", "--sim", "kinematic", "--threads", "-1", "--out",
+                 out}) == 1);
   CHECK(std::filesystem::is_empty(dir));
 }
 

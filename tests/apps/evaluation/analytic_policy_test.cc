@@ -80,7 +80,7 @@ TEST_CASE("tuning lowers the analytic controller's cost on a small goal set, eit
   const AnalyticLaw law = GENERATE(AnalyticLaw::kProportional, AnalyticLaw::kScrew);
   const AnalyticGains slow{0.3, 0.3, law};
   const TuningResult result =
-      TuneAnalyticGains(env, goals, config.Classifier(), slow, kMinTuningEvaluations + 10);
+      TuneAnalyticGains({&env, 1}, goals, config.Classifier(), slow, kMinTuningEvaluations + 10);
   CHECK(result.evaluations <= kMinTuningEvaluations + 10);
   CHECK(result.best_cost < 0.8 * result.start_cost);
   CHECK(result.gains.law == law);  // the gains of the start's law
@@ -99,8 +99,47 @@ TEST_CASE("tuning lowers the analytic controller's cost on a small goal set, eit
       CHECK(result.best_cost <= cost({TuningGridGain(i), TuningGridGain(j), law}));
   }
   CHECK_THROWS_AS(
-      TuneAnalyticGains(env, goals, config.Classifier(), slow, kMinTuningEvaluations - 1),
+      TuneAnalyticGains({&env, 1}, goals, config.Classifier(), slow, kMinTuningEvaluations - 1),
       std::invalid_argument);
+  CHECK_THROWS_AS(TuneAnalyticGains({}, goals, config.Classifier(), slow, kMinTuningEvaluations),
+                  std::invalid_argument);
+}
+
+TEST_CASE(
+    "episodes spread over two ODE environments are the ones a single one runs, and so are "
+    "the tuned gains",
+    "[apps][analytic]") {
+  const RobotParams robot;
+  const TrainConfig config;
+  std::vector<PoseRegulationEnv> envs;
+  for (int t = 0; t < 2; ++t) envs.push_back(MakeEnvironment(config, robot, SimKind::kOde));
+  const std::vector<Pose2> goals = {
+      {1.5, -1.0, 2.0}, {-1.0, 2.0, -1.0}, {0.4, 0.1, 0.3}, {2.5, 0.5, -2.8}, {-0.3, -0.6, 1.2}};
+  const PolicyFn policy = AnalyticPolicy(AnalyticController(robot, AnalyticGains{}));
+  // After other episodes in both, so that neither starts from a fresh environment.
+  RunTestProtocol(envs[0], {goals[3]}, policy, config.Classifier(), false);
+  const TestReport serial = RunTestProtocol(envs[0], goals, policy, config.Classifier(), false);
+  const std::vector<EpisodeResult> spread =
+      RunEpisodesAcross(envs, goals, policy, config.Classifier());
+  REQUIRE(spread.size() == goals.size());
+  for (std::size_t k = 0; k < goals.size(); ++k) {
+    INFO("goal " << k);
+    CHECK(spread[k].steps == serial.episodes[k].steps);
+    CHECK(spread[k].label == serial.episodes[k].label);
+    CHECK(spread[k].distances.final_linear_m == serial.episodes[k].distances.final_linear_m);
+    CHECK(spread[k].distances.final_angular_rad == serial.episodes[k].distances.final_angular_rad);
+  }
+  CHECK_THROWS_AS(RunEpisodesAcross({}, goals, policy, config.Classifier()), std::invalid_argument);
+
+  const AnalyticGains slow{0.3, 0.3, AnalyticLaw::kProportional};
+  const int evaluations = kMinTuningEvaluations + 2;
+  const TuningResult one =
+      TuneAnalyticGains({envs.data(), 1}, goals, config.Classifier(), slow, evaluations);
+  const TuningResult two = TuneAnalyticGains(envs, goals, config.Classifier(), slow, evaluations);
+  CHECK(two.evaluations == one.evaluations);
+  CHECK(two.best_cost == one.best_cost);
+  CHECK(two.gains.position_gain_per_s == one.gains.position_gain_per_s);
+  CHECK(two.gains.heading_gain_per_s == one.gains.heading_gain_per_s);
 }
 
 TEST_CASE("the residual presets' base gains are the shipped tuned gains", "[apps][analytic]") {

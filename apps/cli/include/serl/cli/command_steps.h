@@ -31,9 +31,10 @@ struct TuningStep {
   AnalyticGains start;
   int evaluations{60};
   std::string out;  // the gains file
+  int threads{0};   // the goal set's episodes run at once (0: all cores, up to 2)
 };
 // Tunes the analytic gains on the simulated robot of the robot file and writes them, with a
-// comment saying how, to OUT; prints the outcome.
+// comment saying how, to OUT; prints the outcome. The gains do not depend on `threads`.
 TuningResult RunTuningStep(const RobotParams& robot, const std::vector<Pose2>& goals,
                            const TuningStep& step);
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -30,9 +31,10 @@ double TuningGridGain(int i);
 
 // NLopt's BOBYQA (local, derivative-free, bounded) over both gains of `start`'s law, each in
 // [0.1, 10] /s, from the best of `start` and the grid, at most `evaluations`
-// (≥ kMinTuningEvaluations, else std::invalid_argument) runs of the goal set in `env` (the robot
-// file it believes) in all.
-TuningResult TuneAnalyticGains(PoseRegulationEnv& env, const std::vector<Pose2>& goals,
+// (≥ kMinTuningEvaluations, else std::invalid_argument) runs of the goal set in all, each spread
+// over `envs` (alike environments of the robot file they believe, one per thread: the result is
+// the same for any number of them; none is a std::invalid_argument).
+TuningResult TuneAnalyticGains(std::span<PoseRegulationEnv> envs, const std::vector<Pose2>& goals,
                                const ClassifierConfig& classifier, const AnalyticGains& start,
                                int evaluations);
 

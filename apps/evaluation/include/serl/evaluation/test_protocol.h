@@ -1,5 +1,6 @@
 #pragma once
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,15 @@ struct TestReport {
 TestReport RunTestProtocol(PoseRegulationEnv& env, const std::vector<Pose2>& goals,
                            const PolicyFn& policy, const ClassifierConfig& classifier,
                            bool record_trajectories);
+
+// RunTestProtocol's episodes (goal k's seed k) spread over `envs`, one per thread, all alike: an
+// episode depends only on its environment's config, its goal and its seed, so any number of them
+// gives the same episodes. `policy` is called from every thread at once: an analytic
+// controller's is safe, a network's workspace is not. No environment is a std::invalid_argument.
+std::vector<EpisodeResult> RunEpisodesAcross(std::span<PoseRegulationEnv> envs,
+                                             const std::vector<Pose2>& goals,
+                                             const PolicyFn& policy,
+                                             const ClassifierConfig& classifier);
 
 // Per-goal CSV: goal, initial and final distances, the normalized final distances of eq. (2)
 // as the label reads them (NormalizedFinalDistances), label, success, steps, return,
