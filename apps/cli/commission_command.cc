@@ -95,6 +95,13 @@ constexpr double kModelSmoothnessScale = 5.0;
 // 1.07x and a 1.2 m/s robot from 1.17-1.20x to 1.05-1.07x, with fewer reversals; 0.3 did little
 // (docs/commissioning.md).
 constexpr double kModelTimeLostWeight = 1.0;
+// Each wheel steers as the policy asks, not to the binomial mean of its last 3 asks
+// (ours_deploy's env.steer_average_steps, against chatter on ODE): in the model the average only
+// lags the steering, by about a control step, which on a fast robot is most of its margin (at
+// 1.8 m/s a step is 9 cm). Without it the 1.6 and 1.8 m/s robots' controllers went from 1.17x to
+// 1.05-1.14x the tuned law's time on ODE with fewer reversals (docs/commissioning.md "Steering
+// as asked").
+constexpr int kModelSteerAverageSteps = 1;
 // Steering deadbands tried on the shipped model after training, widest first: the widest whose
 // success on the goal set in the model is not below the model's own ships with it. Added after
 // training it cost the default robot nothing on ODE and took its reversals from 21-29 to 15-17
@@ -171,7 +178,7 @@ std::string Fixed4(double value) {
 // robot, its radii and offsets drawn within kSigmas of the calibration's σ, its pose noise up
 // to twice the logs' own; never less than the preset's own spreads (which cover the fixed
 // perturbations of serl compare's scenarios); CAPS kModelSmoothnessScale times the preset's;
-// time priced per step at kModelTimeLostWeight.
+// time priced per step at kModelTimeLostWeight; no steering average.
 
 std::string TrainingConfigText(const std::string& preset, const TrainConfig& base,
                                const CalibrationReport& report, const std::string& robot_path,
@@ -203,11 +210,13 @@ std::string TrainingConfigText(const std::string& preset, const TrainConfig& bas
       "# chatter, so CAPS weighs " +
       std::to_string(static_cast<int>(kModelSmoothnessScale)) +
       " times the preset's. Each step's time lost against\n"
-      "# eq. K10 is priced (env.reward.time_lost), as eq. (1) alone trains a slow controller.\n";
+      "# eq. K10 is priced (env.reward.time_lost), as eq. (1) alone trains a slow controller.\n"
+      "# Each wheel steers as the policy asks (env.steer_average_steps): an average lags it.\n";
   text += "preset: " + preset + "\nsim: kinematic\nrobot: " + YamlQuoted(robot_path) +
           "\nseed: " + std::to_string(seed) + "\n";
   if (episodes > 0) text += "episodes: " + std::to_string(episodes) + "\n";
-  text += "env:\n  reward:\n    time_lost: " + Fixed4(kModelTimeLostWeight) + "\n";
+  text += "env:\n  steer_average_steps: " + std::to_string(kModelSteerAverageSteps) +
+          "\n  reward:\n    time_lost: " + Fixed4(kModelTimeLostWeight) + "\n";
   if (steer_deadband_rad > 0.0)
     text += "  steer_deadband_rad: " + Fixed4(steer_deadband_rad) + "\n";
   const CapsConfig& caps = base.td3.caps;

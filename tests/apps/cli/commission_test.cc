@@ -118,6 +118,10 @@ TEST_CASE(
   CHECK(trained_with.env.reward.time_lost == 1.0);
   CHECK(trained_with.env.reward.steer_change == LoadPreset("ours_deploy").env.reward.steer_change);
   CHECK(trained_with.env.reward.linear == 1.0);
+  // Each wheel steered as the policy asked, not to the preset's average of its last 3 asks.
+  REQUIRE(LoadPreset("ours_deploy").env.steer_average_steps == 3);
+  CHECK(trained_with.env.steer_average_steps == 1);
+  CHECK_THAT(training, Catch::Contains("steer_average_steps: 1"));
   INFO("deadband " << band);
   CHECK((band == 0.01 || band == 0.02 || band == 0.03 || band == 0.05));
   CHECK((band > 0.01) == (deployed.provenance.find("env.steer_deadband_rad") != std::string::npos &&
