@@ -54,7 +54,8 @@ constexpr char kUsage[] =
     "  2 tune       the analytic controller on the calibrated robot (ODE) -> DIR/analytic.yaml\n"
     "  3 train      the preset in the calibrated kinematic model only, the robot randomized\n"
     "               within the calibration's sigma and with the logs' sensor noise, CAPS x5,\n"
-    "               each step's time lost against eq. K10 priced (DIR/train.yaml), on to\n"
+    "               each step's time lost against eq. K10 priced, each wheel steering as\n"
+    "               the policy asks, not averaged (DIR/train.yaml), on to\n"
     "               --most-episodes while no model reaches 99% in the model ->\n"
     "               DIR/train/, DIR/controller.policy (of the most successful\n"
     "               models, the one with the fewest steering reversals, its stop confirmed\n"
@@ -98,9 +99,9 @@ constexpr double kModelTimeLostWeight = 1.0;
 // Each wheel steers as the policy asks, not to the binomial mean of its last 3 asks
 // (ours_deploy's env.steer_average_steps, against chatter on ODE): in the model the average only
 // lags the steering, by about a control step, which on a fast robot is most of its margin (at
-// 1.8 m/s a step is 9 cm). Without it the 1.6 and 1.8 m/s robots' controllers went from 1.17x to
-// 1.05-1.14x the tuned law's time on ODE with fewer reversals (docs/commissioning.md "Steering
-// as asked").
+// 1.8 m/s a step is 9 cm). Without it 15 of 16 robots' controllers met every target on ODE, not
+// 10, each on its first run; the 1.4-1.8 m/s robots' went from 1.14-1.51x the tuned law's time
+// to 1.03-1.14x, with fewer reversals (docs/commissioning.md "Steering as asked").
 constexpr int kModelSteerAverageSteps = 1;
 // Steering deadbands tried on the shipped model after training, widest first: the widest whose
 // success on the goal set in the model is not below the model's own ships with it. Added after
