@@ -3,16 +3,29 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "serl/dynamics/drive_acceleration.h"
 #include "serl/kinematics/angle.h"
 
 namespace serl {
+namespace {
+
+double AccelerationLimit(const RobotParams& true_robot, const PlantOptions& options) {
+  return options.torque_limited_acceleration
+             ? DriveAccelerationMps2(true_robot, options.drive_torque_scale)
+             : std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
+
 KinematicSimulator::KinematicSimulator(const RobotParams& robot_file, const PlantOptions& options,
                                        double physics_dt_s)
     : robot_file_(robot_file),
       true_robot_(TrueRobot(robot_file, options)),
       options_(options),
       physics_dt_s_(physics_dt_s),
+      acceleration_mps2_(AccelerationLimit(true_robot_, options)),
       noise_(options) {
   Reset(Pose2{}, 0);
 }
@@ -20,6 +33,7 @@ KinematicSimulator::KinematicSimulator(const RobotParams& robot_file, const Plan
 void KinematicSimulator::SetPlant(const PlantOptions& options) {
   true_robot_ = TrueRobot(robot_file_, options);
   options_ = options;
+  acceleration_mps2_ = AccelerationLimit(true_robot_, options);
   noise_ = SensorNoise(options);
 }
 
@@ -69,7 +83,7 @@ void KinematicSimulator::PhysicsStep() {
       rhs += rolling_rows[i].transpose() * (g.radius_m * wheel.spin_rate_radps);
     }
   }
-  const Eigen::Vector3d t = normal.ldlt().solve(rhs);
+  const Eigen::Vector3d t = AccelerationLimited(normal.ldlt().solve(rhs));
   truth_.twist = {t.x(), t.y(), t.z()};
   // A free-rolling wheel turns with the ground under it.
   for (std::size_t i = 0; i < kNumWheels; ++i) {
@@ -77,6 +91,18 @@ void KinematicSimulator::PhysicsStep() {
       truth_.wheels[i].spin_rate_radps = rolling_rows[i].dot(t) / true_robot_.wheels[i].radius_m;
   }
   truth_.pose = Integrate(truth_.pose, truth_.twist, physics_dt_s_);
+}
+
+Eigen::Vector3d KinematicSimulator::AccelerationLimited(const Eigen::Vector3d& target) const {
+  const Eigen::Vector3d now(truth_.twist.vx_mps, truth_.twist.vy_mps, truth_.twist.omega_radps);
+  const Eigen::Vector3d change = target - now;
+  // Eq. (K1): contact point i moves at (v_x − ω y_i, v_y + ω x_i).
+  double fastest = 0.0;
+  for (const WheelGeometry& g : true_robot_.wheels)
+    fastest = std::max(fastest, std::hypot(change.x() - change.z() * g.position_m.y(),
+                                           change.y() + change.z() * g.position_m.x()));
+  const double allowed = acceleration_mps2_ * physics_dt_s_;
+  return fastest > allowed ? Eigen::Vector3d(now + change * (allowed / fastest)) : target;
 }
 
 bool KinematicSimulator::Driven(std::size_t wheel) const {

@@ -73,6 +73,9 @@ const std::map<std::string, std::string>& Meanings() {
       {"plant.drive_torque_scale.rl", "rl drive torque over the file's (0: a dead motor)"},
       {"plant.drive_torque_scale.rr", "rr drive torque over the file's (0: a dead motor)"},
       {"plant.friction_scale", "ground friction over the nominal"},
+      {"plant.torque_limited_acceleration",
+       "kinematic simulator: the body's velocity changes no faster than the drive torque moves "
+       "the robot's mass"},
       {"plant.pose_noise_m", "pose sensor noise, 1σ, of x and y"},
       {"plant.pose_noise_rad", "pose sensor noise, 1σ, of the heading"},
       {"plant.steer_noise_rad", "steering encoder noise, 1σ"},

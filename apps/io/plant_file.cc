@@ -18,6 +18,7 @@ void VisitPlantOptions(ConfigVisitor& v, PlantOptions* plant) {
   PerWheel(v, "steer_offset_rad", &plant->steer_offset_rad);
   PerWheel(v, "drive_torque_scale", &plant->drive_torque_scale);
   v.Field("friction_scale", &plant->friction_scale);
+  v.Field("torque_limited_acceleration", &plant->torque_limited_acceleration);
   v.Field("pose_noise_m", &plant->pose_noise_m);
   v.Field("pose_noise_rad", &plant->pose_noise_rad);
   v.Field("steer_noise_rad", &plant->steer_noise_rad);

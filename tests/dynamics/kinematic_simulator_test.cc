@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "serl/dynamics/drive_acceleration.h"
 #include "serl/kinematics/angle.h"
 #include "support/wheel_commands.h"
 
@@ -75,6 +76,73 @@ TEST_CASE("Kinematic simulator: a coasting wheel reads its contact point's motio
   sim.Command(commands);
   sim.Advance(0.05);
   CHECK(sim.State().wheels[0].spin_rate_radps == 5.0);
+}
+
+TEST_CASE("The drive's acceleration is its push over the mass the wheels move", "[dynamics]") {
+  RobotParams robot;  // 4 x 10 N m on 0.1 m wheels, 40 kg + 4 x 2 kg, each wheel's spin m_w / 2
+  CHECK(DriveAccelerationMps2(robot, {1.0, 1.0, 1.0, 1.0}) == Approx(400.0 / 52.0));
+  CHECK(DriveAccelerationMps2(robot, {0.0, 1.0, 1.0, 1.0}) == Approx(300.0 / 52.0));
+  robot.wheels[0].radius_m = 0.2;  // a larger wheel pushes less for the same torque
+  robot.chassis.mass_kg = 80.0;
+  CHECK(DriveAccelerationMps2(robot, {1.0, 1.0, 1.0, 1.0}) == Approx(350.0 / 92.0));
+}
+
+TEST_CASE("Kinematic simulator with the torque-limited acceleration ramps up and down",
+          "[dynamics]") {
+  PlantOptions options;
+  options.torque_limited_acceleration = true;
+  const double a = DriveAccelerationMps2(RobotParams{}, options.drive_torque_scale);
+  KinematicSimulator sim{RobotParams{}, options, 0.005};
+  sim.Command(AllWheels(0.0, 50.0));  // the motor gives 1 m/s
+  sim.Advance(0.05);                  // 10 physics steps
+  CHECK(sim.State().twist.vx_mps == Approx(10 * a * 0.005).epsilon(1e-12));
+  // Speed a k τ after physics step k, so x = a τ² n (n + 1) / 2 after n of them.
+  CHECK(sim.State().pose.x_m == Approx(a * 0.005 * 0.005 * 55).epsilon(1e-12));
+  sim.Advance(0.1);
+  CHECK(sim.State().twist.vx_mps == Approx(1.0).epsilon(1e-12));  // 1 m/s after 0.13 s
+  // Stopping the wheels and steering them across the motion stops the body no faster than the
+  // drive could.
+  sim.Command(AllWheels(kPi / 2, 0.0));
+  sim.Advance(0.05);
+  CHECK(sim.State().twist.vx_mps == Approx(1.0 - 10 * a * 0.005).epsilon(1e-9));
+  CHECK(sim.State().twist.vx_mps > 0.5);
+}
+
+TEST_CASE(
+    "Kinematic simulator with the torque-limited acceleration turns as fast as its "
+    "contact points may speed up",
+    "[dynamics]") {
+  PlantOptions options;
+  options.torque_limited_acceleration = true;
+  options.drive_torque_scale = {1.0, 1.0, 1.0, 0.0};  // a dead motor pushes nothing
+  const RobotParams robot;
+  const double a = DriveAccelerationMps2(robot, options.drive_torque_scale);
+  KinematicSimulator sim{robot, options, 0.005};
+  // Every wheel along the turn in place (eq. K2 with its flip), steered there at rest.
+  WheelCommands turn;
+  std::array<double, kNumWheels> spin{};
+  for (std::size_t i = 0; i < kNumWheels; ++i) {
+    const Eigen::Vector2d b = robot.wheels[i].position_m;
+    double steer = std::atan2(b.x(), -b.y());
+    spin[i] = 5.0;  // 0.5 m/s
+    if (std::abs(steer) > kPi / 2) {
+      steer -= std::copysign(kPi, steer);
+      spin[i] = -spin[i];
+    }
+    turn[i] = {steer, 0.0};
+  }
+  sim.Command(turn);
+  sim.Advance(0.3);
+  REQUIRE(sim.State().twist.omega_radps == Approx(0.0).margin(1e-12));
+  for (std::size_t i = 0; i < kNumWheels; ++i) turn[i].spin_rate_radps = spin[i];
+  sim.Command(turn);
+  sim.Advance(0.05);
+  // The four contact points sit at one distance b, so each speeds up at ω̇ b = a.
+  const double b = robot.wheels[0].position_m.norm();
+  CHECK(sim.State().twist.omega_radps * b == Approx(10 * a * 0.005).epsilon(1e-9));
+  CHECK(sim.State().twist.vx_mps == Approx(0.0).margin(1e-9));
+  sim.Advance(0.2);
+  CHECK(sim.State().twist.omega_radps * b == Approx(0.5).epsilon(1e-9));
 }
 
 }  // namespace

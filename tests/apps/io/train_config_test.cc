@@ -206,6 +206,12 @@ TEST_CASE("Goal files: the test set is reproducible and bad files name the line"
 TEST_CASE("errors in the plant section name the key", "[apps][config]") {
   CHECK_THAT(ErrorOf("plant:\n  radius_scale: {fl: 9}\n"),
              Catch::Contains("plant.radius_scale.fl"));
+  CHECK_THAT(
+      ErrorOf("plant:\n  torque_limited_acceleration: 3\n"),
+      Catch::Contains("plant.torque_limited_acceleration") && Catch::Contains("true or false"));
+  TrainConfig c;
+  ApplyTrainConfigText("plant:\n  torque_limited_acceleration: true\n", "p.yaml", &c);
+  CHECK(c.plant.options.torque_limited_acceleration);
 }
 
 TEST_CASE("the SF reading and the evaluation goals are config keys", "[apps][config]") {

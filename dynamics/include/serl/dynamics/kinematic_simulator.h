@@ -11,8 +11,9 @@ namespace serl {
 // at the rate limit, the spin rate follows its command at once (within the speed limit), and
 // the body moves with the least-squares twist (K3) of the true wheels, integrated by (K5).
 // Mismatch applies (radius scale, steering offset); a dead drive motor (torque scale 0) rolls
-// freely, so that wheel constrains only the sideways motion. Weak motors and friction have no
-// kinematic meaning and are ignored.
+// freely, so that wheel constrains only the sideways motion. Friction has no kinematic meaning
+// and is ignored; the motors' torque counts only with PlantOptions::torque_limited_acceleration,
+// which holds every contact point's change of velocity to the drive's acceleration.
 class KinematicSimulator final : public Simulator {
  public:
   KinematicSimulator(const RobotParams& robot_file, const PlantOptions& options = {},
@@ -29,6 +30,9 @@ class KinematicSimulator final : public Simulator {
 
  private:
   void PhysicsStep();
+  // The change from the current twist to `target`, scaled by one factor so that no contact
+  // point's velocity changes by more than the acceleration limit allows in a physics step.
+  Eigen::Vector3d AccelerationLimited(const Eigen::Vector3d& target) const;
   // False for a dead drive motor (PlantOptions) and for a wheel commanded to coast.
   bool Driven(std::size_t wheel) const;
 
@@ -36,6 +40,7 @@ class KinematicSimulator final : public Simulator {
   RobotParams true_robot_;
   PlantOptions options_;
   double physics_dt_s_;
+  double acceleration_mps2_;  // the contact points' limit; infinite without the option
   WheelCommands commands_{};
   SimState truth_;
   SimState measured_;

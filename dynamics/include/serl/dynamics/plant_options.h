@@ -17,6 +17,9 @@ struct PlantOptions {
   // freely), between 0 and 1 = weak motor.
   std::array<double, kNumWheels> drive_torque_scale{1.0, 1.0, 1.0, 1.0};
   double friction_scale{1.0};  // multiplies the contact friction coefficient (ODE only)
+  // Kinematic simulator only (ODE has the dynamics): the body's velocity changes no faster than
+  // the drive motors push the robot's mass (DriveAccelerationMps2), instead of at once.
+  bool torque_limited_acceleration{false};
 
   // Zero-mean Gaussian noise on what the sensors report.
   double pose_noise_m{0.0};      // std of x and y
