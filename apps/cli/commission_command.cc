@@ -55,8 +55,7 @@ constexpr char kUsage[] =
     "  3 train      the preset in the calibrated kinematic model only, the robot randomized\n"
     "               within the calibration's sigma and with the logs' sensor noise, CAPS x5,\n"
     "               each step's time lost against eq. K10 priced, each wheel steering as\n"
-    "               the policy asks, not averaged, the body accelerating as the drive\n"
-    "               torque moves its mass (DIR/train.yaml), on to\n"
+    "               the policy asks, not averaged (DIR/train.yaml), on to\n"
     "               --most-episodes while no model reaches 99% in the model ->\n"
     "               DIR/train/, DIR/controller.policy (of the most successful\n"
     "               models, the one with the fewest steering reversals, its stop confirmed\n"
@@ -180,8 +179,7 @@ std::string Fixed4(double value) {
 // robot, its radii and offsets drawn within kSigmas of the calibration's σ, its pose noise up
 // to twice the logs' own; never less than the preset's own spreads (which cover the fixed
 // perturbations of serl compare's scenarios); CAPS kModelSmoothnessScale times the preset's;
-// time priced per step at kModelTimeLostWeight; no steering average; the body's acceleration
-// limited by the drive's torque (docs/commissioning.md "The drive's acceleration").
+// time priced per step at kModelTimeLostWeight; no steering average.
 
 std::string TrainingConfigText(const std::string& preset, const TrainConfig& base,
                                const CalibrationReport& report, const std::string& robot_path,
@@ -214,9 +212,7 @@ std::string TrainingConfigText(const std::string& preset, const TrainConfig& bas
       std::to_string(static_cast<int>(kModelSmoothnessScale)) +
       " times the preset's. Each step's time lost against\n"
       "# eq. K10 is priced (env.reward.time_lost), as eq. (1) alone trains a slow controller.\n"
-      "# Each wheel steers as the policy asks (env.steer_average_steps): an average lags it.\n"
-      "# The body accelerates no faster than the drive torque moves its mass\n"
-      "# (plant.torque_limited_acceleration), as on the plant.\n";
+      "# Each wheel steers as the policy asks (env.steer_average_steps): an average lags it.\n";
   text += "preset: " + preset + "\nsim: kinematic\nrobot: " + YamlQuoted(robot_path) +
           "\nseed: " + std::to_string(seed) + "\n";
   if (episodes > 0) text += "episodes: " + std::to_string(episodes) + "\n";
@@ -229,10 +225,9 @@ std::string TrainingConfigText(const std::string& preset, const TrainConfig& bas
     text +=
         "td3:\n  caps_temporal_weight: " + Fixed4(kModelSmoothnessScale * caps.temporal_weight) +
         "\n  caps_spatial_weight: " + Fixed4(kModelSmoothnessScale * caps.spatial_weight) + "\n";
-  text += "plant:\n  torque_limited_acceleration: true\n  randomize:\n    radius_scale: " +
-          Fixed4(radius) + "\n    steer_offset_rad: " + Fixed4(offset) +
-          "\n    pose_noise_m: " + Fixed4(pose_m) + "\n    pose_noise_rad: " + Fixed4(pose_rad) +
-          "\n";
+  text += "plant:\n  randomize:\n    radius_scale: " + Fixed4(radius) +
+          "\n    steer_offset_rad: " + Fixed4(offset) + "\n    pose_noise_m: " + Fixed4(pose_m) +
+          "\n    pose_noise_rad: " + Fixed4(pose_rad) + "\n";
   return text;
 }
 
@@ -568,9 +563,7 @@ int RunCommission(const CommandArgs& args) {
       const RunOutcome outcome =
           TrainInModel(train_dir, first, calibrated, threads, most_episodes, true);
       // The tuned law's median time in the model, what the candidates' times are measured by.
-      TrainConfig law;  // serl compare's environment for a gains file, in the training's model
-      law.plant.options.torque_limited_acceleration =
-          first.plant.options.torque_limited_acceleration;
+      const TrainConfig law;  // serl compare's environment for a gains file
       ControlPolicy law_policy;
       law_policy.analytic = tuned;
       PoseRegulationEnv law_env =

@@ -122,10 +122,6 @@ TEST_CASE(
   REQUIRE(LoadPreset("ours_deploy").env.steer_average_steps == 3);
   CHECK(trained_with.env.steer_average_steps == 1);
   CHECK_THAT(training, Catch::Contains("steer_average_steps: 1"));
-  // The model's body accelerated as the drive torque moves the mass; the preset's does not.
-  REQUIRE_FALSE(LoadPreset("ours_deploy").plant.options.torque_limited_acceleration);
-  CHECK(trained_with.plant.options.torque_limited_acceleration);
-  CHECK_THAT(training, Catch::Contains("torque_limited_acceleration: true"));
   INFO("deadband " << band);
   CHECK((band == 0.01 || band == 0.02 || band == 0.03 || band == 0.05));
   CHECK((band > 0.01) == (deployed.provenance.find("env.steer_deadband_rad") != std::string::npos &&
