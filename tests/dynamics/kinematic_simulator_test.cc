@@ -96,7 +96,7 @@ TEST_CASE("Kinematic simulator with the torque-limited acceleration ramps up and
   sim.Command(AllWheels(0.0, 50.0));  // the motor gives 1 m/s
   sim.Advance(0.05);                  // 10 physics steps
   CHECK(sim.State().twist.vx_mps == Approx(10 * a * 0.005).epsilon(1e-12));
-  // Speed a k τ after physics step k, so x = a τ² n (n + 1) / 2 after n of them.
+  // Speed a k Δt after physics step k, so x = a Δt² n (n + 1) / 2 after n of them.
   CHECK(sim.State().pose.x_m == Approx(a * 0.005 * 0.005 * 55).epsilon(1e-12));
   sim.Advance(0.1);
   CHECK(sim.State().twist.vx_mps == Approx(1.0).epsilon(1e-12));  // 1 m/s after 0.13 s
