@@ -3,21 +3,11 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "serl/dynamics/drive_acceleration.h"
 #include "serl/kinematics/angle.h"
 
 namespace serl {
-namespace {
-
-double AccelerationLimit(const RobotParams& true_robot, const PlantOptions& options) {
-  return options.torque_limited_acceleration
-             ? DriveAccelerationMps2(true_robot, options.drive_torque_scale)
-             : std::numeric_limits<double>::infinity();
-}
-
-}  // namespace
 
 KinematicSimulator::KinematicSimulator(const RobotParams& robot_file, const PlantOptions& options,
                                        double physics_dt_s)
@@ -25,7 +15,8 @@ KinematicSimulator::KinematicSimulator(const RobotParams& robot_file, const Plan
       true_robot_(TrueRobot(robot_file, options)),
       options_(options),
       physics_dt_s_(physics_dt_s),
-      acceleration_mps2_(AccelerationLimit(true_robot_, options)),
+      contact_points_(robot_file),
+      acceleration_mps2_(DriveAccelerationMps2(true_robot_, options.drive_torque_scale)),
       noise_(options) {
   Reset(Pose2{}, 0);
 }
@@ -33,7 +24,7 @@ KinematicSimulator::KinematicSimulator(const RobotParams& robot_file, const Plan
 void KinematicSimulator::SetPlant(const PlantOptions& options) {
   true_robot_ = TrueRobot(robot_file_, options);
   options_ = options;
-  acceleration_mps2_ = AccelerationLimit(true_robot_, options);
+  acceleration_mps2_ = DriveAccelerationMps2(true_robot_, options.drive_torque_scale);
   noise_ = SensorNoise(options);
 }
 
@@ -94,13 +85,10 @@ void KinematicSimulator::PhysicsStep() {
 }
 
 Eigen::Vector3d KinematicSimulator::AccelerationLimited(const Eigen::Vector3d& target) const {
+  if (!options_.torque_limited_acceleration) return target;
   const Eigen::Vector3d now(truth_.twist.vx_mps, truth_.twist.vy_mps, truth_.twist.omega_radps);
   const Eigen::Vector3d change = target - now;
-  // Eq. (K1): contact point i moves at (v_x − ω y_i, v_y + ω x_i).
-  double fastest = 0.0;
-  for (const WheelGeometry& g : true_robot_.wheels)
-    fastest = std::max(fastest, std::hypot(change.x() - change.z() * g.position_m.y(),
-                                           change.y() + change.z() * g.position_m.x()));
+  const double fastest = contact_points_.MaxWheelSpeed({change.x(), change.y(), change.z()});
   const double allowed = acceleration_mps2_ * physics_dt_s_;
   return fastest > allowed ? Eigen::Vector3d(now + change * (allowed / fastest)) : target;
 }

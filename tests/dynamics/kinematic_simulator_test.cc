@@ -118,27 +118,18 @@ TEST_CASE(
   const RobotParams robot;
   const double a = DriveAccelerationMps2(robot, options.drive_torque_scale);
   KinematicSimulator sim{robot, options, 0.005};
-  // Every wheel along the turn in place (eq. K2 with its flip), steered there at rest.
-  WheelCommands turn;
-  std::array<double, kNumWheels> spin{};
-  for (std::size_t i = 0; i < kNumWheels; ++i) {
-    const Eigen::Vector2d b = robot.wheels[i].position_m;
-    double steer = std::atan2(b.x(), -b.y());
-    spin[i] = 5.0;  // 0.5 m/s
-    if (std::abs(steer) > kPi / 2) {
-      steer -= std::copysign(kPi, steer);
-      spin[i] = -spin[i];
-    }
-    turn[i] = {steer, 0.0};
-  }
-  sim.Command(turn);
+  // The four contact points sit at one distance b: a turn in place moving each at 0.5 m/s
+  // (eq. K2 with its flip), its wheels steered there at rest.
+  const double b = robot.wheels[0].position_m.norm();
+  const WheelCommands turn = SwerveKinematics(robot).ToWheelCommands({0.0, 0.0, 0.5 / b}, {});
+  WheelCommands steer_only = turn;
+  for (WheelCommand& c : steer_only) c.spin_rate_radps = 0.0;
+  sim.Command(steer_only);
   sim.Advance(0.3);
   REQUIRE(sim.State().twist.omega_radps == Approx(0.0).margin(1e-12));
-  for (std::size_t i = 0; i < kNumWheels; ++i) turn[i].spin_rate_radps = spin[i];
   sim.Command(turn);
   sim.Advance(0.05);
-  // The four contact points sit at one distance b, so each speeds up at ω̇ b = a.
-  const double b = robot.wheels[0].position_m.norm();
+  // Each contact point speeds up at ω̇ b = a.
   CHECK(sim.State().twist.omega_radps * b == Approx(10 * a * 0.005).epsilon(1e-9));
   CHECK(sim.State().twist.vx_mps == Approx(0.0).margin(1e-9));
   sim.Advance(0.2);

@@ -40,7 +40,9 @@ class KinematicSimulator final : public Simulator {
   RobotParams true_robot_;
   PlantOptions options_;
   double physics_dt_s_;
-  double acceleration_mps2_;  // the contact points' limit; infinite without the option
+  // Eq. (K1) of the wheels' positions, which mismatch does not move: a twist's contact velocities.
+  SwerveKinematics contact_points_;
+  double acceleration_mps2_;  // the contact points' limit with torque_limited_acceleration
   WheelCommands commands_{};
   SimState truth_;
   SimState measured_;
